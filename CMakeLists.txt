@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.22)
+project(suffusion VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Prediction of internal erosion (suffusion) in gap-graded soils")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SUFFUSION_WERROR "Treat compiler warnings as errors" OFF)
+option(SUFFUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUFFUSION_BUILD_TESTS "Build the test suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Warnings)
+include(Dependencies)
+include(GitDescribe)
+
+if(SUFFUSION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(common)
+add_subdirectory(apps)
+
+if(SUFFUSION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,13 @@
+# The single `suffusion` command line tool: parses arguments and calls the libraries.
+add_executable(suffusion
+  suffusion/main.cpp
+  suffusion/cmd_check.cpp
+  suffusion/cmd_export.cpp
+  suffusion/cmd_info.cpp
+  suffusion/cmd_keys.cpp
+  suffusion/cmd_predict.cpp
+  suffusion/scene_summary.cpp
+)
+target_link_libraries(suffusion PRIVATE suffusion::common CLI11::CLI11)
+target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
+suffusion_warnings(suffusion)

@@ -1,0 +1,30 @@
+// `suffusion check SCENE...`: validates scene files and reports every problem in each.
+#include <iostream>
+
+#include "commands.hpp"
+#include "suffusion/common/config.hpp"
+
+namespace suffusion::cli {
+
+void add_check(CLI::App& app, int& exit_code) {
+  auto* command = app.add_subcommand("check", "validate scene files without running them");
+  auto files = std::make_shared<std::vector<std::string>>();
+  command->add_option("scenes", *files, "scene files (TOML)")->required();
+  command->footer("Example: suffusion check configs/default.toml configs/scenes/element/*.toml");
+  command->callback([files, &exit_code] {
+    exit_code = exit_ok;
+    for (const std::string& file : *files) {
+      try {
+        const config::SceneTable table = config::load_scene(file);
+        std::cout << "ok      " << file << "  (" << table.schema().kind << " \""
+                  << table.text("name") << "\")\n";
+      } catch (const config::ConfigError& error) {
+        std::cout << "invalid " << file << '\n';
+        std::cerr << error.what() << '\n';
+        exit_code = exit_bad_input;
+      }
+    }
+  });
+}
+
+}  // namespace suffusion::cli

@@ -1,0 +1,33 @@
+// Subcommands of the `suffusion` CLI. Each registers its options and a run function; the
+// run functions return an exit code and may throw (main maps exceptions to exit codes).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <stdexcept>
+
+namespace suffusion::cli {
+
+// Exit codes of every subcommand.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_run_failed = 1;
+inline constexpr int exit_bad_input = 2;
+
+// An input the user can fix (a missing file, a file of the wrong kind, a bad option value).
+class BadInput : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GlobalOptions {
+  bool quiet = false;
+};
+
+// Each adds a subcommand to `app` whose callback stores its exit code in `exit_code`.
+void add_predict(CLI::App& app, int& exit_code);
+void add_check(CLI::App& app, int& exit_code);
+void add_keys(CLI::App& app, int& exit_code);
+void add_info(CLI::App& app, int& exit_code);
+void add_export(CLI::App& app, const GlobalOptions& global, int& exit_code);
+
+}  // namespace suffusion::cli

@@ -1,0 +1,63 @@
+#include "scene_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "suffusion/common/format.hpp"
+#include "suffusion/common/units.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+std::string fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
+  return buffer;
+}
+}  // namespace
+
+void print_summary(const ElementScene& scene, const std::string& file, std::ostream& out) {
+  using units::kilopascal;
+  using units::minute;
+  out << "scene        " << scene.name << "  (element, " << file << ")\n";
+  if (!scene.description.empty()) out << "             " << scene.description << '\n';
+  out << "sample       f_c0 = " << format_number(scene.fines_content0)
+      << ", e_0 = " << format_number(scene.void_ratio0)
+      << ", rho_s = " << format_number(scene.solid_density_kg_m3) << " kg/m^3\n";
+  out << "stress       sigma'_r = " << format_number(scene.confining_stress_Pa / kilopascal)
+      << " kPa, q = " << format_number(scene.deviatoric_stress_Pa / kilopascal)
+      << " kPa, p' = " << fixed(scene.mean_stress_Pa() / kilopascal, 2)
+      << " kPa, eta = q/p' = " << fixed(scene.stress_ratio(), 3) << '\n';
+  out << "permeability ";
+  if (scene.permeability_law == PermeabilityLaw::fines_content) {
+    out << "Eq 6.16, k0 = " << format_number(scene.permeability0_m_s)
+        << " m/s, m_k = " << format_number(scene.pore_geometry_index) << '\n';
+  } else {
+    out << "Eq 7.10, k0 = " << format_number(scene.permeability0_m_s)
+        << " m/s, k1 = " << format_number(scene.porosity_exponent)
+        << ", k2 = " << format_number(scene.solid_fraction_exponent) << '\n';
+  }
+  // Each level with the time it is reached, a few per line.
+  std::vector<std::string> levels;
+  double last_level = 0.0;
+  for (const GradientBreakpoint& p : scene.gradient.breakpoints()) {
+    if (p.time_s > scene.end_time_s) break;
+    if (p.gradient == last_level) continue;
+    last_level = p.gradient;
+    levels.push_back(format_number(p.time_s / minute) + " min: " + fixed(p.gradient, 2));
+  }
+  out << "gradient     " << levels.size() << " levels (reached at):";
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    out << (k % 6 == 0 ? "\n               " : ",  ") << levels[k];
+  }
+  out << '\n';
+  const auto rows = static_cast<long long>(std::floor(scene.end_time_s / scene.output_interval_s)) + 1;
+  out << "output       " << fixed(scene.end_time_s / minute, 1) << " min, every "
+      << format_number(scene.output_interval_s / minute) << " min (" << rows << " rows) -> "
+      << scene.run_file << '\n';
+}
+
+}  // namespace suffusion::cli

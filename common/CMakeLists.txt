@@ -1,0 +1,22 @@
+# common: scene configs (TOML), run files (HDF5), checkpoints, units, progress reporting.
+add_library(suffusion_common
+  src/checkpoint.cpp
+  src/config.cpp
+  src/config_docs.cpp
+  src/config_schema.cpp
+  src/element_scene.cpp
+  src/format.cpp
+  src/gradient_schedule.cpp
+  src/h5_util.cpp
+  src/progress.cpp
+  src/run_file.cpp
+  src/series_csv.cpp
+)
+add_library(suffusion::common ALIAS suffusion_common)
+add_dependencies(suffusion_common suffusion_git_describe)
+target_include_directories(suffusion_common
+  PUBLIC include ${SUFFUSION_GENERATED_DIR}
+  PRIVATE src)
+target_link_libraries(suffusion_common
+  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+suffusion_warnings(suffusion_common)

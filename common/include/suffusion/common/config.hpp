@@ -1,0 +1,88 @@
+// Loading and validating scene files (TOML) against their schema.
+//
+// The whole file is checked before any work starts, and every problem found is reported at
+// once: "FILE:LINE:COLUMN: key 'stress.confining' = -5 kPa: out of range; accepted: ...".
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "suffusion/common/config_schema.hpp"
+
+namespace suffusion::config {
+
+struct SourcePosition {
+  std::uint32_t line = 0;    // 1-based; 0: not in the file (a default, or a missing key)
+  std::uint32_t column = 0;  // 1-based
+};
+
+struct Diagnostic {
+  std::string file;
+  SourcePosition where;
+  std::string key;      // dotted path, empty for file-level problems
+  std::string message;  // what was wrong and what is accepted
+
+  std::string format() const;
+};
+
+// Thrown when a scene file fails validation; what() lists every diagnostic, one per line.
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+// The validated keys of one scene, in SI, with where each came from.
+class SceneTable {
+ public:
+  struct Entry {
+    Value value;
+    SourcePosition where;
+    bool given = false;  // false: the schema's default
+  };
+
+  SceneTable(std::string file, std::string text, const SceneSchema& schema);
+
+  const std::string& file() const { return file_; }
+  const std::string& text() const { return text_; }  // the scene file, verbatim
+  const SceneSchema& schema() const { return *schema_; }
+
+  double real(const std::string& path) const;
+  std::int64_t integer(const std::string& path) const;
+  bool boolean(const std::string& path) const;
+  const std::string& text(const std::string& path) const;
+  const std::vector<double>& reals(const std::string& path) const;
+
+  bool given(const std::string& path) const;  // set in the file (not defaulted)
+  SourcePosition where(const std::string& path) const;
+
+  // A diagnostic about a key of this table, positioned where the key stands in the file.
+  Diagnostic diagnose(const std::string& path, std::string message) const;
+
+  void set(const std::string& path, Entry entry);
+
+ private:
+  const Entry& entry(const std::string& path) const;
+
+  std::string file_;
+  std::string text_;
+  const SceneSchema* schema_;
+  std::map<std::string, Entry> entries_;
+};
+
+// Every scene kind this build knows, selected by the file's top-level `kind` key.
+const std::vector<const SceneSchema*>& scene_schemas();
+
+// Parses and validates TOML text; `file` names it in messages. Throws ConfigError.
+SceneTable parse_scene(const std::string& text, const std::string& file);
+
+// Reads and validates a scene file. Throws ConfigError (also for an unreadable file).
+SceneTable load_scene(const std::string& path);
+
+}  // namespace suffusion::config

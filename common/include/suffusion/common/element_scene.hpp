@@ -1,0 +1,57 @@
+// The `element` scene: a triaxial suffusion test on one soil element (the thesis' unit-cell
+// model, Ch. 6.3-6.4) at constant effective stresses under a hydraulic-gradient schedule.
+//
+// Keys, units and ranges are declared once in element_scene.cpp; `suffusion keys element`
+// prints them. The struct below holds them in SI.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "suffusion/common/config.hpp"
+#include "suffusion/common/gradient_schedule.hpp"
+
+namespace suffusion {
+
+enum class PermeabilityLaw {
+  fines_content,  // thesis Eq 6.16: k = k0 [1 - f_c (1 - phi)]^(3 m_k)
+  porosity,       // thesis Eq 7.10: k = k0 phi^k1 / (1 - phi)^k2
+};
+
+struct ElementScene {
+  std::string name;
+  std::string description;
+  std::int64_t seed = 0;
+
+  double fines_content0 = 0.0;          // f_c0, mass of fines / mass of solids [-]
+  double void_ratio0 = 0.0;             // e_0 [-]
+  double solid_density_kg_m3 = 0.0;     // rho_s
+
+  double confining_stress_Pa = 0.0;     // sigma'_r, constant
+  double deviatoric_stress_Pa = 0.0;    // q = sigma'_a - sigma'_r, constant
+
+  PermeabilityLaw permeability_law = PermeabilityLaw::fines_content;
+  double permeability0_m_s = 0.0;       // k_0
+  double pore_geometry_index = 0.0;     // m_k (Eq 6.16)
+  double porosity_exponent = 0.0;       // k_1 (Eq 7.10)
+  double solid_fraction_exponent = 0.0; // k_2 (Eq 7.10)
+
+  GradientSchedule gradient;            // i(t) [-], t in s
+
+  double end_time_s = 0.0;
+  double output_interval_s = 0.0;
+  std::string run_file;                 // where the run file goes
+
+  double mean_stress_Pa() const { return confining_stress_Pa + deviatoric_stress_Pa / 3.0; }
+  double stress_ratio() const { return deviatoric_stress_Pa / mean_stress_Pa(); }  // eta = q/p'
+};
+
+namespace config {
+const SceneSchema& element_schema();
+}
+
+// The typed scene from a table validated against element_schema().
+ElementScene make_element_scene(const config::SceneTable& table);
+
+}  // namespace suffusion

@@ -1,0 +1,14 @@
+// Number and duration formatting shared by messages, summaries and progress lines.
+#pragma once
+
+#include <string>
+
+namespace suffusion {
+
+// Shortest text that reads back to the same double ("50", "0.35", "7.5e-05").
+std::string format_number(double x);
+
+// A duration as "45 s", "12 min 05 s" or "3 h 20 min"; "?" for a negative or non-finite one.
+std::string format_duration(double seconds);
+
+}  // namespace suffusion

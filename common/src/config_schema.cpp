@@ -1,0 +1,46 @@
+#include "suffusion/common/config_schema.hpp"
+
+#include <cmath>
+
+#include "suffusion/common/format.hpp"
+
+namespace suffusion::config {
+
+bool Range::contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  const bool above = min_inclusive ? x >= min : x > min;
+  const bool below = max_inclusive ? x <= max : x < max;
+  return above && below;
+}
+
+std::string Range::describe(const std::string& key, const std::string& unit) const {
+  const bool has_min = std::isfinite(min);
+  const bool has_max = std::isfinite(max);
+  const std::string suffix = unit == "-" ? "" : " " + unit;
+  if (!has_min && !has_max) return "any finite " + key;
+  std::string text;
+  if (has_min) text += format_number(min) + (min_inclusive ? " <= " : " < ");
+  text += key;
+  if (has_max) text += std::string(max_inclusive ? " <= " : " < ") + format_number(max);
+  return text + suffix;
+}
+
+const KeySpec* SceneSchema::find(const std::string& path) const {
+  for (const KeySpec& key : keys) {
+    if (key.path == path) return &key;
+  }
+  return nullptr;
+}
+
+std::string to_string(ValueKind kind) {
+  switch (kind) {
+    case ValueKind::real: return "real number";
+    case ValueKind::integer: return "integer";
+    case ValueKind::boolean: return "boolean";
+    case ValueKind::text: return "string";
+    case ValueKind::real_list: return "array of real numbers";
+  }
+  return "?";
+}
+
+}  // namespace suffusion::config

@@ -1,0 +1,216 @@
+#include "suffusion/common/element_scene.hpp"
+
+#include "suffusion/common/format.hpp"
+#include "suffusion/common/units.hpp"
+
+namespace suffusion {
+
+namespace config {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+Range closed(double min, double max) { return {min, max, true, true}; }
+Range open(double min, double max) { return {min, max, false, false}; }
+Range at_least(double min) { return {min, infinity, true, true}; }
+Range left_open(double min, double max) { return {min, max, false, true}; }
+
+std::vector<KeySpec> element_keys() {
+  using K = ValueKind;
+  using namespace units;
+  return {
+      {"kind", K::text, "-", 1.0, {}, true, {}, {"element"}, "scene kind"},
+      {"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"},
+      {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
+      {"seed", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 2147483647.0), {},
+       "random seed (the element model is deterministic; kept for provenance)"},
+
+      {"sample.fines_content", K::real, "-", 1.0, 0.35, false, open(0.0, 1.0), {},
+       "initial fines content f_c0: mass of fines / mass of solids (thesis Table 6.4: 0.35)"},
+      {"sample.void_ratio", K::real, "-", 1.0, 0.53, false, left_open(0.0, 5.0), {},
+       "initial void ratio e_0 (thesis Table 6.4: 0.53)"},
+      {"sample.solid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 2650.0, false,
+       closed(1000.0, 5000.0), {}, "grain density rho_s"},
+
+      {"stress.confining", K::real, "kPa", kilopascal, 50.0, false, left_open(0.0, 1.0e4), {},
+       "effective radial stress sigma'_r, held constant (compression positive)"},
+      {"stress.deviatoric", K::real, "kPa", kilopascal, 0.0, false, closed(0.0, 1.0e4), {},
+       "deviatoric stress q = sigma'_a - sigma'_r, held constant"},
+
+      {"permeability.law", K::text, "-", 1.0, std::string("fines_content"), false, {},
+       {"fines_content", "porosity"},
+       "fines_content: thesis Eq 6.16, k0 [1 - f_c (1 - phi)]^(3 m_k); "
+       "porosity: thesis Eq 7.10, k0 phi^k1 / (1 - phi)^k2"},
+      {"permeability.k0", K::real, "m/s", metre_per_second, 7.5e-5, false, left_open(0.0, 1.0), {},
+       "initial hydraulic conductivity k_0"},
+      {"permeability.m_k", K::real, "-", 1.0, 4.0, false, closed(0.0, 20.0), {},
+       "pore geometry index m_k of Eq 6.16 (law = fines_content only)"},
+      {"permeability.k1", K::real, "-", 1.0, 3.0, false, closed(0.0, 20.0), {},
+       "porosity exponent k_1 of Eq 7.10 (law = porosity only; thesis Table 7.1: 3)"},
+      {"permeability.k2", K::real, "-", 1.0, 2.0, false, closed(0.0, 20.0), {},
+       "solid-fraction exponent k_2 of Eq 7.10 (law = porosity only; thesis Table 7.1: 2)"},
+
+      {"loading.schedule", K::text, "-", 1.0, std::string("chang-zhang"), false, {},
+       {"chang-zhang", "steps", "constant"},
+       "chang-zhang: the laboratory stages of thesis §6.4.1; steps: `times` and `gradients`; "
+       "constant: `gradient` from t = 0"},
+      {"loading.gradient", K::real, "-", 1.0, {}, false, closed(0.0, 100.0), {},
+       "hydraulic gradient i (schedule = constant only)"},
+      {"loading.times", K::real_list, "min", minute, {}, false, at_least(0.0), {},
+       "start of each stage, strictly increasing (schedule = steps only)"},
+      {"loading.gradients", K::real_list, "-", 1.0, {}, false, closed(0.0, 100.0), {},
+       "gradient each stage ramps to, one per time (schedule = steps only)"},
+      {"loading.stage_duration", K::real, "min", minute, 10.0, false, left_open(0.0, 1.0e4), {},
+       "length of each stage (schedule = chang-zhang only)"},
+      {"loading.ramp_duration", K::real, "min", minute, 2.0, false, closed(0.0, 1.0e4), {},
+       "each stage rises linearly to its level over this time (chang-zhang and steps)"},
+
+      {"output.end_time", K::real, "min", minute, 300.0, false, left_open(0.0, 1.0e6), {},
+       "duration of the test"},
+      {"output.interval", K::real, "min", minute, 1.0, false, left_open(0.0, 1.0e6), {},
+       "time between output rows"},
+      {"output.file", K::text, "-", 1.0, std::string(), false, {}, {},
+       "run file to write; empty: runs/<name>.h5"},
+  };
+}
+
+// A key that belongs to one choice of `selector` must not be set under another.
+void only_with(const SceneTable& table, const std::string& key, const std::string& selector,
+               const std::string& choice, std::vector<Diagnostic>& out) {
+  if (table.given(key) && table.text(selector) != choice) {
+    out.push_back(table.diagnose(key, "key '" + key + "' applies only when " + selector +
+                                          " = \"" + choice + "\"; here " + selector + " = \"" +
+                                          table.text(selector) + "\""));
+  }
+}
+
+void require_with(const SceneTable& table, const std::string& key, const std::string& selector,
+                  std::vector<Diagnostic>& out) {
+  if (!table.given(key)) {
+    out.push_back(table.diagnose(selector, "key '" + key + "' is required when " + selector +
+                                               " = \"" + table.text(selector) + "\""));
+  }
+}
+
+void check_steps(const SceneTable& table, std::vector<Diagnostic>& out) {
+  require_with(table, "loading.times", "loading.schedule", out);
+  require_with(table, "loading.gradients", "loading.schedule", out);
+  if (!table.given("loading.times") || !table.given("loading.gradients")) return;
+  const auto& times = table.reals("loading.times");
+  const auto& gradients = table.reals("loading.gradients");
+  if (times.empty()) {
+    out.push_back(table.diagnose("loading.times", "key 'loading.times' is empty; give at least "
+                                                  "one stage start"));
+  }
+  if (times.size() != gradients.size()) {
+    out.push_back(table.diagnose(
+        "loading.gradients", "key 'loading.gradients' has " + std::to_string(gradients.size()) +
+                                 " values but 'loading.times' has " +
+                                 std::to_string(times.size()) + "; give one gradient per time"));
+  }
+  const double ramp_s = table.real("loading.ramp_duration");
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    const std::string at = "loading.times[" + std::to_string(k) + "] = " +
+                           format_number(times[k] / units::minute) + " min";
+    const std::string before = format_number(times[k - 1] / units::minute) + " min";
+    if (times[k] <= times[k - 1]) {
+      out.push_back(table.diagnose("loading.times",
+                                   "key '" + at + "' does not come after the stage before it (" +
+                                       before + "); times must increase strictly"));
+    } else if (times[k] - times[k - 1] <= ramp_s) {
+      out.push_back(table.diagnose(
+          "loading.times", "key '" + at + "' starts before the ramp of the stage at " + before +
+                               " ends; stages must be longer than loading.ramp_duration = " +
+                               format_number(ramp_s / units::minute) + " min"));
+    }
+  }
+}
+
+void check_element(const SceneTable& table, std::vector<Diagnostic>& out) {
+  const std::string law = "permeability.law";
+  only_with(table, "permeability.m_k", law, "fines_content", out);
+  only_with(table, "permeability.k1", law, "porosity", out);
+  only_with(table, "permeability.k2", law, "porosity", out);
+
+  const std::string schedule = "loading.schedule";
+  only_with(table, "loading.gradient", schedule, "constant", out);
+  only_with(table, "loading.times", schedule, "steps", out);
+  only_with(table, "loading.gradients", schedule, "steps", out);
+  only_with(table, "loading.stage_duration", schedule, "chang-zhang", out);
+  if (table.given("loading.ramp_duration") && table.text(schedule) == "constant") {
+    out.push_back(table.diagnose("loading.ramp_duration",
+                                 "key 'loading.ramp_duration' does not apply when "
+                                 "loading.schedule = \"constant\""));
+  }
+  const std::string& kind = table.text(schedule);
+  if (kind == "constant") require_with(table, "loading.gradient", schedule, out);
+  if (kind == "steps") check_steps(table, out);
+  if (kind == "chang-zhang" &&
+      table.real("loading.ramp_duration") >= table.real("loading.stage_duration")) {
+    out.push_back(table.diagnose(
+        "loading.ramp_duration",
+        "key 'loading.ramp_duration' = " +
+            format_number(table.real("loading.ramp_duration") / units::minute) +
+            " min must be shorter than loading.stage_duration = " +
+            format_number(table.real("loading.stage_duration") / units::minute) + " min"));
+  }
+  if (table.real("output.interval") > table.real("output.end_time")) {
+    out.push_back(table.diagnose(
+        "output.interval", "key 'output.interval' = " +
+                               format_number(table.real("output.interval") / units::minute) +
+                               " min is longer than output.end_time = " +
+                               format_number(table.real("output.end_time") / units::minute) +
+                               " min; accepted: output.interval <= output.end_time"));
+  }
+}
+
+}  // namespace
+
+const SceneSchema& element_schema() {
+  static const SceneSchema schema{
+      "element",
+      "Triaxial suffusion test on one soil element at constant effective stresses under a "
+      "hydraulic-gradient schedule (thesis Ch. 6.3-6.4).",
+      element_keys(), check_element};
+  return schema;
+}
+
+}  // namespace config
+
+ElementScene make_element_scene(const config::SceneTable& table) {
+  ElementScene scene;
+  scene.name = table.text("name");
+  scene.description = table.text("description");
+  scene.seed = table.integer("seed");
+  scene.fines_content0 = table.real("sample.fines_content");
+  scene.void_ratio0 = table.real("sample.void_ratio");
+  scene.solid_density_kg_m3 = table.real("sample.solid_density");
+  scene.confining_stress_Pa = table.real("stress.confining");
+  scene.deviatoric_stress_Pa = table.real("stress.deviatoric");
+  scene.permeability_law = table.text("permeability.law") == "porosity"
+                               ? PermeabilityLaw::porosity
+                               : PermeabilityLaw::fines_content;
+  scene.permeability0_m_s = table.real("permeability.k0");
+  scene.pore_geometry_index = table.real("permeability.m_k");
+  scene.porosity_exponent = table.real("permeability.k1");
+  scene.solid_fraction_exponent = table.real("permeability.k2");
+  scene.end_time_s = table.real("output.end_time");
+  scene.output_interval_s = table.real("output.interval");
+
+  const std::string& schedule = table.text("loading.schedule");
+  const double ramp_s = table.real("loading.ramp_duration");
+  if (schedule == "constant") {
+    scene.gradient = GradientSchedule::constant(table.real("loading.gradient"));
+  } else if (schedule == "steps") {
+    scene.gradient = GradientSchedule::from_stages(table.reals("loading.times"),
+                                                   table.reals("loading.gradients"), ramp_s);
+  } else {
+    scene.gradient = GradientSchedule::chang_zhang(table.real("loading.stage_duration"), ramp_s,
+                                                   scene.end_time_s);
+  }
+  scene.run_file = table.text("output.file").empty() ? "runs/" + scene.name + ".h5"
+                                                     : table.text("output.file");
+  return scene;
+}
+
+}  // namespace suffusion

@@ -1,0 +1,68 @@
+#include "suffusion/common/gradient_schedule.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace suffusion {
+
+GradientSchedule::GradientSchedule(std::vector<GradientBreakpoint> breakpoints)
+    : breakpoints_(std::move(breakpoints)) {
+  for (std::size_t k = 1; k < breakpoints_.size(); ++k) {
+    if (breakpoints_[k].time_s < breakpoints_[k - 1].time_s) {
+      throw std::invalid_argument("gradient schedule: breakpoint " + std::to_string(k) +
+                                  " is earlier than the one before it");
+    }
+  }
+}
+
+GradientSchedule GradientSchedule::from_stages(const std::vector<double>& start_s,
+                                               const std::vector<double>& level, double ramp_s) {
+  if (start_s.size() != level.size()) {
+    throw std::invalid_argument("gradient schedule: as many stage starts as levels are needed");
+  }
+  std::vector<GradientBreakpoint> points;
+  double previous = 0.0;
+  for (std::size_t k = 0; k < start_s.size(); ++k) {
+    if (k > 0 && start_s[k] - start_s[k - 1] <= ramp_s) {
+      throw std::invalid_argument("gradient schedule: stage " + std::to_string(k) +
+                                  " starts before the ramp of the previous stage ends");
+    }
+    points.push_back({start_s[k], previous});
+    points.push_back({start_s[k] + ramp_s, level[k]});
+    previous = level[k];
+  }
+  return GradientSchedule(std::move(points));
+}
+
+GradientSchedule GradientSchedule::chang_zhang(double stage_s, double ramp_s, double end_s) {
+  std::vector<double> starts;
+  std::vector<double> levels;
+  double level = 0.0;
+  for (double start = 0.0; start < end_s; start += stage_s) {
+    const double step = level < 1.0 ? 0.15 : level < 2.0 ? 0.25 : 0.5;
+    const double cap = level < 1.0 ? 1.0 : level < 2.0 ? 2.0 : level + step;
+    level = std::min(level + step, cap);
+    starts.push_back(start);
+    levels.push_back(level);
+  }
+  return from_stages(starts, levels, ramp_s);
+}
+
+GradientSchedule GradientSchedule::constant(double gradient) {
+  return GradientSchedule({{0.0, gradient}});
+}
+
+double GradientSchedule::at(double time_s) const {
+  // The first breakpoint later than time_s; the one before it holds the right limit.
+  const auto after = std::upper_bound(
+      breakpoints_.begin(), breakpoints_.end(), time_s,
+      [](double t, const GradientBreakpoint& p) { return t < p.time_s; });
+  if (after == breakpoints_.begin()) return 0.0;
+  const GradientBreakpoint& left = *(after - 1);
+  if (after == breakpoints_.end()) return left.gradient;
+  const double span = after->time_s - left.time_s;
+  return left.gradient + (after->gradient - left.gradient) * (time_s - left.time_s) / span;
+}
+
+}  // namespace suffusion

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that suffusion's build and tests need, and nothing else.
+# Idempotent: when every package is already present it prints one line and changes nothing.
+# Usage: scripts/install-deps.sh        (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config git  # build tools
+  libeigen3-dev                         # dense/sparse linear algebra
+  libsundials-dev                       # CVODE/KINSOL/IDA (pulls an MPI/PETSc tree)
+  libnlopt-cxx-dev                      # calibration
+  libhdf5-dev                           # run files (serial build)
+  libgsl-dev                            # splines, RNG, least-squares covariance
+  libtomlplusplus-dev                   # scene configs
+  libcli11-dev                          # command line
+  libgtest-dev libbenchmark-dev         # tests and benchmarks
+  python3-h5py                          # test: a run file opens in h5py
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"
