@@ -1,0 +1,32 @@
+# Tests: ctest -L unit | verification | regression. Each executable is one GoogleTest binary.
+include(GoogleTest)
+
+function(suffusion_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE suffusion::common GTest::gtest_main)
+  target_include_directories(${name} PRIVATE support)
+  suffusion_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label}
+                       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+suffusion_test(config_errors_test unit unit/config_errors_test.cpp)
+suffusion_test(gradient_schedule_test unit unit/gradient_schedule_test.cpp)
+suffusion_test(progress_test unit unit/progress_test.cpp)
+
+suffusion_test(run_file_test verification verification/run_file_test.cpp)
+target_compile_definitions(run_file_test PRIVATE
+  SUFFUSION_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/verification/read_run_file.py")
+
+add_executable(checkpoint_crash_writer verification/checkpoint_crash_writer.cpp)
+target_link_libraries(checkpoint_crash_writer PRIVATE suffusion::common)
+target_include_directories(checkpoint_crash_writer PRIVATE support)
+suffusion_warnings(checkpoint_crash_writer)
+suffusion_test(checkpoint_crash_test verification verification/checkpoint_crash_test.cpp)
+target_compile_definitions(checkpoint_crash_test PRIVATE
+  SUFFUSION_CRASH_WRITER="$<TARGET_FILE:checkpoint_crash_writer>")
+add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
+
+suffusion_test(cli_test regression regression/cli_test.cpp)
+target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+add_dependencies(cli_test suffusion)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -106,6 +107,23 @@ std::string unknown_key_message(const SceneSchema& schema, const std::string& pa
   return message;
 }
 
+std::string unknown_table_message(const SceneSchema& schema, const std::string& path) {
+  std::set<std::string> tables;
+  for (const KeySpec& key : schema.keys) {
+    for (std::string p = parent_of(key.path); !p.empty(); p = parent_of(p)) tables.insert(p);
+  }
+  std::string message = "unknown table [" + path + "]";
+  for (const std::string& table : tables) {
+    if (edit_distance(path, table) <= 2) {
+      message += "; did you mean [" + table + "]?";
+      break;
+    }
+  }
+  message += " accepted tables:";
+  for (const std::string& table : tables) message += " [" + table + "]";
+  return message;
+}
+
 class Validator {
  public:
   Validator(const SceneSchema& schema, SceneTable& table, std::vector<Diagnostic>& diagnostics)
@@ -126,6 +144,8 @@ class Validator {
           report(where, path, "'" + path + "' = " + show(node) + ": expected a table [" + path +
                                   "], got " + kind_article(node));
         }
+      } else if (node.is_table()) {
+        report(where, path, unknown_table_message(schema_, path));
       } else {
         report(where, path, unknown_key_message(schema_, path));
       }
@@ -361,7 +381,14 @@ SceneTable parse_scene(const std::string& text, const std::string& file) {
   validator.walk(root, "");
   validator.fill_defaults();
   if (diagnostics.empty() && schema->cross_check) schema->cross_check(table, diagnostics);
-  if (!diagnostics.empty()) throw ConfigError(std::move(diagnostics));
+  if (!diagnostics.empty()) {
+    std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) {
+                       return std::tie(a.where.line, a.where.column) <
+                              std::tie(b.where.line, b.where.column);
+                     });
+    throw ConfigError(std::move(diagnostics));
+  }
   return table;
 }
 

@@ -19,9 +19,14 @@ std::string Range::describe(const std::string& key, const std::string& unit) con
   const std::string suffix = unit == "-" ? "" : " " + unit;
   if (!has_min && !has_max) return "any finite " + key;
   std::string text;
-  if (has_min) text += format_number(min) + (min_inclusive ? " <= " : " < ");
-  text += key;
-  if (has_max) text += std::string(max_inclusive ? " <= " : " < ") + format_number(max);
+  if (has_min && has_max) {
+    text = format_number(min) + (min_inclusive ? " <= " : " < ") + key +
+           (max_inclusive ? " <= " : " < ") + format_number(max);
+  } else if (has_min) {
+    text = key + (min_inclusive ? " >= " : " > ") + format_number(min);
+  } else {
+    text = key + (max_inclusive ? " <= " : " < ") + format_number(max);
+  }
   return text + suffix;
 }
 

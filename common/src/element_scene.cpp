@@ -1,5 +1,9 @@
 #include "suffusion/common/element_scene.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <limits>
+
 #include "suffusion/common/format.hpp"
 #include "suffusion/common/units.hpp"
 
@@ -126,7 +130,22 @@ void check_steps(const SceneTable& table, std::vector<Diagnostic>& out) {
   }
 }
 
+void check_name(const SceneTable& table, std::vector<Diagnostic>& out) {
+  const std::string& name = table.text("name");
+  const bool usable = !name.empty() && name != "." && name != ".." &&
+                      std::all_of(name.begin(), name.end(), [](char c) {
+                        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' ||
+                               c == '_' || c == '-';
+                      });
+  if (!usable) {
+    out.push_back(table.diagnose("name", "key 'name' = \"" + name +
+                                             "\": use letters, digits, '.', '_' and '-' only "
+                                             "(the name becomes the run file's name)"));
+  }
+}
+
 void check_element(const SceneTable& table, std::vector<Diagnostic>& out) {
+  check_name(table, out);
   const std::string law = "permeability.law";
   only_with(table, "permeability.m_k", law, "fines_content", out);
   only_with(table, "permeability.k1", law, "porosity", out);

@@ -127,6 +127,7 @@ std::string read_text_attribute(hid_t object, const std::string& name) {
     throw std::runtime_error("attribute '" + name + "' is not text");
   }
   Handle type(check(H5Tcopy(H5T_C_S1), "string type"), H5Tclose);
+  check_status(H5Tset_cset(type.get(), H5Tget_cset(stored.get())), "string encoding");
   if (H5Tis_variable_str(stored.get()) > 0) {
     check_status(H5Tset_size(type.get(), H5T_VARIABLE), "string size");
     char* text = nullptr;

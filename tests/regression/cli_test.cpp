@@ -1,0 +1,135 @@
+// The `suffusion` executable end to end: exit codes (0 ok, 1 run failed, 2 bad input), help
+// with an example on every subcommand, the shipped scenes, export, and configs/README.md in
+// step with the schema.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "suffusion/common/config.hpp"
+#include "suffusion/common/config_docs.hpp"
+#include "suffusion/common/run_file.hpp"
+#include "temp_dir.hpp"
+
+namespace suffusion {
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(SUFFUSION_CLI) + " " + arguments + " 2>&1";
+  Result result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Cli, PredictDefaultSceneSucceeds) {
+  const Result r = run("predict configs/default.toml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("scene        GS-C-5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sigma'_r = 50 kPa, q = 100 kPa, p' = 83.33 kPa, eta = q/p' = 1.200"),
+            std::string::npos) << r.output;
+}
+
+TEST(Cli, EveryShippedSceneValidates) {
+  const Result r = run("check configs/default.toml configs/scenes/element/gs-c-1.toml "
+                       "configs/scenes/element/gs-c-5.toml configs/scenes/element/gs-c-6.toml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("invalid"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadSceneIsExitCodeTwoWithTheMessage) {
+  testing::TempDir dir;
+  std::ofstream(dir / "bad.toml") << "kind = \"element\"\nname = \"x\"\n[stress]\nconfining = -1\n";
+  const Result r = run("predict " + (dir / "bad.toml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.toml:4:1: key 'stress.confining' = -1 kPa: out of range"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(run("check " + (dir / "bad.toml").string()).exit_code, 2);
+}
+
+TEST(Cli, UsageErrorsAreExitCodeTwo) {
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("predict").exit_code, 2);
+  EXPECT_EQ(run("keys nosuchkind").exit_code, 2);
+  EXPECT_EQ(run("export no/such/run.h5 --series").exit_code, 2);
+  EXPECT_EQ(run("export configs/default.toml --series").exit_code, 2);  // not HDF5
+}
+
+TEST(Cli, HelpOnEverySubcommandHasAnExample) {
+  for (const char* command : {"predict", "check", "keys", "info", "export"}) {
+    const Result r = run(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.output.find("Example: suffusion " + std::string(command)), std::string::npos)
+        << command << ":\n" << r.output;
+  }
+  EXPECT_EQ(run("--help").exit_code, 0);
+}
+
+TEST(Cli, VersionNamesTheSource) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output.rfind("suffusion 0.1.0 (", 0), 0u) << r.output;
+}
+
+TEST(Cli, ExportAndInfoOfARunFile) {
+  testing::TempDir dir;
+  const auto file = dir / "run.h5";
+  {
+    RunWriter writer(file, {"test", "1", "cli", "", 0, 1}, {{"x", "m", "position"}});
+    for (int k = 0; k < 3; ++k) {
+      const double v[] = {0.1 * k};
+      writer.append(k, v);
+    }
+    writer.write_summary("peak", 0.2, "m", "largest x");
+  }
+  Result r = run("export " + file.string() + " --series --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "t [s],x [m]\n0,0\n1,0.10000000000000001\n2,0.20000000000000001\n");
+
+  r = run("export " + file.string() + " --summary -o " + (dir / "s.csv").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_file(dir / "s.csv"), "name,value,units,description\npeak,0.20000000000000001,m,largest x\n");
+
+  r = run("export " + file.string() + " --series");  // progress lines go to stderr
+  EXPECT_NE(r.output.find("export: 100% (3/3 rows)"), std::string::npos) << r.output;
+
+  r = run("info " + file.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("  x [m] 3 rows: position"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  peak = 0.2 m: largest x"), std::string::npos) << r.output;
+}
+
+// configs/README.md carries the generated key tables; scripts/update-config-docs.sh rewrites them.
+TEST(Cli, ConfigReadmeMatchesTheSchema) {
+  const std::string readme = read_file("configs/README.md");
+  for (const config::SceneSchema* schema : config::scene_schemas()) {
+    EXPECT_NE(readme.find(config::markdown_key_table(*schema)), std::string::npos)
+        << "configs/README.md is out of date for kind '" << schema->kind
+        << "'; run scripts/update-config-docs.sh";
+  }
+}
+
+}  // namespace
+}  // namespace suffusion

@@ -1,0 +1,207 @@
+// Every class of scene-file error, with the content of its message: file, line, key, the
+// value given and what is accepted.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "suffusion/common/config.hpp"
+#include "suffusion/common/element_scene.hpp"
+
+namespace suffusion::config {
+namespace {
+
+constexpr const char* base = R"(kind = "element"
+name = "t1"
+)";
+
+// The joined diagnostics of `text`, or "" when it validates.
+std::string errors_of(const std::string& text) {
+  try {
+    parse_scene(text, "scene.toml");
+    return "";
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+}
+
+std::vector<Diagnostic> diagnostics_of(const std::string& text) {
+  try {
+    parse_scene(text, "scene.toml");
+  } catch (const ConfigError& error) {
+    return error.diagnostics();
+  }
+  return {};
+}
+
+TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {
+  const SceneTable table = parse_scene(std::string(base) + "[stress]\nconfining = 50\n", "s.toml");
+  const ElementScene scene = make_element_scene(table);
+  EXPECT_DOUBLE_EQ(scene.confining_stress_Pa, 50.0e3);  // kPa in the file
+  EXPECT_DOUBLE_EQ(scene.output_interval_s, 60.0);      // 1 min default
+  EXPECT_DOUBLE_EQ(scene.fines_content0, 0.35);         // default
+  EXPECT_TRUE(table.given("stress.confining"));
+  EXPECT_FALSE(table.given("stress.deviatoric"));
+  EXPECT_EQ(scene.run_file, "runs/t1.h5");
+}
+
+TEST(ConfigErrors, SyntaxErrorNamesLineAndColumn) {
+  const std::string e = errors_of(std::string(base) + "[stress]\nconfining = = 5\n");
+  EXPECT_NE(e.find("scene.toml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, UnknownKeySuggestsTheClosestAndListsAccepted) {
+  const std::string e = errors_of(std::string(base) + "[stress]\nconfinning = 50\n");
+  EXPECT_NE(e.find("scene.toml:4:1: unknown key 'stress.confinning'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'stress.confining'?"), std::string::npos) << e;
+  EXPECT_NE(e.find("accepted in [stress]: confining deviatoric"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, UnknownTable) {
+  const std::string e = errors_of(std::string(base) + "[stres]\nconfining = 50\n");
+  EXPECT_EQ(e, "scene.toml:3:2: unknown table [stres]; did you mean [stress]? accepted tables: "
+               "[loading] [output] [permeability] [sample] [stress]");
+}
+
+TEST(ConfigErrors, WrongTypeNamesExpectedAndGiven) {
+  const std::string e = errors_of(std::string(base) + "[sample]\nvoid_ratio = \"0.5\"\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'sample.void_ratio' = \"0.5\": expected a real number, "
+               "got a string");
+}
+
+TEST(ConfigErrors, IntegerKeyRejectsReal) {
+  const std::string e = errors_of(std::string(base) + "seed = 1.5\n");
+  EXPECT_EQ(e, "scene.toml:3:1: key 'seed' = 1.5: expected an integer, got a real number");
+}
+
+TEST(ConfigErrors, TableWhereValueExpected) {
+  const std::string e = errors_of(std::string(base) + "stress = 5\n");
+  EXPECT_EQ(e, "scene.toml:3:1: 'stress' = 5: expected a table [stress], got an integer");
+}
+
+TEST(ConfigErrors, OutOfRangeGivesValueUnitAndAcceptedRange) {
+  const std::string e = errors_of(std::string(base) + "[stress]\nconfining = -5\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'stress.confining' = -5 kPa: out of range; accepted: "
+               "0 < stress.confining <= 10000 kPa");
+}
+
+TEST(ConfigErrors, FinesContentOfOneIsRejected) {
+  const std::string e = errors_of(std::string(base) + "[sample]\nfines_content = 1.0\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'sample.fines_content' = 1: out of range; accepted: "
+               "0 < sample.fines_content < 1");
+}
+
+TEST(ConfigErrors, NotANumberIsRejected) {
+  const std::string e = errors_of(std::string(base) + "[sample]\nvoid_ratio = nan\n");
+  EXPECT_NE(e.find("key 'sample.void_ratio' = nan: not a finite number"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, ListElementOutOfRangeNamesIndex) {
+  const std::string e = errors_of(std::string(base) +
+                                  "[loading]\nschedule = \"steps\"\ntimes = [0, -3]\n"
+                                  "gradients = [1, 2]\n");
+  EXPECT_NE(e.find("scene.toml:5:13: key 'loading.times[1]' = -3 min: out of range; accepted: "
+                   "loading.times[k] >= 0 min"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, ListElementOfWrongType) {
+  const std::string e = errors_of(std::string(base) +
+                                  "[loading]\nschedule = \"steps\"\ntimes = [0, \"x\"]\n"
+                                  "gradients = [1, 2]\n");
+  EXPECT_NE(e.find("key 'loading.times[1]' = \"x\": expected a real number in min, got a string"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, ChoiceListsAcceptedValues) {
+  const std::string e = errors_of(std::string(base) + "[loading]\nschedule = \"ramp\"\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'loading.schedule' = \"ramp\": not an accepted value; "
+               "accepted: \"chang-zhang\", \"steps\", \"constant\"");
+}
+
+TEST(ConfigErrors, MissingRequiredKey) {
+  const std::string e = errors_of("kind = \"element\"\n");
+  EXPECT_EQ(e, "scene.toml: missing required key 'name' (string): scene name, written into run "
+               "files");
+}
+
+TEST(ConfigErrors, MissingOrUnknownKind) {
+  EXPECT_EQ(errors_of("name = \"x\"\n"),
+            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\"");
+  EXPECT_EQ(errors_of("kind = \"dam\"\nname = \"x\"\n"),
+            "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\"");
+}
+
+TEST(ConfigErrors, ScheduleTimesMustIncrease) {
+  const std::string e = errors_of(std::string(base) +
+                                  "[loading]\nschedule = \"steps\"\ntimes = [0, 30, 20]\n"
+                                  "gradients = [1, 2, 3]\n");
+  EXPECT_EQ(e, "scene.toml:5:1: key 'loading.times[2] = 20 min' does not come after the stage "
+               "before it (30 min); times must increase strictly");
+}
+
+TEST(ConfigErrors, StagesShorterThanTheirRamp) {
+  const std::string e = errors_of(std::string(base) +
+                                  "[loading]\nschedule = \"steps\"\ntimes = [0, 1]\n"
+                                  "gradients = [1, 2]\nramp_duration = 2\n");
+  EXPECT_NE(e.find("key 'loading.times[1] = 1 min' starts before the ramp of the stage at 0 min "
+                   "ends; stages must be longer than loading.ramp_duration = 2 min"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, ScheduleListsOfDifferentLength) {
+  const std::string e = errors_of(std::string(base) +
+                                  "[loading]\nschedule = \"steps\"\ntimes = [0, 30]\n"
+                                  "gradients = [1]\n");
+  EXPECT_EQ(e, "scene.toml:6:1: key 'loading.gradients' has 1 values but 'loading.times' has 2; "
+               "give one gradient per time");
+}
+
+TEST(ConfigErrors, KeyOfAnotherChoiceIsInconsistent) {
+  const std::string e = errors_of(std::string(base) + "[permeability]\nk1 = 3\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'permeability.k1' applies only when permeability.law = "
+               "\"porosity\"; here permeability.law = \"fines_content\"");
+}
+
+TEST(ConfigErrors, KeyRequiredByAChoice) {
+  const std::string e = errors_of(std::string(base) + "[loading]\nschedule = \"constant\"\n");
+  EXPECT_EQ(e, "scene.toml:4:1: key 'loading.gradient' is required when loading.schedule = "
+               "\"constant\"");
+}
+
+TEST(ConfigErrors, OutputIntervalLongerThanRun) {
+  const std::string e = errors_of(std::string(base) + "[output]\nend_time = 5\ninterval = 10\n");
+  EXPECT_EQ(e, "scene.toml:5:1: key 'output.interval' = 10 min is longer than output.end_time = "
+               "5 min; accepted: output.interval <= output.end_time");
+}
+
+TEST(ConfigErrors, EveryProblemIsReportedAtOnce) {
+  const auto d = diagnostics_of(std::string(base) +
+                                "bogus = 1\n[stress]\nconfining = -1\n[sample]\nvoid_ratio = \"x\"\n");
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].key, "bogus");
+  EXPECT_EQ(d[0].where.line, 3u);
+  EXPECT_EQ(d[1].key, "stress.confining");
+  EXPECT_EQ(d[1].where.line, 5u);
+  EXPECT_EQ(d[2].key, "sample.void_ratio");
+  EXPECT_EQ(d[2].where.line, 7u);
+}
+
+TEST(ConfigErrors, UnreadableFile) {
+  try {
+    load_scene("no/such/scene.toml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_STREQ(error.what(), "no/such/scene.toml: cannot read the scene file: No such file or "
+                               "directory");
+  }
+}
+
+TEST(ConfigErrors, SceneNameMustBeUsableAsAFileName) {
+  const std::string e = errors_of("kind = \"element\"\nname = \"a/b\"\n");
+  EXPECT_EQ(e, "scene.toml:2:1: key 'name' = \"a/b\": use letters, digits, '.', '_' and '-' "
+               "only (the name becomes the run file's name)");
+}
+
+}  // namespace
+}  // namespace suffusion::config
