@@ -17,6 +17,7 @@
 
 #include "deterministic_checkpoint.hpp"
 #include "suffusion/common/checkpoint.hpp"
+#include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
 
 extern char** environ;
@@ -27,7 +28,7 @@ namespace {
 constexpr int trials = 24;
 
 // Starts the writer with its stdout on a pipe; returns its pid and the pipe's read end.
-std::pair<pid_t, int> start_writer(const std::string& checkpoint_file) {
+std::pair<pid_t, int> start_writer(const std::string& mode, const std::string& file) {
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t actions;
@@ -35,8 +36,9 @@ std::pair<pid_t, int> start_writer(const std::string& checkpoint_file) {
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
   std::string program = SUFFUSION_CRASH_WRITER;
-  std::string argument = checkpoint_file;
-  char* argv[] = {program.data(), argument.data(), nullptr};
+  std::string mode_argument = mode;
+  std::string file_argument = file;
+  char* argv[] = {program.data(), mode_argument.data(), file_argument.data(), nullptr};
   pid_t pid = 0;
   const int status = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -62,6 +64,19 @@ long long last_committed(int fd) {
   return last;
 }
 
+// Runs the writer in `mode` on `file`, kills it after `delay_ms`, returns its last report.
+long long run_and_kill(const std::string& mode, const std::string& file, int delay_ms) {
+  const auto [pid, out] = start_writer(mode, file);
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  EXPECT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "writer exited by itself, status " << status;
+  const long long reported = last_committed(out);
+  ::close(out);
+  return reported;
+}
+
 TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
   testing::TempDir dir;
   std::mt19937 random(20261213);
@@ -69,14 +84,7 @@ TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
   int trials_with_commits = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const std::string file = (dir / ("trial" + std::to_string(trial) + ".h5")).string();
-    const auto [pid, out] = start_writer(file);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(random)));
-    ASSERT_EQ(::kill(pid, SIGKILL), 0);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "writer exited by itself, status " << status;
-    const long long reported = last_committed(out);
-    ::close(out);
+    const long long reported = run_and_kill("checkpoint", file, delay_ms(random));
 
     const std::optional<Checkpoint> read = read_checkpoint(file);  // throws if damaged
     if (reported < 0 && !read) continue;  // killed before the first commit: nothing to check
@@ -89,6 +97,35 @@ TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
         << "trial " << trial << ": checkpoint " << read->step << " differs from what was written";
   }
   // The kills must have landed after commits in most trials, or the test proved nothing.
+  EXPECT_GE(trials_with_commits, trials - 4);
+}
+
+// The same for a run file that appends rows and commits every 100 rows: the checkpoint is
+// intact, and the rows it covers are on disk in the run file, bit-identical.
+TEST(CheckpointCrash, SigkillDuringAppendsKeepsTheCommittedRows) {
+  testing::TempDir dir;
+  std::mt19937 random(1213);
+  std::uniform_int_distribution<int> delay_ms(20, 300);
+  int trials_with_commits = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto file = dir / ("run" + std::to_string(trial) + ".h5");
+    const long long reported = run_and_kill("run", file.string(), delay_ms(random));
+    const std::optional<Checkpoint> checkpoint = read_checkpoint(checkpoint_path_for(file));
+    if (reported < 0 && !checkpoint) continue;
+    ASSERT_TRUE(checkpoint.has_value()) << "trial " << trial;
+    ++trials_with_commits;
+    EXPECT_TRUE(checkpoint->step == reported || checkpoint->step == reported + 100)
+        << "trial " << trial << ": checkpoint step " << checkpoint->step << ", reported "
+        << reported;
+    EXPECT_EQ(checkpoint->series_rows, static_cast<std::uint64_t>(checkpoint->step + 1));
+    const RunReader run(file);
+    const SeriesData square = run.series("square");
+    ASSERT_GE(square.values.size(), checkpoint->series_rows) << "trial " << trial;
+    for (std::uint64_t r = 0; r < checkpoint->series_rows; ++r) {
+      ASSERT_EQ(square.values[r], static_cast<double>(r) * static_cast<double>(r))
+          << "trial " << trial << " row " << r;
+    }
+  }
   EXPECT_GE(trials_with_commits, trials - 4);
 }
 
