@@ -1,5 +1,6 @@
 # common: scene configs (TOML), run files (HDF5), checkpoints, units, progress reporting.
 add_library(suffusion_common
+  src/atomic_file.cpp
   src/checkpoint.cpp
   src/config.cpp
   src/config_docs.cpp

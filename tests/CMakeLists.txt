@@ -25,6 +25,7 @@ suffusion_warnings(checkpoint_crash_writer)
 suffusion_test(checkpoint_crash_test verification verification/checkpoint_crash_test.cpp)
 target_compile_definitions(checkpoint_crash_test PRIVATE
   SUFFUSION_CRASH_WRITER="$<TARGET_FILE:checkpoint_crash_writer>")
+target_link_libraries(checkpoint_crash_test PRIVATE hdf5::hdf5)
 add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
 
 suffusion_test(cli_test regression regression/cli_test.cpp)

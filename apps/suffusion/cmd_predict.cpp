@@ -10,7 +10,8 @@
 namespace suffusion::cli {
 
 void add_predict(CLI::App& app, int& exit_code) {
-  auto* command = app.add_subcommand("predict", "validate a scene and predict its erosion");
+  auto* command = app.add_subcommand(
+      "predict", "validate a scene and print its summary (the erosion model is not built yet)");
   auto scene_file = std::make_shared<std::string>();
   command->add_option("scene", *scene_file, "scene file (TOML)")->required();
   command->footer("Example: suffusion predict configs/default.toml");

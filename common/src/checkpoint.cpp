@@ -1,12 +1,8 @@
 #include "suffusion/common/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 
+#include "checkpoint_io.hpp"
 #include "h5_util.hpp"
 
 namespace suffusion {
@@ -27,16 +23,6 @@ void mix_array(std::uint64_t& hash, const std::string& name, const std::vector<T
   const std::uint64_t count = values.size();
   mix(hash, &count, sizeof count);
   mix(hash, values.data(), values.size() * sizeof(T));
-}
-
-void sync_path(const std::filesystem::path& path, int flags) {
-  const int fd = ::open(path.c_str(), flags);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const std::string reason = std::strerror(errno);
-    if (fd >= 0) ::close(fd);
-    throw std::runtime_error("cannot flush " + path.string() + " to disk: " + reason);
-  }
-  ::close(fd);
 }
 
 template <class T>
@@ -84,63 +70,43 @@ std::uint64_t checksum(const Checkpoint& checkpoint) {
   return hash;
 }
 
-std::filesystem::path checkpoint_path_for(const std::filesystem::path& run_file) {
-  std::filesystem::path path = run_file;
-  path.replace_extension(".checkpoint.h5");
-  return path;
-}
+namespace h5 {
 
-void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    h5::Handle h5file = h5::create_file(temporary.string(), true);
-    h5::Handle root = h5::create_group(h5file.get(), "checkpoint");
-    h5::Handle reals = h5::create_group(root.get(), "reals");
-    for (const auto& [name, values] : checkpoint.reals) {
-      write_array(reals.get(), name, H5T_NATIVE_DOUBLE, values);
-    }
-    h5::Handle integers = h5::create_group(root.get(), "integers");
-    for (const auto& [name, values] : checkpoint.integers) {
-      write_array(integers.get(), name, H5T_NATIVE_INT64, values);
-    }
-    h5::write_attribute(root.get(), "step", checkpoint.step);
-    h5::write_attribute(root.get(), "time_s", checkpoint.time_s);
-    h5::write_attribute(root.get(), "series_rows", checkpoint.series_rows);
-    h5::write_attribute(root.get(), "checksum", checksum(checkpoint));
-    h5::write_attribute(root.get(), "complete", std::int64_t{1});
-  }  // closed: everything is in the temporary file
-  sync_path(temporary, O_RDONLY);
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    throw std::runtime_error("cannot commit checkpoint " + file.string() + ": " + error.message());
+void write_checkpoint_group(hid_t parent, const char* name, const Checkpoint& checkpoint) {
+  Handle root = create_group(parent, name);
+  Handle reals = create_group(root.get(), "reals");
+  for (const auto& [array, values] : checkpoint.reals) {
+    write_array(reals.get(), array, H5T_NATIVE_DOUBLE, values);
   }
-  const std::filesystem::path directory =
-      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  sync_path(directory, O_RDONLY | O_DIRECTORY);
+  Handle integers = create_group(root.get(), "integers");
+  for (const auto& [array, values] : checkpoint.integers) {
+    write_array(integers.get(), array, H5T_NATIVE_INT64, values);
+  }
+  write_attribute(root.get(), "step", checkpoint.step);
+  write_attribute(root.get(), "time_s", checkpoint.time_s);
+  write_attribute(root.get(), "series_rows", checkpoint.series_rows);
+  write_attribute(root.get(), "checksum", checksum(checkpoint));
 }
 
-std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) return std::nullopt;
+std::optional<Checkpoint> read_checkpoint_group(hid_t parent, const char* name) {
+  if (H5Lexists(parent, name, H5P_DEFAULT) <= 0) return std::nullopt;
   try {
-    h5::Handle h5file = h5::open_file(file.string(), false);
-    h5::Handle root = h5::open_group(h5file.get(), "checkpoint");
-    if (!h5::has_attribute(root.get(), "complete")) {
-      throw std::runtime_error("no 'complete' marker");
-    }
+    Handle root = open_group(parent, name);
     Checkpoint checkpoint;
-    checkpoint.step = h5::read_integer_attribute(root.get(), "step");
-    checkpoint.time_s = h5::read_real_attribute(root.get(), "time_s");
-    checkpoint.series_rows = h5::read_unsigned_attribute(root.get(), "series_rows");
+    checkpoint.step = read_integer_attribute(root.get(), "step");
+    checkpoint.time_s = read_real_attribute(root.get(), "time_s");
+    checkpoint.series_rows = read_unsigned_attribute(root.get(), "series_rows");
     checkpoint.reals = read_arrays<double>(root.get(), "reals", H5T_NATIVE_DOUBLE);
     checkpoint.integers = read_arrays<std::int64_t>(root.get(), "integers", H5T_NATIVE_INT64);
-    const std::uint64_t stored = h5::read_unsigned_attribute(root.get(), "checksum");
-    if (stored != checksum(checkpoint)) throw std::runtime_error("checksum mismatch");
+    if (read_unsigned_attribute(root.get(), "checksum") != checksum(checkpoint)) {
+      throw std::runtime_error("checksum mismatch");
+    }
     return checkpoint;
   } catch (const std::runtime_error& error) {
-    throw std::runtime_error("checkpoint " + file.string() + " is damaged or incomplete (" +
-                             error.what() + ")");
+    throw std::runtime_error(std::string("checkpoint is damaged (") + error.what() + ")");
   }
 }
+
+}  // namespace h5
 
 }  // namespace suffusion

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
+#include "checkpoint_io.hpp"
 #include "h5_util.hpp"
 #include "suffusion/git_describe.hpp"
 
@@ -27,62 +29,89 @@ void write_labels(hid_t object, const std::string& units, const std::string& des
   h5::write_attribute(object, "description", description);
 }
 
-// An empty, extendible, chunked 1-D dataset of doubles with a chunk cache that holds a chunk.
-h5::Handle create_series(hid_t group, const std::string& name, std::size_t chunk_rows) {
-  const hsize_t initial = 0;
+// An extendible, chunked 1-D dataset of doubles holding `values`, written in one call.
+void write_series(hid_t group, const std::string& name, const std::vector<double>& values,
+                  std::size_t chunk_rows, const std::string& units,
+                  const std::string& description) {
+  const hsize_t rows = values.size();
   const hsize_t unlimited = H5S_UNLIMITED;
   const hsize_t chunk = chunk_rows;
-  h5::Handle space(h5::check(H5Screate_simple(1, &initial, &unlimited), "dataspace"), H5Sclose);
+  h5::Handle space(h5::check(H5Screate_simple(1, &rows, &unlimited), "dataspace"), H5Sclose);
   h5::Handle create(h5::check(H5Pcreate(H5P_DATASET_CREATE), "dataset property list"), H5Pclose);
   h5::check_status(H5Pset_chunk(create.get(), 1, &chunk), "chunk size");
   h5::Handle access(h5::check(H5Pcreate(H5P_DATASET_ACCESS), "dataset access list"), H5Pclose);
-  const std::size_t chunk_bytes = chunk_rows * sizeof(double);
-  h5::check_status(H5Pset_chunk_cache(access.get(), 101, 2 * chunk_bytes, 1.0), "chunk cache");
-  return {h5::check(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
-                               create.get(), access.get()),
-                    "creating series " + name),
-          H5Dclose};
+  // A cache that holds one chunk and its neighbour, for readers that walk the series.
+  h5::check_status(H5Pset_chunk_cache(access.get(), 101, 2 * chunk_rows * sizeof(double), 1.0),
+                   "chunk cache");
+  h5::Handle dataset(h5::check(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.get(),
+                                          H5P_DEFAULT, create.get(), access.get()),
+                               "creating series " + name),
+                     H5Dclose);
+  if (rows > 0) {
+    h5::check_status(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                              values.data()),
+                     "writing series " + name);
+  }
+  write_labels(dataset.get(), units, description);
 }
 
-void append_to(hid_t dataset, hsize_t offset, const std::vector<double>& values) {
-  const hsize_t count = values.size();
-  const hsize_t extent = offset + count;
-  h5::check_status(H5Dset_extent(dataset, &extent), "extending series");
-  h5::Handle file_space(h5::check(H5Dget_space(dataset), "dataspace"), H5Sclose);
-  h5::check_status(
-      H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &offset, nullptr, &count, nullptr),
-      "selecting rows");
-  h5::Handle memory_space(h5::check(H5Screate_simple(1, &count, nullptr), "dataspace"), H5Sclose);
-  h5::check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
-                            H5P_DEFAULT, values.data()),
-                   "writing series rows");
+void write_scalar(hid_t group, const SummaryValue& entry) {
+  h5::Handle space(h5::check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
+  h5::Handle dataset(h5::check(H5Dcreate2(group, entry.name.c_str(), H5T_NATIVE_DOUBLE,
+                                          space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                               "creating summary " + entry.name),
+                     H5Dclose);
+  h5::check_status(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                            &entry.value),
+                   "writing summary " + entry.name);
+  write_labels(dataset.get(), entry.units, entry.description);
 }
 
 }  // namespace
 
 struct RunWriter::Impl {
   std::filesystem::path path;
+  RunInfo info;
   RunWriterOptions options;
+  std::string created_utc = utc_now();
   std::vector<SeriesSpec> specs;
-  h5::Handle file;
-  h5::Handle summary;
-  std::vector<h5::Handle> datasets;          // t first, then one per spec
-  std::vector<std::vector<double>> pending;  // buffered rows, column by column
-  std::uint64_t rows_on_disk = 0;
-  double last_time = -std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> columns;  // t first, then one per spec
+  std::vector<SummaryValue> summary;
+  std::optional<Checkpoint> checkpoint;
+  bool closed = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
-
-  void write_pending() {
-    if (pending[0].empty()) return;
-    for (std::size_t c = 0; c < datasets.size(); ++c) {
-      append_to(datasets[c].get(), rows_on_disk, pending[c]);
-    }
-    rows_on_disk += pending[0].size();
-    for (auto& column : pending) column.clear();
-  }
 
   double wall_seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+
+  void write_file(bool complete) const {
+    replace_atomically(path, [&](const std::filesystem::path& temporary) {
+      h5::Handle file = h5::create_file(temporary.string(), true);
+      const hid_t root = file.get();
+      h5::write_attribute(root, "schema_version", run_file_schema_version);
+      h5::write_attribute(root, "solver", info.solver);
+      h5::write_attribute(root, "solver_version", info.solver_version);
+      h5::write_attribute(root, "git_describe", std::string(SUFFUSION_GIT_DESCRIBE));
+      h5::write_attribute(root, "scene", info.scene);
+      h5::write_attribute(root, "scene_toml", info.scene_toml);
+      h5::write_attribute(root, "seed", info.seed);
+      h5::write_attribute(root, "threads", info.threads);
+      h5::write_attribute(root, "created_utc", created_utc);
+      h5::write_attribute(root, "wall_seconds", wall_seconds());
+      h5::write_attribute(root, "complete", std::int64_t{complete ? 1 : 0});
+
+      h5::Handle series = h5::create_group(root, "series");
+      write_series(series.get(), "t", columns[0], options.chunk_rows, "s", "time");
+      for (std::size_t c = 0; c < specs.size(); ++c) {
+        write_series(series.get(), specs[c].name, columns[c + 1], options.chunk_rows,
+                     specs[c].units, specs[c].description);
+      }
+      h5::Handle summary_group = h5::create_group(root, "summary");
+      for (const SummaryValue& entry : summary) write_scalar(summary_group.get(), entry);
+      if (checkpoint) h5::write_checkpoint_group(root, "checkpoint", *checkpoint);
+      h5::check_status(H5Fclose(file.release()), "closing " + temporary.string());
+    });
   }
 };
 
@@ -91,6 +120,7 @@ RunWriter::RunWriter(const std::filesystem::path& file, const RunInfo& info,
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.path = file;
+  s.info = info;
   s.options = options;
   s.specs = std::move(series);
   if (options.chunk_rows == 0) throw std::invalid_argument("RunWriter: chunk_rows must be > 0");
@@ -100,42 +130,19 @@ RunWriter::RunWriter(const std::filesystem::path& file, const RunInfo& info,
                                   "' (not empty, not 't', no '/')");
     }
   }
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-
-  s.file = h5::create_file(file.string(), options.overwrite);
-  const hid_t root = s.file.get();
-  h5::write_attribute(root, "schema_version", run_file_schema_version);
-  h5::write_attribute(root, "solver", info.solver);
-  h5::write_attribute(root, "solver_version", info.solver_version);
-  h5::write_attribute(root, "git_describe", std::string(SUFFUSION_GIT_DESCRIBE));
-  h5::write_attribute(root, "scene", info.scene);
-  h5::write_attribute(root, "scene_toml", info.scene_toml);
-  h5::write_attribute(root, "seed", info.seed);
-  h5::write_attribute(root, "threads", info.threads);
-  h5::write_attribute(root, "created_utc", utc_now());
-  h5::write_attribute(root, "wall_seconds", 0.0);
-
-  h5::Handle group = h5::create_group(root, "series");
-  s.datasets.push_back(create_series(group.get(), "t", options.chunk_rows));
-  write_labels(s.datasets.back().get(), "s", "time");
-  for (const SeriesSpec& spec : s.specs) {
-    s.datasets.push_back(create_series(group.get(), spec.name, options.chunk_rows));
-    write_labels(s.datasets.back().get(), spec.units, spec.description);
+  if (!options.overwrite && std::filesystem::exists(file)) {
+    throw std::runtime_error("run file " + file.string() +
+                             " exists already; remove it or choose another name");
   }
-  s.pending.assign(s.datasets.size(), {});
-  for (auto& column : s.pending) column.reserve(options.chunk_rows);
-  s.summary = h5::create_group(root, "summary");
-
-  const std::string checkpoint_name = checkpoint_path_for(file).filename().string();
-  h5::check_status(H5Lcreate_external(checkpoint_name.c_str(), "/checkpoint", root, "checkpoint",
-                                      H5P_DEFAULT, H5P_DEFAULT),
-                   "linking /checkpoint");
-  h5::check_status(H5Fflush(root, H5F_SCOPE_GLOBAL), "flushing " + file.string());
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  s.columns.assign(s.specs.size() + 1, {});
+  s.write_file(false);
 }
 
 RunWriter::~RunWriter() {
+  if (impl_->closed) return;
   try {
-    close();
+    impl_->write_file(false);
   } catch (...) {
     // Destructors must not throw; close() explicitly to see the error.
   }
@@ -143,68 +150,54 @@ RunWriter::~RunWriter() {
 
 void RunWriter::append(double time_s, std::span<const double> values) {
   Impl& s = *impl_;
-  if (!s.file.valid()) throw std::logic_error("RunWriter::append after close()");
+  if (s.closed) throw std::logic_error("RunWriter::append after close()");
   if (values.size() != s.specs.size()) {
     throw std::invalid_argument("RunWriter::append: " + std::to_string(values.size()) +
                                 " values given, the run file has " +
                                 std::to_string(s.specs.size()) + " series");
   }
-  if (!std::isfinite(time_s) || time_s < s.last_time) {
+  const std::vector<double>& t = s.columns[0];
+  if (!std::isfinite(time_s) || (!t.empty() && time_s < t.back())) {
     throw std::invalid_argument("RunWriter::append: time " + std::to_string(time_s) +
                                 " s is not finite or earlier than the previous row");
   }
-  s.last_time = time_s;
-  s.pending[0].push_back(time_s);
-  for (std::size_t c = 0; c < values.size(); ++c) s.pending[c + 1].push_back(values[c]);
-  if (s.pending[0].size() == s.options.chunk_rows) s.write_pending();
+  s.columns[0].push_back(time_s);
+  for (std::size_t c = 0; c < values.size(); ++c) s.columns[c + 1].push_back(values[c]);
 }
 
 void RunWriter::write_summary(const std::string& name, double value, const std::string& units,
                               const std::string& description) {
-  Impl& s = *impl_;
   if (name.empty() || name.find('/') != std::string::npos) {
     throw std::invalid_argument("RunWriter: invalid summary name '" + name + "'");
   }
-  const hid_t group = s.summary.get();
-  if (H5Lexists(group, name.c_str(), H5P_DEFAULT) > 0) {
-    h5::check_status(H5Ldelete(group, name.c_str(), H5P_DEFAULT), "replacing summary " + name);
+  for (SummaryValue& entry : impl_->summary) {
+    if (entry.name == name) {
+      entry = {name, value, units, description};
+      return;
+    }
   }
-  h5::Handle space(h5::check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  h5::Handle dataset(h5::check(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.get(),
-                                          H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                               "creating summary " + name),
-                     H5Dclose);
-  h5::check_status(
-      H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
-      "writing summary " + name);
-  write_labels(dataset.get(), units, description);
+  impl_->summary.push_back({name, value, units, description});
 }
 
 void RunWriter::flush() {
-  Impl& s = *impl_;
-  if (!s.file.valid()) return;
-  s.write_pending();
-  h5::write_attribute(s.file.get(), "wall_seconds", s.wall_seconds());
-  h5::check_status(H5Fflush(s.file.get(), H5F_SCOPE_GLOBAL), "flushing " + s.path.string());
+  if (impl_->closed) throw std::logic_error("RunWriter::flush after close()");
+  impl_->write_file(false);
 }
 
 void RunWriter::commit(Checkpoint checkpoint) {
-  flush();
-  checkpoint.series_rows = impl_->rows_on_disk;
-  write_checkpoint(checkpoint_path_for(impl_->path), checkpoint);
+  if (impl_->closed) throw std::logic_error("RunWriter::commit after close()");
+  checkpoint.series_rows = rows();
+  impl_->checkpoint = std::move(checkpoint);
+  impl_->write_file(false);
 }
 
 void RunWriter::close() {
-  Impl& s = *impl_;
-  if (!s.file.valid()) return;
-  flush();
-  s.datasets.clear();
-  s.summary.reset();
-  const hid_t id = s.file.release();
-  h5::check_status(H5Fclose(id), "closing " + s.path.string());
+  if (impl_->closed) return;
+  impl_->write_file(true);
+  impl_->closed = true;
 }
 
-std::uint64_t RunWriter::rows() const { return impl_->rows_on_disk + impl_->pending[0].size(); }
+std::uint64_t RunWriter::rows() const { return impl_->columns[0].size(); }
 
 const std::filesystem::path& RunWriter::path() const { return impl_->path; }
 
@@ -286,8 +279,14 @@ std::vector<SummaryValue> RunReader::summary() const {
   return values;
 }
 
+bool RunReader::complete() const { return integer_attribute("complete") == 1; }
+
 std::optional<Checkpoint> RunReader::checkpoint() const {
-  return read_checkpoint(checkpoint_path_for(impl_->path));
+  try {
+    return h5::read_checkpoint_group(impl_->file.get(), "checkpoint");
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error("run file " + impl_->path.string() + ": " + error.what());
+  }
 }
 
 const std::filesystem::path& RunReader::path() const { return impl_->path; }

@@ -1,5 +1,6 @@
 // The checkpoint of step k used by the crash test: its content is a pure function of k, so
 // the test can rebuild exactly what the killed writer committed and compare bit for bit.
+// series_rows is what RunWriter::commit sets it to in the crash writer.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,8 @@
 #include "suffusion/common/checkpoint.hpp"
 
 namespace suffusion::testing {
+
+inline constexpr int rows_per_commit = 100;  // series rows the crash writer adds per commit
 
 inline Checkpoint deterministic_checkpoint(std::int64_t step) {
   std::uint64_t state = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(step + 1);
@@ -21,7 +24,7 @@ inline Checkpoint deterministic_checkpoint(std::int64_t step) {
   Checkpoint c;
   c.step = step;
   c.time_s = 0.125 * static_cast<double>(step);
-  c.series_rows = static_cast<std::uint64_t>(step) * 3;
+  c.series_rows = static_cast<std::uint64_t>(step + 1) * rows_per_commit;  // as committed
   // Sizes vary with the step so that files differ in layout, not only in values.
   const std::size_t n = 2000 + static_cast<std::size_t>(next() % 20000);
   std::vector<double> positions(n);

@@ -1,22 +1,24 @@
-// The crash test: a child process committing checkpoints is killed with SIGKILL at random
-// moments; every time, the checkpoint on disk must read back complete and bit-identical to
-// the last one the child reported committed (or the one after it, when the kill fell
-// between the rename and the report).
+// The crash test: a child process appending rows to a run file and committing checkpoints is
+// killed with SIGKILL at random moments. Every time, the run file must open, and its
+// checkpoint must read back complete and bit-identical to the last one the child reported
+// committed (or the one after it, when the kill fell between the rename and the report),
+// with exactly the series rows that checkpoint covers.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
 #include <thread>
 
 #include "deterministic_checkpoint.hpp"
-#include "suffusion/common/checkpoint.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
 
@@ -28,7 +30,7 @@ namespace {
 constexpr int trials = 24;
 
 // Starts the writer with its stdout on a pipe; returns its pid and the pipe's read end.
-std::pair<pid_t, int> start_writer(const std::string& mode, const std::string& file) {
+std::pair<pid_t, int> start_writer(const std::string& file) {
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t actions;
@@ -36,9 +38,8 @@ std::pair<pid_t, int> start_writer(const std::string& mode, const std::string& f
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
   std::string program = SUFFUSION_CRASH_WRITER;
-  std::string mode_argument = mode;
-  std::string file_argument = file;
-  char* argv[] = {program.data(), mode_argument.data(), file_argument.data(), nullptr};
+  std::string argument = file;
+  char* argv[] = {program.data(), argument.data(), nullptr};
   pid_t pid = 0;
   const int status = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -64,9 +65,9 @@ long long last_committed(int fd) {
   return last;
 }
 
-// Runs the writer in `mode` on `file`, kills it after `delay_ms`, returns its last report.
-long long run_and_kill(const std::string& mode, const std::string& file, int delay_ms) {
-  const auto [pid, out] = start_writer(mode, file);
+// Runs the writer on `file`, kills it after `delay_ms`, returns its last report.
+long long run_and_kill(const std::string& file, int delay_ms) {
+  const auto [pid, out] = start_writer(file);
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   EXPECT_EQ(::kill(pid, SIGKILL), 0);
   int status = 0;
@@ -80,14 +81,17 @@ long long run_and_kill(const std::string& mode, const std::string& file, int del
 TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
   testing::TempDir dir;
   std::mt19937 random(20261213);
-  std::uniform_int_distribution<int> delay_ms(5, 250);
+  std::uniform_int_distribution<int> delay_ms(5, 400);
   int trials_with_commits = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    const std::string file = (dir / ("trial" + std::to_string(trial) + ".h5")).string();
-    const long long reported = run_and_kill("checkpoint", file, delay_ms(random));
+    const auto file = dir / ("run" + std::to_string(trial) + ".h5");
+    const long long reported = run_and_kill(file.string(), delay_ms(random));
+    if (reported < 0 && !std::filesystem::exists(file)) continue;  // killed before creation
 
-    const std::optional<Checkpoint> read = read_checkpoint(file);  // throws if damaged
-    if (reported < 0 && !read) continue;  // killed before the first commit: nothing to check
+    const RunReader run(file);  // throws if the file is damaged
+    EXPECT_FALSE(run.complete());
+    const std::optional<Checkpoint> read = run.checkpoint();  // throws if damaged
+    if (reported < 0 && !read) continue;  // killed before the first commit
     ASSERT_TRUE(read.has_value()) << "trial " << trial << ": no checkpoint after commit "
                                   << reported;
     ++trials_with_commits;
@@ -95,59 +99,59 @@ TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
         << "trial " << trial << ": read step " << read->step << ", last reported " << reported;
     EXPECT_TRUE(*read == testing::deterministic_checkpoint(read->step))
         << "trial " << trial << ": checkpoint " << read->step << " differs from what was written";
+    const SeriesData square = run.series("square");
+    ASSERT_EQ(square.values.size(), read->series_rows) << "trial " << trial;
+    for (std::uint64_t r = 0; r < read->series_rows; ++r) {
+      ASSERT_EQ(square.values[r], static_cast<double>(r) * static_cast<double>(r))
+          << "trial " << trial << " row " << r;
+    }
   }
   // The kills must have landed after commits in most trials, or the test proved nothing.
   EXPECT_GE(trials_with_commits, trials - 4);
 }
 
-// The same for a run file that appends rows and commits every 100 rows: the checkpoint is
-// intact, and the rows it covers are on disk in the run file, bit-identical.
-TEST(CheckpointCrash, SigkillDuringAppendsKeepsTheCommittedRows) {
+TEST(CheckpointCrash, ChangedCheckpointValueIsReportedNotReturned) {
   testing::TempDir dir;
-  std::mt19937 random(1213);
-  std::uniform_int_distribution<int> delay_ms(20, 300);
-  int trials_with_commits = 0;
-  for (int trial = 0; trial < trials; ++trial) {
-    const auto file = dir / ("run" + std::to_string(trial) + ".h5");
-    const long long reported = run_and_kill("run", file.string(), delay_ms(random));
-    const std::optional<Checkpoint> checkpoint = read_checkpoint(checkpoint_path_for(file));
-    if (reported < 0 && !checkpoint) continue;
-    ASSERT_TRUE(checkpoint.has_value()) << "trial " << trial;
-    ++trials_with_commits;
-    EXPECT_TRUE(checkpoint->step == reported || checkpoint->step == reported + 100)
-        << "trial " << trial << ": checkpoint step " << checkpoint->step << ", reported "
-        << reported;
-    EXPECT_EQ(checkpoint->series_rows, static_cast<std::uint64_t>(checkpoint->step + 1));
-    const RunReader run(file);
-    const SeriesData square = run.series("square");
-    ASSERT_GE(square.values.size(), checkpoint->series_rows) << "trial " << trial;
-    for (std::uint64_t r = 0; r < checkpoint->series_rows; ++r) {
-      ASSERT_EQ(square.values[r], static_cast<double>(r) * static_cast<double>(r))
-          << "trial " << trial << " row " << r;
-    }
+  const auto file = dir / "run.h5";
+  {
+    RunWriter writer(file, {"test", "1", "c", "", 0, 1}, {});
+    writer.commit(testing::deterministic_checkpoint(3));
+    writer.close();
   }
-  EXPECT_GE(trials_with_commits, trials - 4);
-}
-
-TEST(CheckpointCrash, DamagedCheckpointIsReportedNotReturned) {
-  testing::TempDir dir;
-  const auto file = dir / "c.h5";
-  write_checkpoint(file, testing::deterministic_checkpoint(3));
-  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  {  // change one stored value behind the library's back
+    const hid_t h5 = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(h5, 0);
+    const hid_t dataset = H5Dopen2(h5, "/checkpoint/reals/positions", H5P_DEFAULT);
+    ASSERT_GE(dataset, 0);
+    std::vector<double> values = testing::deterministic_checkpoint(3).reals["positions"];
+    values[7] = std::nextafter(values[7], 3.0);
+    ASSERT_GE(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
+    H5Dclose(dataset);
+    H5Fclose(h5);
+  }
   try {
-    read_checkpoint(file);
-    FAIL() << "a truncated checkpoint was accepted";
+    RunReader(file).checkpoint();
+    FAIL() << "a changed checkpoint was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("is damaged or incomplete"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("checkpoint is damaged (checksum mismatch)"),
+              std::string::npos) << e.what();
   }
 }
 
-TEST(CheckpointCrash, ChecksumDetectsChangedValues) {
-  Checkpoint a = testing::deterministic_checkpoint(1);
-  Checkpoint b = a;
-  b.reals["positions"][7] = std::nextafter(b.reals["positions"][7], 3.0);
-  EXPECT_NE(checksum(a), checksum(b));
+TEST(CheckpointCrash, TruncatedRunFileIsReported) {
+  testing::TempDir dir;
+  const auto file = dir / "run.h5";
+  {
+    RunWriter writer(file, {"test", "1", "c", "", 0, 1}, {});
+    writer.commit(testing::deterministic_checkpoint(3));
+  }
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  EXPECT_THROW(
+      {
+        const RunReader run(file);
+        run.checkpoint();
+      },
+      std::runtime_error);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ with h5py.File(path, "r") as f:
     assert attrs["scene"] == "round-trip"
     assert attrs["seed"] == 42 and attrs["threads"] == 2
     assert attrs["scene_toml"].startswith('kind = "element"')
+    assert attrs["complete"] == 1
     for name in ("git_describe", "created_utc", "wall_seconds"):
         assert name in attrs, name
     series = f["series"]

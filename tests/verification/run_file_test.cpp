@@ -56,6 +56,7 @@ TEST(RunFile, RoundTripIsBitIdentical) {
   EXPECT_FALSE(run.text_attribute("git_describe").empty());
   EXPECT_EQ(run.text_attribute("created_utc").size(), 20u);  // 2026-01-01T00:00:00Z
   EXPECT_GE(run.real_attribute("wall_seconds"), 0.0);
+  EXPECT_TRUE(run.complete());
 
   ASSERT_EQ(run.series_names(),
             (std::vector<std::string>{"t", "mass_loss_ratio", "hydraulic_gradient"}));
@@ -80,21 +81,45 @@ TEST(RunFile, RoundTripIsBitIdentical) {
   EXPECT_EQ(summary[1].value, 1.75);
 }
 
-TEST(RunFile, FlushMakesRowsVisibleToAReaderBeforeClose) {
+TEST(RunFile, RowsReachTheFileAtFlushAndCommit) {
   TempDir dir;
   const auto file = dir / "run.h5";
   RunWriter writer(file, test_info(), {{"x", "m", "position"}});
-  for (int r = 0; r < 10; ++r) {
-    const double v[] = {2.0 * r};
-    writer.append(r, v);
-  }
-  EXPECT_EQ(writer.rows(), 10u);
-  writer.commit({});
+  EXPECT_EQ(RunReader(file).series("x").values.size(), 0u);  // created at once, empty
+  const double v[] = {2.0};
+  for (int r = 0; r < 10; ++r) writer.append(r, v);
+  EXPECT_EQ(RunReader(file).series("x").values.size(), 0u);  // buffered
+  writer.flush();
+  EXPECT_EQ(RunReader(file).series("x").values.size(), 10u);
+  EXPECT_FALSE(RunReader(file).checkpoint().has_value());
+  writer.append(10, v);
+  Checkpoint state;
+  state.step = 11;
+  state.reals["x"] = {2.0};
+  writer.commit(state);
   const RunReader run(file);
-  EXPECT_EQ(run.series("x").values.size(), 10u);
+  EXPECT_EQ(run.series("x").values.size(), 11u);
+  EXPECT_FALSE(run.complete());
   const auto checkpoint = run.checkpoint();
   ASSERT_TRUE(checkpoint.has_value());
-  EXPECT_EQ(checkpoint->series_rows, 10u);
+  EXPECT_EQ(checkpoint->series_rows, 11u);
+  EXPECT_EQ(checkpoint->step, 11);
+  EXPECT_EQ(checkpoint->reals.at("x"), std::vector<double>{2.0});
+  writer.close();
+  EXPECT_TRUE(RunReader(file).complete());
+}
+
+TEST(RunFile, WriterDestroyedWithoutCloseKeepsItsRowsAsIncomplete) {
+  TempDir dir;
+  const auto file = dir / "run.h5";
+  {
+    RunWriter writer(file, test_info(), {{"x", "m", "position"}});
+    const double v[] = {1.0};
+    writer.append(0.0, v);
+  }
+  const RunReader run(file);
+  EXPECT_FALSE(run.complete());
+  EXPECT_EQ(run.series("x").values.size(), 1u);
 }
 
 TEST(RunFile, CsvExportReadsBackToTheSameDoubles) {

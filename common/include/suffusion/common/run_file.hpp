@@ -1,15 +1,18 @@
-// Run files: one HDF5 file per reference or predictor run (layout in docs/run-files.md).
+// Run files: one HDF5 file per reference or predictor run.
 //
 //   /                 attributes: schema_version, solver, solver_version, git_describe, scene,
-//                     scene_toml, seed, threads, created_utc, wall_seconds
+//                     scene_toml, seed, threads, created_utc, wall_seconds, complete (0 or 1)
 //   /series/t         time [s], 1-D, extendible, chunked
 //   /series/<name>    one value per time, attributes `units` and `description`
 //   /summary/<name>   scalar results, attributes `units` and `description`
-//   /checkpoint       external link into RUN.checkpoint.h5 (see checkpoint.hpp)
+//   /checkpoint       the restart state of the last commit (checkpoint.hpp), if any
 //
-// Rows are buffered and written a chunk at a time. flush() writes what is buffered and asks
-// HDF5 to bring the file on disk up to date; commit() flushes and then commits a checkpoint
-// that records how many rows it covers, so a restart knows which rows are part of its state.
+// Crash safety: rows are buffered in memory, and every flush() or commit() writes the whole
+// file anew beside the old one and renames it over it (atomic_file.hpp). The file on disk is
+// therefore always one complete commit: a run killed at any moment loses only the rows since
+// its last flush, and its checkpoint always matches its series. (An HDF5 file extended in
+// place is not readable after a kill that lands between two of its flushes.) The cost is a
+// rewrite per commit, linear in the rows held: commit at intervals, not every row.
 #pragma once
 
 #include <cstdint>
@@ -42,16 +45,17 @@ struct SeriesSpec {
 };
 
 struct RunWriterOptions {
-  std::size_t chunk_rows = 1024;  // rows per HDF5 chunk and per buffered write
+  std::size_t chunk_rows = 1024;  // rows per HDF5 chunk of each series
   bool overwrite = false;         // replace an existing run file
 };
 
 class RunWriter {
  public:
-  // Creates the file and its datasets; throws std::runtime_error naming the file on failure.
+  // Writes the file with no rows; throws std::runtime_error naming the file on failure, and
+  // when the file exists unless options.overwrite.
   RunWriter(const std::filesystem::path& file, const RunInfo& info,
             std::vector<SeriesSpec> series, RunWriterOptions options = {});
-  ~RunWriter();  // closes as close() does; errors there are swallowed (call close() to see them)
+  ~RunWriter();  // without close(): flushes, leaving complete = 0; errors are swallowed
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
 
@@ -62,11 +66,11 @@ class RunWriter {
   void write_summary(const std::string& name, double value, const std::string& units,
                      const std::string& description);
 
-  void flush();
-  void commit(Checkpoint checkpoint);  // sets checkpoint.series_rows to the rows written
-  void close();
+  void flush();                        // rewrites the file with every row so far
+  void commit(Checkpoint checkpoint);  // the same with a new checkpoint; sets its series_rows
+  void close();                        // final flush with complete = 1
 
-  std::uint64_t rows() const;  // appended so far, buffered ones included
+  std::uint64_t rows() const;  // appended so far
   const std::filesystem::path& path() const;
 
  private:
@@ -103,7 +107,8 @@ class RunReader {
   std::vector<std::string> series_names() const;  // "t" first, then in creation order
   SeriesData series(const std::string& name) const;
   std::vector<SummaryValue> summary() const;
-  std::optional<Checkpoint> checkpoint() const;
+  bool complete() const;                         // closed normally, not interrupted
+  std::optional<Checkpoint> checkpoint() const;  // throws if the stored one is damaged
 
   const std::filesystem::path& path() const;
 
