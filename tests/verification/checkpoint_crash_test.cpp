@@ -48,12 +48,17 @@ std::pair<pid_t, int> start_writer(const std::string& file) {
   return {pid, pipe_fds[0]};
 }
 
-// The last "committed K" in everything the writer printed; -1 if none.
-long long last_committed(int fd) {
-  std::string text;
-  char buffer[4096];
-  ssize_t n = 0;
-  while ((n = ::read(fd, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<std::size_t>(n));
+// Reads the writer's reports into `text` until EOF, or only up to the first full line.
+void read_reports(int fd, std::string& text, bool first_line_only) {
+  char c = 0;
+  while (::read(fd, &c, 1) == 1) {
+    text += c;
+    if (first_line_only && c == '\n') return;
+  }
+}
+
+// The last "committed K" in the writer's reports; -1 if none.
+long long last_committed(const std::string& text) {
   long long last = -1;
   std::size_t at = 0;
   while ((at = text.find("committed ", at)) != std::string::npos) {
@@ -65,27 +70,35 @@ long long last_committed(int fd) {
   return last;
 }
 
-// Runs the writer on `file`, kills it after `delay_ms`, returns its last report.
-long long run_and_kill(const std::string& file, int delay_ms) {
+// Runs the writer on `file` and kills it `delay_ms` after its first commit (or after its start,
+// when `after_first_commit` is false); returns its last report.
+long long run_and_kill(const std::string& file, int delay_ms, bool after_first_commit) {
   const auto [pid, out] = start_writer(file);
+  std::string reports;
+  if (after_first_commit) read_reports(out, reports, true);
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   EXPECT_EQ(::kill(pid, SIGKILL), 0);
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status)) << "writer exited by itself, status " << status;
-  const long long reported = last_committed(out);
+  read_reports(out, reports, false);
   ::close(out);
-  return reported;
+  return last_committed(reports);
 }
 
 TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
   testing::TempDir dir;
   std::mt19937 random(20261213);
-  std::uniform_int_distribution<int> delay_ms(5, 400);
+  std::uniform_int_distribution<int> delay_ms(0, 300);
   int trials_with_commits = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const auto file = dir / ("run" + std::to_string(trial) + ".h5");
-    const long long reported = run_and_kill(file.string(), delay_ms(random));
+    // One trial in four kills from the start, so that creation and the first commit are hit too.
+    const bool after_first_commit = trial % 4 != 0;
+    const long long reported = run_and_kill(file.string(), delay_ms(random), after_first_commit);
+    if (after_first_commit) {
+      EXPECT_GE(reported, 0) << "trial " << trial;
+    }
     if (reported < 0 && !std::filesystem::exists(file)) continue;  // killed before creation
 
     const RunReader run(file);  // throws if the file is damaged
@@ -106,8 +119,7 @@ TEST(CheckpointCrash, SigkillAtRandomMomentsLeavesTheLastCommitReadable) {
           << "trial " << trial << " row " << r;
     }
   }
-  // The kills must have landed after commits in most trials, or the test proved nothing.
-  EXPECT_GE(trials_with_commits, trials - 4);
+  EXPECT_GE(trials_with_commits, trials * 3 / 4);
 }
 
 TEST(CheckpointCrash, ChangedCheckpointValueIsReportedNotReturned) {
