@@ -31,3 +31,9 @@ add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
 suffusion_test(cli_test regression regression/cli_test.cpp)
 target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
 add_dependencies(cli_test suffusion)
+
+# Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
+add_executable(run_file_bench bench/run_file_bench.cpp)
+target_link_libraries(run_file_bench PRIVATE suffusion::common hdf5::hdf5 benchmark::benchmark)
+target_include_directories(run_file_bench PRIVATE support)
+suffusion_warnings(run_file_bench)
