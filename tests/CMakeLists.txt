@@ -15,6 +15,7 @@ suffusion_test(gradient_schedule_test unit unit/gradient_schedule_test.cpp)
 suffusion_test(progress_test unit unit/progress_test.cpp)
 
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
+target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE
   SUFFUSION_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/verification/read_run_file.py")
 

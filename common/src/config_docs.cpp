@@ -37,7 +37,7 @@ std::string show_accepted(const KeySpec& key) {
   return key.range.describe(name, "-");
 }
 
-std::string escape(std::string text) {
+std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;

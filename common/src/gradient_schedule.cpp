@@ -39,7 +39,8 @@ GradientSchedule GradientSchedule::chang_zhang(double stage_s, double ramp_s, do
   std::vector<double> starts;
   std::vector<double> levels;
   double level = 0.0;
-  for (double start = 0.0; start < end_s; start += stage_s) {
+  for (int stage = 0; stage * stage_s < end_s; ++stage) {
+    const double start = stage * stage_s;
     const double step = level < 1.0 ? 0.15 : level < 2.0 ? 0.25 : 0.5;
     const double cap = level < 1.0 ? 1.0 : level < 2.0 ? 2.0 : level + step;
     level = std::min(level + step, cap);

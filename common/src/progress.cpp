@@ -18,6 +18,13 @@ double steady_seconds() {
 }
 constexpr double bar_redraw_s = 0.2;  // a terminal bar redraws at most five times a second
 constexpr int bar_width = 30;
+constexpr double eta_min_fraction = 0.01;  // before 1 % is done, a rate says little
+
+// Counts as whole numbers ("3000000"), other amounts as shortest round-trip text.
+std::string amount(double x) {
+  if (x == std::floor(x) && std::fabs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  return format_number(x);
+}
 }  // namespace
 
 ProgressStyle progress_style_for_stderr(bool quiet) {
@@ -39,9 +46,10 @@ Progress::Progress(std::string label, double total, std::string unit, ProgressSt
 
 std::string Progress::status_line(double done, double elapsed_s) const {
   const double fraction = total_ > 0.0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
-  const double eta_s = fraction > 0.0 ? elapsed_s * (1.0 - fraction) / fraction : -1.0;
+  const double eta_s =
+      fraction >= eta_min_fraction ? elapsed_s * (1.0 - fraction) / fraction : -1.0;
   return label_ + ": " + std::to_string(static_cast<int>(std::floor(100.0 * fraction))) + "% (" +
-         format_number(done) + "/" + format_number(total_) + " " + unit_ + "), " +
+         amount(done) + "/" + amount(total_) + " " + unit_ + "), " +
          format_duration(elapsed_s) + " elapsed, ETA " + format_duration(eta_s);
 }
 

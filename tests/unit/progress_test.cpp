@@ -17,6 +17,10 @@ TEST(Progress, StatusLineEstimatesRemainingTimeFromRate) {
   // 250 of 1000 rows in 30 s: 90 s remain at that rate.
   EXPECT_EQ(p.status_line(250, 30.0), "export: 25% (250/1000 rows), 30 s elapsed, ETA 1 min 30 s");
   EXPECT_EQ(p.status_line(0, 5.0), "export: 0% (0/1000 rows), 5 s elapsed, ETA ?");
+  // Below 1 % done the rate is too uncertain to extrapolate.
+  EXPECT_EQ(p.status_line(9, 5.0), "export: 0% (9/1000 rows), 5 s elapsed, ETA ?");
+  Progress big("export", 3e6, "rows", ProgressStyle::lines, out, 10.0, [&] { return now; });
+  EXPECT_EQ(big.status_line(1.5e6, 2.0), "export: 50% (1500000/3000000 rows), 2 s elapsed, ETA 2 s");
 }
 
 TEST(Progress, PlainLinesAtTheInterval) {

@@ -2,6 +2,7 @@
 // CSV export that reads back to the same doubles, an independent read with h5py, and the
 // reader's refusal of files that are not run files.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -192,6 +193,42 @@ TEST(RunFile, ReaderRefusesOtherFiles) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open HDF5 file"), std::string::npos) << e.what();
+  }
+}
+
+// Writes an HDF5 file that has only a schema_version attribute (none when version < 0).
+void write_foreign_file(const std::filesystem::path& file, std::int64_t version) {
+  const hid_t h5 = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(h5, 0);
+  if (version >= 0) {
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attribute =
+        H5Acreate2(h5, "schema_version", H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attribute, H5T_NATIVE_INT64, &version);
+    H5Aclose(attribute);
+    H5Sclose(space);
+  }
+  H5Fclose(h5);
+}
+
+TEST(RunFile, ReaderRefusesForeignAndNewerFiles) {
+  TempDir dir;
+  write_foreign_file(dir / "plain.h5", -1);
+  write_foreign_file(dir / "newer.h5", run_file_schema_version + 1);
+  try {
+    RunReader plain(dir / "plain.h5");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a suffusion run file (no schema_version)"),
+              std::string::npos) << e.what();
+  }
+  try {
+    RunReader newer(dir / "newer.h5");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("has run-file schema version 2; this build reads "
+                                         "versions 1 to 1"),
+              std::string::npos) << e.what();
   }
 }
 
