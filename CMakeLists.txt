@@ -21,6 +21,7 @@ if(SUFFUSION_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(predictor)
 add_subdirectory(common)
 add_subdirectory(apps)
 

@@ -19,5 +19,6 @@ target_include_directories(suffusion_common
   PUBLIC include ${SUFFUSION_GENERATED_DIR}
   PRIVATE src)
 target_link_libraries(suffusion_common
+  PUBLIC suffusion::conventions
   PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 suffusion_warnings(suffusion_common)

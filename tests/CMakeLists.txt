@@ -14,6 +14,11 @@ suffusion_test(config_errors_test unit unit/config_errors_test.cpp)
 suffusion_test(gradient_schedule_test unit unit/gradient_schedule_test.cpp)
 suffusion_test(progress_test unit unit/progress_test.cpp)
 
+suffusion_test(erosion_laws_test unit unit/erosion_laws_test.cpp)
+target_link_libraries(erosion_laws_test PRIVATE suffusion::predictor)
+suffusion_test(erosion_derivatives_test verification verification/erosion_derivatives_test.cpp)
+target_link_libraries(erosion_derivatives_test PRIVATE suffusion::predictor)
+
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "suffusion/common/format.hpp"
-#include "suffusion/common/units.hpp"
+#include "suffusion/predictor/conventions.hpp"
 
 namespace suffusion::cli {
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
-#include "suffusion/common/units.hpp"
+#include "suffusion/predictor/conventions.hpp"
 
 namespace suffusion {
 

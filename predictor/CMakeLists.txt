@@ -1,0 +1,18 @@
+# predictor: the embeddable surrogate library. Links only Eigen, SUNDIALS and libm.
+
+# The units and sign conventions header, shared by every part of the product (common/ uses it
+# without depending on the predictor library).
+add_library(suffusion_conventions INTERFACE)
+add_library(suffusion::conventions ALIAS suffusion_conventions)
+target_include_directories(suffusion_conventions INTERFACE include)
+
+add_library(suffusion_predictor
+  src/erosion_residual_fines.cpp
+  src/erosion_thesis.cpp
+  src/erosion_uzuoka.cpp
+  src/parameter_check.cpp
+)
+add_library(suffusion::predictor ALIAS suffusion_predictor)
+target_include_directories(suffusion_predictor PUBLIC include)
+target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions)
+suffusion_warnings(suffusion_predictor)
