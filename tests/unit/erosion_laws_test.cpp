@@ -96,7 +96,7 @@ TEST(ThesisErosion, Table63ReadingLevelsOffWithinTheSimulatedTime) {
 
 // The unit reading of Table 6.4 (v_f in cm/s, t in minutes): with the laboratory permeability
 // 7.5e-5 m/s, time constants at gradients 1 to 10 lie between 5 min and 10 h, the scale of
-// the 10-min stages and 5-h tests. (Read with v_f in m/s they would be 64 h at i = 1.)
+// the 10-min stages and 5-h tests. (Read with v_f in m/s they would be 63 h at i = 1.)
 TEST(ThesisErosion, Table64ReadingGivesLaboratoryTimeScales) {
   const ThesisErosionParams p = thesis_table_6_4_laboratory();
   for (double i : {1.0, 2.0, 5.0, 10.0}) {
