@@ -7,6 +7,9 @@ add_library(suffusion::conventions ALIAS suffusion_conventions)
 target_include_directories(suffusion_conventions INTERFACE include)
 
 add_library(suffusion_predictor
+  src/critical_state.cpp
+  src/critical_state_tensor.cpp
+  src/drained_triaxial.cpp
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp
   src/erosion_uzuoka.cpp
@@ -14,5 +17,5 @@ add_library(suffusion_predictor
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC include)
-target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions)
+target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)

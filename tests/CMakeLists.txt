@@ -19,6 +19,11 @@ target_link_libraries(erosion_laws_test PRIVATE suffusion::predictor)
 suffusion_test(erosion_derivatives_test verification verification/erosion_derivatives_test.cpp)
 target_link_libraries(erosion_derivatives_test PRIVATE suffusion::predictor)
 
+suffusion_test(critical_state_test unit unit/critical_state_test.cpp)
+target_link_libraries(critical_state_test PRIVATE suffusion::predictor)
+suffusion_test(drained_triaxial_test verification verification/drained_triaxial_test.cpp)
+target_link_libraries(drained_triaxial_test PRIVATE suffusion::predictor)
+
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE
