@@ -7,7 +7,6 @@ add_library(suffusion_common
   src/config_schema.cpp
   src/element_scene.cpp
   src/format.cpp
-  src/gradient_schedule.cpp
   src/h5_util.cpp
   src/progress.cpp
   src/run_file.cpp
@@ -19,6 +18,6 @@ target_include_directories(suffusion_common
   PUBLIC include ${SUFFUSION_GENERATED_DIR}
   PRIVATE src)
 target_link_libraries(suffusion_common
-  PUBLIC suffusion::conventions
+  PUBLIC suffusion::predictor
   PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 suffusion_warnings(suffusion_common)

@@ -13,6 +13,7 @@ add_library(suffusion_predictor
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp
   src/erosion_uzuoka.cpp
+  src/gradient_schedule.cpp
   src/parameter_check.cpp
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)

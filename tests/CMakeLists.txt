@@ -12,6 +12,7 @@ endfunction()
 
 suffusion_test(config_errors_test unit unit/config_errors_test.cpp)
 suffusion_test(gradient_schedule_test unit unit/gradient_schedule_test.cpp)
+target_link_libraries(gradient_schedule_test PRIVATE suffusion::predictor)
 suffusion_test(progress_test unit unit/progress_test.cpp)
 
 suffusion_test(erosion_laws_test unit unit/erosion_laws_test.cpp)

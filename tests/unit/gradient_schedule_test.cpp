@@ -2,7 +2,7 @@
 // §6.4.1) and linear interpolation between breakpoints, exact to rounding (1e-12).
 #include <gtest/gtest.h>
 
-#include "suffusion/common/gradient_schedule.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 
 namespace suffusion {
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "suffusion/common/config.hpp"
-#include "suffusion/common/gradient_schedule.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 
 namespace suffusion {
 

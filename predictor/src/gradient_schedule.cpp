@@ -1,4 +1,4 @@
-#include "suffusion/common/gradient_schedule.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 
 #include <algorithm>
 #include <stdexcept>
