@@ -10,13 +10,19 @@ add_library(suffusion_predictor
   src/critical_state.cpp
   src/critical_state_tensor.cpp
   src/drained_triaxial.cpp
+  src/element_integrators.cpp
+  src/element_model.cpp
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp
   src/erosion_uzuoka.cpp
   src/gradient_schedule.cpp
   src/parameter_check.cpp
+  src/permeability.cpp
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC include)
-target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
+target_link_libraries(suffusion_predictor
+  PUBLIC suffusion::conventions Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunmatrixdense_shared)
 suffusion_warnings(suffusion_predictor)

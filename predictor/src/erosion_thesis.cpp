@@ -29,6 +29,7 @@ struct Terms {
   Power ratio;      // (eta/M_p)^c_e
   double onset;     // g(v_f)
   double final;     // m_inf
+  bool capped;      // Eq 6.2 exceeds 1 and m_inf = 1
 };
 
 Terms terms(const ThesisErosionParams& p, const ErosionConditions& c) {
@@ -38,10 +39,12 @@ Terms terms(const ThesisErosionParams& p, const ErosionConditions& c) {
   t.rate = p.rate_coefficient * t.velocity.value * t.stress;
   t.ratio = power(c.stress_ratio / c.peak_stress_ratio, p.stress_ratio_exponent);
   t.onset = logistic(p.onset_steepness_s_m * (c.seepage_velocity_m_s - p.critical_velocity_m_s));
-  t.final = p.max_final_loss *
-            std::exp(p.stress_coefficient * c.mean_stress_Pa / p.reference_stress_Pa +
-                     p.stress_ratio_coefficient * t.ratio.value) *
-            t.onset;
+  const double final = p.max_final_loss *
+                       std::exp(p.stress_coefficient * c.mean_stress_Pa / p.reference_stress_Pa +
+                                p.stress_ratio_coefficient * t.ratio.value) *
+                       t.onset;
+  t.capped = final > 1.0;
+  t.final = t.capped ? 1.0 : final;
   return t;
 }
 
@@ -103,6 +106,8 @@ ThesisErosionRateDerivatives mass_loss_rate_derivatives(const ThesisErosionParam
   const Terms t = terms(p, c);
   const double remaining = t.final - mass_loss;
   const double rate = t.rate * remaining;
+  // k m_inf, the factor of every derivative through m_inf; zero where m_inf is capped at 1.
+  const double k_final = t.capped ? 0.0 : t.rate * t.final;
   const double pr = p.reference_stress_Pa;
   const double ratio = c.stress_ratio / c.peak_stress_ratio;
   const double onset_slope = 1.0 - t.onset;  // d ln g / d(s (v - v_fc))
@@ -112,25 +117,25 @@ ThesisErosionRateDerivatives mass_loss_rate_derivatives(const ThesisErosionParam
   d.mass_loss = -t.rate;
   // k depends on v through v^a, m_inf through g: d ln g / dv = s (1 - g).
   const double dk_dv = p.rate_coefficient * t.velocity.derivative * t.stress;
-  d.seepage_velocity = dk_dv * remaining + t.rate * t.final * p.onset_steepness_s_m * onset_slope;
+  d.seepage_velocity = dk_dv * remaining + k_final * p.onset_steepness_s_m * onset_slope;
   d.mean_stress = p.stress_exponent * t.rate / c.mean_stress_Pa * remaining +
-                  t.rate * t.final * p.stress_coefficient / pr;
-  const double dfinal_dratio = t.final * p.stress_ratio_coefficient * t.ratio.derivative;
-  d.stress_ratio = t.rate * dfinal_dratio / c.peak_stress_ratio;
-  d.peak_stress_ratio = -t.rate * dfinal_dratio * ratio / c.peak_stress_ratio;
+                  k_final * p.stress_coefficient / pr;
+  const double k_dfinal_dratio = k_final * p.stress_ratio_coefficient * t.ratio.derivative;
+  d.stress_ratio = k_dfinal_dratio / c.peak_stress_ratio;
+  d.peak_stress_ratio = -k_dfinal_dratio * ratio / c.peak_stress_ratio;
 
   ThesisErosionParams& g = d.parameters;
   g.rate_coefficient = t.rate * remaining / p.rate_coefficient;
   g.velocity_exponent = times_log(rate, c.seepage_velocity_m_s);
   g.stress_exponent = times_log(rate, c.mean_stress_Pa / pr);
   g.reference_stress_Pa = -p.stress_exponent * t.rate / pr * remaining -
-                          t.rate * t.final * p.stress_coefficient * c.mean_stress_Pa / (pr * pr);
-  g.max_final_loss = t.rate * t.final / p.max_final_loss;
-  g.stress_coefficient = t.rate * t.final * c.mean_stress_Pa / pr;
-  g.stress_ratio_coefficient = t.rate * t.final * t.ratio.value;
-  g.stress_ratio_exponent = times_log(t.rate * t.final * p.stress_ratio_coefficient * t.ratio.value, ratio);
-  g.onset_steepness_s_m = t.rate * t.final * dv * onset_slope;
-  g.critical_velocity_m_s = -t.rate * t.final * p.onset_steepness_s_m * onset_slope;
+                          k_final * p.stress_coefficient * c.mean_stress_Pa / (pr * pr);
+  g.max_final_loss = k_final / p.max_final_loss;
+  g.stress_coefficient = k_final * c.mean_stress_Pa / pr;
+  g.stress_ratio_coefficient = k_final * t.ratio.value;
+  g.stress_ratio_exponent = times_log(k_final * p.stress_ratio_coefficient * t.ratio.value, ratio);
+  g.onset_steepness_s_m = k_final * dv * onset_slope;
+  g.critical_velocity_m_s = -k_final * p.onset_steepness_s_m * onset_slope;
   return d;
 }
 

@@ -3,6 +3,7 @@
 // residual-fines and Uzuoka-Borja laws, and parameter checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "suffusion/predictor/conventions.hpp"
@@ -58,14 +59,15 @@ TEST(ThesisErosion, FinalLossRisesWithVelocityTowardItsCeiling) {
   for (const ThesisErosionParams& p : {thesis_table_6_3_cfd_dem(), thesis_table_6_4_laboratory()}) {
     ErosionConditions c{0.0, 50.0 * kilopascal, 0.0, 1.7};
     double previous = final_mass_loss(p, c);
-    for (double v = 1e-4; v < 3.0 * p.critical_velocity_m_s; v *= 1.5) {
+    for (double v = 1e-4; v < 3.0 * p.critical_velocity_m_s && previous < 1.0; v *= 1.5) {
       c.seepage_velocity_m_s = v;
       const double m_inf = final_mass_loss(p, c);
-      EXPECT_GT(m_inf, previous) << "v = " << v;
+      EXPECT_TRUE(m_inf > previous || m_inf == 1.0) << "v = " << v;
       previous = m_inf;
     }
     c.seepage_velocity_m_s = 1.0;  // far above v_fc: the onset term is 1 to rounding
-    const double ceiling = p.max_final_loss * std::exp(p.stress_coefficient);  // p' = p_ref, eta = 0
+    // The ceiling at p' = p_ref, eta = 0, or all the fines (m_inf <= 1).
+    const double ceiling = std::min(1.0, p.max_final_loss * std::exp(p.stress_coefficient));
     EXPECT_NEAR(final_mass_loss(p, c), ceiling, 1e-12 * ceiling);
   }
 }
@@ -108,6 +110,14 @@ TEST(ThesisErosion, Table64ReadingGivesLaboratoryTimeScales) {
   // The table's rate in its own units: k = 1/min * (v in cm/s)^0.87 at v = 1 cm/s is 1/min.
   const ErosionConditions one{1.0 * centimetre_per_second, 50.0 * kilopascal, 0.0, 1.7};
   EXPECT_NEAR(rate_constant(p, one), 1.0 / minute, 1e-15);
+}
+
+TEST(ThesisErosion, FinalLossNeverExceedsAllTheFines) {
+  const ThesisErosionParams p = thesis_table_6_4_laboratory();  // m_0 = 3.84
+  const ErosionConditions fast{1.0, 50.0 * kilopascal, 0.0, 1.7};
+  EXPECT_EQ(final_mass_loss(p, fast), 1.0);
+  EXPECT_EQ(mass_loss_rate_derivatives(p, fast, 0.5).seepage_velocity,
+            0.0 + p.velocity_exponent * rate_constant(p, fast) / 1.0 * 0.5);  // only through k
 }
 
 TEST(ThesisErosion, ExchangeRateIsPositiveWhileErodibleFinesRemain) {

@@ -35,13 +35,24 @@ void expect_derivative(double analytic, double numeric, double floor, const std:
 TEST(ErosionDerivatives, ThesisLawStateAndParameters) {
   std::mt19937 random(61);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (const ThesisErosionParams& base : {thesis_table_6_3_cfd_dem(), thesis_table_6_4_laboratory()}) {
+  struct Case {
+    ThesisErosionParams params;
+    double velocity_span;  // v_f / v_fc drawn in [0.02, 0.02 + span]
+    double ratio_span;     // eta drawn in [0.05, 0.05 + span]
+  };
+  // Table 6.4 (m_0 = 3.84) reaches the cap m_inf = 1 near v_fc: draw below it.
+  for (const Case& set : {Case{thesis_table_6_3_cfd_dem(), 2.0, 1.2},
+                          Case{thesis_table_6_4_laboratory(), 0.3, 0.8}}) {
+    const ThesisErosionParams& base = set.params;
+    int tested = 0;
     for (int s = 0; s < samples; ++s) {
       ThesisErosionParams p = base;
       p.stress_ratio_exponent = 1.0 + 7.0 * u(random);  // cover c_e from Table 6.3 to 6.4
       const ErosionConditions c{
-          p.critical_velocity_m_s * (0.2 + 2.0 * u(random)), (20.0 + 200.0 * u(random)) * 1e3,
-          0.05 + 1.2 * u(random), 1.3 + 0.6 * u(random)};
+          p.critical_velocity_m_s * (0.02 + set.velocity_span * u(random)),
+          (20.0 + 200.0 * u(random)) * 1e3, 0.05 + set.ratio_span * u(random), 1.3 + 0.6 * u(random)};
+      if (final_mass_loss(p, c) >= 0.99) continue;  // near the cap m_inf = 1 the law has a kink
+      ++tested;
       const double m = 0.5 * final_mass_loss(p, c) * u(random);
       const ThesisErosionRateDerivatives d = mass_loss_rate_derivatives(p, c, m);
       const double floor = 1e-3 * std::fabs(rate_constant(p, c) * final_mass_loss(p, c));
@@ -86,6 +97,7 @@ TEST(ErosionDerivatives, ThesisLawStateAndParameters) {
       wrt_parameter(&ThesisErosionParams::onset_steepness_s_m, "d/ds");
       wrt_parameter(&ThesisErosionParams::critical_velocity_m_s, "d/dv_fc");
     }
+    EXPECT_GE(tested, samples / 2) << "too few states below the cap were drawn";
   }
 }
 

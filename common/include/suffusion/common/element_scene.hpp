@@ -11,13 +11,9 @@
 
 #include "suffusion/common/config.hpp"
 #include "suffusion/predictor/gradient_schedule.hpp"
+#include "suffusion/predictor/permeability.hpp"
 
 namespace suffusion {
-
-enum class PermeabilityLaw {
-  fines_content,  // thesis Eq 6.16: k = k0 [1 - f_c (1 - phi)]^(3 m_k)
-  porosity,       // thesis Eq 7.10: k = k0 phi^k1 / (1 - phi)^k2
-};
 
 struct ElementScene {
   std::string name;

@@ -18,6 +18,10 @@
 // velocity toward m_0. We therefore use the steepness s > 0 with g rising in v_f: s = -L_3 for
 // Table 6.4 (Eq 6.2 as printed) and s = +L_3 for Table 6.3 (whose sign follows the opposite
 // convention). The units of each table are recorded with its parameter set below.
+//
+// Cap: no more fines can erode than there are, so m_inf = min(Eq 6.2, 1). Table 6.4's
+// m_0 = 3.84 reaches the cap at seepage velocities near v_fc; there the derivatives through
+// m_inf are zero.
 #pragma once
 
 #include "suffusion/predictor/parameter_check.hpp"

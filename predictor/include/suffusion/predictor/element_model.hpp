@@ -1,0 +1,85 @@
+// The element suffusion model: one soil element (the thesis' unit cell, §6.3-6.4) in a
+// triaxial suffusion test at constant sigma'_r and q under a hydraulic gradient i(t).
+//
+// State y = (m_e, e): mass loss ratio and void ratio. With f_c0, e_0 the initial values and
+// the solids' volume reduced by the eroded fines (f_c0 m_e of the initial solids):
+//   f_c   = f_c0 (1 - m_e) / (1 - f_c0 m_e)
+//   eps_v = 1 - (1 + e)(1 - f_c0 m_e) / (1 + e_0)          (compression positive)
+//   eps_d = S(e, f_c) - S(e_0, f_c0),  S = -(M_p/G_eta) ln(1 - eta/M_p)   (Eq 6.41)
+//   v_f   = k(phi, f_c) i                                   (Darcy; permeability.hpp)
+//   dm_e/dt = k_e (m_inf - m_e)                             (Eq 6.18, M_p from the state)
+//   de/dt = (1 + e) [f_c0 dm_e/dt / (1 - f_c0 m_e) - deps_v/dt]          (Eq 6.43)
+//   deps_v/dt = -(p'/K^2) dK/dt + D deps_d/dt               (Eq 6.42)
+// The last two are linear in de/dt and solved together; the partial derivatives of K and S
+// with respect to e and f_c are taken by central differences (smooth functions; relative
+// step 1e-7). Strains: eps_a = eps_v/3 + eps_d, eps_r = eps_v/3 - eps_d/2.
+//
+// When erosion lowers the peak ratio M_p to the applied eta, the sample fails: the shear
+// strain grows without bound. failed() reports it; derivative() is then not finite.
+#pragma once
+
+#include "suffusion/predictor/critical_state.hpp"
+#include "suffusion/predictor/erosion_thesis.hpp"
+#include "suffusion/predictor/parameter_check.hpp"
+#include "suffusion/predictor/permeability.hpp"
+
+namespace suffusion {
+
+struct ElementParams {
+  ThesisErosionParams erosion;
+  CriticalStateParams soil;
+  PermeabilityParams permeability;
+  double initial_fines_content = 0.0;  // f_c0
+  double initial_void_ratio = 0.0;     // e_0
+  double confining_stress_Pa = 0.0;    // sigma'_r
+  double deviatoric_stress_Pa = 0.0;   // q
+};
+
+// Every part, and the initial state: eta below the initial peak ratio M_p.
+ParameterCheck check(const ElementParams& params);
+
+struct ElementState {
+  double mass_loss = 0.0;   // m_e
+  double void_ratio = 0.0;  // e
+};
+
+struct ElementResponse {
+  double mass_loss = 0.0;             // m_e [-]
+  double void_ratio = 0.0;            // e [-]
+  double porosity = 0.0;              // phi [-]
+  double fines_content = 0.0;         // f_c [-]
+  double permeability_m_s = 0.0;      // k
+  double seepage_velocity_m_s = 0.0;  // v_f
+  double final_mass_loss = 0.0;       // m_inf at the current state [-]
+  double exchange_rate_per_s = 0.0;   // n_hat (Eq 6.21)
+  double peak_stress_ratio = 0.0;     // M_p
+  double volumetric_strain = 0.0;     // eps_v
+  double shear_strain = 0.0;          // eps_d
+  double axial_strain = 0.0;          // eps_a
+  double radial_strain = 0.0;         // eps_r
+};
+
+class ElementModel {
+ public:
+  explicit ElementModel(const ElementParams& params);  // params must pass check()
+
+  ElementState initial_state() const;
+  ElementState derivative(const ElementState& state, double gradient) const;  // d/dt [1/s]
+  ElementResponse response(const ElementState& state, double gradient) const;
+  bool failed(const ElementState& state) const;  // eta >= M_p
+  const ElementParams& params() const { return params_; }
+
+ private:
+  double fines_content(double mass_loss) const;
+  double shear_potential(double void_ratio, double fines_content) const;  // S
+  double bulk_modulus(double void_ratio) const;
+  ErosionConditions conditions(const ElementState& state, double gradient) const;
+
+  ElementParams params_;
+  double mean_stress_Pa_;
+  double stress_ratio_;
+  double initial_porosity_;
+  double initial_shear_potential_;
+};
+
+}  // namespace suffusion

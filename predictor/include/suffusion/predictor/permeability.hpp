@@ -1,0 +1,31 @@
+// Hydraulic conductivity of the eroding mixture, two laws (the scene chooses):
+//
+//   fines_content:  k = k_0 ([1 - f_c (1 - phi)] / [1 - f_c0 (1 - phi_0)])^(3 m_k)   (thesis Eq 6.16)
+//   porosity:       k = k_0 (phi / phi_0)^k_1 ((1 - phi_0) / (1 - phi))^k_2          (thesis Eq 7.10)
+//
+// Both are written relative to the initial state, so that k = k_0 there: Tables 6.4 and 7.1
+// call k_0 the initial permeability, while Eqs 6.16 and 7.10 as printed would give
+// k(0) = 0.044 k_0 and 0.14 k_0 for those tables' initial states. 1 - f_c (1 - phi) is the
+// porosity the coarse skeleton would have without its fines. k in m/s, the rest [-].
+#pragma once
+
+#include "suffusion/predictor/parameter_check.hpp"
+
+namespace suffusion {
+
+enum class PermeabilityLaw { fines_content, porosity };
+
+struct PermeabilityParams {
+  PermeabilityLaw law = PermeabilityLaw::fines_content;
+  double initial_m_s = 0.0;              // k_0
+  double pore_geometry_index = 0.0;      // m_k (fines_content)
+  double porosity_exponent = 0.0;        // k_1 (porosity)
+  double solid_fraction_exponent = 0.0;  // k_2 (porosity)
+};
+
+ParameterCheck check(const PermeabilityParams& params);
+
+double permeability(const PermeabilityParams& params, double porosity, double fines_content,
+                    double initial_porosity, double initial_fines_content);
+
+}  // namespace suffusion

@@ -1,0 +1,123 @@
+#include "suffusion/predictor/element_model.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace suffusion {
+
+namespace {
+constexpr double difference_step = 1e-7;  // relative step of the central differences
+double porosity_of(double void_ratio) { return void_ratio / (1.0 + void_ratio); }
+}  // namespace
+
+ParameterCheck check(const ElementParams& p) {
+  if (auto e = check(p.erosion)) return e;
+  if (auto e = check(p.soil)) return e;
+  if (auto e = check(p.permeability)) return e;
+  if (auto e = require_positive("confining_stress_Pa", p.confining_stress_Pa)) return e;
+  if (auto e = require_non_negative("deviatoric_stress_Pa", p.deviatoric_stress_Pa)) return e;
+  const SoilState initial{p.initial_void_ratio, p.initial_fines_content,
+                          p.confining_stress_Pa + p.deviatoric_stress_Pa / 3.0,
+                          p.deviatoric_stress_Pa};
+  if (auto e = check(initial)) return e;
+  if (!(p.initial_fines_content > 0.0)) {
+    return ParameterProblem{"fines_content", p.initial_fines_content, "0 < f_c0 < 1"};
+  }
+  const double eta = initial.deviatoric_stress_Pa / initial.mean_stress_Pa;
+  const double peak = strength_ratios(p.soil, initial).peak;
+  if (!(eta < peak)) {
+    return ParameterProblem{"deviatoric_stress_Pa", p.deviatoric_stress_Pa,
+                            "a stress ratio q/p' below the initial peak ratio M_p"};
+  }
+  return std::nullopt;
+}
+
+ElementModel::ElementModel(const ElementParams& params)
+    : params_(params),
+      mean_stress_Pa_(params.confining_stress_Pa + params.deviatoric_stress_Pa / 3.0),
+      stress_ratio_(params.deviatoric_stress_Pa / mean_stress_Pa_),
+      initial_porosity_(porosity_of(params.initial_void_ratio)),
+      initial_shear_potential_(
+          shear_potential(params.initial_void_ratio, params.initial_fines_content)) {}
+
+ElementState ElementModel::initial_state() const { return {0.0, params_.initial_void_ratio}; }
+
+double ElementModel::fines_content(double m) const {
+  const double f0 = params_.initial_fines_content;
+  return f0 * (1.0 - m) / (1.0 - f0 * m);
+}
+
+double ElementModel::shear_potential(double e, double f_c) const {
+  const SoilState s{e, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
+  const double m_p = strength_ratios(params_.soil, s).peak;
+  if (stress_ratio_ >= m_p) return std::numeric_limits<double>::infinity();
+  const double g_eta = 3.0 * elastic_moduli(params_.soil, s).shear_Pa / mean_stress_Pa_;
+  return -m_p / g_eta * std::log1p(-stress_ratio_ / m_p);
+}
+
+double ElementModel::bulk_modulus(double e) const {
+  return elastic_moduli(params_.soil, SoilState{e, 0.0, mean_stress_Pa_, 0.0}).bulk_Pa;
+}
+
+ErosionConditions ElementModel::conditions(const ElementState& y, double gradient) const {
+  const double f_c = fines_content(y.mass_loss);
+  const double k = permeability(params_.permeability, porosity_of(y.void_ratio), f_c,
+                                initial_porosity_, params_.initial_fines_content);
+  const SoilState s{y.void_ratio, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
+  return {k * gradient, mean_stress_Pa_, stress_ratio_, strength_ratios(params_.soil, s).peak};
+}
+
+bool ElementModel::failed(const ElementState& y) const {
+  const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
+                    params_.deviatoric_stress_Pa};
+  return stress_ratio_ >= strength_ratios(params_.soil, s).peak;
+}
+
+ElementState ElementModel::derivative(const ElementState& y, double gradient) const {
+  const double f0 = params_.initial_fines_content;
+  const double m = y.mass_loss;
+  const double e = y.void_ratio;
+  const double f_c = fines_content(m);
+  const double m_rate = mass_loss_rate(params_.erosion, conditions(y, gradient), m);
+  const double f_rate = -f0 * (1.0 - f0) / ((1.0 - f0 * m) * (1.0 - f0 * m)) * m_rate;
+
+  const double h_e = difference_step * e;
+  const double h_f = difference_step * f_c;
+  const double s_e = (shear_potential(e + h_e, f_c) - shear_potential(e - h_e, f_c)) / (2 * h_e);
+  const double s_f = (shear_potential(e, f_c + h_f) - shear_potential(e, f_c - h_f)) / (2 * h_f);
+  const double k = bulk_modulus(e);
+  const double k_e = (bulk_modulus(e + h_e) - bulk_modulus(e - h_e)) / (2 * h_e);
+  const SoilState s{e, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
+  const double d = dilatancy(params_.soil, stress_ratio_, strength_ratios(params_.soil, s).phase_transition);
+
+  // deps_v/dt = a de/dt + b df_c/dt
+  const double a = -mean_stress_Pa_ * k_e / (k * k) + d * s_e;
+  const double b = d * s_f;
+  const double e_rate = (1.0 + e) * (f0 * m_rate / (1.0 - f0 * m) - b * f_rate) / (1.0 + (1.0 + e) * a);
+  return {m_rate, e_rate};
+}
+
+ElementResponse ElementModel::response(const ElementState& y, double gradient) const {
+  const double f0 = params_.initial_fines_content;
+  const ErosionConditions c = conditions(y, gradient);
+  ElementResponse r;
+  r.mass_loss = y.mass_loss;
+  r.void_ratio = y.void_ratio;
+  r.porosity = porosity_of(y.void_ratio);
+  r.fines_content = fines_content(y.mass_loss);
+  r.seepage_velocity_m_s = c.seepage_velocity_m_s;
+  r.permeability_m_s = gradient > 0.0 ? c.seepage_velocity_m_s / gradient
+                                      : permeability(params_.permeability, r.porosity,
+                                                     r.fines_content, initial_porosity_, f0);
+  r.final_mass_loss = final_mass_loss(params_.erosion, c);
+  r.exchange_rate_per_s = volume_exchange_rate(params_.erosion, c, y.mass_loss, f0);
+  r.peak_stress_ratio = c.peak_stress_ratio;
+  r.volumetric_strain =
+      1.0 - (1.0 + y.void_ratio) * (1.0 - f0 * y.mass_loss) / (1.0 + params_.initial_void_ratio);
+  r.shear_strain = shear_potential(y.void_ratio, r.fines_content) - initial_shear_potential_;
+  r.axial_strain = r.volumetric_strain / 3.0 + r.shear_strain;
+  r.radial_strain = r.volumetric_strain / 3.0 - r.shear_strain / 2.0;
+  return r;
+}
+
+}  // namespace suffusion
