@@ -6,8 +6,9 @@ add_executable(suffusion
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/cmd_predict.cpp
+  suffusion/element_run.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common CLI11::CLI11)
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::predictor CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

@@ -1,24 +1,65 @@
-// `suffusion predict SCENE`: validates the scene and prints what it will run. The element
-// model that computes the prediction arrives with the predictor library.
+// `suffusion predict SCENE [--integrator rk4|cvode] [--out FILE.h5|FILE.csv]`: validates the
+// scene, runs the element model and writes the run file (and a CSV when asked).
+#include <fstream>
 #include <iostream>
+#include <map>
 
 #include "commands.hpp"
+#include "element_run.hpp"
 #include "scene_summary.hpp"
 #include "suffusion/common/config.hpp"
 #include "suffusion/common/element_scene.hpp"
+#include "suffusion/common/series_csv.hpp"
 
 namespace suffusion::cli {
 
+namespace {
+struct PredictOptions {
+  std::string scene_file;
+  std::string out;
+  Integrator integrator = Integrator::rk4;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
 void add_predict(CLI::App& app, int& exit_code) {
-  auto* command = app.add_subcommand(
-      "predict", "validate a scene and print its summary (the erosion model is not built yet)");
-  auto scene_file = std::make_shared<std::string>();
-  command->add_option("scene", *scene_file, "scene file (TOML)")->required();
-  command->footer("Example: suffusion predict configs/default.toml");
-  command->callback([scene_file, &exit_code] {
-    const config::SceneTable table = config::load_scene(*scene_file);
-    print_summary(make_element_scene(table), *scene_file, std::cout);
-    std::cout << "scene valid; the element model is not built yet, nothing was predicted\n";
+  auto* command = app.add_subcommand("predict", "predict the erosion and strains of a scene");
+  auto options = std::make_shared<PredictOptions>();
+  command->add_option("scene", options->scene_file, "scene file (TOML)")->required();
+  const std::map<std::string, Integrator> integrators{{"rk4", Integrator::rk4},
+                                                      {"cvode", Integrator::cvode}};
+  command->add_option("--integrator", options->integrator,
+                      "rk4 (fixed 1-min steps, default) or cvode (BDF, rtol 1e-8)")
+      ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
+  command->add_option("-o,--out", options->out,
+                      "run file (.h5; default from the scene), or a CSV of the series (.csv, with "
+                      "the run file beside it)");
+  command->footer("Example: suffusion predict configs/default.toml --out runs/GS-C-5.csv");
+  command->callback([options, &exit_code] {
+    if (!options->out.empty() && !ends_with(options->out, ".h5") && !ends_with(options->out, ".csv")) {
+      throw BadInput("predict: --out must end in .h5 or .csv, got '" + options->out + "'");
+    }
+    const config::SceneTable table = config::load_scene(options->scene_file);
+    const ElementScene scene = make_element_scene(table);
+    print_summary(scene, options->scene_file, std::cout);
+    const ElementSeries series = run_element(scene, options->integrator);
+    // The run file: --out FILE.h5, beside --out FILE.csv, or where the scene says.
+    std::string run_file = scene.run_file;
+    if (ends_with(options->out, ".h5")) run_file = options->out;
+    if (ends_with(options->out, ".csv")) run_file = options->out.substr(0, options->out.size() - 4) + ".h5";
+    write_element_run(run_file, scene, series,
+                      options->integrator == Integrator::cvode ? "cvode" : "rk4");
+    print_prediction(series, std::cout);
+    std::cout << "run file     " << run_file << '\n';
+    if (ends_with(options->out, ".csv")) {
+      std::ofstream csv(options->out);
+      if (!csv) throw BadInput("predict: cannot write " + options->out);
+      write_series_csv(RunReader(run_file), csv);
+      std::cout << "csv          " << options->out << '\n';
+    }
     exit_code = exit_ok;
   });
 }

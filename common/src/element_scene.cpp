@@ -227,6 +227,7 @@ ElementScene make_element_scene(const config::SceneTable& table) {
     scene.gradient = GradientSchedule::chang_zhang(table.real("loading.stage_duration"), ramp_s,
                                                    scene.end_time_s);
   }
+  scene.scene_toml = table.text();
   scene.run_file = table.text("output.file").empty() ? "runs/" + scene.name + ".h5"
                                                      : table.text("output.file");
   return scene;

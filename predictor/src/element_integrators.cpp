@@ -47,7 +47,8 @@ bool finite(const ElementState& y) { return std::isfinite(y.mass_loss) && std::i
 void stop_failed(ElementSeries& series, double t) {
   series.completed = false;
   series.stop_time_s = t;
-  series.stop_reason = "sample failed: the stress ratio reached the peak ratio M_p";
+  series.stop_reason = "sample failed: the stress ratio reached the peak ratio M_p or the shear "
+                       "strain reached the failure strain";
 }
 
 }  // namespace
@@ -99,13 +100,22 @@ int element_rhs(sunrealtype t, N_Vector y, N_Vector dydt, void* user) {
   ++*data->evaluations;
   const sunrealtype* v = N_VGetArrayPointer(y);
   const ElementState state{v[0], v[1]};
-  if (data->model->failed(state)) return 1;  // recoverable: CVODE retries a smaller step
   const ElementState d = data->model->derivative(state, data->schedule->at(t));
   sunrealtype* out = N_VGetArrayPointer(dydt);
   out[0] = d.mass_loss;
   out[1] = d.void_ratio;
   return std::isfinite(d.mass_loss) && std::isfinite(d.void_ratio) ? 0 : 1;
 }
+
+// g(t, y) = failure margin: CVODE stops where it crosses zero.
+int failure_root(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
+  const sunrealtype* v = N_VGetArrayPointer(y);
+  g[0] = static_cast<CvodeData*>(user)->model->failure_margin(ElementState{v[0], v[1]});
+  return 0;
+}
+
+// suffusion reports solver failures itself, with the state and time.
+void silent(int, const char*, const char*, char*, void*) {}
 
 // Owners of the SUNDIALS objects, released in reverse order of creation.
 struct Sundials {
@@ -146,12 +156,18 @@ ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule&
   if (status == CV_SUCCESS) status = CVodeSetUserData(s.cvode, &data);
   if (status == CV_SUCCESS) status = CVodeSetLinearSolver(s.cvode, s.solver, s.jacobian);
   if (status == CV_SUCCESS) status = CVodeSetMaxNumSteps(s.cvode, 100000);
+  if (status == CV_SUCCESS) status = CVodeRootInit(s.cvode, 1, failure_root);
+  if (status == CV_SUCCESS) status = CVodeSetErrHandlerFn(s.cvode, silent, nullptr);
 
   double t = 0.0;
   for (double end : segment_ends(schedule, output)) {
     if (status != CV_SUCCESS) break;
     status = CVodeSetStopTime(s.cvode, end);
     if (status == CV_SUCCESS) status = CVode(s.cvode, end, s.y, &t, CV_NORMAL);
+    if (status == CV_ROOT_RETURN) {
+      stop_failed(series, t);
+      return series;
+    }
     if (status == CV_TSTOP_RETURN) status = CV_SUCCESS;
     if (status != CV_SUCCESS) break;
     const ElementState y{N_VGetArrayPointer(s.y)[0], N_VGetArrayPointer(s.y)[1]};
@@ -160,10 +176,7 @@ ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule&
     status = CVodeReInit(s.cvode, end, s.y);
   }
   if (status != CV_SUCCESS) {
-    const ElementState y{N_VGetArrayPointer(s.y)[0], N_VGetArrayPointer(s.y)[1]};
-    if (model.failed(y) || status == CV_REPTD_RHSFUNC_ERR || status == CV_CONV_FAILURE) {
-      stop_failed(series, t);
-    } else {
+    {
       series.completed = false;
       series.stop_time_s = t;
       char* name = CVodeGetReturnFlagName(status);  // allocated by SUNDIALS

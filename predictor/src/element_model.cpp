@@ -1,12 +1,16 @@
 #include "suffusion/predictor/element_model.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
 
 namespace suffusion {
 
 namespace {
 constexpr double difference_step = 1e-7;  // relative step of the central differences
+// eta within 0.1 % of M_p counts as failure: the shear strain of Eq 6.41 diverges only
+// logarithmically there, and past M_p the model has no state.
+constexpr double failure_strength_margin = 1e-3;
 double porosity_of(double void_ratio) { return void_ratio / (1.0 + void_ratio); }
 }  // namespace
 
@@ -16,6 +20,7 @@ ParameterCheck check(const ElementParams& p) {
   if (auto e = check(p.permeability)) return e;
   if (auto e = require_positive("confining_stress_Pa", p.confining_stress_Pa)) return e;
   if (auto e = require_non_negative("deviatoric_stress_Pa", p.deviatoric_stress_Pa)) return e;
+  if (auto e = require_positive("failure_shear_strain", p.failure_shear_strain)) return e;
   const SoilState initial{p.initial_void_ratio, p.initial_fines_content,
                           p.confining_stress_Pa + p.deviatoric_stress_Pa / 3.0,
                           p.deviatoric_stress_Pa};
@@ -67,11 +72,19 @@ ErosionConditions ElementModel::conditions(const ElementState& y, double gradien
   return {k * gradient, mean_stress_Pa_, stress_ratio_, strength_ratios(params_.soil, s).peak};
 }
 
-bool ElementModel::failed(const ElementState& y) const {
-  const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
-                    params_.deviatoric_stress_Pa};
-  return stress_ratio_ >= strength_ratios(params_.soil, s).peak;
+double ElementModel::failure_margin(const ElementState& y) const {
+  const double f_c = fines_content(y.mass_loss);
+  const double shear = shear_potential(y.void_ratio, f_c);
+  if (!std::isfinite(shear)) return -1.0;
+  const double strain_margin = params_.failure_shear_strain - (shear - initial_shear_potential_);
+  if (stress_ratio_ == 0.0) return strain_margin;
+  const SoilState s{y.void_ratio, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
+  const double strength_margin = strength_ratios(params_.soil, s).peak / stress_ratio_ - 1.0 -
+                                 failure_strength_margin;
+  return std::min(strain_margin, strength_margin);
 }
+
+bool ElementModel::failed(const ElementState& y) const { return !(failure_margin(y) > 0.0); }
 
 ElementState ElementModel::derivative(const ElementState& y, double gradient) const {
   const double f0 = params_.initial_fines_content;

@@ -43,9 +43,19 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-TEST(Cli, PredictDefaultSceneSucceeds) {
-  const Result r = run("predict configs/default.toml");
+TEST(Cli, PredictDefaultSceneWritesItsRunFile) {
+  testing::TempDir dir;
+  const Result r = run("predict configs/default.toml --out " + (dir / "gs-c-5.h5").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("prediction   final mass loss"), std::string::npos) << r.output;
+  const RunReader run_file(dir / "gs-c-5.h5");
+  EXPECT_EQ(run_file.text_attribute("solver"), "predictor");
+  EXPECT_EQ(run_file.series("mass_loss_ratio").values.size(), run_file.series("t").values.size());
+  EXPECT_GT(run_file.series("t").values.size(), 100u);
+  const Result csv = run("predict configs/default.toml --quiet --out " + (dir / "p.csv").string());
+  EXPECT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_EQ(read_file(dir / "p.csv").rfind("t [s],hydraulic_gradient [-],mass_loss_ratio [-]", 0), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "p.h5"));  // the run file goes beside the CSV
   EXPECT_NE(r.output.find("scene        GS-C-5"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("sigma'_r = 50 kPa, q = 100 kPa, p' = 83.33 kPa, eta = q/p' = 1.200"),
             std::string::npos) << r.output;

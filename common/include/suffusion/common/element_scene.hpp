@@ -38,6 +38,7 @@ struct ElementScene {
   double end_time_s = 0.0;
   double output_interval_s = 0.0;
   std::string run_file;                 // where the run file goes
+  std::string scene_toml;               // the scene file, verbatim (provenance)
 
   double mean_stress_Pa() const { return confining_stress_Pa + deviatoric_stress_Pa / 3.0; }
   double stress_ratio() const { return deviatoric_stress_Pa / mean_stress_Pa(); }  // eta = q/p'

@@ -14,8 +14,10 @@
 // with respect to e and f_c are taken by central differences (smooth functions; relative
 // step 1e-7). Strains: eps_a = eps_v/3 + eps_d, eps_r = eps_v/3 - eps_d/2.
 //
-// When erosion lowers the peak ratio M_p to the applied eta, the sample fails: the shear
-// strain grows without bound. failed() reports it; derivative() is then not finite.
+// When erosion lowers the peak ratio M_p toward the applied eta, the shear strain grows
+// without bound (the log of Eq 6.41, slowly: still about 2 % at M_p = 1.00001 eta). The
+// sample counts as failed once its shear strain reaches failure_shear_strain (default 10 %)
+// or eta comes within 0.1 % of M_p; failed() reports it.
 #pragma once
 
 #include "suffusion/predictor/critical_state.hpp"
@@ -33,6 +35,7 @@ struct ElementParams {
   double initial_void_ratio = 0.0;     // e_0
   double confining_stress_Pa = 0.0;    // sigma'_r
   double deviatoric_stress_Pa = 0.0;   // q
+  double failure_shear_strain = 0.10;  // eps_d at which the sample counts as failed
 };
 
 // Every part, and the initial state: eta below the initial peak ratio M_p.
@@ -66,7 +69,9 @@ class ElementModel {
   ElementState initial_state() const;
   ElementState derivative(const ElementState& state, double gradient) const;  // d/dt [1/s]
   ElementResponse response(const ElementState& state, double gradient) const;
-  bool failed(const ElementState& state) const;  // eta >= M_p
+  bool failed(const ElementState& state) const;
+  // min(failure_shear_strain - eps_d, M_p/eta - 1.001), -1 past M_p: crosses zero at failure.
+  double failure_margin(const ElementState& state) const;
   const ElementParams& params() const { return params_; }
 
  private:

@@ -1,0 +1,153 @@
+#include "element_run.hpp"
+
+#include <cstdio>
+#include <ostream>
+
+#include "commands.hpp"
+#include "suffusion/predictor/conventions.hpp"
+
+#ifndef SUFFUSION_VERSION
+#define SUFFUSION_VERSION "unknown"
+#endif
+
+namespace suffusion::cli {
+
+namespace {
+
+constexpr double onset_mass_loss = 0.01;  // erosion "starts" when 1 % of the fines are gone
+constexpr double rk4_max_step_s = 60.0;
+constexpr double cvode_relative_tolerance = 1e-8;
+constexpr double cvode_absolute_tolerance = 1e-12;
+
+struct Column {
+  const char* name;
+  const char* units;
+  const char* description;
+  double ElementResponse::*field;
+};
+
+constexpr Column columns[] = {
+    {"mass_loss_ratio", "-", "eroded fines / initial fines", &ElementResponse::mass_loss},
+    {"final_mass_loss_ratio", "-", "m_inf of Eq 6.2 at the current state", &ElementResponse::final_mass_loss},
+    {"void_ratio", "-", "e", &ElementResponse::void_ratio},
+    {"porosity", "-", "phi", &ElementResponse::porosity},
+    {"fines_content", "-", "f_c, fines / solids by mass", &ElementResponse::fines_content},
+    {"permeability", "m/s", "hydraulic conductivity k", &ElementResponse::permeability_m_s},
+    {"superficial_velocity", "m/s", "Darcy velocity k i", &ElementResponse::seepage_velocity_m_s},
+    {"exchange_rate", "1/s", "n_hat of Eq 6.21, > 0 erodes", &ElementResponse::exchange_rate_per_s},
+    {"peak_stress_ratio", "-", "M_p of the critical-state model", &ElementResponse::peak_stress_ratio},
+    {"volumetric_strain", "-", "eps_v, compression positive", &ElementResponse::volumetric_strain},
+    {"shear_strain", "-", "eps_d = 2 (eps_a - eps_r) / 3", &ElementResponse::shear_strain},
+    {"axial_strain", "-", "eps_a, compression positive", &ElementResponse::axial_strain},
+    {"radial_strain", "-", "eps_r, compression positive", &ElementResponse::radial_strain},
+};
+
+struct Onset {
+  bool reached = false;
+  double time_s = 0.0;
+  double gradient = 0.0;
+};
+
+Onset onset(const ElementSeries& s) {
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k].mass_loss >= onset_mass_loss) return {true, s.time_s[k], s.gradient[k]};
+  }
+  return {};
+}
+
+double peak_permeability(const ElementSeries& s) {
+  double peak = 0.0;
+  for (const ElementResponse& r : s.rows) peak = std::max(peak, r.permeability_m_s);
+  return peak;
+}
+
+}  // namespace
+
+ElementParams element_params(const ElementScene& scene) {
+  ElementParams p;
+  p.erosion = thesis_table_6_4_laboratory();
+  p.soil = thesis_table_6_4_critical_state();
+  p.permeability = {scene.permeability_law, scene.permeability0_m_s, scene.pore_geometry_index,
+                    scene.porosity_exponent, scene.solid_fraction_exponent};
+  p.initial_fines_content = scene.fines_content0;
+  p.initial_void_ratio = scene.void_ratio0;
+  p.confining_stress_Pa = scene.confining_stress_Pa;
+  p.deviatoric_stress_Pa = scene.deviatoric_stress_Pa;
+  if (const ParameterCheck problem = check(p)) {
+    char message[256];
+    format_problem(*problem, message, sizeof message);
+    throw BadInput(std::string("scene ") + scene.name + ": " + message);
+  }
+  return p;
+}
+
+ElementSeries run_element(const ElementScene& scene, Integrator integrator) {
+  const ElementModel model(element_params(scene));
+  const OutputTimes output{scene.end_time_s, scene.output_interval_s};
+  if (integrator == Integrator::cvode) {
+    return integrate_cvode(model, scene.gradient, output, cvode_relative_tolerance,
+                           cvode_absolute_tolerance);
+  }
+  return integrate_rk4(model, scene.gradient, output, std::min(rk4_max_step_s, scene.output_interval_s));
+}
+
+void write_element_run(const std::string& file, const ElementScene& scene, const ElementSeries& series,
+                       const std::string& integrator_name) {
+  std::vector<SeriesSpec> specs{{"hydraulic_gradient", "-", "i, positive along the flow"}};
+  for (const Column& c : columns) specs.push_back({c.name, c.units, c.description});
+  RunWriterOptions options;
+  options.overwrite = true;
+  RunWriter writer(file,
+                   {"predictor", std::string(SUFFUSION_VERSION) + " element model, " + integrator_name +
+                                     ", parameters: thesis Tables 6.4",
+                    scene.name, scene.scene_toml, scene.seed, 1},
+                   specs, options);
+  std::vector<double> row(specs.size());
+  for (std::size_t k = 0; k < series.rows.size(); ++k) {
+    row[0] = series.gradient[k];
+    for (std::size_t c = 0; c < std::size(columns); ++c) row[c + 1] = series.rows[k].*columns[c].field;
+    writer.append(series.time_s[k], row);
+  }
+  const ElementResponse& last = series.rows.back();
+  const Onset start = onset(series);
+  writer.write_summary("final_mass_loss_ratio", last.mass_loss, "-", "mass loss ratio at the last row");
+  writer.write_summary("onset_time", start.reached ? start.time_s : NAN, "s",
+                       "first time 1 % of the fines are eroded (NaN: never)");
+  writer.write_summary("onset_gradient", start.reached ? start.gradient : NAN, "-",
+                       "hydraulic gradient at the onset time");
+  writer.write_summary("peak_permeability", peak_permeability(series), "m/s", "largest k");
+  writer.write_summary("final_axial_strain", last.axial_strain, "-", "eps_a at the last row");
+  writer.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the last row");
+  writer.write_summary("failed", series.completed ? 0.0 : 1.0, "-", "1 if the sample failed");
+  writer.write_summary("stop_time", series.completed ? series.time_s.back() : series.stop_time_s, "s",
+                       "end of the prediction (failure time if failed)");
+  writer.close();
+}
+
+void print_prediction(const ElementSeries& series, std::ostream& out) {
+  using units::minute;
+  const ElementResponse& last = series.rows.back();
+  const Onset start = onset(series);
+  char line[256];
+  std::snprintf(line, sizeof line, "prediction   final mass loss %.1f %% of the fines at %.0f min\n",
+                100.0 * last.mass_loss, series.time_s.back() / minute);
+  out << line;
+  if (start.reached) {
+    std::snprintf(line, sizeof line, "             onset (1 %% eroded) at %.0f min, i = %.2f\n",
+                  start.time_s / minute, start.gradient);
+  } else {
+    std::snprintf(line, sizeof line, "             no onset: less than 1 %% of the fines eroded\n");
+  }
+  out << line;
+  std::snprintf(line, sizeof line,
+                "             peak permeability %.3g m/s; final strains eps_a = %.3g %%, eps_v = %.3g %%\n",
+                peak_permeability(series), 100.0 * last.axial_strain, 100.0 * last.volumetric_strain);
+  out << line;
+  if (!series.completed) {
+    std::snprintf(line, sizeof line, "             %s at %.1f min\n", series.stop_reason.c_str(),
+                  series.stop_time_s / minute);
+    out << line;
+  }
+}
+
+}  // namespace suffusion::cli

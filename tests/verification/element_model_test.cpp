@@ -1,0 +1,105 @@
+// The element suffusion model and its integrators: against the closed form Eq 6.1 where the
+// coupling is switched off, RK4 against CVODE on the laboratory test GS-C-5, the invariants
+// of erosion, and failure detection.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "suffusion/predictor/element_integrators.hpp"
+
+namespace suffusion {
+namespace {
+
+constexpr double minute = 60.0;
+
+ElementParams laboratory(double q_Pa) {
+  ElementParams p;
+  p.erosion = thesis_table_6_4_laboratory();
+  p.soil = thesis_table_6_4_critical_state();
+  p.permeability = {PermeabilityLaw::fines_content, 7.5e-5, 4.0, 3.0, 2.0};
+  p.initial_fines_content = 0.35;
+  p.initial_void_ratio = 0.53;
+  p.confining_stress_Pa = 50e3;
+  p.deviatoric_stress_Pa = q_Pa;
+  return p;
+}
+
+const GradientSchedule chang_zhang = GradientSchedule::chang_zhang(10 * minute, 2 * minute, 300 * minute);
+
+// A rigid, non-dilating soil with constant permeability and a final loss independent of M_p:
+// m_e follows Eq 6.1 exactly and e the volume balance e = (e_0 + f_c0 m_e) / (1 - f_c0 m_e).
+// Tolerance 1e-7: RK4 at 1-min steps with time constants above 10 min errs by about 2e-8.
+TEST(ElementModel, UncoupledCaseFollowsEq61) {
+  ElementParams p = laboratory(0.0);
+  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;  // strains below 1e-13
+  p.soil.dilatancy_magnitude = 0.0;
+  p.permeability.pore_geometry_index = 0.0;  // k = k_0
+  p.erosion.stress_ratio_coefficient = 0.0;  // m_inf does not depend on M_p
+  ASSERT_FALSE(check(p).has_value());
+  const ElementModel model(p);
+  const double gradient = 5.0;
+  const GradientSchedule constant = GradientSchedule::constant(gradient);
+  const OutputTimes out{300 * minute, 10 * minute};
+  const ErosionConditions c{7.5e-5 * gradient, 50e3, 0.0, 1.6};
+  const double m_inf = final_mass_loss(p.erosion, c);
+  const double k = rate_constant(p.erosion, c);
+  for (const ElementSeries& s : {integrate_rk4(model, constant, out, 60.0),
+                                 integrate_cvode(model, constant, out, 1e-10, 1e-14)}) {
+    ASSERT_TRUE(s.completed) << s.stop_reason;
+    ASSERT_EQ(s.rows.size(), 31u);
+    for (std::size_t r = 0; r < s.rows.size(); ++r) {
+      const double m = m_inf * (1.0 - std::exp(-k * s.time_s[r]));
+      EXPECT_NEAR(s.rows[r].mass_loss, m, 1e-7) << "t = " << s.time_s[r];
+      EXPECT_NEAR(s.rows[r].void_ratio, (0.53 + 0.35 * m) / (1.0 - 0.35 * m), 1e-7);
+      EXPECT_NEAR(s.rows[r].volumetric_strain, 0.0, 1e-7);
+    }
+  }
+}
+
+TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
+  const ElementModel model(laboratory(100e3));
+  const ElementSeries s = integrate_rk4(model, chang_zhang, {300 * minute, minute}, 60.0);
+  ASSERT_GT(s.rows.size(), 30u);
+  for (std::size_t r = 1; r < s.rows.size(); ++r) {
+    ASSERT_GE(s.rows[r].mass_loss, s.rows[r - 1].mass_loss) << r;
+    ASSERT_GE(s.rows[r].porosity, s.rows[r - 1].porosity) << r;
+    ASSERT_LE(s.rows[r].fines_content, s.rows[r - 1].fines_content) << r;
+    ASSERT_GE(s.rows[r].shear_strain, s.rows[r - 1].shear_strain - 1e-15) << r;
+    // fines balance: remaining fines + eroded fines = initial fines (per initial solids)
+    const double remaining = s.rows[r].fines_content * (1.0 - 0.35 * s.rows[r].mass_loss);
+    ASSERT_NEAR(remaining + 0.35 * s.rows[r].mass_loss, 0.35, 1e-14) << r;
+  }
+  EXPECT_GT(s.rows.back().axial_strain, 0.0);
+}
+
+// The fixed-step integrator against the reference on GS-C-5 (coupled, with failure): at
+// 1-min steps the mass loss agrees within 1e-3 (0.1 % of the fines) and the axial strain
+// within 1e-4, up to the failure, which both place within a minute.
+TEST(ElementModel, Rk4AgreesWithCvodeOnGsC5) {
+  const ElementModel model(laboratory(100e3));
+  const OutputTimes out{300 * minute, minute};
+  const ElementSeries reference = integrate_cvode(model, chang_zhang, out, 1e-10, 1e-14);
+  const ElementSeries rk4 = integrate_rk4(model, chang_zhang, out, 60.0);
+  ASSERT_FALSE(reference.completed);  // GS-C-5 fails with these parameters
+  ASSERT_FALSE(rk4.completed);
+  EXPECT_NEAR(rk4.stop_time_s, reference.stop_time_s, 1.0 * minute);
+  const std::size_t rows = std::min(rk4.rows.size(), reference.rows.size());
+  ASSERT_GT(rows, 100u);
+  for (std::size_t r = 0; r < rows; ++r) {
+    ASSERT_NEAR(rk4.rows[r].mass_loss, reference.rows[r].mass_loss, 1e-3) << "t = " << rk4.time_s[r];
+    ASSERT_NEAR(rk4.rows[r].axial_strain, reference.rows[r].axial_strain, 1e-4) << "t = " << rk4.time_s[r];
+  }
+}
+
+TEST(ElementModel, ChecksRejectAFailedInitialState) {
+  ElementParams p = laboratory(400e3);  // eta = 400 / 183.3 = 2.18, above any peak ratio here
+  ASSERT_TRUE(check(p).has_value());
+  EXPECT_STREQ(check(p)->parameter, "deviatoric_stress_Pa");
+  p = laboratory(0.0);
+  p.initial_fines_content = 0.0;
+  ASSERT_TRUE(check(p).has_value());
+  EXPECT_STREQ(check(p)->parameter, "fines_content");
+}
+
+}  // namespace
+}  // namespace suffusion
