@@ -5,7 +5,9 @@ add_executable(suffusion
   suffusion/cmd_export.cpp
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
+  suffusion/chart.cpp
   suffusion/cmd_predict.cpp
+  suffusion/cmd_report.cpp
   suffusion/element_run.cpp
   suffusion/scene_summary.cpp
 )

@@ -15,6 +15,7 @@ packages=(
   libcli11-dev                          # command line
   libgtest-dev libbenchmark-dev         # tests and benchmarks
   python3-h5py                          # test: a run file opens in h5py
+  gnuplot-nox                           # charts of `suffusion report`
 )
 
 missing=()

@@ -29,5 +29,6 @@ void add_check(CLI::App& app, int& exit_code);
 void add_keys(CLI::App& app, int& exit_code);
 void add_info(CLI::App& app, int& exit_code);
 void add_export(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void add_report(CLI::App& app, int& exit_code);
 
 }  // namespace suffusion::cli

@@ -1,0 +1,58 @@
+#include "chart.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+namespace suffusion::cli {
+
+namespace {
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+void draw_png(const Chart& chart, const std::string& png_path) {
+  const std::string data_path = png_path.substr(0, png_path.rfind('.')) + ".dat";
+  {
+    std::ofstream data(data_path);
+    if (!data) throw std::runtime_error("cannot write " + data_path);
+    data.precision(17);
+    for (const ChartSeries& s : chart.series) {  // one gnuplot data block per series
+      data << "# " << s.title << '\n';
+      for (std::size_t k = 0; k < s.x.size(); ++k) data << s.x[k] << ' ' << s.y[k] << '\n';
+      data << "\n\n";
+    }
+  }
+  const std::string script_path = png_path.substr(0, png_path.rfind('.')) + ".gp";
+  {
+    std::ofstream gp(script_path);
+    gp << "set terminal png size 900,600 font ',11'\n"
+       << "set output " << quoted(png_path) << '\n'
+       << "set title " << quoted(chart.title) << '\n'
+       << "set xlabel " << quoted(chart.x_label) << '\n'
+       << "set ylabel " << quoted(chart.y_label) << '\n'
+       << "set grid\nset key top right\n";
+    if (chart.log_x) gp << "set logscale x\nset format x '10^{%L}'\n";
+    if (chart.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
+    gp << "plot ";
+    for (std::size_t k = 0; k < chart.series.size(); ++k) {
+      gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with linespoints lw 2 title "
+         << quoted(chart.series[k].title);
+    }
+    gp << '\n';
+  }
+  const std::string command = "gnuplot " + quoted(script_path) + " 2>&1";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    throw std::runtime_error("gnuplot is not installed (scripts/install-deps.sh installs "
+                             "gnuplot-nox); the data is in " + data_path);
+  }
+  if (std::system(command.c_str()) != 0) {
+    throw std::runtime_error("'" + command + "' failed; the data is in " + data_path);
+  }
+}
+
+}  // namespace suffusion::cli
