@@ -11,6 +11,6 @@ add_executable(suffusion
   suffusion/element_run.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::predictor CLI11::CLI11)
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::predictor_cvode CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

@@ -10,7 +10,7 @@ add_library(suffusion_predictor
   src/critical_state.cpp
   src/critical_state_tensor.cpp
   src/drained_triaxial.cpp
-  src/element_integrators.cpp
+  src/element_rk4.cpp
   src/element_model.cpp
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp
@@ -21,8 +21,14 @@ add_library(suffusion_predictor
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC include)
-target_link_libraries(suffusion_predictor
-  PUBLIC suffusion::conventions Eigen3::Eigen
+target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
+suffusion_warnings(suffusion_predictor)
+
+# The CVODE reference integrator, kept out of the embeddable core.
+add_library(suffusion_predictor_cvode src/element_cvode.cpp)
+add_library(suffusion::predictor_cvode ALIAS suffusion_predictor_cvode)
+target_link_libraries(suffusion_predictor_cvode
+  PUBLIC suffusion::predictor
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared)
-suffusion_warnings(suffusion_predictor)
+suffusion_warnings(suffusion_predictor_cvode)

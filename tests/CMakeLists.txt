@@ -26,7 +26,7 @@ suffusion_test(drained_triaxial_test verification verification/drained_triaxial_
 target_link_libraries(drained_triaxial_test PRIVATE suffusion::predictor)
 
 suffusion_test(element_model_test verification verification/element_model_test.cpp)
-target_link_libraries(element_model_test PRIVATE suffusion::predictor)
+target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)

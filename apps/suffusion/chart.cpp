@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -53,6 +54,8 @@ void draw_png(const Chart& chart, const std::string& png_path) {
   if (std::system(command.c_str()) != 0) {
     throw std::runtime_error("'" + command + "' failed; the data is in " + data_path);
   }
+  std::filesystem::remove(data_path);  // the caller keeps the data as CSV
+  std::filesystem::remove(script_path);
 }
 
 }  // namespace suffusion::cli

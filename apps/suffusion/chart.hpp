@@ -1,5 +1,6 @@
-// Charts as PNG files, drawn by gnuplot (Debian package gnuplot-nox) from CSV data that is
-// kept beside them. A missing gnuplot is reported, and the CSV is still written.
+// Charts as PNG files, drawn by gnuplot (Debian package gnuplot-nox). The caller writes the
+// data as CSV beside the chart; gnuplot's own data and script files are removed after a
+// successful drawing and kept, for inspection, when it fails.
 #pragma once
 
 #include <string>
@@ -22,8 +23,8 @@ struct Chart {
   std::vector<ChartSeries> series;
 };
 
-// Writes PNG_PATH from `chart` (the data goes to PNG_PATH with .dat); throws std::runtime_error
-// naming the command when gnuplot is missing or fails.
+// Writes PNG_PATH from `chart`; throws std::runtime_error naming the command when gnuplot is
+// missing or fails.
 void draw_png(const Chart& chart, const std::string& png_path);
 
 }  // namespace suffusion::cli

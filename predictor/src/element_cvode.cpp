@@ -1,96 +1,21 @@
-#include "suffusion/predictor/element_integrators.hpp"
-
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <cmath>
-#include <memory>
+#include <cstdlib>
+
+#include "element_segments.hpp"
+#include "suffusion/predictor/element_integrators.hpp"
 
 namespace suffusion {
 
-namespace {
-
-// Segment ends: every output time and every breakpoint inside (0, end], sorted, unique.
-std::vector<double> segment_ends(const GradientSchedule& schedule, const OutputTimes& out) {
-  std::vector<double> ends;
-  const auto rows = static_cast<long>(std::floor(out.end_s / out.interval_s + 1e-9));
-  for (long k = 1; k <= rows; ++k) ends.push_back(static_cast<double>(k) * out.interval_s);
-  if (ends.empty() || ends.back() < out.end_s) ends.push_back(out.end_s);
-  for (const GradientBreakpoint& b : schedule.breakpoints()) {
-    if (b.time_s > 0.0 && b.time_s < out.end_s) ends.push_back(b.time_s);
-  }
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  return ends;
-}
-
-bool is_output_time(double t, const OutputTimes& out) {
-  const double k = std::round(t / out.interval_s);
-  return std::fabs(t - k * out.interval_s) <= 1e-9 * out.interval_s || t == out.end_s;
-}
-
-void record(ElementSeries& series, const ElementModel& model, const GradientSchedule& schedule,
-            double t, const ElementState& y) {
-  const double i = schedule.at(t);
-  series.time_s.push_back(t);
-  series.gradient.push_back(i);
-  series.rows.push_back(model.response(y, i));
-}
-
-bool finite(const ElementState& y) { return std::isfinite(y.mass_loss) && std::isfinite(y.void_ratio); }
-
-void stop_failed(ElementSeries& series, double t) {
-  series.completed = false;
-  series.stop_time_s = t;
-  series.stop_reason = "sample failed: the stress ratio reached the peak ratio M_p or the shear "
-                       "strain reached the failure strain";
-}
-
-}  // namespace
-
-ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
-                            const OutputTimes& output, double max_step_s) {
-  ElementSeries series;
-  ElementState y = model.initial_state();
-  record(series, model, schedule, 0.0, y);
-  double t = 0.0;
-  auto f = [&](double time, const ElementState& s) {
-    ++series.evaluations;
-    return model.derivative(s, schedule.at(time));
-  };
-  auto axpy = [](const ElementState& s, double a, const ElementState& d) {
-    return ElementState{s.mass_loss + a * d.mass_loss, s.void_ratio + a * d.void_ratio};
-  };
-  double margin_before = model.failure_margin(y);
-  for (double end : segment_ends(schedule, output)) {
-    const auto steps = static_cast<long>(std::ceil((end - t) / max_step_s - 1e-9));
-    const double h = (end - t) / static_cast<double>(std::max(steps, 1L));
-    for (long k = 0; k < std::max(steps, 1L); ++k) {
-      const ElementState k1 = f(t, y);
-      const ElementState k2 = f(t + 0.5 * h, axpy(y, 0.5 * h, k1));
-      const ElementState k3 = f(t + 0.5 * h, axpy(y, 0.5 * h, k2));
-      const ElementState k4 = f(t + h, axpy(y, h, k3));
-      y.mass_loss += h / 6.0 * (k1.mass_loss + 2 * k2.mass_loss + 2 * k3.mass_loss + k4.mass_loss);
-      y.void_ratio += h / 6.0 * (k1.void_ratio + 2 * k2.void_ratio + 2 * k3.void_ratio + k4.void_ratio);
-      const double t_before = t;
-      t = k + 1 == std::max(steps, 1L) ? end : t + h;
-      if (!finite(y) || model.failed(y)) {
-        // Failure time: where the failure margin, linear over the step, reaches zero.
-        const double after = finite(y) ? model.failure_margin(y) : -1.0;
-        stop_failed(series, t_before + h * margin_before / (margin_before - after));
-        return series;
-      }
-      margin_before = model.failure_margin(y);
-    }
-    if (is_output_time(end, output)) record(series, model, schedule, end, y);
-  }
-  return series;
-}
+using detail::is_output_time;
+using detail::record;
+using detail::segment_ends;
+using detail::stop_failed;
 
 namespace {
 
