@@ -7,6 +7,7 @@ add_library(suffusion::conventions ALIAS suffusion_conventions)
 target_include_directories(suffusion_conventions INTERFACE include)
 
 add_library(suffusion_predictor
+  src/c_api.cpp
   src/critical_state.cpp
   src/critical_state_tensor.cpp
   src/drained_triaxial.cpp

@@ -28,6 +28,9 @@ target_link_libraries(drained_triaxial_test PRIVATE suffusion::predictor)
 suffusion_test(element_model_test verification verification/element_model_test.cpp)
 target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
+suffusion_test(c_api_test unit unit/c_api_test.cpp)
+target_link_libraries(c_api_test PRIVATE suffusion::predictor)
+
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE

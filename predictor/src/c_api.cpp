@@ -1,0 +1,297 @@
+// The C ABI (suffusion/predictor.h) over the C++ element model. Only suffusion_create
+// allocates; no exception crosses the boundary.
+#include "suffusion/predictor.h"
+
+#include <cmath>
+#include <cstdio>
+#include <new>
+
+#include "suffusion/predictor/element_model.hpp"
+#include "suffusion/predictor/rk4_step.hpp"
+
+struct suffusion_predictor {
+  suffusion::ElementModel model;
+  suffusion::ElementState state;
+  double time_s;
+  double gradient;
+  bool failed;
+  suffusion_settings settings;
+};
+
+namespace suffusion {
+namespace {
+
+ElementParams to_cpp(const suffusion_params& c) {
+  ElementParams p;
+  const suffusion_erosion_params& e = c.erosion;
+  p.erosion = {e.rate_coefficient,         e.velocity_exponent,        e.stress_exponent,
+               e.reference_stress_Pa,      e.max_final_loss,           e.stress_coefficient,
+               e.stress_ratio_coefficient, e.stress_ratio_exponent,    e.onset_steepness_s_m,
+               e.critical_velocity_m_s};
+  const suffusion_soil_params& s = c.soil;
+  p.soil = {s.bulk_modulus_ref_Pa,        s.shear_modulus_ref_Pa,      s.elastic_exponent,
+            s.peak_interlocking,          s.dilatancy_interlocking,    s.dilatancy_magnitude,
+            s.dilatancy_rate,             s.critical_friction_angle_rad,
+            s.coarse_critical_void_ratio, s.fine_critical_void_ratio,  s.csl_slope,
+            s.csl_exponent,               s.fines_filling,             s.size_ratio_exponent,
+            s.transition_sharpness,       s.threshold_fines_content,   s.size_ratio};
+  p.permeability = {c.permeability_law == SUFFUSION_PERMEABILITY_POROSITY ? PermeabilityLaw::porosity
+                                                                           : PermeabilityLaw::fines_content,
+                    c.permeability_m_s, c.pore_geometry_index, c.porosity_exponent,
+                    c.solid_fraction_exponent};
+  p.initial_fines_content = c.initial_fines_content;
+  p.initial_void_ratio = c.initial_void_ratio;
+  p.confining_stress_Pa = c.confining_stress_Pa;
+  p.deviatoric_stress_Pa = c.deviatoric_stress_Pa;
+  p.failure_shear_strain = c.failure_shear_strain;
+  return p;
+}
+
+suffusion_output output_of(const suffusion_predictor& h, const ElementState& y, double t,
+                           double gradient, bool failed) {
+  const ElementResponse r = h.model.response(y, gradient);
+  suffusion_output o{};
+  o.time_s = t;
+  o.hydraulic_gradient = gradient;
+  o.mass_loss_ratio = r.mass_loss;
+  o.void_ratio = r.void_ratio;
+  o.porosity = r.porosity;
+  o.fines_content = r.fines_content;
+  o.permeability_m_s = r.permeability_m_s;
+  o.seepage_velocity_m_s = r.seepage_velocity_m_s;
+  o.axial_strain = r.axial_strain;
+  o.volumetric_strain = r.volumetric_strain;
+  o.shear_strain = r.shear_strain;
+  o.peak_stress_ratio = r.peak_stress_ratio;
+  o.flags = (failed ? SUFFUSION_FLAG_FAILED : 0u) |
+            (gradient < h.settings.calibrated_gradient_min || gradient > h.settings.calibrated_gradient_max
+                 ? SUFFUSION_FLAG_OUTSIDE_CALIBRATION
+                 : 0u);
+  return o;
+}
+
+// The gradient along a path that starts at (t0, i0) and continues through `path`, linear in
+// between and held after its last point.
+struct Path {
+  double t0, i0;
+  const suffusion_reading* points;
+  size_t count;
+
+  double at(double t) const {
+    double ta = t0, ia = i0;
+    for (size_t k = 0; k < count; ++k) {
+      const double tb = points[k].time_s, ib = points[k].hydraulic_gradient;
+      if (t <= tb) return ia + (ib - ia) * (t - ta) / (tb - ta);
+      ta = tb;
+      ia = ib;
+    }
+    return ia;
+  }
+  // The first path time after t, or `limit`.
+  double next_break(double t, double limit) const {
+    for (size_t k = 0; k < count; ++k) {
+      if (points[k].time_s > t) return std::fmin(points[k].time_s, limit);
+    }
+    return limit;
+  }
+};
+
+bool valid_path(const suffusion_reading* path, size_t n, double after) {
+  if (path == nullptr || n == 0) return false;
+  double previous = after;
+  for (size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(path[k].time_s) || !std::isfinite(path[k].hydraulic_gradient) ||
+        path[k].hydraulic_gradient < 0.0 || path[k].time_s <= previous) {
+      return false;
+    }
+    previous = path[k].time_s;
+  }
+  return true;
+}
+
+// Marches y from t to t_end along `path` in RK4 steps of at most max_step, not crossing
+// path points; calls visit(t_before, y_before, t_after, y_after) after each step and stops
+// when it returns false or the sample fails. Returns whether the sample failed.
+template <class Visit>
+bool march(const suffusion_predictor& h, ElementState& y, double& t, double t_end,
+           const Path& path, Visit visit) {
+  while (t < t_end) {
+    const double segment_end = path.next_break(t, t_end);
+    const auto steps = static_cast<long>(std::ceil((segment_end - t) / h.settings.max_step_s - 1e-9));
+    const double step = (segment_end - t) / static_cast<double>(steps < 1 ? 1 : steps);
+    for (long k = 0; k < (steps < 1 ? 1 : steps); ++k) {
+      const ElementState before = y;
+      const double t_before = t;
+      y = rk4_step(h.model, y, t, step, [&path](double time) { return path.at(time); });
+      t = k + 1 == (steps < 1 ? 1 : steps) ? segment_end : t + step;
+      const bool failed = !std::isfinite(y.mass_loss) || !std::isfinite(y.void_ratio) || h.model.failed(y);
+      if (failed) {
+        y = before;  // the last state before failure
+        t = t_before;
+        return true;
+      }
+      if (!visit(t_before, before, t, y)) return false;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+}  // namespace suffusion
+
+extern "C" {
+
+void suffusion_default_params(suffusion_params* c) {
+  if (c == nullptr) return;
+  using namespace suffusion;
+  const ThesisErosionParams e = thesis_table_6_4_laboratory();
+  c->erosion = {e.rate_coefficient,         e.velocity_exponent,     e.stress_exponent,
+                e.reference_stress_Pa,      e.max_final_loss,        e.stress_coefficient,
+                e.stress_ratio_coefficient, e.stress_ratio_exponent, e.onset_steepness_s_m,
+                e.critical_velocity_m_s};
+  const CriticalStateParams s = thesis_table_6_4_critical_state();
+  c->soil = {s.bulk_modulus_ref_Pa,        s.shear_modulus_ref_Pa,     s.elastic_exponent,
+             s.peak_interlocking,          s.dilatancy_interlocking,   s.dilatancy_magnitude,
+             s.dilatancy_rate,             s.critical_friction_angle,  s.coarse_critical_void_ratio,
+             s.fine_critical_void_ratio,   s.csl_slope,                s.csl_exponent,
+             s.fines_filling,              s.size_ratio_exponent,      s.transition_sharpness,
+             s.threshold_fines_content,    s.size_ratio};
+  c->permeability_law = SUFFUSION_PERMEABILITY_FINES_CONTENT;
+  c->permeability_m_s = 7.5e-5;
+  c->pore_geometry_index = 4.0;
+  c->porosity_exponent = 3.0;
+  c->solid_fraction_exponent = 2.0;
+  c->initial_fines_content = 0.35;
+  c->initial_void_ratio = 0.53;
+  c->confining_stress_Pa = 50.0e3;
+  c->deviatoric_stress_Pa = 100.0e3;
+  c->failure_shear_strain = ElementParams{}.failure_shear_strain;
+}
+
+void suffusion_default_settings(suffusion_settings* settings) {
+  if (settings == nullptr) return;
+  settings->max_step_s = 60.0;
+  settings->calibrated_gradient_min = 0.0;
+  settings->calibrated_gradient_max = 12.0;
+}
+
+suffusion_status suffusion_create(const suffusion_params* params, const suffusion_settings* settings,
+                                  suffusion_predictor** predictor, char* message, size_t message_size) {
+  using namespace suffusion;
+  if (message != nullptr && message_size > 0) message[0] = '\0';
+  if (params == nullptr || predictor == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *predictor = nullptr;
+  suffusion_settings chosen;
+  suffusion_default_settings(&chosen);
+  if (settings != nullptr) chosen = *settings;
+  const ElementParams p = to_cpp(*params);
+  ParameterCheck problem = check(p);
+  if (!problem) problem = require_positive("settings.max_step_s", chosen.max_step_s);
+  if (!problem && !(chosen.calibrated_gradient_max >= chosen.calibrated_gradient_min)) {
+    problem = ParameterProblem{"settings.calibrated_gradient_max", chosen.calibrated_gradient_max,
+                               ">= settings.calibrated_gradient_min"};
+  }
+  if (problem) {
+    if (message != nullptr && message_size > 0) format_problem(*problem, message, message_size);
+    return SUFFUSION_ERROR_INVALID_PARAMETER;
+  }
+  const ElementModel model(p);
+  *predictor = new (std::nothrow)
+      suffusion_predictor{model, model.initial_state(), 0.0, 0.0, false, chosen};
+  return *predictor != nullptr ? SUFFUSION_OK : SUFFUSION_ERROR_OUT_OF_MEMORY;
+}
+
+void suffusion_destroy(suffusion_predictor* predictor) { delete predictor; }
+
+suffusion_status suffusion_step(suffusion_predictor* h, const suffusion_reading* reading,
+                                suffusion_output* output) {
+  using namespace suffusion;
+  if (h == nullptr || reading == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  if (!std::isfinite(reading->time_s) || !std::isfinite(reading->hydraulic_gradient) ||
+      reading->hydraulic_gradient < 0.0) {
+    return SUFFUSION_ERROR_INVALID_READING;
+  }
+  if (!(reading->time_s > h->time_s)) return SUFFUSION_ERROR_TIME_NOT_INCREASING;
+  if (!h->failed) {
+    const Path path{h->time_s, h->gradient, reading, 1};
+    double t = h->time_s;
+    h->failed = march(*h, h->state, t, reading->time_s, path,
+                      [](double, const ElementState&, double, const ElementState&) { return true; });
+  }
+  h->time_s = reading->time_s;
+  h->gradient = reading->hydraulic_gradient;
+  *output = output_of(*h, h->state, h->time_s, h->gradient, h->failed);
+  return SUFFUSION_OK;
+}
+
+suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusion_reading* path,
+                                    size_t path_length, double horizon_s, double output_interval_s,
+                                    suffusion_output* outputs, size_t capacity, size_t* written) {
+  using namespace suffusion;
+  if (h == nullptr || outputs == nullptr || written == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *written = 0;
+  if (!valid_path(path, path_length, h->time_s)) return SUFFUSION_ERROR_INVALID_PATH;
+  if (!(horizon_s >= 0.0) || !(output_interval_s > 0.0) || !std::isfinite(horizon_s)) {
+    return SUFFUSION_ERROR_INVALID_PATH;
+  }
+  const auto rows = static_cast<size_t>(std::floor(horizon_s / output_interval_s + 1e-9)) + 1;
+  if (capacity < rows) return SUFFUSION_ERROR_BUFFER_TOO_SMALL;
+
+  const Path p{h->time_s, h->gradient, path, path_length};
+  ElementState y = h->state;
+  double t = h->time_s;
+  bool failed = h->failed;
+  outputs[0] = output_of(*h, y, t, h->gradient, failed);
+  for (size_t k = 1; k < rows; ++k) {
+    const double target = h->time_s + static_cast<double>(k) * output_interval_s;
+    if (!failed) {
+      failed = march(*h, y, t, target, p,
+                     [](double, const ElementState&, double, const ElementState&) { return true; });
+    }
+    outputs[k] = output_of(*h, y, target, p.at(target), failed);
+  }
+  *written = rows;
+  return SUFFUSION_OK;
+}
+
+suffusion_status suffusion_time_to_threshold(const suffusion_predictor* h, const suffusion_reading* path,
+                                             size_t path_length, double horizon_s,
+                                             double mass_loss_threshold, double* time_s) {
+  using namespace suffusion;
+  if (h == nullptr || time_s == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *time_s = INFINITY;
+  if (!valid_path(path, path_length, h->time_s) || !(horizon_s >= 0.0) || !std::isfinite(horizon_s) ||
+      !std::isfinite(mass_loss_threshold)) {
+    return SUFFUSION_ERROR_INVALID_PATH;
+  }
+  if (h->state.mass_loss >= mass_loss_threshold) {
+    *time_s = h->time_s;
+    return SUFFUSION_OK;
+  }
+  if (h->failed) return SUFFUSION_OK;
+  const Path p{h->time_s, h->gradient, path, path_length};
+  ElementState y = h->state;
+  double t = h->time_s;
+  march(*h, y, t, h->time_s + horizon_s, p,
+        [&](double ta, const ElementState& ya, double tb, const ElementState& yb) {
+          if (yb.mass_loss < mass_loss_threshold) return true;
+          *time_s = ta + (tb - ta) * (mass_loss_threshold - ya.mass_loss) / (yb.mass_loss - ya.mass_loss);
+          return false;
+        });
+  return SUFFUSION_OK;
+}
+
+const char* suffusion_status_message(suffusion_status status) {
+  switch (status) {
+#define SUFFUSION_STATUS_MESSAGE(name, value, message) \
+  case name:                                           \
+    return message;
+    SUFFUSION_STATUS_LIST(SUFFUSION_STATUS_MESSAGE)
+#undef SUFFUSION_STATUS_MESSAGE
+  }
+  return "unknown status code";
+}
+
+const char* suffusion_version(void) { return "0.1.0"; }
+
+}  // extern "C"

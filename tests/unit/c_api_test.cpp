@@ -1,0 +1,190 @@
+// The predictor's C ABI: status codes and messages, bad input of every kind, stepping against
+// the C++ integrator, forecasts that leave the state alone, time to a threshold, and threads
+// with their own handles reproducing the serial results bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include "suffusion/predictor.h"
+#include "suffusion/predictor/element_integrators.hpp"
+
+namespace {
+
+struct Handle {
+  suffusion_predictor* p = nullptr;
+  Handle() {
+    suffusion_params params;
+    suffusion_default_params(&params);
+    EXPECT_EQ(suffusion_create(&params, nullptr, &p, nullptr, 0), SUFFUSION_OK);
+  }
+  ~Handle() { suffusion_destroy(p); }
+};
+
+const suffusion::GradientSchedule chang_zhang =
+    suffusion::GradientSchedule::chang_zhang(600.0, 120.0, 18000.0);
+
+TEST(CApi, StatusMessagesComeFromOneList) {
+  EXPECT_STREQ(suffusion_status_message(SUFFUSION_OK), "ok");
+  EXPECT_STREQ(suffusion_status_message(SUFFUSION_ERROR_TIME_NOT_INCREASING),
+               "a time is not later than the one before it");
+  EXPECT_STREQ(suffusion_status_message(static_cast<suffusion_status>(7)),
+               "the handle could not be allocated");
+  EXPECT_STREQ(suffusion_version(), "0.1.0");
+}
+
+TEST(CApi, InvalidParameterIsNamedInTheMessage) {
+  suffusion_params params;
+  suffusion_default_params(&params);
+  params.erosion.rate_coefficient = -1.0;
+  suffusion_predictor* p = nullptr;
+  char message[160];
+  EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
+            SUFFUSION_ERROR_INVALID_PARAMETER);
+  EXPECT_EQ(p, nullptr);
+  EXPECT_STREQ(message, "parameter thesis_erosion.rate_coefficient = -1: accepted > 0");
+
+  suffusion_default_params(&params);
+  params.initial_fines_content = 1.0;
+  EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
+            SUFFUSION_ERROR_INVALID_PARAMETER);
+  EXPECT_STREQ(message, "parameter fines_content = 1: accepted 0 <= value < 1");
+
+  suffusion_default_params(&params);
+  params.confining_stress_Pa = -5.0;
+  EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
+            SUFFUSION_ERROR_INVALID_PARAMETER);
+  EXPECT_STREQ(message, "parameter confining_stress_Pa = -5: accepted > 0");
+
+  suffusion_default_params(&params);
+  params.soil.critical_friction_angle_rad = 0.0;  // M_c = 0: no strength
+  EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
+            SUFFUSION_ERROR_INVALID_PARAMETER);
+  EXPECT_NE(std::strstr(message, "critical_state.critical_friction_angle"), nullptr) << message;
+
+  suffusion_default_params(&params);
+  suffusion_settings settings;
+  suffusion_default_settings(&settings);
+  settings.max_step_s = 0.0;
+  EXPECT_EQ(suffusion_create(&params, &settings, &p, message, sizeof message),
+            SUFFUSION_ERROR_INVALID_PARAMETER);
+  EXPECT_STREQ(message, "parameter settings.max_step_s = 0: accepted > 0");
+}
+
+TEST(CApi, BadReadingsAndNullArguments) {
+  Handle h;
+  suffusion_output out;
+  EXPECT_EQ(suffusion_step(h.p, nullptr, &out), SUFFUSION_ERROR_NULL_ARGUMENT);
+  EXPECT_EQ(suffusion_create(nullptr, nullptr, nullptr, nullptr, 0), SUFFUSION_ERROR_NULL_ARGUMENT);
+  suffusion_reading r{60.0, NAN};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
+  r = {INFINITY, 1.0};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
+  r = {60.0, -0.5};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
+  r = {60.0, 0.5};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
+  r = {30.0, 0.5};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
+  r = {60.0, 0.5};
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
+  r = {120.0, 20.0};  // above the calibrated range: a flag, not an error
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
+  EXPECT_TRUE(out.flags & SUFFUSION_FLAG_OUTSIDE_CALIBRATION);
+  suffusion_output buffer[4];
+  size_t written = 99;
+  const suffusion_reading back[] = {{100.0, 1.0}};  // earlier than the handle's time
+  EXPECT_EQ(suffusion_forecast(h.p, back, 1, 180.0, 60.0, buffer, 4, &written), SUFFUSION_ERROR_INVALID_PATH);
+  EXPECT_EQ(written, 0u);
+  const suffusion_reading ahead[] = {{1000.0, 1.0}};
+  EXPECT_EQ(suffusion_forecast(h.p, ahead, 1, 600.0, 60.0, buffer, 4, &written),
+            SUFFUSION_ERROR_BUFFER_TOO_SMALL);
+}
+
+// Readings every minute follow the schedule exactly (its breakpoints fall on whole minutes),
+// so stepping the handle reproduces integrate_rk4 at 60-s steps.
+TEST(CApi, SteppingMatchesTheCxxIntegrator) {
+  suffusion_params params;
+  suffusion_default_params(&params);
+  params.deviatoric_stress_Pa = 0.0;  // GS-C-1: no failure within the test
+  suffusion_predictor* p = nullptr;
+  ASSERT_EQ(suffusion_create(&params, nullptr, &p, nullptr, 0), SUFFUSION_OK);
+
+  suffusion::ElementParams cxx;
+  cxx.erosion = suffusion::thesis_table_6_4_laboratory();
+  cxx.soil = suffusion::thesis_table_6_4_critical_state();
+  cxx.permeability = {suffusion::PermeabilityLaw::fines_content, 7.5e-5, 4.0, 3.0, 2.0};
+  cxx.initial_fines_content = 0.35;
+  cxx.initial_void_ratio = 0.53;
+  cxx.confining_stress_Pa = 50e3;
+  const suffusion::ElementSeries expected =
+      suffusion::integrate_rk4(suffusion::ElementModel(cxx), chang_zhang, {7200.0, 60.0}, 60.0);
+  ASSERT_EQ(expected.rows.size(), 121u);
+  for (std::size_t k = 1; k < expected.rows.size(); ++k) {
+    const suffusion_reading r{expected.time_s[k], chang_zhang.at(expected.time_s[k])};
+    suffusion_output out;
+    ASSERT_EQ(suffusion_step(p, &r, &out), SUFFUSION_OK);
+    ASSERT_NEAR(out.mass_loss_ratio, expected.rows[k].mass_loss, 1e-13) << k;
+    ASSERT_NEAR(out.axial_strain, expected.rows[k].axial_strain, 1e-13) << k;
+  }
+  suffusion_destroy(p);
+}
+
+TEST(CApi, ForecastLeavesTheStateAndAgreesWithStepping) {
+  Handle forecaster, stepper;
+  const suffusion_reading path[] = {{1800.0, 1.0}, {3600.0, 2.0}};
+  std::vector<suffusion_output> buffer(61);
+  size_t written = 0;
+  ASSERT_EQ(suffusion_forecast(forecaster.p, path, 2, 3600.0, 60.0, buffer.data(), buffer.size(), &written),
+            SUFFUSION_OK);
+  ASSERT_EQ(written, 61u);
+  // A second forecast from the unchanged state is identical.
+  std::vector<suffusion_output> again(61);
+  ASSERT_EQ(suffusion_forecast(forecaster.p, path, 2, 3600.0, 60.0, again.data(), again.size(), &written),
+            SUFFUSION_OK);
+  EXPECT_EQ(std::memcmp(buffer.data(), again.data(), sizeof(suffusion_output) * 61), 0);
+  // Stepping the same input minute by minute lands on the same states.
+  for (std::size_t k = 1; k < written; ++k) {
+    const double t = 60.0 * static_cast<double>(k);
+    const double i = t <= 1800.0 ? t / 1800.0 : 1.0 + (t - 1800.0) / 1800.0;
+    const suffusion_reading r{t, i};
+    suffusion_output out;
+    ASSERT_EQ(suffusion_step(stepper.p, &r, &out), SUFFUSION_OK);
+    ASSERT_NEAR(out.mass_loss_ratio, buffer[k].mass_loss_ratio, 1e-12) << k;
+  }
+  double threshold_time = 0.0;
+  ASSERT_EQ(suffusion_time_to_threshold(forecaster.p, path, 2, 3600.0, buffer[40].mass_loss_ratio,
+                                        &threshold_time),
+            SUFFUSION_OK);
+  EXPECT_NEAR(threshold_time, 2400.0, 1.0);  // within a second of the row that reaches it
+  ASSERT_EQ(suffusion_time_to_threshold(forecaster.p, path, 2, 3600.0, 0.99, &threshold_time), SUFFUSION_OK);
+  EXPECT_TRUE(std::isinf(threshold_time));
+}
+
+std::vector<suffusion_output> run_handle() {
+  Handle h;
+  std::vector<suffusion_output> outputs;
+  for (int k = 1; k <= 240; ++k) {
+    const suffusion_reading r{60.0 * k, chang_zhang.at(60.0 * k)};
+    suffusion_output out;
+    suffusion_step(h.p, &r, &out);
+    outputs.push_back(out);
+  }
+  return outputs;
+}
+
+TEST(CApi, ThreadsWithTheirOwnHandlesReproduceTheSerialResult) {
+  const std::vector<suffusion_output> serial = run_handle();
+  std::vector<std::vector<suffusion_output>> parallel(4);
+  std::vector<std::thread> threads;
+  for (auto& result : parallel) threads.emplace_back([&result] { result = run_handle(); });
+  for (auto& t : threads) t.join();
+  for (const auto& result : parallel) {
+    ASSERT_EQ(result.size(), serial.size());
+    EXPECT_EQ(std::memcmp(result.data(), serial.data(), sizeof(suffusion_output) * serial.size()), 0);
+  }
+}
+
+}  // namespace
