@@ -4,7 +4,7 @@
 # without depending on the predictor library).
 add_library(suffusion_conventions INTERFACE)
 add_library(suffusion::conventions ALIAS suffusion_conventions)
-target_include_directories(suffusion_conventions INTERFACE include)
+target_include_directories(suffusion_conventions INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
 add_library(suffusion_predictor
   src/c_api.cpp
@@ -21,7 +21,7 @@ add_library(suffusion_predictor
   src/permeability.cpp
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
-target_include_directories(suffusion_predictor PUBLIC include)
+target_include_directories(suffusion_predictor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
 
@@ -33,3 +33,29 @@ target_link_libraries(suffusion_predictor_cvode
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared)
 suffusion_warnings(suffusion_predictor_cvode)
+
+# Installation: the library, its headers, a CMake package and a pkg-config file, so that a plain
+# C program links it (tests/install/installed_consumer.sh checks both ways).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(suffusion_predictor PROPERTIES EXPORT_NAME predictor POSITION_INDEPENDENT_CODE ON)
+set_target_properties(suffusion_conventions PROPERTIES EXPORT_NAME conventions)
+target_include_directories(suffusion_predictor PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(suffusion_conventions INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS suffusion_predictor suffusion_conventions EXPORT suffusionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT suffusionTargets NAMESPACE suffusion::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/suffusionConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/suffusionConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/suffusionConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusionConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/suffusionConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
+# Relocatable: the prefix is found from where the .pc file lies.
+file(RELATIVE_PATH PC_RELATIVE_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/suffusion.pc.in ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

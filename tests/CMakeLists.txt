@@ -31,6 +31,14 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
 
+suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp)
+target_link_libraries(c_api_alloc_test PRIVATE suffusion::predictor)
+
+add_test(NAME predictor_installed_c_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
+
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE
