@@ -63,3 +63,7 @@ add_executable(run_file_bench bench/run_file_bench.cpp)
 target_link_libraries(run_file_bench PRIVATE suffusion::common hdf5::hdf5 benchmark::benchmark)
 target_include_directories(run_file_bench PRIVATE support)
 suffusion_warnings(run_file_bench)
+
+add_executable(predictor_bench bench/predictor_bench.cpp)
+target_link_libraries(predictor_bench PRIVATE suffusion::predictor benchmark::benchmark)
+suffusion_warnings(predictor_bench)

@@ -292,6 +292,15 @@ const char* suffusion_status_message(suffusion_status status) {
   return "unknown status code";
 }
 
-const char* suffusion_version(void) { return "0.1.0"; }
+size_t suffusion_handle_size(void) { return sizeof(suffusion_predictor); }
+
+#define SUFFUSION_STRINGIFY(x) #x
+#define SUFFUSION_VERSION_TEXT(major, minor, patch) \
+  SUFFUSION_STRINGIFY(major) "." SUFFUSION_STRINGIFY(minor) "." SUFFUSION_STRINGIFY(patch)
+
+const char* suffusion_version(void) {
+  return SUFFUSION_VERSION_TEXT(SUFFUSION_VERSION_MAJOR, SUFFUSION_VERSION_MINOR,
+                                SUFFUSION_VERSION_PATCH);
+}
 
 }  // extern "C"

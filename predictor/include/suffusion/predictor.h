@@ -163,8 +163,11 @@ SUFFUSION_API suffusion_status suffusion_time_to_threshold(const suffusion_predi
                                                            double mass_loss_threshold,
                                                            double* time_s);
 
+/* Bytes that suffusion_create allocates for one handle (its only allocation). */
+SUFFUSION_API size_t suffusion_handle_size(void);
+
 SUFFUSION_API const char* suffusion_status_message(suffusion_status status);
-SUFFUSION_API const char* suffusion_version(void); /* "0.1.0" */
+SUFFUSION_API const char* suffusion_version(void); /* "MAJOR.MINOR.PATCH" of the library */
 
 #ifdef __cplusplus
 }
