@@ -7,8 +7,6 @@
 #include "commands.hpp"
 #include "element_run.hpp"
 #include "scene_summary.hpp"
-#include "suffusion/common/config.hpp"
-#include "suffusion/common/element_scene.hpp"
 #include "suffusion/common/series_csv.hpp"
 
 namespace suffusion::cli {
@@ -17,6 +15,7 @@ namespace {
 struct PredictOptions {
   std::string scene_file;
   std::string out;
+  std::string params;
   Integrator integrator = Integrator::rk4;
 };
 
@@ -34,24 +33,30 @@ void add_predict(CLI::App& app, int& exit_code) {
   command->add_option("--integrator", options->integrator,
                       "rk4 (fixed 1-min steps, default) or cvode (BDF, rtol 1e-8)")
       ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
+  command->add_option("-p,--params", options->params,
+                      "parameter file (configs/params/*.toml; default: thesis Table 6.4, built in)");
   command->add_option("-o,--out", options->out,
                       "run file (.h5; default from the scene), or a CSV of the series (.csv, with "
                       "the run file beside it)");
-  command->footer("Example: suffusion predict configs/default.toml --out runs/GS-C-5.csv");
+  command->footer("Example: suffusion predict configs/default.toml --out runs/GS-C-5.csv\n"
+                  "         suffusion predict configs/scenes/element/gs-c-1.toml "
+                  "--params configs/params/hk_cdg_thesis_table6_4.toml");
   command->callback([options, &exit_code] {
     if (!options->out.empty() && !ends_with(options->out, ".h5") && !ends_with(options->out, ".csv")) {
       throw BadInput("predict: --out must end in .h5 or .csv, got '" + options->out + "'");
     }
-    const config::SceneTable table = config::load_scene(options->scene_file);
-    const ElementScene scene = make_element_scene(table);
+    const ElementScene scene = load_element_scene(options->scene_file);
+    const ElementParamsFile set = load_params(options->params);
     print_summary(scene, options->scene_file, std::cout);
-    const ElementSeries series = run_element(scene, options->integrator);
+    std::cout << "parameters   " << set.name << '\n';
+    const ElementModel model(element_params(scene, set));
+    const ElementSeries series = run_element(model, scene, options->integrator);
     // The run file: --out FILE.h5, beside --out FILE.csv, or where the scene says.
     std::string run_file = scene.run_file;
     if (ends_with(options->out, ".h5")) run_file = options->out;
     if (ends_with(options->out, ".csv")) run_file = options->out.substr(0, options->out.size() - 4) + ".h5";
     write_element_run(run_file, scene, series,
-                      options->integrator == Integrator::cvode ? "cvode" : "rk4");
+                      options->integrator == Integrator::cvode ? "cvode" : "rk4", set);
     print_prediction(series, std::cout);
     std::cout << "run file     " << run_file << '\n';
     if (ends_with(options->out, ".csv")) {

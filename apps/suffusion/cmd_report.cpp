@@ -14,7 +14,6 @@
 #include "chart.hpp"
 #include "commands.hpp"
 #include "element_run.hpp"
-#include "suffusion/common/config.hpp"
 
 namespace suffusion::cli {
 
@@ -25,6 +24,7 @@ constexpr double report_interval_s = 600.0;
 struct ReportOptions {
   std::string scene_file = "configs/default.toml";
   std::string out_dir = "docs/figures";
+  std::string params;
 };
 
 struct Measurement {
@@ -69,12 +69,13 @@ void add_report(CLI::App& app, int& exit_code) {
       "integrators", "speed against accuracy of the element integrators (CSV + PNG)");
   auto options = std::make_shared<ReportOptions>();
   integrators->add_option("scene", options->scene_file, "element scene (default: configs/default.toml)");
+  integrators->add_option("-p,--params", options->params, "parameter file (default: thesis Table 6.4)");
   integrators->add_option("--out-dir", options->out_dir, "where the CSV and PNG go (default: docs/figures)");
   integrators->footer("Example: suffusion report integrators configs/default.toml --out-dir docs/figures");
   report->footer("Example: suffusion report integrators");
   integrators->callback([options, &exit_code] {
-    const ElementScene scene = make_element_scene(config::load_scene(options->scene_file));
-    const ElementModel model(element_params(scene));
+    const ElementScene scene = load_element_scene(options->scene_file);
+    const ElementModel model(element_params(scene, load_params(options->params)));
     const OutputTimes output{scene.end_time_s, report_interval_s};
     const ElementSeries reference = integrate_cvode(model, scene.gradient, output, 1e-12, 1e-16);
 

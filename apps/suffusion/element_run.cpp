@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "commands.hpp"
+#include "suffusion/common/config.hpp"
 #include "suffusion/predictor/conventions.hpp"
 
 #ifndef SUFFUSION_VERSION
@@ -63,10 +64,32 @@ double peak_permeability(const ElementSeries& s) {
 
 }  // namespace
 
-ElementParams element_params(const ElementScene& scene) {
+namespace {
+config::SceneTable load_kind(const std::string& file, const std::string& kind) {
+  config::SceneTable table = config::load_scene(file);
+  if (table.schema().kind != kind) {
+    throw BadInput(file + " is a '" + table.schema().kind + "' file; a '" + kind + "' file is needed here");
+  }
+  return table;
+}
+}  // namespace
+
+ElementParamsFile load_params(const std::string& file) {
+  if (file.empty()) {
+    return {"hk_cdg_thesis_table6_4 (built in)", "thesis Table 6.4", thesis_table_6_4_laboratory(),
+            thesis_table_6_4_critical_state()};
+  }
+  return make_element_params(load_kind(file, "element_params"));
+}
+
+ElementScene load_element_scene(const std::string& file) {
+  return make_element_scene(load_kind(file, "element"));
+}
+
+ElementParams element_params(const ElementScene& scene, const ElementParamsFile& set) {
   ElementParams p;
-  p.erosion = thesis_table_6_4_laboratory();
-  p.soil = thesis_table_6_4_critical_state();
+  p.erosion = set.erosion;
+  p.soil = set.soil;
   p.permeability = {scene.permeability_law, scene.permeability0_m_s, scene.pore_geometry_index,
                     scene.porosity_exponent, scene.solid_fraction_exponent};
   p.initial_fines_content = scene.fines_content0;
@@ -81,8 +104,7 @@ ElementParams element_params(const ElementScene& scene) {
   return p;
 }
 
-ElementSeries run_element(const ElementScene& scene, Integrator integrator) {
-  const ElementModel model(element_params(scene));
+ElementSeries run_element(const ElementModel& model, const ElementScene& scene, Integrator integrator) {
   const OutputTimes output{scene.end_time_s, scene.output_interval_s};
   if (integrator == Integrator::cvode) {
     return integrate_cvode(model, scene.gradient, output, cvode_relative_tolerance,
@@ -92,14 +114,14 @@ ElementSeries run_element(const ElementScene& scene, Integrator integrator) {
 }
 
 void write_element_run(const std::string& file, const ElementScene& scene, const ElementSeries& series,
-                       const std::string& integrator_name) {
+                       const std::string& integrator_name, const ElementParamsFile& set) {
   std::vector<SeriesSpec> specs{{"hydraulic_gradient", "-", "i, positive along the flow"}};
   for (const Column& c : columns) specs.push_back({c.name, c.units, c.description});
   RunWriterOptions options;
   options.overwrite = true;
   RunWriter writer(file,
                    {"predictor", std::string(SUFFUSION_VERSION) + " element model, " + integrator_name +
-                                     ", parameters: thesis Tables 6.4",
+                                     ", parameters: " + set.name + " (" + set.source + ")",
                     scene.name, scene.scene_toml, scene.seed, 1},
                    specs, options);
   std::vector<double> row(specs.size());

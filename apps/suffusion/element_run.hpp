@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "suffusion/common/element_params_file.hpp"
 #include "suffusion/common/element_scene.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/predictor/element_integrators.hpp"
@@ -13,15 +14,22 @@ namespace suffusion::cli {
 
 enum class Integrator { rk4, cvode };
 
-// The predictor's parameters for `scene`: the thesis Table 6.4 sets (erosion law and
-// critical-state model) with the scene's sample, stresses and permeability.
-ElementParams element_params(const ElementScene& scene);
+// The parameter set of a --params file, or the built-in thesis Table 6.4 set when `file` is
+// empty. Throws BadInput for a file of another kind; ConfigError for an invalid one.
+ElementParamsFile load_params(const std::string& file);
 
-ElementSeries run_element(const ElementScene& scene, Integrator integrator);
+// The predictor's parameters for `scene`: the set's erosion law and critical-state model with
+// the scene's sample, stresses and permeability.
+ElementParams element_params(const ElementScene& scene, const ElementParamsFile& set);
+
+ElementSeries run_element(const ElementModel& model, const ElementScene& scene, Integrator integrator);
 
 // Writes the series and summary to `file` (replacing it).
 void write_element_run(const std::string& file, const ElementScene& scene, const ElementSeries& series,
-                       const std::string& integrator_name);
+                       const std::string& integrator_name, const ElementParamsFile& set);
+
+// The element scene in `file`; BadInput when the file is of another kind.
+ElementScene load_element_scene(const std::string& file);
 
 void print_prediction(const ElementSeries& series, std::ostream& out);
 

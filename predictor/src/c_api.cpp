@@ -109,21 +109,21 @@ bool valid_path(const suffusion_reading* path, size_t n, double after) {
   return true;
 }
 
-// Marches y from t to t_end along `path` in RK4 steps of at most max_step, not crossing
-// path points; calls visit(t_before, y_before, t_after, y_after) after each step and stops
+// Marches y from t to t_end along `path` in RK4 steps of at most max_step (and within the
+// stability limit of the erosion rate), not crossing path points; calls visit(t_before, y_before, t_after, y_after) after each step and stops
 // when it returns false or the sample fails. Returns whether the sample failed.
 template <class Visit>
 bool march(const suffusion_predictor& h, ElementState& y, double& t, double t_end,
            const Path& path, Visit visit) {
+  const auto gradient_at = [&path](double time) { return path.at(time); };
   while (t < t_end) {
     const double segment_end = path.next_break(t, t_end);
-    const auto steps = static_cast<long>(std::ceil((segment_end - t) / h.settings.max_step_s - 1e-9));
-    const double step = (segment_end - t) / static_cast<double>(steps < 1 ? 1 : steps);
-    for (long k = 0; k < (steps < 1 ? 1 : steps); ++k) {
+    while (t < segment_end) {
       const ElementState before = y;
       const double t_before = t;
-      y = rk4_step(h.model, y, t, step, [&path](double time) { return path.at(time); });
-      t = k + 1 == (steps < 1 ? 1 : steps) ? segment_end : t + step;
+      const double step = rk4_step_size(h.model, y, t, segment_end, h.settings.max_step_s, gradient_at);
+      y = rk4_step(h.model, y, t, step, gradient_at);
+      t = t + step >= segment_end ? segment_end : t + step;
       const bool failed = !std::isfinite(y.mass_loss) || !std::isfinite(y.void_ratio) || h.model.failed(y);
       if (failed) {
         y = before;  // the last state before failure

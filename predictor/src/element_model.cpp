@@ -84,6 +84,10 @@ double ElementModel::failure_margin(const ElementState& y) const {
   return std::min(strain_margin, strength_margin);
 }
 
+double ElementModel::erosion_rate_constant(const ElementState& y, double gradient) const {
+  return rate_constant(params_.erosion, conditions(y, gradient));
+}
+
 bool ElementModel::failed(const ElementState& y) const { return !(failure_margin(y) > 0.0); }
 
 ElementState ElementModel::derivative(const ElementState& y, double gradient) const {

@@ -25,12 +25,11 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
   };
   double margin_before = model.failure_margin(y);
   for (double end : segment_ends(schedule, output)) {
-    const auto steps = static_cast<long>(std::ceil((end - t) / max_step_s - 1e-9));
-    const double h = (end - t) / static_cast<double>(std::max(steps, 1L));
-    for (long k = 0; k < std::max(steps, 1L); ++k) {
+    while (t < end) {
+      const double h = rk4_step_size(model, y, t, end, max_step_s, gradient_at);
       y = rk4_step(model, y, t, h, gradient_at);
       const double t_before = t;
-      t = k + 1 == std::max(steps, 1L) ? end : t + h;
+      t = t + h >= end ? end : t + h;
       if (!finite(y) || model.failed(y)) {
         // Failure time: where the failure margin, linear over the step, reaches zero.
         const double after = finite(y) ? model.failure_margin(y) : -1.0;

@@ -6,12 +6,14 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "suffusion/common/config.hpp"
 #include "suffusion/common/config_docs.hpp"
+#include "suffusion/common/element_params_file.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
 
@@ -129,6 +131,43 @@ TEST(Cli, ExportAndInfoOfARunFile) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("  x [m] 3 rows: position"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("  peak = 0.2 m: largest x"), std::string::npos) << r.output;
+}
+
+// The shipped parameter files load to the built-in thesis sets (relative 1e-14).
+TEST(Cli, ParameterFilesMatchTheBuiltInThesisSets) {
+  const ElementParamsFile t64 =
+      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_4.toml"));
+  const ElementParamsFile t63 =
+      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_3.toml"));
+  auto same = [](double a, double b) { return std::fabs(a - b) <= 1e-14 * std::fabs(b); };
+  for (const auto& [file, built_in] : {std::pair{t64.erosion, thesis_table_6_4_laboratory()},
+                                       std::pair{t63.erosion, thesis_table_6_3_cfd_dem()}}) {
+    EXPECT_TRUE(same(file.rate_coefficient, built_in.rate_coefficient));
+    EXPECT_TRUE(same(file.velocity_exponent, built_in.velocity_exponent));
+    EXPECT_TRUE(same(file.stress_exponent, built_in.stress_exponent));
+    EXPECT_TRUE(same(file.reference_stress_Pa, built_in.reference_stress_Pa));
+    EXPECT_TRUE(same(file.max_final_loss, built_in.max_final_loss));
+    EXPECT_TRUE(same(file.stress_coefficient, built_in.stress_coefficient));
+    EXPECT_TRUE(same(file.stress_ratio_coefficient, built_in.stress_ratio_coefficient));
+    EXPECT_TRUE(same(file.stress_ratio_exponent, built_in.stress_ratio_exponent));
+    EXPECT_TRUE(same(file.onset_steepness_s_m, built_in.onset_steepness_s_m));
+    EXPECT_TRUE(same(file.critical_velocity_m_s, built_in.critical_velocity_m_s));
+  }
+  const CriticalStateParams soil = thesis_table_6_4_critical_state();
+  EXPECT_TRUE(same(t64.soil.critical_friction_angle, soil.critical_friction_angle));
+  EXPECT_TRUE(same(t64.soil.shear_modulus_ref_Pa, soil.shear_modulus_ref_Pa));
+  EXPECT_TRUE(same(t64.soil.size_ratio, soil.size_ratio));
+  EXPECT_TRUE(same(t63.soil.bulk_modulus_ref_Pa, soil.bulk_modulus_ref_Pa));  // defaults
+}
+
+TEST(Cli, PredictRefusesFilesOfTheWrongKind) {
+  Result r = run("predict configs/params/hk_cdg_thesis_table6_4.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("is a 'element_params' file; a 'element' file is needed here"),
+            std::string::npos) << r.output;
+  r = run("predict configs/default.toml --params configs/default.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("a 'element_params' file is needed here"), std::string::npos) << r.output;
 }
 
 // configs/README.md carries the generated key tables; scripts/update-config-docs.sh rewrites them.

@@ -127,9 +127,10 @@ TEST(ConfigErrors, MissingRequiredKey) {
 
 TEST(ConfigErrors, MissingOrUnknownKind) {
   EXPECT_EQ(errors_of("name = \"x\"\n"),
-            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\"");
+            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"element_params\"");
   EXPECT_EQ(errors_of("kind = \"dam\"\nname = \"x\"\n"),
-            "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\"");
+            "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\", "
+            "\"element_params\"");
 }
 
 TEST(ConfigErrors, ScheduleTimesMustIncrease) {

@@ -91,6 +91,26 @@ TEST(ElementModel, Rk4AgreesWithCvodeOnGsC5) {
   }
 }
 
+// The CFD-DEM set erodes within seconds: RK4 must cut its steps to the erosion rate (k h <= 2)
+// or it would diverge at 1-min steps; with the cut it stays within 1e-3 of CVODE (about 1 %
+// of the 9 % lost: at k h = 2 the steps are stable, not very accurate).
+TEST(ElementModel, Rk4StaysStableOnStiffErosion) {
+  ElementParams p = laboratory(0.0);
+  p.erosion = thesis_table_6_3_cfd_dem();
+  p.erosion.critical_velocity_m_s = 2e-4;  // lab velocities above v_fc: fast, strong erosion
+  const ElementModel model(p);
+  const GradientSchedule constant = GradientSchedule::constant(5.0);
+  const OutputTimes out{30 * minute, minute};
+  const ElementSeries rk4 = integrate_rk4(model, constant, out, 60.0);
+  const ElementSeries reference = integrate_cvode(model, constant, out, 1e-10, 1e-14);
+  ASSERT_TRUE(rk4.completed) << rk4.stop_reason;
+  ASSERT_EQ(rk4.rows.size(), reference.rows.size());
+  EXPECT_GT(reference.rows.back().mass_loss, 0.05);
+  for (std::size_t r = 0; r < rk4.rows.size(); ++r) {
+    ASSERT_NEAR(rk4.rows[r].mass_loss, reference.rows[r].mass_loss, 1e-3) << r;
+  }
+}
+
 TEST(ElementModel, ChecksRejectAFailedInitialState) {
   ElementParams p = laboratory(400e3);  // eta = 400 / 183.3 = 2.18, above any peak ratio here
   ASSERT_TRUE(check(p).has_value());

@@ -70,6 +70,8 @@ class ElementModel {
   ElementState derivative(const ElementState& state, double gradient) const;  // d/dt [1/s]
   ElementResponse response(const ElementState& state, double gradient) const;
   bool failed(const ElementState& state) const;
+  // k of Eq 6.18 [1/s] at the state: the erosion's decay rate, which bounds stable explicit steps.
+  double erosion_rate_constant(const ElementState& state, double gradient) const;
   // min(failure_shear_strain - eps_d, M_p/eta - 1.001), -1 past M_p: crosses zero at failure.
   double failure_margin(const ElementState& state) const;
   const ElementParams& params() const { return params_; }

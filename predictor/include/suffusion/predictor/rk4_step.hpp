@@ -6,6 +6,21 @@
 
 namespace suffusion {
 
+// RK4 is stable on dm/dt = -k m for k h below about 2.78; we keep k h <= 2.
+inline constexpr double rk4_stable_rate_step = 2.0;
+
+// The step to take from t toward `end`: at most max_step, within the stability limit of the
+// current erosion rate, and landing exactly on `end` when little would be left.
+template <class GradientAt>
+double rk4_step_size(const ElementModel& model, const ElementState& y, double t, double end,
+                     double max_step, const GradientAt& gradient_at) {
+  const double k = model.erosion_rate_constant(y, gradient_at(t));
+  double h = max_step;
+  if (k > 0.0 && rk4_stable_rate_step / k < h) h = rk4_stable_rate_step / k;
+  if (t + 1.01 * h >= end) h = end - t;
+  return h;
+}
+
 template <class GradientAt>
 ElementState rk4_step(const ElementModel& model, const ElementState& y, double t, double h,
                       const GradientAt& gradient_at) {
