@@ -41,8 +41,9 @@ void draw_png(const Chart& chart, const std::string& png_path) {
     if (chart.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
     gp << "plot ";
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
-      gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with linespoints lw 2 title "
-         << quoted(chart.series[k].title);
+      const char* style = chart.series[k].x.size() > 30 ? "lines" : "linespoints";  // dense: no marks
+      gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with " << style
+         << " lw 2 title " << quoted(chart.series[k].title);
     }
     gp << '\n';
   }

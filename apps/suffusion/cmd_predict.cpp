@@ -1,9 +1,11 @@
-// `suffusion predict SCENE [--integrator rk4|cvode] [--out FILE.h5|FILE.csv]`: validates the
+// `suffusion predict SCENE [--params P.toml] [--integrator rk4|cvode] [--out FILE.h5|FILE.csv]
+// [--plot FILE.png]`: validates the
 // scene, runs the element model and writes the run file (and a CSV when asked).
 #include <fstream>
 #include <iostream>
 #include <map>
 
+#include "chart.hpp"
 #include "commands.hpp"
 #include "element_run.hpp"
 #include "scene_summary.hpp"
@@ -16,8 +18,28 @@ struct PredictOptions {
   std::string scene_file;
   std::string out;
   std::string params;
+  std::string plot;
   Integrator integrator = Integrator::rk4;
 };
+
+// Mass loss and axial strain in percent, and the gradient, against time in minutes.
+Chart prediction_chart(const ElementScene& scene, const ElementSeries& series) {
+  Chart chart{scene.name + ": predicted suffusion", "time [min]", "mass loss [%], axial strain [0.1 %], i [-]",
+              false, false, {}};
+  ChartSeries loss{"mass loss ratio [%]", {}, {}}, strain{"axial strain [0.1 %]", {}, {}},
+      gradient{"hydraulic gradient [-]", {}, {}};
+  for (std::size_t k = 0; k < series.rows.size(); ++k) {
+    const double minutes = series.time_s[k] / 60.0;
+    loss.x.push_back(minutes);
+    loss.y.push_back(100.0 * series.rows[k].mass_loss);
+    strain.x.push_back(minutes);
+    strain.y.push_back(1000.0 * series.rows[k].axial_strain);
+    gradient.x.push_back(minutes);
+    gradient.y.push_back(series.gradient[k]);
+  }
+  chart.series = {loss, strain, gradient};
+  return chart;
+}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -35,6 +57,8 @@ void add_predict(CLI::App& app, int& exit_code) {
       ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
   command->add_option("-p,--params", options->params,
                       "parameter file (configs/params/*.toml; default: thesis Table 6.4, built in)");
+  command->add_option("--plot", options->plot,
+                      "PNG chart of mass loss, axial strain and gradient against time (gnuplot)");
   command->add_option("-o,--out", options->out,
                       "run file (.h5; default from the scene), or a CSV of the series (.csv, with "
                       "the run file beside it)");
@@ -44,6 +68,9 @@ void add_predict(CLI::App& app, int& exit_code) {
   command->callback([options, &exit_code] {
     if (!options->out.empty() && !ends_with(options->out, ".h5") && !ends_with(options->out, ".csv")) {
       throw BadInput("predict: --out must end in .h5 or .csv, got '" + options->out + "'");
+    }
+    if (!options->plot.empty() && !ends_with(options->plot, ".png")) {
+      throw BadInput("predict: --plot must end in .png, got '" + options->plot + "'");
     }
     const ElementScene scene = load_element_scene(options->scene_file);
     const ElementParamsFile set = load_params(options->params);
@@ -59,6 +86,10 @@ void add_predict(CLI::App& app, int& exit_code) {
                       options->integrator == Integrator::cvode ? "cvode" : "rk4", set);
     print_prediction(series, std::cout);
     std::cout << "run file     " << run_file << '\n';
+    if (!options->plot.empty()) {
+      draw_png(prediction_chart(scene, series), options->plot);
+      std::cout << "chart        " << options->plot << '\n';
+    }
     if (ends_with(options->out, ".csv")) {
       std::ofstream csv(options->out);
       if (!csv) throw BadInput("predict: cannot write " + options->out);
