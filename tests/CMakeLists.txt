@@ -31,8 +31,11 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
 
-suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp)
-target_link_libraries(c_api_alloc_test PRIVATE suffusion::predictor)
+# Interposing malloc conflicts with the sanitizers' own allocator: not in the asan preset.
+if(NOT SUFFUSION_SANITIZE)
+  suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp)
+  target_link_libraries(c_api_alloc_test PRIVATE suffusion::predictor)
+endif()
 
 add_test(NAME predictor_installed_c_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
