@@ -19,6 +19,7 @@ add_library(suffusion_predictor
   src/gradient_schedule.cpp
   src/parameter_check.cpp
   src/permeability.cpp
+  src/thesis_cases.cpp
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -31,16 +31,19 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
 
-# Interposing malloc conflicts with the sanitizers' own allocator: not in the asan preset.
+# Not in the asan preset: interposing malloc conflicts with the sanitizers' allocator, and the
+# installed library of a sanitizer build needs the sanitizer runtime in its consumer too.
 if(NOT SUFFUSION_SANITIZE)
   suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp)
   target_link_libraries(c_api_alloc_test PRIVATE suffusion::predictor)
+  add_test(NAME predictor_installed_c_consumer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
 endif()
 
-add_test(NAME predictor_installed_c_consumer
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
-                 ${CMAKE_SOURCE_DIR})
-set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
+suffusion_test(thesis_cases_test verification verification/thesis_cases_test.cpp)
+target_link_libraries(thesis_cases_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
