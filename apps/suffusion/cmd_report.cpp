@@ -14,6 +14,7 @@
 #include "chart.hpp"
 #include "commands.hpp"
 #include "element_run.hpp"
+#include "suffusion/predictor/thesis_cases.hpp"
 
 namespace suffusion::cli {
 
@@ -62,8 +63,60 @@ Measurement measure(const std::string& name, double setting, Run run, const Elem
 
 }  // namespace
 
+namespace {
+
+// The eleven CFD-DEM cases of thesis Table 6.2 as element runs: final mass loss per case (CSV,
+// Markdown table on stdout) and m_e(t) of each (PNG).
+void report_thesis_cases(const std::string& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const std::string base = out_dir + "/thesis-table6-2";
+  std::ofstream csv(base + ".csv");
+  if (!csv) throw BadInput("report: cannot write " + base + ".csv");
+  csv << "case,gradient,mean_stress_kPa,stress_ratio,void_ratio,duration_s,final_mass_loss_percent,"
+         "final_permeability_ratio,final_axial_strain_percent\n";
+  std::cout << "| case | i | p' [kPa] | eta | m_e at end [%] | k/k0 at end | eps_a at end [%] |\n"
+            << "|---|---|---|---|---|---|---|\n";
+  Chart chart{"Thesis Table 6.2 cases: element model (Table 6.3 erosion law)", "time [s]",
+              "mass loss ratio [%]", false, false, {}};
+  for (const ThesisCase& c : thesis_table_6_2_cases) {
+    const ElementParams params = thesis_case_params(c);
+    const ElementSeries s = integrate_cvode(ElementModel(params), GradientSchedule::constant(c.gradient),
+                                            {c.duration_s, 0.1}, 1e-8, 1e-12);
+    const ElementResponse& end = s.rows.back();
+    char line[256];
+    std::snprintf(line, sizeof line, "| %d | %g | %g | %g | %.2f | %.3f | %.4f |\n", c.number, c.gradient,
+                  c.mean_stress_Pa / 1e3, c.stress_ratio, 100 * end.mass_loss,
+                  end.permeability_m_s / params.permeability.initial_m_s, 100 * end.axial_strain);
+    std::cout << line;
+    csv << c.number << ',' << c.gradient << ',' << c.mean_stress_Pa / 1e3 << ',' << c.stress_ratio << ','
+        << c.void_ratio << ',' << c.duration_s << ',' << 100 * end.mass_loss << ','
+        << end.permeability_m_s / params.permeability.initial_m_s << ',' << 100 * end.axial_strain << '\n';
+    std::snprintf(line, sizeof line, "%d: i = %g, p' = %g kPa, eta = %g", c.number, c.gradient,
+                  c.mean_stress_Pa / 1e3, c.stress_ratio);
+    ChartSeries curve{line, {}, {}};
+    for (std::size_t k = 0; k < s.rows.size(); ++k) {
+      curve.x.push_back(s.time_s[k]);
+      curve.y.push_back(100 * s.rows[k].mass_loss);
+    }
+    chart.series.push_back(curve);
+  }
+  draw_png(chart, base + ".png");
+  std::cout << "wrote " << base << ".csv and " << base << ".png\n";
+}
+
+}  // namespace
+
 void add_report(CLI::App& app, int& exit_code) {
-  auto* report = app.add_subcommand("report", "reports with charts: integrators");
+  auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis");
+  auto* thesis = report->add_subcommand(
+      "thesis", "the CFD-DEM cases of thesis Table 6.2 as element runs (table, CSV + PNG)");
+  auto thesis_dir = std::make_shared<std::string>("docs/figures");
+  thesis->add_option("--out-dir", *thesis_dir, "where the CSV and PNG go (default: docs/figures)");
+  thesis->footer("Example: suffusion report thesis --out-dir docs/figures");
+  thesis->callback([thesis_dir, &exit_code] {
+    report_thesis_cases(*thesis_dir);
+    exit_code = exit_ok;
+  });
   report->require_subcommand(1);
   auto* integrators = report->add_subcommand(
       "integrators", "speed against accuracy of the element integrators (CSV + PNG)");
