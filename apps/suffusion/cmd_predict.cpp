@@ -84,7 +84,7 @@ void add_predict(CLI::App& app, int& exit_code) {
     if (ends_with(options->out, ".csv")) run_file = options->out.substr(0, options->out.size() - 4) + ".h5";
     write_element_run(run_file, scene, series,
                       options->integrator == Integrator::cvode ? "cvode" : "rk4", set);
-    print_prediction(series, std::cout);
+    print_prediction(scene, series, std::cout);
     std::cout << "run file     " << run_file << '\n';
     if (!options->plot.empty()) {
       draw_png(prediction_chart(scene, series), options->plot);

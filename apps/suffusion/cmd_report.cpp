@@ -129,7 +129,7 @@ void add_report(CLI::App& app, int& exit_code) {
   integrators->callback([options, &exit_code] {
     const ElementScene scene = load_element_scene(options->scene_file);
     const ElementModel model(element_params(scene, load_params(options->params)));
-    const OutputTimes output{scene.end_time_s, report_interval_s};
+    const OutputRequest output{scene.end_time_s, report_interval_s};
     const ElementSeries reference = integrate_cvode(model, scene.gradient, output, 1e-12, 1e-16);
 
     std::vector<Measurement> results;

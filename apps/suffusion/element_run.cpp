@@ -1,5 +1,6 @@
 #include "element_run.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 
@@ -15,7 +16,6 @@ namespace suffusion::cli {
 
 namespace {
 
-constexpr double onset_mass_loss = 0.01;  // erosion "starts" when 1 % of the fines are gone
 constexpr double rk4_max_step_s = 60.0;
 constexpr double cvode_relative_tolerance = 1e-8;
 constexpr double cvode_absolute_tolerance = 1e-12;
@@ -43,17 +43,12 @@ constexpr Column columns[] = {
     {"radial_strain", "-", "eps_r, compression positive", &ElementResponse::radial_strain},
 };
 
-struct Onset {
-  bool reached = false;
-  double time_s = 0.0;
-  double gradient = 0.0;
-};
-
-Onset onset(const ElementSeries& s) {
-  for (std::size_t k = 0; k < s.rows.size(); ++k) {
-    if (s.rows[k].mass_loss >= onset_mass_loss) return {true, s.time_s[k], s.gradient[k]};
+// The time of the named event, NaN if it did not happen.
+double event_time(const ElementSeries& s, const char* name) {
+  for (const ElementEvent& e : s.events) {
+    if (std::string(e.name) == name) return e.time_s;
   }
-  return {};
+  return NAN;
 }
 
 double peak_permeability(const ElementSeries& s) {
@@ -105,7 +100,8 @@ ElementParams element_params(const ElementScene& scene, const ElementParamsFile&
 }
 
 ElementSeries run_element(const ElementModel& model, const ElementScene& scene, Integrator integrator) {
-  const OutputTimes output{scene.end_time_s, scene.output_interval_s};
+  const OutputRequest output{scene.end_time_s, scene.output_interval_s, scene.onset_mass_loss,
+                             scene.alarm_mass_loss, scene.alarm_axial_strain};
   if (integrator == Integrator::cvode) {
     return integrate_cvode(model, scene.gradient, output, cvode_relative_tolerance,
                            cvode_absolute_tolerance);
@@ -131,12 +127,15 @@ void write_element_run(const std::string& file, const ElementScene& scene, const
     writer.append(series.time_s[k], row);
   }
   const ElementResponse& last = series.rows.back();
-  const Onset start = onset(series);
+  const double onset = event_time(series, "onset");
   writer.write_summary("final_mass_loss_ratio", last.mass_loss, "-", "mass loss ratio at the last row");
-  writer.write_summary("onset_time", start.reached ? start.time_s : NAN, "s",
-                       "first time 1 % of the fines are eroded (NaN: never)");
-  writer.write_summary("onset_gradient", start.reached ? start.gradient : NAN, "-",
+  writer.write_summary("onset_time", onset, "s", "when the onset fraction of the fines is eroded (NaN: never)");
+  writer.write_summary("onset_gradient", std::isnan(onset) ? NAN : scene.gradient.at(onset), "-",
                        "hydraulic gradient at the onset time");
+  writer.write_summary("mass_loss_threshold_time", event_time(series, "mass_loss_threshold"), "s",
+                       "when the mass loss reaches events.mass_loss (NaN: never or not asked)");
+  writer.write_summary("axial_strain_threshold_time", event_time(series, "axial_strain_threshold"), "s",
+                       "when the axial strain reaches events.axial_strain (NaN: never or not asked)");
   writer.write_summary("peak_permeability", peak_permeability(series), "m/s", "largest k");
   writer.write_summary("final_axial_strain", last.axial_strain, "-", "eps_a at the last row");
   writer.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the last row");
@@ -146,21 +145,27 @@ void write_element_run(const std::string& file, const ElementScene& scene, const
   writer.close();
 }
 
-void print_prediction(const ElementSeries& series, std::ostream& out) {
+void print_prediction(const ElementScene& scene, const ElementSeries& series, std::ostream& out) {
   using units::minute;
   const ElementResponse& last = series.rows.back();
-  const Onset start = onset(series);
+  const double onset = event_time(series, "onset");
   char line[256];
   std::snprintf(line, sizeof line, "prediction   final mass loss %.1f %% of the fines at %.0f min\n",
                 100.0 * last.mass_loss, series.time_s.back() / minute);
   out << line;
-  if (start.reached) {
-    std::snprintf(line, sizeof line, "             onset (1 %% eroded) at %.0f min, i = %.2f\n",
-                  start.time_s / minute, start.gradient);
+  if (!std::isnan(onset)) {
+    std::snprintf(line, sizeof line, "             onset (%g %% eroded) at %.1f min, i = %.2f\n",
+                  100 * scene.onset_mass_loss, onset / minute, scene.gradient.at(onset));
   } else {
-    std::snprintf(line, sizeof line, "             no onset: less than 1 %% of the fines eroded\n");
+    std::snprintf(line, sizeof line, "             no onset: less than %g %% of the fines eroded\n",
+                  100 * scene.onset_mass_loss);
   }
   out << line;
+  for (const ElementEvent& e : series.events) {
+    if (std::string(e.name) == "onset") continue;
+    std::snprintf(line, sizeof line, "             %s reached at %.1f min\n", e.name, e.time_s / minute);
+    out << line;
+  }
   std::snprintf(line, sizeof line,
                 "             peak permeability %.3g m/s; final strains eps_a = %.3g %%, eps_v = %.3g %%\n",
                 peak_permeability(series), 100.0 * last.axial_strain, 100.0 * last.volumetric_strain);

@@ -31,6 +31,6 @@ void write_element_run(const std::string& file, const ElementScene& scene, const
 // The element scene in `file`; BadInput when the file is of another kind.
 ElementScene load_element_scene(const std::string& file);
 
-void print_prediction(const ElementSeries& series, std::ostream& out);
+void print_prediction(const ElementScene& scene, const ElementSeries& series, std::ostream& out);
 
 }  // namespace suffusion::cli

@@ -1,6 +1,7 @@
 #include "suffusion/common/element_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <limits>
 
@@ -68,6 +69,13 @@ std::vector<KeySpec> element_keys() {
        "length of each stage (schedule = chang-zhang only)"},
       {"loading.ramp_duration", K::real, "min", minute, 2.0, false, closed(0.0, 1.0e4), {},
        "each stage rises linearly to its level over this time (chang-zhang and steps)"},
+
+      {"events.onset_mass_loss", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
+       "erosion onset: this fraction of the fines eroded"},
+      {"events.mass_loss", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
+       "alarm when the mass loss ratio reaches this fraction"},
+      {"events.axial_strain", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
+       "alarm when the axial strain reaches this value (compression positive)"},
 
       {"output.end_time", K::real, "min", minute, 300.0, false, left_open(0.0, 1.0e6), {},
        "duration of the test"},
@@ -213,6 +221,9 @@ ElementScene make_element_scene(const config::SceneTable& table) {
   scene.pore_geometry_index = table.real("permeability.m_k");
   scene.porosity_exponent = table.real("permeability.k1");
   scene.solid_fraction_exponent = table.real("permeability.k2");
+  scene.onset_mass_loss = table.real("events.onset_mass_loss");
+  scene.alarm_mass_loss = table.given("events.mass_loss") ? table.real("events.mass_loss") : NAN;
+  scene.alarm_axial_strain = table.given("events.axial_strain") ? table.real("events.axial_strain") : NAN;
   scene.end_time_s = table.real("output.end_time");
   scene.output_interval_s = table.real("output.interval");
 

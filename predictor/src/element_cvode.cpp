@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "element_segments.hpp"
 #include "suffusion/predictor/element_integrators.hpp"
@@ -23,6 +24,7 @@ struct CvodeData {
   const ElementModel* model;
   const GradientSchedule* schedule;
   long* evaluations;
+  const std::vector<detail::EventProbe>* probes;
 };
 
 int element_rhs(sunrealtype t, N_Vector y, N_Vector dydt, void* user) {
@@ -37,10 +39,16 @@ int element_rhs(sunrealtype t, N_Vector y, N_Vector dydt, void* user) {
   return std::isfinite(d.mass_loss) && std::isfinite(d.void_ratio) ? 0 : 1;
 }
 
-// g(t, y) = failure margin: CVODE stops where it crosses zero.
-int failure_root(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
+// g[0] = failure margin (falls through zero at failure); g[1...] = the events' values (rise
+// through zero when they happen).
+int event_roots(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
+  const auto* data = static_cast<CvodeData*>(user);
   const sunrealtype* v = N_VGetArrayPointer(y);
-  g[0] = static_cast<CvodeData*>(user)->model->failure_margin(ElementState{v[0], v[1]});
+  const ElementState state{v[0], v[1]};
+  g[0] = data->model->failure_margin(state);
+  for (std::size_t e = 0; e < data->probes->size(); ++e) {
+    g[e + 1] = detail::event_value((*data->probes)[e], *data->model, state);
+  }
   return 0;
 }
 
@@ -66,12 +74,17 @@ struct Sundials {
 }  // namespace
 
 ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule& schedule,
-                              const OutputTimes& output, double relative_tolerance,
+                              const OutputRequest& output, double relative_tolerance,
                               double absolute_tolerance) {
   ElementSeries series;
   ElementState y0 = model.initial_state();
   record(series, model, schedule, 0.0, y0);
-  CvodeData data{&model, &schedule, &series.evaluations};
+  const std::vector<detail::EventProbe> probes = detail::event_probes(output);
+  CvodeData data{&model, &schedule, &series.evaluations, &probes};
+  const int roots = static_cast<int>(probes.size()) + 1;
+  std::vector<int> directions(static_cast<std::size_t>(roots), 1);
+  directions[0] = -1;
+  std::vector<int> found(static_cast<std::size_t>(roots), 0);
 
   Sundials s;
   SUNContext_Create(nullptr, &s.context);
@@ -86,7 +99,8 @@ ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule&
   if (status == CV_SUCCESS) status = CVodeSetUserData(s.cvode, &data);
   if (status == CV_SUCCESS) status = CVodeSetLinearSolver(s.cvode, s.solver, s.jacobian);
   if (status == CV_SUCCESS) status = CVodeSetMaxNumSteps(s.cvode, 100000);
-  if (status == CV_SUCCESS) status = CVodeRootInit(s.cvode, 1, failure_root);
+  if (status == CV_SUCCESS) status = CVodeRootInit(s.cvode, roots, event_roots);
+  if (status == CV_SUCCESS) status = CVodeSetRootDirection(s.cvode, directions.data());
   if (status == CV_SUCCESS) status = CVodeSetErrHandlerFn(s.cvode, silent, nullptr);
 
   double t = 0.0;
@@ -94,9 +108,16 @@ ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule&
     if (status != CV_SUCCESS) break;
     status = CVodeSetStopTime(s.cvode, end);
     if (status == CV_SUCCESS) status = CVode(s.cvode, end, s.y, &t, CV_NORMAL);
-    if (status == CV_ROOT_RETURN) {
-      stop_failed(series, t);
-      return series;
+    while (status == CV_ROOT_RETURN) {
+      CVodeGetRootInfo(s.cvode, found.data());
+      if (found[0] != 0) {
+        stop_failed(series, t);
+        return series;
+      }
+      for (std::size_t e = 0; e < probes.size(); ++e) {
+        if (found[e + 1] != 0) series.events.push_back({probes[e].name, t});
+      }
+      status = CVode(s.cvode, end, s.y, &t, CV_NORMAL);
     }
     if (status == CV_TSTOP_RETURN) status = CV_SUCCESS;
     if (status != CV_SUCCESS) break;

@@ -14,7 +14,7 @@ using detail::stop_failed;
 using detail::is_output_time;
 
 ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
-                            const OutputTimes& output, double max_step_s) {
+                            const OutputRequest& output, double max_step_s) {
   ElementSeries series;
   ElementState y = model.initial_state();
   record(series, model, schedule, 0.0, y);
@@ -24,6 +24,10 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
     return schedule.at(time);
   };
   double margin_before = model.failure_margin(y);
+  const std::vector<detail::EventProbe> probes = detail::event_probes(output);
+  std::vector<double> before(probes.size());
+  std::vector<bool> found(probes.size(), false);
+  for (std::size_t e = 0; e < probes.size(); ++e) before[e] = detail::event_value(probes[e], model, y);
   for (double end : segment_ends(schedule, output)) {
     while (t < end) {
       const double h = rk4_step_size(model, y, t, end, max_step_s, gradient_at);
@@ -37,6 +41,14 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
         return series;
       }
       margin_before = model.failure_margin(y);
+      for (std::size_t e = 0; e < probes.size(); ++e) {
+        const double after = detail::event_value(probes[e], model, y);
+        if (!found[e] && before[e] < 0.0 && after >= 0.0) {
+          found[e] = true;
+          series.events.push_back({probes[e].name, t_before + h * before[e] / (before[e] - after)});
+        }
+        before[e] = after;
+      }
     }
     if (is_output_time(end, output)) record(series, model, schedule, end, y);
   }

@@ -11,7 +11,7 @@
 namespace suffusion::detail {
 
 // Segment ends: every output time and every breakpoint inside (0, end], sorted, unique.
-inline std::vector<double> segment_ends(const GradientSchedule& schedule, const OutputTimes& out) {
+inline std::vector<double> segment_ends(const GradientSchedule& schedule, const OutputRequest& out) {
   std::vector<double> ends;
   const auto rows = static_cast<long>(std::floor(out.end_s / out.interval_s + 1e-9));
   for (long k = 1; k <= rows; ++k) ends.push_back(static_cast<double>(k) * out.interval_s);
@@ -24,7 +24,7 @@ inline std::vector<double> segment_ends(const GradientSchedule& schedule, const 
   return ends;
 }
 
-inline bool is_output_time(double t, const OutputTimes& out) {
+inline bool is_output_time(double t, const OutputRequest& out) {
   const double k = std::round(t / out.interval_s);
   return std::fabs(t - k * out.interval_s) <= 1e-9 * out.interval_s || t == out.end_s;
 }
@@ -46,5 +46,27 @@ inline void stop_failed(ElementSeries& series, double t) {
                        "strain reached the failure strain";
 }
 
+
+// The events a request asks for: name, and how far the state is past its threshold (crosses
+// zero upward when the event happens).
+struct EventProbe {
+  const char* name;
+  double threshold;
+  bool axial;  // axial strain; else mass loss
+};
+
+inline std::vector<EventProbe> event_probes(const OutputRequest& out) {
+  std::vector<EventProbe> probes{{"onset", out.onset_mass_loss, false}};
+  if (std::isfinite(out.alarm_mass_loss)) probes.push_back({"mass_loss_threshold", out.alarm_mass_loss, false});
+  if (std::isfinite(out.alarm_axial_strain)) {
+    probes.push_back({"axial_strain_threshold", out.alarm_axial_strain, true});
+  }
+  return probes;
+}
+
+inline double event_value(const EventProbe& probe, const ElementModel& model, const ElementState& y) {
+  const double value = probe.axial ? model.response(y, 0.0).axial_strain : y.mass_loss;
+  return value - probe.threshold;
+}
 
 }  // namespace suffusion::detail

@@ -90,7 +90,7 @@ TEST(Cli, UsageErrorsAreExitCodeTwo) {
 }
 
 TEST(Cli, HelpOnEverySubcommandHasAnExample) {
-  for (const char* command : {"predict", "check", "keys", "info", "export"}) {
+  for (const char* command : {"predict", "check", "keys", "info", "export", "report"}) {
     const Result r = run(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.output.find("Example: suffusion " + std::string(command)), std::string::npos)

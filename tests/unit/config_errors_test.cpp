@@ -60,7 +60,7 @@ TEST(ConfigErrors, UnknownKeySuggestsTheClosestAndListsAccepted) {
 TEST(ConfigErrors, UnknownTable) {
   const std::string e = errors_of(std::string(base) + "[stres]\nconfining = 50\n");
   EXPECT_EQ(e, "scene.toml:3:2: unknown table [stres]; did you mean [stress]? accepted tables: "
-               "[loading] [output] [permeability] [sample] [stress]");
+               "[events] [loading] [output] [permeability] [sample] [stress]");
 }
 
 TEST(ConfigErrors, WrongTypeNamesExpectedAndGiven) {

@@ -39,12 +39,27 @@ TEST(ElementModel, UncoupledCaseFollowsEq61) {
   const ElementModel model(p);
   const double gradient = 5.0;
   const GradientSchedule constant = GradientSchedule::constant(gradient);
-  const OutputTimes out{300 * minute, 10 * minute};
+  const OutputRequest out{300 * minute, 10 * minute};
   const ErosionConditions c{7.5e-5 * gradient, 50e3, 0.0, 1.6};
   const double m_inf = final_mass_loss(p.erosion, c);
   const double k = rate_constant(p.erosion, c);
-  for (const ElementSeries& s : {integrate_rk4(model, constant, out, 60.0),
-                                 integrate_cvode(model, constant, out, 1e-10, 1e-14)}) {
+  OutputRequest with_alarm = out;
+  with_alarm.alarm_mass_loss = 0.5 * m_inf;
+  // Eq 6.1 inverted: m_e reaches m at t = -ln(1 - m/m_inf) / k.
+  const double onset_s = -std::log(1.0 - 0.01 / m_inf) / k;
+  const double alarm_s = std::log(2.0) / k;
+  // Event times: CVODE's root finding to 1e-3 s; RK4 interpolates linearly within its 60-s
+  // step, to 1 % of the step.
+  const ElementSeries rk4 = integrate_rk4(model, constant, with_alarm, 60.0);
+  const ElementSeries cvode = integrate_cvode(model, constant, with_alarm, 1e-10, 1e-14);
+  for (const auto& [s, tolerance_s] : {std::pair{&rk4, 0.6}, std::pair{&cvode, 1e-3}}) {
+    ASSERT_EQ(s->events.size(), 2u);
+    EXPECT_STREQ(s->events[0].name, "onset");
+    EXPECT_NEAR(s->events[0].time_s, onset_s, tolerance_s);
+    EXPECT_STREQ(s->events[1].name, "mass_loss_threshold");
+    EXPECT_NEAR(s->events[1].time_s, alarm_s, tolerance_s);
+  }
+  for (const ElementSeries& s : {rk4, cvode}) {
     ASSERT_TRUE(s.completed) << s.stop_reason;
     ASSERT_EQ(s.rows.size(), 31u);
     for (std::size_t r = 0; r < s.rows.size(); ++r) {
@@ -77,7 +92,7 @@ TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
 // within 1e-4, up to the failure, which both place within a minute.
 TEST(ElementModel, Rk4AgreesWithCvodeOnGsC5) {
   const ElementModel model(laboratory(100e3));
-  const OutputTimes out{300 * minute, minute};
+  const OutputRequest out{300 * minute, minute};
   const ElementSeries reference = integrate_cvode(model, chang_zhang, out, 1e-10, 1e-14);
   const ElementSeries rk4 = integrate_rk4(model, chang_zhang, out, 60.0);
   ASSERT_FALSE(reference.completed);  // GS-C-5 fails with these parameters
@@ -100,7 +115,7 @@ TEST(ElementModel, Rk4StaysStableOnStiffErosion) {
   p.erosion.critical_velocity_m_s = 2e-4;  // lab velocities above v_fc: fast, strong erosion
   const ElementModel model(p);
   const GradientSchedule constant = GradientSchedule::constant(5.0);
-  const OutputTimes out{30 * minute, minute};
+  const OutputRequest out{30 * minute, minute};
   const ElementSeries rk4 = integrate_rk4(model, constant, out, 60.0);
   const ElementSeries reference = integrate_cvode(model, constant, out, 1e-10, 1e-14);
   ASSERT_TRUE(rk4.completed) << rk4.stop_reason;

@@ -35,6 +35,10 @@ struct ElementScene {
 
   GradientSchedule gradient;            // i(t) [-], t in s
 
+  double onset_mass_loss = 0.01;        // events reported by the prediction
+  double alarm_mass_loss = 0.0;         // NaN: none
+  double alarm_axial_strain = 0.0;      // NaN: none
+
   double end_time_s = 0.0;
   double output_interval_s = 0.0;
   std::string run_file;                 // where the run file goes

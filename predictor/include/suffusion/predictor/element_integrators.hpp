@@ -4,10 +4,12 @@
 //     schedule breakpoint (the schedule is smooth in between);
 //   - SUNDIALS CVODE (BDF, Newton with a dense linear solver), restarted at every breakpoint,
 //     as the accuracy reference.
-// Both stop at the first failure of the sample (eta reaches M_p) or solver error and say so.
+// Both stop at the first failure of the sample (eta reaches M_p) or solver error and say so,
+// and report the events of the request (onset, thresholds of mass loss and axial strain).
 // These drivers allocate their result; the embedded stepping path is the C ABI.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,15 @@
 
 namespace suffusion {
 
+// An event: a quantity reached its threshold, located within a step (CVODE's root finding;
+// linear interpolation over an RK4 step).
+struct ElementEvent {
+  const char* name;  // "onset", "mass_loss_threshold", "axial_strain_threshold"
+  double time_s;
+};
+
 struct ElementSeries {
+  std::vector<ElementEvent> events;  // in time order, each at most once
   std::vector<double> time_s;
   std::vector<double> gradient;
   std::vector<ElementResponse> rows;
@@ -26,16 +36,19 @@ struct ElementSeries {
   long evaluations = 0;        // right-hand-side evaluations
 };
 
-struct OutputTimes {
+struct OutputRequest {
   double end_s = 0.0;
   double interval_s = 0.0;
+  double onset_mass_loss = 0.01;  // "onset": this fraction of the fines eroded
+  double alarm_mass_loss = std::numeric_limits<double>::quiet_NaN();     // NaN: no such event
+  double alarm_axial_strain = std::numeric_limits<double>::quiet_NaN();  // NaN: no such event
 };
 
 ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
-                            const OutputTimes& output, double max_step_s);
+                            const OutputRequest& output, double max_step_s);
 
 ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule& schedule,
-                              const OutputTimes& output, double relative_tolerance,
+                              const OutputRequest& output, double relative_tolerance,
                               double absolute_tolerance);
 
 }  // namespace suffusion
