@@ -207,21 +207,31 @@ suffusion_status suffusion_step(suffusion_predictor* h, const suffusion_reading*
                                 suffusion_output* output) {
   using namespace suffusion;
   if (h == nullptr || reading == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
-  if (!std::isfinite(reading->time_s) || !std::isfinite(reading->hydraulic_gradient) ||
-      reading->hydraulic_gradient < 0.0) {
+  const suffusion_reading target = *reading;
+  if (!std::isfinite(target.time_s) || !std::isfinite(target.hydraulic_gradient) ||
+      target.hydraulic_gradient < 0.0) {
     return SUFFUSION_ERROR_INVALID_READING;
   }
-  if (!(reading->time_s > h->time_s)) return SUFFUSION_ERROR_TIME_NOT_INCREASING;
+  if (!(target.time_s > h->time_s)) return SUFFUSION_ERROR_TIME_NOT_INCREASING;
   if (!h->failed) {
-    const Path path{h->time_s, h->gradient, reading, 1};
+    const Path path{h->time_s, h->gradient, &target, 1};
     double t = h->time_s;
     h->failed = march(*h, h->state, t, reading->time_s, path,
                       [](double, const ElementState&, double, const ElementState&) { return true; });
   }
-  h->time_s = reading->time_s;
-  h->gradient = reading->hydraulic_gradient;
+  h->time_s = target.time_s;
+  h->gradient = target.hydraulic_gradient;
   *output = output_of(*h, h->state, h->time_s, h->gradient, h->failed);
   return SUFFUSION_OK;
+}
+
+suffusion_status suffusion_step_flux(suffusion_predictor* h, double time_s, double flux_m_s,
+                                     suffusion_output* output) {
+  if (h == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  if (!std::isfinite(flux_m_s) || flux_m_s < 0.0) return SUFFUSION_ERROR_INVALID_READING;
+  const double permeability = h->model.response(h->state, 0.0).permeability_m_s;
+  const suffusion_reading reading{time_s, flux_m_s / permeability};
+  return suffusion_step(h, &reading, output);
 }
 
 suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusion_reading* path,

@@ -90,6 +90,8 @@ TEST(CApi, BadReadingsAndNullArguments) {
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
   r = {60.0, 0.5};
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
+  EXPECT_EQ(suffusion_step_flux(h.p, 90.0, NAN, &out), SUFFUSION_ERROR_INVALID_READING);
+  EXPECT_EQ(suffusion_step_flux(h.p, 90.0, -1e-5, &out), SUFFUSION_ERROR_INVALID_READING);
   r = {120.0, 20.0};  // above the calibrated range: a flag, not an error
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
   EXPECT_TRUE(out.flags & SUFFUSION_FLAG_OUTSIDE_CALIBRATION);
@@ -161,6 +163,21 @@ TEST(CApi, ForecastLeavesTheStateAndAgreesWithStepping) {
   EXPECT_NEAR(threshold_time, 2400.0, 1.0);  // within a second of the row that reaches it
   ASSERT_EQ(suffusion_time_to_threshold(forecaster.p, path, 2, 3600.0, 0.99, &threshold_time), SUFFUSION_OK);
   EXPECT_TRUE(std::isinf(threshold_time));
+}
+
+// A measured flux q stands for the gradient q / k: the same step as with that gradient.
+TEST(CApi, FluxReadingsUseDarcysLaw) {
+  Handle by_flux, by_gradient;
+  suffusion_output a, b;
+  const suffusion_reading first{60.0, 0.5};
+  ASSERT_EQ(suffusion_step(by_flux.p, &first, &a), SUFFUSION_OK);
+  ASSERT_EQ(suffusion_step(by_gradient.p, &first, &b), SUFFUSION_OK);
+  const double gradient = 0.8;
+  const suffusion_reading direct{120.0, gradient};
+  ASSERT_EQ(suffusion_step_flux(by_flux.p, 120.0, gradient * a.permeability_m_s, &a), SUFFUSION_OK);
+  ASSERT_EQ(suffusion_step(by_gradient.p, &direct, &b), SUFFUSION_OK);
+  EXPECT_NEAR(a.hydraulic_gradient, gradient, 1e-15);
+  EXPECT_EQ(a.mass_loss_ratio, b.mass_loss_ratio);
 }
 
 std::vector<suffusion_output> run_handle() {

@@ -37,7 +37,7 @@ extern "C" {
   X(SUFFUSION_OK, 0, "ok")                                                                     \
   X(SUFFUSION_ERROR_NULL_ARGUMENT, 1, "a required pointer argument is NULL")                  \
   X(SUFFUSION_ERROR_INVALID_PARAMETER, 2, "a parameter is outside its accepted range")        \
-  X(SUFFUSION_ERROR_INVALID_READING, 3, "a reading is not finite, or its gradient is negative") \
+  X(SUFFUSION_ERROR_INVALID_READING, 3, "a reading is not finite, or is negative")           \
   X(SUFFUSION_ERROR_TIME_NOT_INCREASING, 4, "a time is not later than the one before it")     \
   X(SUFFUSION_ERROR_BUFFER_TOO_SMALL, 5, "the output buffer cannot hold the forecast")        \
   X(SUFFUSION_ERROR_INVALID_PATH, 6, "an input path is empty, not finite, or goes back in time") \
@@ -143,6 +143,11 @@ SUFFUSION_API void suffusion_destroy(suffusion_predictor* predictor);
 SUFFUSION_API suffusion_status suffusion_step(suffusion_predictor* predictor,
                                               const suffusion_reading* reading,
                                               suffusion_output* output);
+
+/* The same for a flowmeter instead of piezometers: the measured Darcy flux q >= 0 [m/s] stands
+ * for the gradient i = q / k, with k the permeability of the current state. */
+SUFFUSION_API suffusion_status suffusion_step_flux(suffusion_predictor* predictor, double time_s,
+                                                   double flux_m_s, suffusion_output* output);
 
 /* From the current state, without changing it: outputs every output_interval_s up to
  * horizon_s later (the first is the current state), under the input path `path` of
