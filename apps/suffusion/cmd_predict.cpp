@@ -50,10 +50,11 @@ void add_predict(CLI::App& app, int& exit_code) {
   auto* command = app.add_subcommand("predict", "predict the erosion and strains of a scene");
   auto options = std::make_shared<PredictOptions>();
   command->add_option("scene", options->scene_file, "scene file (TOML)")->required();
-  const std::map<std::string, Integrator> integrators{{"rk4", Integrator::rk4},
-                                                      {"cvode", Integrator::cvode}};
+  const std::map<std::string, Integrator> integrators{
+      {"rk4", Integrator::rk4}, {"exponential", Integrator::exponential}, {"cvode", Integrator::cvode}};
   command->add_option("--integrator", options->integrator,
-                      "rk4 (fixed 1-min steps, default) or cvode (BDF, rtol 1e-8)")
+                      "rk4 (1-min steps, default), exponential (1-min steps, exact erosion update) "
+                      "or cvode (BDF, rtol 1e-8)")
       ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
   command->add_option("-p,--params", options->params,
                       "parameter file (configs/params/*.toml; default: thesis Table 6.4, built in)");
@@ -83,7 +84,7 @@ void add_predict(CLI::App& app, int& exit_code) {
     if (ends_with(options->out, ".h5")) run_file = options->out;
     if (ends_with(options->out, ".csv")) run_file = options->out.substr(0, options->out.size() - 4) + ".h5";
     write_element_run(run_file, scene, series,
-                      options->integrator == Integrator::cvode ? "cvode" : "rk4", set);
+                      integrator_name(options->integrator), set);
     print_prediction(scene, series, std::cout);
     std::cout << "run file     " << run_file << '\n';
     if (!options->plot.empty()) {

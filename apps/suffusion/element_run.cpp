@@ -16,7 +16,7 @@ namespace suffusion::cli {
 
 namespace {
 
-constexpr double rk4_max_step_s = 60.0;
+constexpr double fixed_max_step_s = 60.0;  // RK4 and exponential midpoint
 constexpr double cvode_relative_tolerance = 1e-8;
 constexpr double cvode_absolute_tolerance = 1e-12;
 
@@ -99,6 +99,15 @@ ElementParams element_params(const ElementScene& scene, const ElementParamsFile&
   return p;
 }
 
+const char* integrator_name(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::rk4: return "rk4";
+    case Integrator::exponential: return "exponential";
+    case Integrator::cvode: return "cvode";
+  }
+  return "?";
+}
+
 ElementSeries run_element(const ElementModel& model, const ElementScene& scene, Integrator integrator) {
   const OutputRequest output{scene.end_time_s, scene.output_interval_s, scene.onset_mass_loss,
                              scene.alarm_mass_loss, scene.alarm_axial_strain};
@@ -106,7 +115,9 @@ ElementSeries run_element(const ElementModel& model, const ElementScene& scene, 
     return integrate_cvode(model, scene.gradient, output, cvode_relative_tolerance,
                            cvode_absolute_tolerance);
   }
-  return integrate_rk4(model, scene.gradient, output, std::min(rk4_max_step_s, scene.output_interval_s));
+  const double step = std::min(fixed_max_step_s, scene.output_interval_s);
+  if (integrator == Integrator::exponential) return integrate_exponential(model, scene.gradient, output, step);
+  return integrate_rk4(model, scene.gradient, output, step);
 }
 
 void write_element_run(const std::string& file, const ElementScene& scene, const ElementSeries& series,

@@ -12,7 +12,9 @@
 
 namespace suffusion::cli {
 
-enum class Integrator { rk4, cvode };
+enum class Integrator { rk4, exponential, cvode };
+
+const char* integrator_name(Integrator integrator);
 
 // The parameter set of a --params file, or the built-in thesis Table 6.4 set when `file` is
 // empty. Throws BadInput for a file of another kind; ConfigError for an invalid one.

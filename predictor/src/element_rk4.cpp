@@ -3,6 +3,7 @@
 
 #include "element_segments.hpp"
 #include "suffusion/predictor/element_integrators.hpp"
+#include "suffusion/predictor/exponential_step.hpp"
 #include "suffusion/predictor/rk4_step.hpp"
 
 namespace suffusion {
@@ -13,8 +14,15 @@ using detail::segment_ends;
 using detail::stop_failed;
 using detail::is_output_time;
 
-ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
-                            const OutputRequest& output, double max_step_s) {
+namespace {
+
+// The fixed-step loop shared by RK4 and the exponential midpoint method: steps of at most
+// max_step (and of what step_size allows), aligned with outputs and breakpoints; failure and
+// events located by linear interpolation within a step.
+template <class Step, class StepSize>
+ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule& schedule,
+                              const OutputRequest& output, double max_step_s, Step step,
+                              StepSize step_size) {
   ElementSeries series;
   ElementState y = model.initial_state();
   record(series, model, schedule, 0.0, y);
@@ -30,8 +38,8 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
   for (std::size_t e = 0; e < probes.size(); ++e) before[e] = detail::event_value(probes[e], model, y);
   for (double end : segment_ends(schedule, output)) {
     while (t < end) {
-      const double h = rk4_step_size(model, y, t, end, max_step_s, gradient_at);
-      y = rk4_step(model, y, t, h, gradient_at);
+      const double h = step_size(y, t, end, max_step_s, gradient_at);
+      y = step(model, y, t, h, gradient_at);
       const double t_before = t;
       t = t + h >= end ? end : t + h;
       if (!finite(y) || model.failed(y)) {
@@ -53,6 +61,32 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
     if (is_output_time(end, output)) record(series, model, schedule, end, y);
   }
   return series;
+}
+
+}  // namespace
+
+ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
+                            const OutputRequest& output, double max_step_s) {
+  return integrate_fixed(
+      model, schedule, output, max_step_s,
+      [](const ElementModel& m, const ElementState& y, double t, double h, const auto& g) {
+        return rk4_step(m, y, t, h, g);
+      },
+      [&model](const ElementState& y, double t, double end, double max_step, const auto& g) {
+        return rk4_step_size(model, y, t, end, max_step, g);
+      });
+}
+
+ElementSeries integrate_exponential(const ElementModel& model, const GradientSchedule& schedule,
+                                    const OutputRequest& output, double max_step_s) {
+  return integrate_fixed(
+      model, schedule, output, max_step_s,
+      [](const ElementModel& m, const ElementState& y, double t, double h, const auto& g) {
+        return exponential_step(m, y, t, h, g);
+      },
+      [](const ElementState&, double t, double end, double max_step, const auto&) {
+        return t + 1.01 * max_step >= end ? end - t : max_step;
+      });
 }
 
 }  // namespace suffusion

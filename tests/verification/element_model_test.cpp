@@ -71,6 +71,62 @@ TEST(ElementModel, UncoupledCaseFollowsEq61) {
   }
 }
 
+// The exponential midpoint method is exact for the uncoupled erosion at any step: 10-min steps
+// reproduce Eq 6.1 to rounding (1e-12).
+TEST(ElementModel, ExponentialStepIsExactForUncoupledErosion) {
+  ElementParams p = laboratory(0.0);
+  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
+  p.soil.dilatancy_magnitude = 0.0;
+  p.permeability.pore_geometry_index = 0.0;
+  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementModel model(p);
+  const ErosionConditions c{7.5e-5 * 5.0, 50e3, 0.0, 1.6};
+  const double m_inf = final_mass_loss(p.erosion, c);
+  const double k = rate_constant(p.erosion, c);
+  const ElementSeries s =
+      integrate_exponential(model, GradientSchedule::constant(5.0), {300 * minute, 10 * minute}, 600.0);
+  ASSERT_TRUE(s.completed);
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    EXPECT_NEAR(s.rows[r].mass_loss, m_inf * (1.0 - std::exp(-k * s.time_s[r])), 1e-12) << r;
+  }
+}
+
+// Second order: on GS-C-5 the largest error in m_e against CVODE is below 1 % of the fines
+// at 1-min steps and falls by more than 4 when the step shrinks 3-fold (9 for exact second
+// order; the error peaks just before failure). Stable on the stiff CFD-DEM set at 1-min steps
+// without any step cut.
+TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
+  const ElementModel gs_c_5(laboratory(100e3));
+  const OutputRequest out{300 * minute, minute};
+  const ElementSeries reference = integrate_cvode(gs_c_5, chang_zhang, out, 1e-10, 1e-14);
+  auto max_error = [&](double step) {
+    const ElementSeries s = integrate_exponential(gs_c_5, chang_zhang, out, step);
+    EXPECT_NEAR(s.stop_time_s, reference.stop_time_s, 1.0 * minute) << "step " << step;
+    double error = 0.0;
+    for (std::size_t r = 0; r < std::min(s.rows.size(), reference.rows.size()); ++r) {
+      error = std::max(error, std::fabs(s.rows[r].mass_loss - reference.rows[r].mass_loss));
+    }
+    return error;
+  };
+  const double error_60 = max_error(60.0);
+  const double error_20 = max_error(20.0);
+  EXPECT_LT(error_60, 1e-2);
+  EXPECT_LT(error_20, error_60 / 4.0) << error_20 << " vs " << error_60;
+
+  // The CFD-DEM set at 1-min steps, with no step cut: stable.
+  ElementParams stiff = laboratory(0.0);
+  stiff.erosion = thesis_table_6_3_cfd_dem();
+  stiff.erosion.critical_velocity_m_s = 2e-4;
+  const ElementModel model(stiff);
+  const GradientSchedule constant = GradientSchedule::constant(5.0);
+  const ElementSeries fast = integrate_exponential(model, constant, {30 * minute, minute}, 60.0);
+  const ElementSeries slow = integrate_cvode(model, constant, {30 * minute, minute}, 1e-10, 1e-14);
+  ASSERT_EQ(fast.rows.size(), slow.rows.size());
+  for (std::size_t r = 0; r < fast.rows.size(); ++r) {
+    ASSERT_NEAR(fast.rows[r].mass_loss, slow.rows[r].mass_loss, 1e-3) << r;
+  }
+}
+
 TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
   const ElementModel model(laboratory(100e3));
   const ElementSeries s = integrate_rk4(model, chang_zhang, {300 * minute, minute}, 60.0);

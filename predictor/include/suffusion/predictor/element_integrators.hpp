@@ -1,7 +1,9 @@
 // Integration of the element model over a hydraulic-gradient schedule, with output rows at a
-// fixed interval. Two methods, compared in docs/integrators.md:
+// fixed interval. Three methods, compared in docs/integrators.md:
 //   - fixed-step classical Runge-Kutta (RK4), steps aligned with every output time and every
 //     schedule breakpoint (the schedule is smooth in between);
+//   - fixed-step exponential midpoint, the same alignment, with the erosion advanced by its
+//     exact exponential solution (no step limit from the erosion rate);
 //   - SUNDIALS CVODE (BDF, Newton with a dense linear solver), restarted at every breakpoint,
 //     as the accuracy reference.
 // Both stop at the first failure of the sample (eta reaches M_p) or solver error and say so,
@@ -46,6 +48,10 @@ struct OutputRequest {
 
 ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
                             const OutputRequest& output, double max_step_s);
+
+// Exponential midpoint (exponential_step.hpp): exact erosion update, no stability limit.
+ElementSeries integrate_exponential(const ElementModel& model, const GradientSchedule& schedule,
+                                    const OutputRequest& output, double max_step_s);
 
 ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule& schedule,
                               const OutputRequest& output, double relative_tolerance,
