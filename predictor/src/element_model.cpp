@@ -64,12 +64,16 @@ double ElementModel::bulk_modulus(double e) const {
   return elastic_moduli(params_.soil, SoilState{e, 0.0, mean_stress_Pa_, 0.0}).bulk_Pa;
 }
 
+double ElementModel::permeability_of(const ElementState& y) const {
+  return permeability(params_.permeability, porosity_of(y.void_ratio), fines_content(y.mass_loss),
+                      initial_porosity_, params_.initial_fines_content);
+}
+
 ErosionConditions ElementModel::conditions(const ElementState& y, double gradient) const {
-  const double f_c = fines_content(y.mass_loss);
-  const double k = permeability(params_.permeability, porosity_of(y.void_ratio), f_c,
-                                initial_porosity_, params_.initial_fines_content);
-  const SoilState s{y.void_ratio, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
-  return {k * gradient, mean_stress_Pa_, stress_ratio_, strength_ratios(params_.soil, s).peak};
+  const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
+                    params_.deviatoric_stress_Pa};
+  return {permeability_of(y) * gradient, mean_stress_Pa_, stress_ratio_,
+          strength_ratios(params_.soil, s).peak};
 }
 
 double ElementModel::failure_margin(const ElementState& y) const {
@@ -123,9 +127,7 @@ ElementResponse ElementModel::response(const ElementState& y, double gradient) c
   r.porosity = porosity_of(y.void_ratio);
   r.fines_content = fines_content(y.mass_loss);
   r.seepage_velocity_m_s = c.seepage_velocity_m_s;
-  r.permeability_m_s = gradient > 0.0 ? c.seepage_velocity_m_s / gradient
-                                      : permeability(params_.permeability, r.porosity,
-                                                     r.fines_content, initial_porosity_, f0);
+  r.permeability_m_s = permeability_of(y);
   r.final_mass_loss = final_mass_loss(params_.erosion, c);
   r.exchange_rate_per_s = volume_exchange_rate(params_.erosion, c, y.mass_loss, f0);
   r.peak_stress_ratio = c.peak_stress_ratio;

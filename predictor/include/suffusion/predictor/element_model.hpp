@@ -80,6 +80,7 @@ class ElementModel {
   double fines_content(double mass_loss) const;
   double shear_potential(double void_ratio, double fines_content) const;  // S
   double bulk_modulus(double void_ratio) const;
+  double permeability_of(const ElementState& state) const;
   ErosionConditions conditions(const ElementState& state, double gradient) const;
 
   ElementParams params_;
