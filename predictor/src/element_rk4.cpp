@@ -17,8 +17,8 @@ using detail::is_output_time;
 namespace {
 
 // The fixed-step loop shared by RK4 and the exponential midpoint method: steps of at most
-// max_step (and of what step_size allows), aligned with outputs and breakpoints; failure and
-// events located by linear interpolation within a step.
+// max_step (and of what step_size allows), aligned with outputs and breakpoints; failure
+// located by bisection within its step, events by linear interpolation.
 template <class Step, class StepSize>
 ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule& schedule,
                               const OutputRequest& output, double max_step_s, Step step,
@@ -31,7 +31,6 @@ ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule&
     ++series.evaluations;
     return schedule.at(time);
   };
-  double margin_before = model.failure_margin(y);
   const std::vector<detail::EventProbe> probes = detail::event_probes(output);
   std::vector<double> before(probes.size());
   std::vector<bool> found(probes.size(), false);
@@ -39,16 +38,23 @@ ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule&
   for (double end : segment_ends(schedule, output)) {
     while (t < end) {
       const double h = step_size(y, t, end, max_step_s, gradient_at);
+      const ElementState y_before = y;
       y = step(model, y, t, h, gradient_at);
       const double t_before = t;
       t = t + h >= end ? end : t + h;
       if (!finite(y) || model.failed(y)) {
-        // Failure time: where the failure margin, linear over the step, reaches zero.
-        const double after = finite(y) ? model.failure_margin(y) : -1.0;
-        stop_failed(series, t_before + h * margin_before / (margin_before - after));
+        // Failure time: bisect the step (taken again from its start) for where the failure
+        // margin reaches zero.
+        double lo = 0.0;
+        double hi = h;
+        for (int k = 0; k < 40 && hi - lo > 1e-6 * h; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const ElementState probe = step(model, y_before, t_before, mid, gradient_at);
+          (finite(probe) && !model.failed(probe) ? lo : hi) = mid;
+        }
+        stop_failed(series, t_before + 0.5 * (lo + hi));
         return series;
       }
-      margin_before = model.failure_margin(y);
       for (std::size_t e = 0; e < probes.size(); ++e) {
         const double after = detail::event_value(probes[e], model, y);
         if (!found[e] && before[e] < 0.0 && after >= 0.0) {
