@@ -69,11 +69,19 @@ double ElementModel::permeability_of(const ElementState& y) const {
                       initial_porosity_, params_.initial_fines_content);
 }
 
-ErosionConditions ElementModel::conditions(const ElementState& y, double gradient) const {
+StrengthRatios ElementModel::strengths(const ElementState& y) const {
   const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
                     params_.deviatoric_stress_Pa};
-  return {permeability_of(y) * gradient, mean_stress_Pa_, stress_ratio_,
-          strength_ratios(params_.soil, s).peak};
+  return strength_ratios(params_.soil, s);
+}
+
+ErosionConditions ElementModel::conditions(double permeability_m_s, double gradient,
+                                           const StrengthRatios& ratios) const {
+  return {permeability_m_s * gradient, mean_stress_Pa_, stress_ratio_, ratios.peak};
+}
+
+ErosionConditions ElementModel::conditions(const ElementState& y, double gradient) const {
+  return conditions(permeability_of(y), gradient, strengths(y));
 }
 
 double ElementModel::failure_margin(const ElementState& y) const {
@@ -82,9 +90,7 @@ double ElementModel::failure_margin(const ElementState& y) const {
   if (!std::isfinite(shear)) return -1.0;
   const double strain_margin = params_.failure_shear_strain - (shear - initial_shear_potential_);
   if (stress_ratio_ == 0.0) return strain_margin;
-  const SoilState s{y.void_ratio, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
-  const double strength_margin = strength_ratios(params_.soil, s).peak / stress_ratio_ - 1.0 -
-                                 failure_strength_margin;
+  const double strength_margin = strengths(y).peak / stress_ratio_ - 1.0 - failure_strength_margin;
   return std::min(strain_margin, strength_margin);
 }
 
@@ -99,7 +105,8 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
   const double m = y.mass_loss;
   const double e = y.void_ratio;
   const double f_c = fines_content(m);
-  const double m_rate = mass_loss_rate(params_.erosion, conditions(y, gradient), m);
+  const StrengthRatios ratios = strengths(y);
+  const double m_rate = mass_loss_rate(params_.erosion, conditions(permeability_of(y), gradient, ratios), m);
   const double f_rate = -f0 * (1.0 - f0) / ((1.0 - f0 * m) * (1.0 - f0 * m)) * m_rate;
 
   const double h_e = difference_step * e;
@@ -108,8 +115,7 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
   const double s_f = (shear_potential(e, f_c + h_f) - shear_potential(e, f_c - h_f)) / (2 * h_f);
   const double k = bulk_modulus(e);
   const double k_e = (bulk_modulus(e + h_e) - bulk_modulus(e - h_e)) / (2 * h_e);
-  const SoilState s{e, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
-  const double d = dilatancy(params_.soil, stress_ratio_, strength_ratios(params_.soil, s).phase_transition);
+  const double d = dilatancy(params_.soil, stress_ratio_, ratios.phase_transition);
 
   // deps_v/dt = a de/dt + b df_c/dt
   const double a = -mean_stress_Pa_ * k_e / (k * k) + d * s_e;
@@ -120,14 +126,15 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
 
 ElementResponse ElementModel::response(const ElementState& y, double gradient) const {
   const double f0 = params_.initial_fines_content;
-  const ErosionConditions c = conditions(y, gradient);
+  const double k = permeability_of(y);
+  const ErosionConditions c = conditions(k, gradient, strengths(y));
   ElementResponse r;
   r.mass_loss = y.mass_loss;
   r.void_ratio = y.void_ratio;
   r.porosity = porosity_of(y.void_ratio);
   r.fines_content = fines_content(y.mass_loss);
   r.seepage_velocity_m_s = c.seepage_velocity_m_s;
-  r.permeability_m_s = permeability_of(y);
+  r.permeability_m_s = k;
   r.final_mass_loss = final_mass_loss(params_.erosion, c);
   r.exchange_rate_per_s = volume_exchange_rate(params_.erosion, c, y.mass_loss, f0);
   r.peak_stress_ratio = c.peak_stress_ratio;

@@ -81,6 +81,9 @@ class ElementModel {
   double shear_potential(double void_ratio, double fines_content) const;  // S
   double bulk_modulus(double void_ratio) const;
   double permeability_of(const ElementState& state) const;
+  StrengthRatios strengths(const ElementState& state) const;  // M_p, M_pt at the state
+  ErosionConditions conditions(double permeability_m_s, double gradient,
+                               const StrengthRatios& ratios) const;
   ErosionConditions conditions(const ElementState& state, double gradient) const;
 
   ElementParams params_;
