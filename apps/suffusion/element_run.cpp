@@ -85,8 +85,7 @@ ElementParams element_params(const ElementScene& scene, const ElementParamsFile&
   ElementParams p;
   p.erosion = set.erosion;
   p.soil = set.soil;
-  p.permeability = {scene.permeability_law, scene.permeability0_m_s, scene.pore_geometry_index,
-                    scene.porosity_exponent, scene.solid_fraction_exponent};
+  p.permeability = scene.permeability;
   p.initial_fines_content = scene.fines_content0;
   p.initial_void_ratio = scene.void_ratio0;
   p.confining_stress_Pa = scene.confining_stress_Pa;

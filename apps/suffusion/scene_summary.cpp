@@ -32,13 +32,14 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
       << " kPa, p' = " << fixed(scene.mean_stress_Pa() / kilopascal, 2)
       << " kPa, eta = q/p' = " << fixed(scene.stress_ratio(), 3) << '\n';
   out << "permeability ";
-  if (scene.permeability_law == PermeabilityLaw::fines_content) {
-    out << "Eq 6.16, k0 = " << format_number(scene.permeability0_m_s)
-        << " m/s, m_k = " << format_number(scene.pore_geometry_index) << '\n';
+  const PermeabilityParams& law = scene.permeability;
+  if (law.law == PermeabilityLaw::fines_content) {
+    out << "Eq 6.16, k0 = " << format_number(law.initial_m_s)
+        << " m/s, m_k = " << format_number(law.pore_geometry_index) << '\n';
   } else {
-    out << "Eq 7.10, k0 = " << format_number(scene.permeability0_m_s)
-        << " m/s, k1 = " << format_number(scene.porosity_exponent)
-        << ", k2 = " << format_number(scene.solid_fraction_exponent) << '\n';
+    out << "Eq 7.10, k0 = " << format_number(law.initial_m_s)
+        << " m/s, k1 = " << format_number(law.porosity_exponent)
+        << ", k2 = " << format_number(law.solid_fraction_exponent) << '\n';
   }
   // Each level with the time it is reached, a few per line.
   std::vector<std::string> levels;

@@ -214,13 +214,13 @@ ElementScene make_element_scene(const config::SceneTable& table) {
   scene.solid_density_kg_m3 = table.real("sample.solid_density");
   scene.confining_stress_Pa = table.real("stress.confining");
   scene.deviatoric_stress_Pa = table.real("stress.deviatoric");
-  scene.permeability_law = table.text("permeability.law") == "porosity"
+  scene.permeability.law = table.text("permeability.law") == "porosity"
                                ? PermeabilityLaw::porosity
                                : PermeabilityLaw::fines_content;
-  scene.permeability0_m_s = table.real("permeability.k0");
-  scene.pore_geometry_index = table.real("permeability.m_k");
-  scene.porosity_exponent = table.real("permeability.k1");
-  scene.solid_fraction_exponent = table.real("permeability.k2");
+  scene.permeability.initial_m_s = table.real("permeability.k0");
+  scene.permeability.pore_geometry_index = table.real("permeability.m_k");
+  scene.permeability.porosity_exponent = table.real("permeability.k1");
+  scene.permeability.solid_fraction_exponent = table.real("permeability.k2");
   scene.onset_mass_loss = table.real("events.onset_mass_loss");
   scene.alarm_mass_loss = table.given("events.mass_loss") ? table.real("events.mass_loss") : NAN;
   scene.alarm_axial_strain = table.given("events.axial_strain") ? table.real("events.axial_strain") : NAN;

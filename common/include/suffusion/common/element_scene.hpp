@@ -27,11 +27,7 @@ struct ElementScene {
   double confining_stress_Pa = 0.0;     // sigma'_r, constant
   double deviatoric_stress_Pa = 0.0;    // q = sigma'_a - sigma'_r, constant
 
-  PermeabilityLaw permeability_law = PermeabilityLaw::fines_content;
-  double permeability0_m_s = 0.0;       // k_0
-  double pore_geometry_index = 0.0;     // m_k (Eq 6.16)
-  double porosity_exponent = 0.0;       // k_1 (Eq 7.10)
-  double solid_fraction_exponent = 0.0; // k_2 (Eq 7.10)
+  PermeabilityParams permeability;      // law, k_0, m_k (Eq 6.16), k_1 and k_2 (Eq 7.10)
 
   GradientSchedule gradient;            // i(t) [-], t in s
 
