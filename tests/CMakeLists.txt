@@ -30,6 +30,8 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
+suffusion_test(stress_readings_test verification verification/stress_readings_test.cpp)
+target_link_libraries(stress_readings_test PRIVATE suffusion::predictor)
 
 # Not in the asan preset: interposing malloc conflicts with the sanitizers' allocator, and the
 # installed library of a sanitizer build needs the sanitizer runtime in its consumer too.

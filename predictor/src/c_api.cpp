@@ -47,9 +47,9 @@ ElementParams to_cpp(const suffusion_params& c) {
   return p;
 }
 
-suffusion_output output_of(const suffusion_predictor& h, const ElementState& y, double t,
-                           double gradient, bool failed) {
-  const ElementResponse r = h.model.response(y, gradient);
+suffusion_output output_of(const suffusion_predictor& h, const ElementModel& model,
+                           const ElementState& y, double t, double gradient, bool failed) {
+  const ElementResponse r = model.response(y, gradient);
   suffusion_output o{};
   o.time_s = t;
   o.hydraulic_gradient = gradient;
@@ -63,6 +63,8 @@ suffusion_output output_of(const suffusion_predictor& h, const ElementState& y, 
   o.volumetric_strain = r.volumetric_strain;
   o.shear_strain = r.shear_strain;
   o.peak_stress_ratio = r.peak_stress_ratio;
+  o.confining_stress_Pa = model.stresses().confining_Pa;
+  o.deviatoric_stress_Pa = model.stresses().deviatoric_Pa;
   o.flags = (failed ? SUFFUSION_FLAG_FAILED : 0u) |
             (gradient < h.settings.calibrated_gradient_min || gradient > h.settings.calibrated_gradient_max
                  ? SUFFUSION_FLAG_OUTSIDE_CALIBRATION
@@ -70,8 +72,18 @@ suffusion_output output_of(const suffusion_predictor& h, const ElementState& y, 
   return o;
 }
 
-// The gradient along a path that starts at (t0, i0) and continues through `path`, linear in
-// between and held after its last point.
+ElementStresses stresses_of(const suffusion_reading& r) {
+  return {r.confining_stress_Pa, r.deviatoric_stress_Pa};
+}
+
+bool valid_reading(const suffusion_reading& r) {
+  return std::isfinite(r.time_s) && std::isfinite(r.hydraulic_gradient) && r.hydraulic_gradient >= 0.0 &&
+         std::isfinite(r.confining_stress_Pa) && r.confining_stress_Pa > 0.0 &&
+         std::isfinite(r.deviatoric_stress_Pa) && r.deviatoric_stress_Pa >= 0.0;
+}
+
+// The inputs along a path that starts at (t0, i0) and continues through `path`: the gradient
+// linear in between and held after its last point, the stresses changing at each point.
 struct Path {
   double t0, i0;
   const suffusion_reading* points;
@@ -87,12 +99,12 @@ struct Path {
     }
     return ia;
   }
-  // The first path time after t, or `limit`.
-  double next_break(double t, double limit) const {
+  // The first path point after t, or nullptr.
+  const suffusion_reading* next_point(double t) const {
     for (size_t k = 0; k < count; ++k) {
-      if (points[k].time_s > t) return std::fmin(points[k].time_s, limit);
+      if (points[k].time_s > t) return &points[k];
     }
-    return limit;
+    return nullptr;
   }
 };
 
@@ -100,37 +112,45 @@ bool valid_path(const suffusion_reading* path, size_t n, double after) {
   if (path == nullptr || n == 0) return false;
   double previous = after;
   for (size_t k = 0; k < n; ++k) {
-    if (!std::isfinite(path[k].time_s) || !std::isfinite(path[k].hydraulic_gradient) ||
-        path[k].hydraulic_gradient < 0.0 || path[k].time_s <= previous) {
-      return false;
-    }
+    if (!valid_reading(path[k]) || path[k].time_s <= previous) return false;
     previous = path[k].time_s;
   }
   return true;
 }
 
-// Marches y from t to t_end along `path` in RK4 steps of at most max_step (and within the
-// stability limit of the erosion rate), not crossing path points; calls visit(t_before, y_before, t_after, y_after) after each step and stops
-// when it returns false or the sample fails. Returns whether the sample failed.
+// Marches (model, y) from t to t_end along `path` in RK4 steps of at most max_step (and within
+// the stability limit of the erosion rate), not crossing path points, where the stresses
+// change; calls visit(t_before, y_before, t_after, y_after) after each step and stops when it
+// returns false or the sample fails. Returns whether the sample failed; y is then the last
+// state before failure.
 template <class Visit>
-bool march(const suffusion_predictor& h, ElementState& y, double& t, double t_end,
-           const Path& path, Visit visit) {
+bool march(const suffusion_settings& settings, ElementModel& model, ElementState& y, double& t,
+           double t_end, const Path& path, Visit visit) {
   const auto gradient_at = [&path](double time) { return path.at(time); };
+  const auto broken = [&model](const ElementState& s) {
+    return !std::isfinite(s.mass_loss) || !std::isfinite(s.void_ratio) || model.failed(s);
+  };
   while (t < t_end) {
-    const double segment_end = path.next_break(t, t_end);
+    const suffusion_reading* point = path.next_point(t);
+    const bool reaches_point = point != nullptr && point->time_s <= t_end;
+    const double segment_end = reaches_point ? point->time_s : t_end;
     while (t < segment_end) {
       const ElementState before = y;
       const double t_before = t;
-      const double step = rk4_step_size(h.model, y, t, segment_end, h.settings.max_step_s, gradient_at);
-      y = rk4_step(h.model, y, t, step, gradient_at);
+      const double step = rk4_step_size(model, y, t, segment_end, settings.max_step_s, gradient_at);
+      y = rk4_step(model, y, t, step, gradient_at);
       t = t + step >= segment_end ? segment_end : t + step;
-      const bool failed = !std::isfinite(y.mass_loss) || !std::isfinite(y.void_ratio) || h.model.failed(y);
-      if (failed) {
-        y = before;  // the last state before failure
+      if (broken(y)) {
+        y = before;
         t = t_before;
         return true;
       }
       if (!visit(t_before, before, t, y)) return false;
+    }
+    if (reaches_point) {
+      const ElementState changed = model.change_stresses(y, stresses_of(*point));
+      if (broken(changed)) return true;
+      y = changed;
     }
   }
   return false;
@@ -208,30 +228,28 @@ suffusion_status suffusion_step(suffusion_predictor* h, const suffusion_reading*
   using namespace suffusion;
   if (h == nullptr || reading == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
   const suffusion_reading target = *reading;
-  if (!std::isfinite(target.time_s) || !std::isfinite(target.hydraulic_gradient) ||
-      target.hydraulic_gradient < 0.0) {
-    return SUFFUSION_ERROR_INVALID_READING;
-  }
+  if (!valid_reading(target)) return SUFFUSION_ERROR_INVALID_READING;
   if (!(target.time_s > h->time_s)) return SUFFUSION_ERROR_TIME_NOT_INCREASING;
   if (!h->failed) {
     const Path path{h->time_s, h->gradient, &target, 1};
     double t = h->time_s;
-    h->failed = march(*h, h->state, t, reading->time_s, path,
+    h->failed = march(h->settings, h->model, h->state, t, target.time_s, path,
                       [](double, const ElementState&, double, const ElementState&) { return true; });
   }
   h->time_s = target.time_s;
   h->gradient = target.hydraulic_gradient;
-  *output = output_of(*h, h->state, h->time_s, h->gradient, h->failed);
+  *output = output_of(*h, h->model, h->state, h->time_s, h->gradient, h->failed);
   return SUFFUSION_OK;
 }
 
-suffusion_status suffusion_step_flux(suffusion_predictor* h, double time_s, double flux_m_s,
+suffusion_status suffusion_step_flux(suffusion_predictor* h, const suffusion_flux_reading* reading,
                                      suffusion_output* output) {
-  if (h == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
-  if (!std::isfinite(flux_m_s) || flux_m_s < 0.0) return SUFFUSION_ERROR_INVALID_READING;
+  if (h == nullptr || reading == nullptr || output == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  if (!std::isfinite(reading->flux_m_s) || reading->flux_m_s < 0.0) return SUFFUSION_ERROR_INVALID_READING;
   const double permeability = h->model.response(h->state, 0.0).permeability_m_s;
-  const suffusion_reading reading{time_s, flux_m_s / permeability};
-  return suffusion_step(h, &reading, output);
+  const suffusion_reading as_gradient{reading->time_s, reading->flux_m_s / permeability,
+                                      reading->confining_stress_Pa, reading->deviatoric_stress_Pa};
+  return suffusion_step(h, &as_gradient, output);
 }
 
 suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusion_reading* path,
@@ -248,17 +266,18 @@ suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusio
   if (capacity < rows) return SUFFUSION_ERROR_BUFFER_TOO_SMALL;
 
   const Path p{h->time_s, h->gradient, path, path_length};
+  ElementModel model = h->model;
   ElementState y = h->state;
   double t = h->time_s;
   bool failed = h->failed;
-  outputs[0] = output_of(*h, y, t, h->gradient, failed);
+  outputs[0] = output_of(*h, model, y, t, h->gradient, failed);
   for (size_t k = 1; k < rows; ++k) {
     const double target = h->time_s + static_cast<double>(k) * output_interval_s;
     if (!failed) {
-      failed = march(*h, y, t, target, p,
+      failed = march(h->settings, model, y, t, target, p,
                      [](double, const ElementState&, double, const ElementState&) { return true; });
     }
-    outputs[k] = output_of(*h, y, target, p.at(target), failed);
+    outputs[k] = output_of(*h, model, y, target, p.at(target), failed);
   }
   *written = rows;
   return SUFFUSION_OK;
@@ -280,9 +299,10 @@ suffusion_status suffusion_time_to_threshold(const suffusion_predictor* h, const
   }
   if (h->failed) return SUFFUSION_OK;
   const Path p{h->time_s, h->gradient, path, path_length};
+  ElementModel model = h->model;
   ElementState y = h->state;
   double t = h->time_s;
-  march(*h, y, t, h->time_s + horizon_s, p,
+  march(h->settings, model, y, t, h->time_s + horizon_s, p,
         [&](double ta, const ElementState& ya, double tb, const ElementState& yb) {
           if (yb.mass_loss < mass_loss_threshold) return true;
           *time_s = ta + (tb - ta) * (mass_loss_threshold - ya.mass_loss) / (yb.mass_loss - ya.mass_loss);

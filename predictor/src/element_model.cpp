@@ -38,12 +38,29 @@ ParameterCheck check(const ElementParams& p) {
 }
 
 ElementModel::ElementModel(const ElementParams& params)
-    : params_(params),
-      mean_stress_Pa_(params.confining_stress_Pa + params.deviatoric_stress_Pa / 3.0),
-      stress_ratio_(params.deviatoric_stress_Pa / mean_stress_Pa_),
-      initial_porosity_(porosity_of(params.initial_void_ratio)),
-      initial_shear_potential_(
-          shear_potential(params.initial_void_ratio, params.initial_fines_content)) {}
+    : params_(params), initial_porosity_(porosity_of(params.initial_void_ratio)) {
+  set_stresses({params.confining_stress_Pa, params.deviatoric_stress_Pa});
+  initial_shear_potential_ = shear_potential(params.initial_void_ratio, params.initial_fines_content);
+}
+
+void ElementModel::set_stresses(const ElementStresses& stresses) {
+  stresses_ = stresses;
+  mean_stress_Pa_ = stresses.confining_Pa + stresses.deviatoric_Pa / 3.0;
+  stress_ratio_ = stresses.deviatoric_Pa / mean_stress_Pa_;
+}
+
+ElementState ElementModel::change_stresses(const ElementState& y, const ElementStresses& stresses) {
+  const double f_c = fines_content(y.mass_loss);
+  const double shear_before = shear_potential(y.void_ratio, f_c);
+  const double elastic_before = mean_stress_Pa_ / bulk_modulus(y.void_ratio);
+  set_stresses(stresses);
+  const double shear_after = shear_potential(y.void_ratio, f_c);
+  if (!std::isfinite(shear_after)) return y;  // eta at or past M_p: failed() says so
+  const double elastic_after = mean_stress_Pa_ / bulk_modulus(y.void_ratio);
+  const double d = dilatancy(params_.soil, stress_ratio_, strengths(y).phase_transition);
+  const double volumetric_jump = elastic_after - elastic_before + d * (shear_after - shear_before);
+  return {y.mass_loss, y.void_ratio - (1.0 + y.void_ratio) * volumetric_jump};
+}
 
 ElementState ElementModel::initial_state() const { return {0.0, params_.initial_void_ratio}; }
 
@@ -53,7 +70,7 @@ double ElementModel::fines_content(double m) const {
 }
 
 double ElementModel::shear_potential(double e, double f_c) const {
-  const SoilState s{e, f_c, mean_stress_Pa_, params_.deviatoric_stress_Pa};
+  const SoilState s{e, f_c, mean_stress_Pa_, stresses_.deviatoric_Pa};
   const double m_p = strength_ratios(params_.soil, s).peak;
   if (stress_ratio_ >= m_p) return std::numeric_limits<double>::infinity();
   const double g_eta = 3.0 * elastic_moduli(params_.soil, s).shear_Pa / mean_stress_Pa_;
@@ -71,7 +88,7 @@ double ElementModel::permeability_of(const ElementState& y) const {
 
 StrengthRatios ElementModel::strengths(const ElementState& y) const {
   const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
-                    params_.deviatoric_stress_Pa};
+                    stresses_.deviatoric_Pa};
   return strength_ratios(params_.soil, s);
 }
 

@@ -29,11 +29,25 @@ void BM_StepOneMinute(benchmark::State& state) {
   double t = 0.0;
   for (auto _ : state) {
     t += 60.0;
-    const suffusion_reading r{t, 1e-5 * t};
+    const suffusion_reading r{t, 1e-5 * t, 50e3, 0.0};
     benchmark::DoNotOptimize(suffusion_step(p, &r, &out));
   }
   suffusion_destroy(p);
   state.SetLabel("ns per step = time per iteration");
+}
+
+// The same with q read anew each minute (GS-C-5 level, +-1 kPa): every step changes stresses.
+void BM_StepOneMinuteStressChange(benchmark::State& state) {
+  suffusion_predictor* p = make_handle(100e3);
+  suffusion_output out;
+  double t = 0.0;
+  int k = 0;
+  for (auto _ : state) {
+    t += 60.0;
+    const suffusion_reading r{t, 1e-5 * t, 50e3, 100e3 + 1e3 * (++k % 2)};
+    benchmark::DoNotOptimize(suffusion_step(p, &r, &out));
+  }
+  suffusion_destroy(p);
 }
 
 // The GS-C-5 forecast over 300 min with 1-min outputs under the Chang & Zhang schedule.
@@ -42,7 +56,7 @@ void BM_ForecastGsC5(benchmark::State& state) {
   const auto schedule = suffusion::GradientSchedule::chang_zhang(600.0, 120.0, 18000.0);
   std::vector<suffusion_reading> path;
   for (const auto& b : schedule.breakpoints()) {
-    if (b.time_s > 0.0) path.push_back({b.time_s, b.gradient});
+    if (b.time_s > 0.0) path.push_back({b.time_s, b.gradient, 50e3, 100e3});
   }
   std::vector<suffusion_output> outputs(301);
   size_t written = 0;
@@ -55,6 +69,7 @@ void BM_ForecastGsC5(benchmark::State& state) {
 }
 
 BENCHMARK(BM_StepOneMinute);
+BENCHMARK(BM_StepOneMinuteStressChange);
 BENCHMARK(BM_ForecastGsC5)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

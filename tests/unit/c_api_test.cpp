@@ -23,6 +23,15 @@ struct Handle {
   ~Handle() { suffusion_destroy(p); }
 };
 
+// GS-C-5 stresses (the default params): sigma'_r = 50 kPa, q = 100 kPa.
+constexpr double confining_Pa = 50e3;
+constexpr double deviatoric_Pa = 100e3;
+
+suffusion_reading reading(double time_s, double gradient, double sigma_r = confining_Pa,
+                          double q = deviatoric_Pa) {
+  return {time_s, gradient, sigma_r, q};
+}
+
 const suffusion::GradientSchedule chang_zhang =
     suffusion::GradientSchedule::chang_zhang(600.0, 120.0, 18000.0);
 
@@ -32,7 +41,7 @@ TEST(CApi, StatusMessagesComeFromOneList) {
                "a time is not later than the one before it");
   EXPECT_STREQ(suffusion_status_message(static_cast<suffusion_status>(7)),
                "the handle could not be allocated");
-  EXPECT_STREQ(suffusion_version(), "0.1.0");
+  EXPECT_STREQ(suffusion_version(), "0.2.0");
 }
 
 TEST(CApi, InvalidParameterIsNamedInTheMessage) {
@@ -78,31 +87,41 @@ TEST(CApi, BadReadingsAndNullArguments) {
   suffusion_output out;
   EXPECT_EQ(suffusion_step(h.p, nullptr, &out), SUFFUSION_ERROR_NULL_ARGUMENT);
   EXPECT_EQ(suffusion_create(nullptr, nullptr, nullptr, nullptr, 0), SUFFUSION_ERROR_NULL_ARGUMENT);
-  suffusion_reading r{60.0, NAN};
-  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
-  r = {INFINITY, 1.0};
-  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
-  r = {60.0, -0.5};
-  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_INVALID_READING);
-  r = {60.0, 0.5};
+  for (const suffusion_reading& bad :
+       {reading(60.0, NAN), reading(INFINITY, 1.0), reading(60.0, -0.5), reading(60.0, 0.5, 0.0),
+        reading(60.0, 0.5, -1e3), reading(60.0, 0.5, NAN), reading(60.0, 0.5, 50e3, -1.0),
+        reading(60.0, 0.5, 50e3, INFINITY)}) {
+    EXPECT_EQ(suffusion_step(h.p, &bad, &out), SUFFUSION_ERROR_INVALID_READING)
+        << bad.time_s << " " << bad.hydraulic_gradient << " " << bad.confining_stress_Pa << " "
+        << bad.deviatoric_stress_Pa;
+  }
+  suffusion_reading r = reading(60.0, 0.5);
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
-  r = {30.0, 0.5};
+  r = reading(30.0, 0.5);
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
-  r = {60.0, 0.5};
+  r = reading(60.0, 0.5);
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
-  EXPECT_EQ(suffusion_step_flux(h.p, 90.0, NAN, &out), SUFFUSION_ERROR_INVALID_READING);
-  EXPECT_EQ(suffusion_step_flux(h.p, 90.0, -1e-5, &out), SUFFUSION_ERROR_INVALID_READING);
-  r = {120.0, 20.0};  // above the calibrated range: a flag, not an error
+  suffusion_flux_reading flux{90.0, NAN, confining_Pa, deviatoric_Pa};
+  EXPECT_EQ(suffusion_step_flux(h.p, &flux, &out), SUFFUSION_ERROR_INVALID_READING);
+  flux.flux_m_s = -1e-5;
+  EXPECT_EQ(suffusion_step_flux(h.p, &flux, &out), SUFFUSION_ERROR_INVALID_READING);
+  flux = {90.0, 1e-6, -1.0, deviatoric_Pa};
+  EXPECT_EQ(suffusion_step_flux(h.p, &flux, &out), SUFFUSION_ERROR_INVALID_READING);
+  EXPECT_EQ(suffusion_step_flux(h.p, nullptr, &out), SUFFUSION_ERROR_NULL_ARGUMENT);
+  r = reading(120.0, 20.0);  // above the calibrated range: a flag, not an error
   EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
   EXPECT_TRUE(out.flags & SUFFUSION_FLAG_OUTSIDE_CALIBRATION);
   suffusion_output buffer[4];
   size_t written = 99;
-  const suffusion_reading back[] = {{100.0, 1.0}};  // earlier than the handle's time
+  const suffusion_reading back[] = {reading(100.0, 1.0)};  // earlier than the handle's time
   EXPECT_EQ(suffusion_forecast(h.p, back, 1, 180.0, 60.0, buffer, 4, &written), SUFFUSION_ERROR_INVALID_PATH);
   EXPECT_EQ(written, 0u);
-  const suffusion_reading ahead[] = {{1000.0, 1.0}};
+  const suffusion_reading ahead[] = {reading(1000.0, 1.0)};
   EXPECT_EQ(suffusion_forecast(h.p, ahead, 1, 600.0, 60.0, buffer, 4, &written),
             SUFFUSION_ERROR_BUFFER_TOO_SMALL);
+  const suffusion_reading no_confinement[] = {reading(1000.0, 1.0, 0.0)};
+  EXPECT_EQ(suffusion_forecast(h.p, no_confinement, 1, 180.0, 60.0, buffer, 4, &written),
+            SUFFUSION_ERROR_INVALID_PATH);
 }
 
 // Readings every minute follow the schedule exactly (its breakpoints fall on whole minutes),
@@ -125,7 +144,7 @@ TEST(CApi, SteppingMatchesTheCxxIntegrator) {
       suffusion::integrate_rk4(suffusion::ElementModel(cxx), chang_zhang, {7200.0, 60.0}, 60.0);
   ASSERT_EQ(expected.rows.size(), 121u);
   for (std::size_t k = 1; k < expected.rows.size(); ++k) {
-    const suffusion_reading r{expected.time_s[k], chang_zhang.at(expected.time_s[k])};
+    const suffusion_reading r = reading(expected.time_s[k], chang_zhang.at(expected.time_s[k]), 50e3, 0.0);
     suffusion_output out;
     ASSERT_EQ(suffusion_step(p, &r, &out), SUFFUSION_OK);
     ASSERT_NEAR(out.mass_loss_ratio, expected.rows[k].mass_loss, 1e-13) << k;
@@ -136,7 +155,7 @@ TEST(CApi, SteppingMatchesTheCxxIntegrator) {
 
 TEST(CApi, ForecastLeavesTheStateAndAgreesWithStepping) {
   Handle forecaster, stepper;
-  const suffusion_reading path[] = {{1800.0, 1.0}, {3600.0, 2.0}};
+  const suffusion_reading path[] = {reading(1800.0, 1.0), reading(3600.0, 2.0)};
   std::vector<suffusion_output> buffer(61);
   size_t written = 0;
   ASSERT_EQ(suffusion_forecast(forecaster.p, path, 2, 3600.0, 60.0, buffer.data(), buffer.size(), &written),
@@ -151,7 +170,7 @@ TEST(CApi, ForecastLeavesTheStateAndAgreesWithStepping) {
   for (std::size_t k = 1; k < written; ++k) {
     const double t = 60.0 * static_cast<double>(k);
     const double i = t <= 1800.0 ? t / 1800.0 : 1.0 + (t - 1800.0) / 1800.0;
-    const suffusion_reading r{t, i};
+    const suffusion_reading r = reading(t, i);
     suffusion_output out;
     ASSERT_EQ(suffusion_step(stepper.p, &r, &out), SUFFUSION_OK);
     ASSERT_NEAR(out.mass_loss_ratio, buffer[k].mass_loss_ratio, 1e-12) << k;
@@ -169,12 +188,13 @@ TEST(CApi, ForecastLeavesTheStateAndAgreesWithStepping) {
 TEST(CApi, FluxReadingsUseDarcysLaw) {
   Handle by_flux, by_gradient;
   suffusion_output a, b;
-  const suffusion_reading first{60.0, 0.5};
+  const suffusion_reading first = reading(60.0, 0.5);
   ASSERT_EQ(suffusion_step(by_flux.p, &first, &a), SUFFUSION_OK);
   ASSERT_EQ(suffusion_step(by_gradient.p, &first, &b), SUFFUSION_OK);
   const double gradient = 0.8;
-  const suffusion_reading direct{120.0, gradient};
-  ASSERT_EQ(suffusion_step_flux(by_flux.p, 120.0, gradient * a.permeability_m_s, &a), SUFFUSION_OK);
+  const suffusion_reading direct = reading(120.0, gradient);
+  const suffusion_flux_reading flux{120.0, gradient * a.permeability_m_s, confining_Pa, deviatoric_Pa};
+  ASSERT_EQ(suffusion_step_flux(by_flux.p, &flux, &a), SUFFUSION_OK);
   ASSERT_EQ(suffusion_step(by_gradient.p, &direct, &b), SUFFUSION_OK);
   EXPECT_NEAR(a.hydraulic_gradient, gradient, 1e-15);
   EXPECT_EQ(a.mass_loss_ratio, b.mass_loss_ratio);
@@ -184,7 +204,7 @@ std::vector<suffusion_output> run_handle() {
   Handle h;
   std::vector<suffusion_output> outputs;
   for (int k = 1; k <= 240; ++k) {
-    const suffusion_reading r{60.0 * k, chang_zhang.at(60.0 * k)};
+    const suffusion_reading r = reading(60.0 * k, chang_zhang.at(60.0 * k));
     suffusion_output out;
     suffusion_step(h.p, &r, &out);
     outputs.push_back(out);

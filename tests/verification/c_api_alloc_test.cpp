@@ -48,20 +48,21 @@ TEST(CApiAllocations, NoneBetweenCreateAndDestroy) {
   suffusion_predictor* p = nullptr;
   ASSERT_EQ(suffusion_create(&params, nullptr, &p, nullptr, 0), SUFFUSION_OK);
   suffusion_output buffer[121];
-  const suffusion_reading path[] = {{20000.0, 3.0}};
+  const suffusion_reading path[] = {{9000.0, 2.0, 50e3, 100e3}, {20000.0, 3.0, 55e3, 90e3}};
   int failures = 0;
 
   allocations = 0;
   counting = true;
   for (int k = 1; k <= 100; ++k) {
-    const suffusion_reading r{60.0 * k, 0.01 * k};
+    // q varies around 100 kPa, so the stress-change path runs too.
+    const suffusion_reading r{60.0 * k, 0.01 * k, 50e3, 100e3 + 1e3 * (k % 3)};
     suffusion_output out;
     failures += suffusion_step(p, &r, &out) != SUFFUSION_OK;
   }
   size_t written = 0;
-  failures += suffusion_forecast(p, path, 1, 7200.0, 60.0, buffer, 121, &written) != SUFFUSION_OK;
+  failures += suffusion_forecast(p, path, 2, 7200.0, 60.0, buffer, 121, &written) != SUFFUSION_OK;
   double t = 0.0;
-  failures += suffusion_time_to_threshold(p, path, 1, 7200.0, 0.3, &t) != SUFFUSION_OK;
+  failures += suffusion_time_to_threshold(p, path, 2, 7200.0, 0.3, &t) != SUFFUSION_OK;
   counting = false;
 
   suffusion_destroy(p);

@@ -25,7 +25,7 @@
 #endif
 
 #define SUFFUSION_VERSION_MAJOR 0
-#define SUFFUSION_VERSION_MINOR 1
+#define SUFFUSION_VERSION_MINOR 2
 #define SUFFUSION_VERSION_PATCH 0
 
 #ifdef __cplusplus
@@ -37,7 +37,7 @@ extern "C" {
   X(SUFFUSION_OK, 0, "ok")                                                                     \
   X(SUFFUSION_ERROR_NULL_ARGUMENT, 1, "a required pointer argument is NULL")                  \
   X(SUFFUSION_ERROR_INVALID_PARAMETER, 2, "a parameter is outside its accepted range")        \
-  X(SUFFUSION_ERROR_INVALID_READING, 3, "a reading is not finite, or is negative")           \
+  X(SUFFUSION_ERROR_INVALID_READING, 3, "a reading is not finite, is negative, or has sigma'_r <= 0")         \
   X(SUFFUSION_ERROR_TIME_NOT_INCREASING, 4, "a time is not later than the one before it")     \
   X(SUFFUSION_ERROR_BUFFER_TOO_SMALL, 5, "the output buffer cannot hold the forecast")        \
   X(SUFFUSION_ERROR_INVALID_PATH, 6, "an input path is empty, not finite, or goes back in time") \
@@ -92,8 +92,8 @@ typedef struct suffusion_params {
   double solid_fraction_exponent;    /* k_2 (Eq 7.10) */
   double initial_fines_content;      /* f_c0 */
   double initial_void_ratio;         /* e_0 */
-  double confining_stress_Pa;        /* sigma'_r, constant for the handle */
-  double deviatoric_stress_Pa;       /* q, constant for the handle */
+  double confining_stress_Pa;        /* sigma'_r at time 0 (readings change it) */
+  double deviatoric_stress_Pa;       /* q at time 0 (readings change it) */
   double failure_shear_strain;       /* eps_d at which the sample counts as failed */
 } suffusion_params;
 
@@ -103,10 +103,24 @@ typedef struct suffusion_settings {
   double calibrated_gradient_max; /* default 12 */
 } suffusion_settings;
 
+/* The inputs at one time. The gradient is linear in time since the previous reading; the
+ * stresses are held since the previous reading and change to these values at time_s (the
+ * strains take the jump of Eqs 6.41-6.43 there). */
 typedef struct suffusion_reading {
-  double time_s;            /* later than the previous reading's */
-  double hydraulic_gradient; /* i >= 0; linear in time since the previous reading */
+  double time_s;               /* later than the previous reading's */
+  double hydraulic_gradient;   /* i >= 0 */
+  double confining_stress_Pa;  /* sigma'_r > 0 */
+  double deviatoric_stress_Pa; /* q >= 0 */
 } suffusion_reading;
+
+/* The same with a flowmeter instead of piezometers: the measured Darcy flux q >= 0 [m/s]
+ * stands for the gradient i = q / k, with k the permeability of the current state. */
+typedef struct suffusion_flux_reading {
+  double time_s;
+  double flux_m_s;
+  double confining_stress_Pa;
+  double deviatoric_stress_Pa;
+} suffusion_flux_reading;
 
 typedef struct suffusion_output {
   double time_s;
@@ -121,6 +135,8 @@ typedef struct suffusion_output {
   double volumetric_strain;    /* eps_v */
   double shear_strain;         /* eps_d */
   double peak_stress_ratio;    /* M_p */
+  double confining_stress_Pa;  /* sigma'_r */
+  double deviatoric_stress_Pa; /* q */
   unsigned flags;              /* SUFFUSION_FLAG_* */
 } suffusion_output;
 
@@ -139,15 +155,16 @@ SUFFUSION_API suffusion_status suffusion_create(const suffusion_params* params,
 SUFFUSION_API void suffusion_destroy(suffusion_predictor* predictor);
 
 /* Advances the element to reading->time_s with the gradient linear from the previous reading
- * (time 0: gradient 0) to this one, and writes the state there. */
+ * (time 0: gradient 0, the stresses of params) to this one, applies the reading's stresses,
+ * and writes the state there. A stress ratio at or above M_p fails the sample (a flag). */
 SUFFUSION_API suffusion_status suffusion_step(suffusion_predictor* predictor,
                                               const suffusion_reading* reading,
                                               suffusion_output* output);
 
-/* The same for a flowmeter instead of piezometers: the measured Darcy flux q >= 0 [m/s] stands
- * for the gradient i = q / k, with k the permeability of the current state. */
-SUFFUSION_API suffusion_status suffusion_step_flux(suffusion_predictor* predictor, double time_s,
-                                                   double flux_m_s, suffusion_output* output);
+/* suffusion_step with a measured flux (suffusion_flux_reading). */
+SUFFUSION_API suffusion_status suffusion_step_flux(suffusion_predictor* predictor,
+                                                   const suffusion_flux_reading* reading,
+                                                   suffusion_output* output);
 
 /* From the current state, without changing it: outputs every output_interval_s up to
  * horizon_s later (the first is the current state), under the input path `path` of

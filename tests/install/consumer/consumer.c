@@ -15,7 +15,8 @@ int main(void) {
   }
   suffusion_output out = {0};
   for (int minute = 1; minute <= 120; ++minute) {
-    const suffusion_reading reading = {60.0 * minute, 0.02 * minute};
+    /* t [s], hydraulic gradient [-], sigma'_r [Pa], q [Pa] */
+    const suffusion_reading reading = {60.0 * minute, 0.02 * minute, 50e3, 100e3};
     const suffusion_status status = suffusion_step(predictor, &reading, &out);
     if (status != SUFFUSION_OK) {
       fprintf(stderr, "step failed: %s\n", suffusion_status_message(status));

@@ -18,6 +18,12 @@
 // without bound (the log of Eq 6.41, slowly: still about 2 % at M_p = 1.00001 eta). The
 // sample counts as failed once its shear strain reaches failure_shear_strain (default 10 %)
 // or eta comes within 0.1 % of M_p; failed() reports it.
+//
+// Changing stresses (monitoring readings): the stresses are held between readings and
+// change_stresses() applies a step change. Eq 6.41 telescopes, so eps_d = S(now) - S(start)
+// holds across stress changes too; the volumetric strain takes the jump of Eq 6.42 in its
+// secant form, d(p'/K) plus the dilatancy of the shear jump, and the void ratio follows
+// Eq 6.43 (de = -(1 + e) deps_v).
 #pragma once
 
 #include "suffusion/predictor/critical_state.hpp"
@@ -36,6 +42,11 @@ struct ElementParams {
   double confining_stress_Pa = 0.0;    // sigma'_r
   double deviatoric_stress_Pa = 0.0;   // q
   double failure_shear_strain = 0.10;  // eps_d at which the sample counts as failed
+};
+
+struct ElementStresses {
+  double confining_Pa = 0.0;   // sigma'_r > 0
+  double deviatoric_Pa = 0.0;  // q >= 0
 };
 
 // Every part, and the initial state: eta below the initial peak ratio M_p.
@@ -75,6 +86,10 @@ class ElementModel {
   // min(failure_shear_strain - eps_d, M_p/eta - 1.001), -1 past M_p: crosses zero at failure.
   double failure_margin(const ElementState& state) const;
   const ElementParams& params() const { return params_; }
+  ElementStresses stresses() const { return stresses_; }
+  // Step change of the stresses at the state y: updates the model and returns the state
+  // after the change. If eta reaches M_p, the returned state reports failed().
+  ElementState change_stresses(const ElementState& y, const ElementStresses& stresses);
 
  private:
   double fines_content(double mass_loss) const;
@@ -86,7 +101,10 @@ class ElementModel {
                                const StrengthRatios& ratios) const;
   ErosionConditions conditions(const ElementState& state, double gradient) const;
 
+  void set_stresses(const ElementStresses& stresses);
+
   ElementParams params_;
+  ElementStresses stresses_;
   double mean_stress_Pa_;
   double stress_ratio_;
   double initial_porosity_;
