@@ -36,8 +36,12 @@ target_link_libraries(stress_readings_test PRIVATE suffusion::predictor)
 # Not in the asan preset: interposing malloc conflicts with the sanitizers' allocator, and the
 # installed library of a sanitizer build needs the sanitizer runtime in its consumer too.
 if(NOT SUFFUSION_SANITIZE)
-  suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp)
+  suffusion_test(c_api_alloc_test verification verification/c_api_alloc_test.cpp
+                 support/allocation_counter.cpp)
   target_link_libraries(c_api_alloc_test PRIVATE suffusion::predictor)
+  suffusion_test(cvode_alloc_test verification verification/cvode_alloc_test.cpp
+                 support/allocation_counter.cpp)
+  target_link_libraries(cvode_alloc_test PRIVATE suffusion::predictor_cvode)
   add_test(NAME predictor_installed_c_consumer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_SOURCE_DIR})

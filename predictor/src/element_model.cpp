@@ -8,6 +8,7 @@ namespace suffusion {
 
 namespace {
 constexpr double difference_step = 1e-7;  // relative step of the central differences
+constexpr double jacobian_step = 1e-5;    // of jacobian(), which differences the rates again
 // eta within 0.1 % of M_p counts as failure: the shear strain of Eq 6.41 diverges only
 // logarithmically there, and past M_p the model has no state.
 constexpr double failure_strength_margin = 1e-3;
@@ -139,6 +140,19 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
   const double b = d * s_f;
   const double e_rate = (1.0 + e) * (f0 * m_rate / (1.0 - f0 * m) - b * f_rate) / (1.0 + (1.0 + e) * a);
   return {m_rate, e_rate};
+}
+
+ElementJacobian ElementModel::jacobian(const ElementState& y, double gradient) const {
+  const double h_m = jacobian_step;
+  const double h_e = jacobian_step * y.void_ratio;
+  const ElementState m_plus = derivative({y.mass_loss + h_m, y.void_ratio}, gradient);
+  const ElementState m_minus = derivative({y.mass_loss - h_m, y.void_ratio}, gradient);
+  const ElementState e_plus = derivative({y.mass_loss, y.void_ratio + h_e}, gradient);
+  const ElementState e_minus = derivative({y.mass_loss, y.void_ratio - h_e}, gradient);
+  return {(m_plus.mass_loss - m_minus.mass_loss) / (2 * h_m),
+          (e_plus.mass_loss - e_minus.mass_loss) / (2 * h_e),
+          (m_plus.void_ratio - m_minus.void_ratio) / (2 * h_m),
+          (e_plus.void_ratio - e_minus.void_ratio) / (2 * h_e)};
 }
 
 ElementResponse ElementModel::response(const ElementState& y, double gradient) const {

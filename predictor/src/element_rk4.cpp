@@ -31,10 +31,10 @@ ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule&
     ++series.evaluations;
     return schedule.at(time);
   };
-  const std::vector<detail::EventProbe> probes = detail::event_probes(output);
+  const std::vector<EventProbe> probes = event_probes(output);
   std::vector<double> before(probes.size());
   std::vector<bool> found(probes.size(), false);
-  for (std::size_t e = 0; e < probes.size(); ++e) before[e] = detail::event_value(probes[e], model, y);
+  for (std::size_t e = 0; e < probes.size(); ++e) before[e] = event_value(probes[e], model, y);
   for (double end : segment_ends(schedule, output)) {
     while (t < end) {
       const double h = step_size(y, t, end, max_step_s, gradient_at);
@@ -56,7 +56,7 @@ ElementSeries integrate_fixed(const ElementModel& model, const GradientSchedule&
         return series;
       }
       for (std::size_t e = 0; e < probes.size(); ++e) {
-        const double after = detail::event_value(probes[e], model, y);
+        const double after = event_value(probes[e], model, y);
         if (!found[e] && before[e] < 0.0 && after >= 0.0) {
           found[e] = true;
           series.events.push_back({probes[e].name, t_before + h * before[e] / (before[e] - after)});

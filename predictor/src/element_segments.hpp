@@ -47,26 +47,4 @@ inline void stop_failed(ElementSeries& series, double t) {
 }
 
 
-// The events a request asks for: name, and how far the state is past its threshold (crosses
-// zero upward when the event happens).
-struct EventProbe {
-  const char* name;
-  double threshold;
-  bool axial;  // axial strain; else mass loss
-};
-
-inline std::vector<EventProbe> event_probes(const OutputRequest& out) {
-  std::vector<EventProbe> probes{{"onset", out.onset_mass_loss, false}};
-  if (std::isfinite(out.alarm_mass_loss)) probes.push_back({"mass_loss_threshold", out.alarm_mass_loss, false});
-  if (std::isfinite(out.alarm_axial_strain)) {
-    probes.push_back({"axial_strain_threshold", out.alarm_axial_strain, true});
-  }
-  return probes;
-}
-
-inline double event_value(const EventProbe& probe, const ElementModel& model, const ElementState& y) {
-  const double value = probe.axial ? model.response(y, 0.0).axial_strain : y.mass_loss;
-  return value - probe.threshold;
-}
-
 }  // namespace suffusion::detail

@@ -46,6 +46,17 @@ struct OutputRequest {
   double alarm_axial_strain = std::numeric_limits<double>::quiet_NaN();  // NaN: no such event
 };
 
+// An event the integrators watch for: its name, and how far the state is past its threshold
+// (event_value crosses zero upward when the event happens).
+struct EventProbe {
+  const char* name;
+  double threshold;
+  bool axial;  // axial strain; else mass loss
+};
+
+std::vector<EventProbe> event_probes(const OutputRequest& output);
+double event_value(const EventProbe& probe, const ElementModel& model, const ElementState& y);
+
 ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& schedule,
                             const OutputRequest& output, double max_step_s);
 

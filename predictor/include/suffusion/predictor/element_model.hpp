@@ -57,6 +57,12 @@ struct ElementState {
   double void_ratio = 0.0;  // e
 };
 
+// d(dy/dt)/dy of ElementModel::derivative, row-major over y = (m_e, e) [1/s].
+struct ElementJacobian {
+  double mass_loss_by_mass_loss = 0.0, mass_loss_by_void_ratio = 0.0;
+  double void_ratio_by_mass_loss = 0.0, void_ratio_by_void_ratio = 0.0;
+};
+
 struct ElementResponse {
   double mass_loss = 0.0;             // m_e [-]
   double void_ratio = 0.0;            // e [-]
@@ -79,6 +85,10 @@ class ElementModel {
 
   ElementState initial_state() const;
   ElementState derivative(const ElementState& state, double gradient) const;  // d/dt [1/s]
+  // By central differences of derivative() (four evaluations; steps 1e-5 in m_e and 1e-5 e,
+  // which balance the truncation error against the rates' own difference error). For the
+  // implicit integrators: CVODE's Newton iteration and the Rosenbrock method.
+  ElementJacobian jacobian(const ElementState& state, double gradient) const;
   ElementResponse response(const ElementState& state, double gradient) const;
   bool failed(const ElementState& state) const;
   // k of Eq 6.18 [1/s] at the state: the erosion's decay rate, which bounds stable explicit steps.
