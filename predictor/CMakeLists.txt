@@ -12,7 +12,7 @@ add_library(suffusion_predictor
   src/critical_state_tensor.cpp
   src/drained_triaxial.cpp
   src/element_events.cpp
-  src/element_rk4.cpp
+  src/element_fixed_step.cpp
   src/element_model.cpp
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp

@@ -51,10 +51,13 @@ void add_predict(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PredictOptions>();
   command->add_option("scene", options->scene_file, "scene file (TOML)")->required();
   const std::map<std::string, Integrator> integrators{
-      {"rk4", Integrator::rk4}, {"exponential", Integrator::exponential}, {"cvode", Integrator::cvode}};
+      {"rk4", Integrator::rk4},
+      {"exponential", Integrator::exponential},
+      {"rosenbrock", Integrator::rosenbrock},
+      {"cvode", Integrator::cvode}};
   command->add_option("--integrator", options->integrator,
-                      "rk4 (1-min steps, default), exponential (1-min steps, exact erosion update) "
-                      "or cvode (BDF, rtol 1e-8)")
+                      "rk4 (1-min steps, default), exponential (1-min steps, exact erosion update), "
+                      "rosenbrock (ROS2, 1-min steps) or cvode (BDF, rtol 1e-8)")
       ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
   command->add_option("-p,--params", options->params,
                       "parameter file (configs/params/*.toml; default: thesis Table 6.4, built in)");

@@ -143,6 +143,11 @@ void add_report(CLI::App& app, int& exit_code) {
         return integrate_exponential(model, scene.gradient, output, step);
       }, reference));
     }
+    for (double step : {600.0, 300.0, 120.0, 60.0, 20.0, 5.0}) {
+      results.push_back(measure("rosenbrock", step, [&] {
+        return integrate_rosenbrock(model, scene.gradient, output, step);
+      }, reference));
+    }
     for (double rtol : {1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10}) {
       results.push_back(measure("cvode", rtol, [&] {
         return integrate_cvode(model, scene.gradient, output, rtol, rtol * 1e-4);
@@ -160,16 +165,20 @@ void add_report(CLI::App& app, int& exit_code) {
     ChartSeries rk4{"RK4, steps 600 s ... 5 s", {}, {}};
     ChartSeries cvode{"CVODE BDF, rtol 1e-3 ... 1e-10", {}, {}};
     ChartSeries exponential{"exponential midpoint, steps 600 s ... 5 s", {}, {}};
+    ChartSeries rosenbrock{"Rosenbrock ROS2, steps 600 s ... 5 s", {}, {}};
     for (const Measurement& m : results) {
       csv << m.integrator << ',' << m.setting << ',' << m.seconds << ',' << m.error << ','
           << m.stop_time_difference_s << ',' << m.evaluations << '\n';
-      ChartSeries& s = m.integrator == "rk4" ? rk4 : m.integrator == "cvode" ? cvode : exponential;
+      ChartSeries& s = m.integrator == "rk4"          ? rk4
+                       : m.integrator == "cvode"      ? cvode
+                       : m.integrator == "rosenbrock" ? rosenbrock
+                                                      : exponential;
       s.x.push_back(m.seconds);
       s.y.push_back(std::max(m.error, 1e-16));
       std::cout << m.integrator << " " << m.setting << ": " << m.seconds * 1e3 << " ms, error "
                 << m.error << ", stop time off by " << m.stop_time_difference_s << " s\n";
     }
-    chart.series = {rk4, exponential, cvode};
+    chart.series = {rk4, exponential, rosenbrock, cvode};
     draw_png(chart, base + ".png");
     std::cout << "wrote " << base << ".csv and " << base << ".png\n";
     exit_code = exit_ok;

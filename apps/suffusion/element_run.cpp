@@ -16,7 +16,7 @@ namespace suffusion::cli {
 
 namespace {
 
-constexpr double fixed_max_step_s = 60.0;  // RK4 and exponential midpoint
+constexpr double fixed_max_step_s = 60.0;  // RK4, exponential midpoint, Rosenbrock
 constexpr double cvode_relative_tolerance = 1e-8;
 constexpr double cvode_absolute_tolerance = 1e-12;
 
@@ -102,6 +102,7 @@ const char* integrator_name(Integrator integrator) {
   switch (integrator) {
     case Integrator::rk4: return "rk4";
     case Integrator::exponential: return "exponential";
+    case Integrator::rosenbrock: return "rosenbrock";
     case Integrator::cvode: return "cvode";
   }
   return "?";
@@ -116,6 +117,7 @@ ElementSeries run_element(const ElementModel& model, const ElementScene& scene, 
   }
   const double step = std::min(fixed_max_step_s, scene.output_interval_s);
   if (integrator == Integrator::exponential) return integrate_exponential(model, scene.gradient, output, step);
+  if (integrator == Integrator::rosenbrock) return integrate_rosenbrock(model, scene.gradient, output, step);
   return integrate_rk4(model, scene.gradient, output, step);
 }
 

@@ -12,7 +12,7 @@
 
 namespace suffusion::cli {
 
-enum class Integrator { rk4, exponential, cvode };
+enum class Integrator { rk4, exponential, rosenbrock, cvode };
 
 const char* integrator_name(Integrator integrator);
 

@@ -142,6 +142,23 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
   return {m_rate, e_rate};
 }
 
+double ElementModel::volumetric_strain(const ElementState& y) const {
+  return 1.0 - (1.0 + y.void_ratio) * (1.0 - params_.initial_fines_content * y.mass_loss) /
+                   (1.0 + params_.initial_void_ratio);
+}
+
+double ElementModel::void_ratio_from(double mass_loss, double eps_v) const {
+  return (1.0 + params_.initial_void_ratio) * (1.0 - eps_v) /
+             (1.0 - params_.initial_fines_content * mass_loss) -
+         1.0;
+}
+
+double ElementModel::volumetric_strain_rate(const ElementState& y, const ElementState& rate) const {
+  const double f0 = params_.initial_fines_content;
+  return -((1.0 - f0 * y.mass_loss) * rate.void_ratio - (1.0 + y.void_ratio) * f0 * rate.mass_loss) /
+         (1.0 + params_.initial_void_ratio);
+}
+
 ElementJacobian ElementModel::jacobian(const ElementState& y, double gradient) const {
   const double h_m = jacobian_step;
   const double h_e = jacobian_step * y.void_ratio;
@@ -169,8 +186,7 @@ ElementResponse ElementModel::response(const ElementState& y, double gradient) c
   r.final_mass_loss = final_mass_loss(params_.erosion, c);
   r.exchange_rate_per_s = volume_exchange_rate(params_.erosion, c, y.mass_loss, f0);
   r.peak_stress_ratio = c.peak_stress_ratio;
-  r.volumetric_strain =
-      1.0 - (1.0 + y.void_ratio) * (1.0 - f0 * y.mass_loss) / (1.0 + params_.initial_void_ratio);
+  r.volumetric_strain = volumetric_strain(y);
   r.shear_strain = shear_potential(y.void_ratio, r.fines_content) - initial_shear_potential_;
   r.axial_strain = r.volumetric_strain / 3.0 + r.shear_strain;
   r.radial_strain = r.volumetric_strain / 3.0 - r.shear_strain / 2.0;

@@ -127,6 +127,79 @@ TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
   }
 }
 
+// The uncoupled case of UncoupledCaseFollowsEq61 has a closed-form Jacobian: with k and
+// m_inf constant, dm/dt = k (m_inf - m) and de/dt = (1 + e) f_c0 dm/dt / (1 - f_c0 m).
+// ElementModel::jacobian differences the rates twice; it agrees to 1e-6 (relative).
+TEST(ElementModel, JacobianMatchesTheClosedFormOfTheUncoupledCase) {
+  ElementParams p = laboratory(0.0);
+  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
+  p.soil.dilatancy_magnitude = 0.0;
+  p.permeability.pore_geometry_index = 0.0;
+  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementModel model(p);
+  const double gradient = 5.0;
+  const ErosionConditions c{7.5e-5 * gradient, 50e3, 0.0, 1.6};
+  const double m_inf = final_mass_loss(p.erosion, c);
+  const double k = rate_constant(p.erosion, c);
+  const double f0 = 0.35;
+  const ElementState y{0.2, 0.6};
+  const double m = y.mass_loss, e = y.void_ratio;
+  const ElementJacobian j = model.jacobian(y, gradient);
+  const double scale = k;  // every entry is of order k
+  EXPECT_NEAR(j.mass_loss_by_mass_loss, -k, 1e-6 * scale);
+  EXPECT_NEAR(j.mass_loss_by_void_ratio, 0.0, 1e-6 * scale);
+  const double de_dm = (1.0 + e) * f0 * k * (-(1.0 - f0 * m) + f0 * (m_inf - m)) / std::pow(1.0 - f0 * m, 2);
+  EXPECT_NEAR(j.void_ratio_by_mass_loss, de_dm, 1e-6 * scale);
+  EXPECT_NEAR(j.void_ratio_by_void_ratio, f0 * k * (m_inf - m) / (1.0 - f0 * m), 1e-6 * scale);
+}
+
+// ROS2 is second order: on the uncoupled case its largest error against Eq 6.1 falls by
+// 4 (3.5 to 4.5 accepted) when the step halves from 75 to 37.5 s. L-stable: on the stiff
+// CFD-DEM set (a 2-s transient) at 1-min steps, with no step cut, its first step overshoots
+// by under 3 % of the fines and from the third minute on it is within 1e-4 of CVODE; on
+// GS-C-5 it finds the failure within a minute of CVODE's.
+TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
+  ElementParams p = laboratory(0.0);
+  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
+  p.soil.dilatancy_magnitude = 0.0;
+  p.permeability.pore_geometry_index = 0.0;
+  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementModel uncoupled(p);
+  const ErosionConditions c{7.5e-5 * 5.0, 50e3, 0.0, 1.6};
+  const double m_inf = final_mass_loss(p.erosion, c);
+  const double k = rate_constant(p.erosion, c);
+  auto max_error = [&](double step) {
+    const ElementSeries s = integrate_rosenbrock(uncoupled, GradientSchedule::constant(5.0),
+                                                 {300 * minute, 10 * minute}, step);
+    double error = 0.0;
+    for (std::size_t r = 0; r < s.rows.size(); ++r) {
+      error = std::max(error, std::fabs(s.rows[r].mass_loss - m_inf * (1.0 - std::exp(-k * s.time_s[r]))));
+    }
+    return error;
+  };
+  const double ratio = max_error(75.0) / max_error(37.5);
+  EXPECT_GT(ratio, 3.5);
+  EXPECT_LT(ratio, 4.5);
+
+  ElementParams stiff = laboratory(0.0);
+  stiff.erosion = thesis_table_6_3_cfd_dem();
+  stiff.erosion.critical_velocity_m_s = 2e-4;
+  const ElementModel model(stiff);
+  const GradientSchedule constant = GradientSchedule::constant(5.0);
+  const ElementSeries fast = integrate_rosenbrock(model, constant, {30 * minute, minute}, 60.0);
+  const ElementSeries slow = integrate_cvode(model, constant, {30 * minute, minute}, 1e-10, 1e-14);
+  ASSERT_EQ(fast.rows.size(), slow.rows.size());
+  EXPECT_NEAR(fast.rows[1].mass_loss, slow.rows[1].mass_loss, 0.03);
+  for (std::size_t r = 3; r < fast.rows.size(); ++r) {
+    ASSERT_NEAR(fast.rows[r].mass_loss, slow.rows[r].mass_loss, 1e-4) << r;
+  }
+
+  const ElementModel gs_c_5(laboratory(100e3));
+  const ElementSeries ros = integrate_rosenbrock(gs_c_5, chang_zhang, {300 * minute, minute}, 60.0);
+  const ElementSeries ref = integrate_cvode(gs_c_5, chang_zhang, {300 * minute, minute}, 1e-10, 1e-14);
+  EXPECT_NEAR(ros.stop_time_s, ref.stop_time_s, 1.0 * minute);
+}
+
 TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
   const ElementModel model(laboratory(100e3));
   const ElementSeries s = integrate_rk4(model, chang_zhang, {300 * minute, minute}, 60.0);

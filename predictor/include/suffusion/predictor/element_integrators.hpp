@@ -1,12 +1,13 @@
 // Integration of the element model over a hydraulic-gradient schedule, with output rows at a
-// fixed interval. Three methods, compared in docs/integrators.md:
+// fixed interval. Four methods, compared in docs/integrators.md:
 //   - fixed-step classical Runge-Kutta (RK4), steps aligned with every output time and every
 //     schedule breakpoint (the schedule is smooth in between);
 //   - fixed-step exponential midpoint, the same alignment, with the erosion advanced by its
 //     exact exponential solution (no step limit from the erosion rate);
+//   - fixed-step Rosenbrock ROS2 (linearly implicit, L-stable), the same alignment;
 //   - SUNDIALS CVODE (BDF, Newton with a dense linear solver), restarted at every breakpoint,
 //     as the accuracy reference.
-// Both stop at the first failure of the sample (eta reaches M_p) or solver error and say so,
+// All stop at the first failure of the sample (eta reaches M_p) or solver error and say so,
 // and report the events of the request (onset, thresholds of mass loss and axial strain).
 // These drivers allocate their result; the embedded stepping path is the C ABI.
 #pragma once
@@ -63,6 +64,10 @@ ElementSeries integrate_rk4(const ElementModel& model, const GradientSchedule& s
 // Exponential midpoint (exponential_step.hpp): exact erosion update, no stability limit.
 ElementSeries integrate_exponential(const ElementModel& model, const GradientSchedule& schedule,
                                     const OutputRequest& output, double max_step_s);
+
+// Rosenbrock ROS2 (rosenbrock_step.hpp): L-stable, second order, no stability limit.
+ElementSeries integrate_rosenbrock(const ElementModel& model, const GradientSchedule& schedule,
+                                   const OutputRequest& output, double max_step_s);
 
 ElementSeries integrate_cvode(const ElementModel& model, const GradientSchedule& schedule,
                               const OutputRequest& output, double relative_tolerance,

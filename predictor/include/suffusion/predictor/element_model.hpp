@@ -97,6 +97,10 @@ class ElementModel {
   double failure_margin(const ElementState& state) const;
   const ElementParams& params() const { return params_; }
   ElementStresses stresses() const { return stresses_; }
+  // The volume balance: eps_v of a state, e from m_e and eps_v, and d eps_v/dt along a rate.
+  double volumetric_strain(const ElementState& y) const;
+  double void_ratio_from(double mass_loss, double volumetric_strain) const;
+  double volumetric_strain_rate(const ElementState& y, const ElementState& rate) const;
   // Step change of the stresses at the state y: updates the model and returns the state
   // after the change. If eta reaches M_p, the returned state reports failed().
   ElementState change_stresses(const ElementState& y, const ElementStresses& stresses);

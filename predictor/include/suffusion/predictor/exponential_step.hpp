@@ -15,18 +15,10 @@ namespace suffusion {
 template <class GradientAt>
 ElementState exponential_step(const ElementModel& model, const ElementState& y, double t, double h,
                               const GradientAt& gradient_at) {
-  const ElementParams& p = model.params();
-  const double f0 = p.initial_fines_content;
-  const double e0 = p.initial_void_ratio;
-  auto volumetric_strain = [&](const ElementState& s) {
-    return 1.0 - (1.0 + s.void_ratio) * (1.0 - f0 * s.mass_loss) / (1.0 + e0);
-  };
-  auto void_ratio = [&](double mass_loss, double eps_v) {
-    return (1.0 + e0) * (1.0 - eps_v) / (1.0 - f0 * mass_loss) - 1.0;
-  };
-  auto strain_rate = [&](const ElementState& s, const ElementState& d) {  // d eps_v / dt
-    return -((1.0 - f0 * s.mass_loss) * d.void_ratio - (1.0 + s.void_ratio) * f0 * d.mass_loss) /
-           (1.0 + e0);
+  const auto volumetric_strain = [&](const ElementState& s) { return model.volumetric_strain(s); };
+  const auto void_ratio = [&](double m, double eps_v) { return model.void_ratio_from(m, eps_v); };
+  const auto strain_rate = [&](const ElementState& s, const ElementState& d) {
+    return model.volumetric_strain_rate(s, d);
   };
   auto erosion_update = [&](double mass_loss, double final_loss, double k, double dt) {
     return final_loss - (final_loss - mass_loss) * std::exp(-k * dt);

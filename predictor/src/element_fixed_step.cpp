@@ -5,6 +5,7 @@
 #include "suffusion/predictor/element_integrators.hpp"
 #include "suffusion/predictor/exponential_step.hpp"
 #include "suffusion/predictor/rk4_step.hpp"
+#include "suffusion/predictor/rosenbrock_step.hpp"
 
 namespace suffusion {
 
@@ -16,7 +17,13 @@ using detail::is_output_time;
 
 namespace {
 
-// The fixed-step loop shared by RK4 and the exponential midpoint method: steps of at most
+// Steps of at most max_step, landing exactly on `end` when little would be left: the methods
+// that need no stability cut.
+double plain_step_size(double t, double end, double max_step) {
+  return t + 1.01 * max_step >= end ? end - t : max_step;
+}
+
+// The fixed-step loop shared by RK4, the exponential midpoint and the Rosenbrock method: steps of at most
 // max_step (and of what step_size allows), aligned with outputs and breakpoints; failure
 // located by bisection within its step, events by linear interpolation.
 template <class Step, class StepSize>
@@ -91,7 +98,19 @@ ElementSeries integrate_exponential(const ElementModel& model, const GradientSch
         return exponential_step(m, y, t, h, g);
       },
       [](const ElementState&, double t, double end, double max_step, const auto&) {
-        return t + 1.01 * max_step >= end ? end - t : max_step;
+        return plain_step_size(t, end, max_step);
+      });
+}
+
+ElementSeries integrate_rosenbrock(const ElementModel& model, const GradientSchedule& schedule,
+                                   const OutputRequest& output, double max_step_s) {
+  return integrate_fixed(
+      model, schedule, output, max_step_s,
+      [](const ElementModel& m, const ElementState& y, double t, double h, const auto& g) {
+        return rosenbrock_step(m, y, t, h, g);
+      },
+      [](const ElementState&, double t, double end, double max_step, const auto&) {
+        return plain_step_size(t, end, max_step);
       });
 }
 
