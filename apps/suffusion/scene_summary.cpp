@@ -34,10 +34,10 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
   out << "permeability ";
   const PermeabilityParams& law = scene.permeability;
   if (law.law == PermeabilityLaw::fines_content) {
-    out << "Eq 6.16, k0 = " << format_number(law.initial_m_s)
+    out << "Eq 6.16, initial k = " << format_number(law.initial_m_s)
         << " m/s, m_k = " << format_number(law.pore_geometry_index) << '\n';
   } else {
-    out << "Eq 7.10, k0 = " << format_number(law.initial_m_s)
+    out << "Eq 7.10, initial k = " << format_number(law.initial_m_s)
         << " m/s, k1 = " << format_number(law.porosity_exponent)
         << ", k2 = " << format_number(law.solid_fraction_exponent) << '\n';
   }

@@ -47,7 +47,10 @@ std::vector<KeySpec> element_keys() {
        "fines_content: thesis Eq 6.16, k0 [1 - f_c (1 - phi)]^(3 m_k); "
        "porosity: thesis Eq 7.10, k0 phi^k1 / (1 - phi)^k2"},
       {"permeability.k0", K::real, "m/s", metre_per_second, 7.5e-5, false, left_open(0.0, 1.0), {},
-       "initial hydraulic conductivity k_0"},
+       "initial hydraulic conductivity k_0 (give k0 or k_ref, not both)"},
+      {"permeability.k_ref", K::real, "m/s", metre_per_second, {}, false, left_open(0.0, 1.0), {},
+       "coefficient of the law as printed (Eq 6.16: k = k_ref [1 - f_c (1 - phi)]^(3 m_k)); "
+       "the initial conductivity is then k_ref times the bracket at the initial state"},
       {"permeability.m_k", K::real, "-", 1.0, 4.0, false, closed(0.0, 20.0), {},
        "pore geometry index m_k of Eq 6.16 (law = fines_content only)"},
       {"permeability.k1", K::real, "-", 1.0, 3.0, false, closed(0.0, 20.0), {},
@@ -158,6 +161,12 @@ void check_element(const SceneTable& table, std::vector<Diagnostic>& out) {
   only_with(table, "permeability.m_k", law, "fines_content", out);
   only_with(table, "permeability.k1", law, "porosity", out);
   only_with(table, "permeability.k2", law, "porosity", out);
+  if (table.given("permeability.k0") && table.given("permeability.k_ref")) {
+    out.push_back(table.diagnose("permeability.k_ref",
+                                 "keys 'permeability.k0' and 'permeability.k_ref' both set; "
+                                 "accepted: one of them (k0 the initial conductivity, k_ref the "
+                                 "coefficient of the printed law)"));
+  }
 
   const std::string schedule = "loading.schedule";
   only_with(table, "loading.gradient", schedule, "constant", out);
@@ -217,10 +226,16 @@ ElementScene make_element_scene(const config::SceneTable& table) {
   scene.permeability.law = table.text("permeability.law") == "porosity"
                                ? PermeabilityLaw::porosity
                                : PermeabilityLaw::fines_content;
-  scene.permeability.initial_m_s = table.real("permeability.k0");
   scene.permeability.pore_geometry_index = table.real("permeability.m_k");
   scene.permeability.porosity_exponent = table.real("permeability.k1");
   scene.permeability.solid_fraction_exponent = table.real("permeability.k2");
+  scene.permeability.initial_m_s = table.real("permeability.k0");
+  if (table.given("permeability.k_ref")) {
+    const double porosity0 = scene.void_ratio0 / (1.0 + scene.void_ratio0);
+    scene.permeability.initial_m_s =
+        table.real("permeability.k_ref") *
+        printed_law_factor(scene.permeability, porosity0, scene.fines_content0);
+  }
   scene.onset_mass_loss = table.real("events.onset_mass_loss");
   scene.alarm_mass_loss = table.given("events.mass_loss") ? table.real("events.mass_loss") : NAN;
   scene.alarm_axial_strain = table.given("events.axial_strain") ? table.real("events.axial_strain") : NAN;

@@ -8,6 +8,7 @@
 
 #include "suffusion/predictor/element_model.hpp"
 #include "suffusion/predictor/rk4_step.hpp"
+#include "suffusion/predictor/thesis_cases.hpp"
 
 struct suffusion_predictor {
   suffusion::ElementModel model;
@@ -164,12 +165,13 @@ extern "C" {
 void suffusion_default_params(suffusion_params* c) {
   if (c == nullptr) return;
   using namespace suffusion;
-  const ThesisErosionParams e = thesis_table_6_4_laboratory();
+  const ElementParams p = thesis_laboratory_params(100e3);  // GS-C-5
+  const ThesisErosionParams& e = p.erosion;
   c->erosion = {e.rate_coefficient,         e.velocity_exponent,     e.stress_exponent,
                 e.reference_stress_Pa,      e.max_final_loss,        e.stress_coefficient,
                 e.stress_ratio_coefficient, e.stress_ratio_exponent, e.onset_steepness_s_m,
                 e.critical_velocity_m_s};
-  const CriticalStateParams s = thesis_table_6_4_critical_state();
+  const CriticalStateParams& s = p.soil;
   c->soil = {s.bulk_modulus_ref_Pa,        s.shear_modulus_ref_Pa,     s.elastic_exponent,
              s.peak_interlocking,          s.dilatancy_interlocking,   s.dilatancy_magnitude,
              s.dilatancy_rate,             s.critical_friction_angle,  s.coarse_critical_void_ratio,
@@ -177,15 +179,15 @@ void suffusion_default_params(suffusion_params* c) {
              s.fines_filling,              s.size_ratio_exponent,      s.transition_sharpness,
              s.threshold_fines_content,    s.size_ratio};
   c->permeability_law = SUFFUSION_PERMEABILITY_FINES_CONTENT;
-  c->permeability_m_s = 7.5e-5;
-  c->pore_geometry_index = 4.0;
-  c->porosity_exponent = 3.0;
-  c->solid_fraction_exponent = 2.0;
-  c->initial_fines_content = 0.35;
-  c->initial_void_ratio = 0.53;
-  c->confining_stress_Pa = 50.0e3;
-  c->deviatoric_stress_Pa = 100.0e3;
-  c->failure_shear_strain = ElementParams{}.failure_shear_strain;
+  c->permeability_m_s = p.permeability.initial_m_s;
+  c->pore_geometry_index = p.permeability.pore_geometry_index;
+  c->porosity_exponent = p.permeability.porosity_exponent;
+  c->solid_fraction_exponent = p.permeability.solid_fraction_exponent;
+  c->initial_fines_content = p.initial_fines_content;
+  c->initial_void_ratio = p.initial_void_ratio;
+  c->confining_stress_Pa = p.confining_stress_Pa;
+  c->deviatoric_stress_Pa = p.deviatoric_stress_Pa;
+  c->failure_shear_strain = p.failure_shear_strain;
 }
 
 void suffusion_default_settings(suffusion_settings* settings) {

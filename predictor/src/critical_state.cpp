@@ -25,7 +25,7 @@ CriticalStateParams thesis_table_6_4_critical_state() {
   // Not in Table 6.4; see docs/critical-state-model.md.
   p.transition_sharpness = 20.0;
   p.threshold_fines_content = 0.30;
-  p.size_ratio = 12.0;
+  p.size_ratio = 12.5;
   return p;
 }
 

@@ -11,14 +11,15 @@ ParameterCheck check(const PermeabilityParams& p) {
   return require_non_negative("permeability.solid_fraction_exponent", p.solid_fraction_exponent);
 }
 
-double permeability(const PermeabilityParams& p, double phi, double f_c, double phi0, double f_c0) {
+double printed_law_factor(const PermeabilityParams& p, double phi, double f_c) {
   if (p.law == PermeabilityLaw::fines_content) {
-    const double skeleton = 1.0 - f_c * (1.0 - phi);
-    const double skeleton0 = 1.0 - f_c0 * (1.0 - phi0);
-    return p.initial_m_s * std::pow(skeleton / skeleton0, 3.0 * p.pore_geometry_index);
+    return std::pow(1.0 - f_c * (1.0 - phi), 3.0 * p.pore_geometry_index);
   }
-  return p.initial_m_s * std::pow(phi / phi0, p.porosity_exponent) *
-         std::pow((1.0 - phi0) / (1.0 - phi), p.solid_fraction_exponent);
+  return std::pow(phi, p.porosity_exponent) / std::pow(1.0 - phi, p.solid_fraction_exponent);
+}
+
+double permeability(const PermeabilityParams& p, double phi, double f_c, double phi0, double f_c0) {
+  return p.initial_m_s * printed_law_factor(p, phi, f_c) / printed_law_factor(p, phi0, f_c0);
 }
 
 }  // namespace suffusion

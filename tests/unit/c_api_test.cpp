@@ -10,6 +10,7 @@
 
 #include "suffusion/predictor.h"
 #include "suffusion/predictor/element_integrators.hpp"
+#include "suffusion/predictor/thesis_cases.hpp"
 
 namespace {
 
@@ -133,13 +134,7 @@ TEST(CApi, SteppingMatchesTheCxxIntegrator) {
   suffusion_predictor* p = nullptr;
   ASSERT_EQ(suffusion_create(&params, nullptr, &p, nullptr, 0), SUFFUSION_OK);
 
-  suffusion::ElementParams cxx;
-  cxx.erosion = suffusion::thesis_table_6_4_laboratory();
-  cxx.soil = suffusion::thesis_table_6_4_critical_state();
-  cxx.permeability = {suffusion::PermeabilityLaw::fines_content, 7.5e-5, 4.0, 3.0, 2.0};
-  cxx.initial_fines_content = 0.35;
-  cxx.initial_void_ratio = 0.53;
-  cxx.confining_stress_Pa = 50e3;
+  const suffusion::ElementParams cxx = suffusion::thesis_laboratory_params(0.0);
   const suffusion::ElementSeries expected =
       suffusion::integrate_rk4(suffusion::ElementModel(cxx), chang_zhang, {7200.0, 60.0}, 60.0);
   ASSERT_EQ(expected.rows.size(), 121u);

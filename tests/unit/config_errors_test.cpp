@@ -2,6 +2,7 @@
 // value given and what is accepted.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "suffusion/common/config.hpp"
@@ -42,6 +43,18 @@ TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {
   EXPECT_TRUE(table.given("stress.confining"));
   EXPECT_FALSE(table.given("stress.deviatoric"));
   EXPECT_EQ(scene.run_file, "runs/t1.h5");
+}
+
+// k_ref is the coefficient of Eq 6.16 as printed: the initial conductivity is k_ref times
+// [1 - f_c0 (1 - phi_0)]^(3 m_k), here 7.5e-5 (1 - 0.35 (1 - 0.53/1.53))^12 = 3.3216e-6 m/s.
+TEST(ConfigErrors, PrintedPermeabilityCoefficientGivesTheInitialConductivity) {
+  const ElementScene scene = make_element_scene(
+      parse_scene(std::string(base) + "[permeability]\nk_ref = 7.5e-5\nm_k = 4\n", "s.toml"));
+  const double phi0 = 0.53 / 1.53;
+  EXPECT_NEAR(scene.permeability.initial_m_s, 7.5e-5 * std::pow(1.0 - 0.35 * (1.0 - phi0), 12.0), 1e-18);
+  EXPECT_NEAR(scene.permeability.initial_m_s, 3.3216e-6, 1e-10);
+  const std::string e = errors_of(std::string(base) + "[permeability]\nk0 = 1e-5\nk_ref = 7.5e-5\n");
+  EXPECT_NE(e.find("keys 'permeability.k0' and 'permeability.k_ref' both set"), std::string::npos) << e;
 }
 
 TEST(ConfigErrors, SyntaxErrorNamesLineAndColumn) {

@@ -36,12 +36,13 @@ TEST(CriticalState, HardinModuliEq631And632) {
 TEST(CriticalState, CriticalVoidRatioLimitsOfEq640) {
   // Far from the threshold the tanh weights are 1 and 0 to within 1e-5.
   EXPECT_NEAR(critical_void_ratio_reference(params, 0.0), 0.776, 1e-5);
-  EXPECT_NEAR(critical_void_ratio_reference(params, 0.999), 0.87 * (0.999 + 0.001 / std::pow(12.0, 0.474)),
+  const double r_d = params.size_ratio;
+  EXPECT_NEAR(critical_void_ratio_reference(params, 0.999), 0.87 * (0.999 + 0.001 / std::pow(r_d, 0.474)),
               1e-5);
   // At the threshold both skeletons weigh one half.
   const double f = params.threshold_fines_content;
   EXPECT_NEAR(critical_void_ratio_reference(params, f),
-              0.5 * (0.776 * (1 - f) + 0.751 * f) + 0.5 * 0.87 * (f + (1 - f) / std::pow(12.0, 0.474)),
+              0.5 * (0.776 * (1 - f) + 0.751 * f) + 0.5 * 0.87 * (f + (1 - f) / std::pow(r_d, 0.474)),
               1e-14);
   // Eq 6.33: the CSL falls with p'.
   const SoilState low{0.5, 0.35, 50e3, 0};

@@ -6,22 +6,13 @@
 
 #include "allocation_counter.hpp"
 #include "suffusion/predictor/element_cvode.hpp"
+#include "suffusion/predictor/thesis_cases.hpp"
 
 namespace {
 
 using suffusion::ElementCvode;
 
-suffusion::ElementParams gs_c_5() {
-  suffusion::ElementParams p;
-  p.erosion = suffusion::thesis_table_6_4_laboratory();
-  p.soil = suffusion::thesis_table_6_4_critical_state();
-  p.permeability = {suffusion::PermeabilityLaw::fines_content, 7.5e-5, 4.0, 3.0, 2.0};
-  p.initial_fines_content = 0.35;
-  p.initial_void_ratio = 0.53;
-  p.confining_stress_Pa = 50e3;
-  p.deviatoric_stress_Pa = 100e3;
-  return p;
-}
+suffusion::ElementParams gs_c_5() { return suffusion::thesis_laboratory_params(100e3); }
 
 TEST(CvodeAllocations, NoneAfterTheFirstCall) {
   const suffusion::ElementModel model(gs_c_5());

@@ -6,23 +6,14 @@
 #include <cmath>
 
 #include "suffusion/predictor/element_integrators.hpp"
+#include "suffusion/predictor/thesis_cases.hpp"
 
 namespace suffusion {
 namespace {
 
 constexpr double minute = 60.0;
 
-ElementParams laboratory(double q_Pa) {
-  ElementParams p;
-  p.erosion = thesis_table_6_4_laboratory();
-  p.soil = thesis_table_6_4_critical_state();
-  p.permeability = {PermeabilityLaw::fines_content, 7.5e-5, 4.0, 3.0, 2.0};
-  p.initial_fines_content = 0.35;
-  p.initial_void_ratio = 0.53;
-  p.confining_stress_Pa = 50e3;
-  p.deviatoric_stress_Pa = q_Pa;
-  return p;
-}
+ElementParams laboratory(double q_Pa) { return thesis_laboratory_params(q_Pa); }
 
 const GradientSchedule chang_zhang = GradientSchedule::chang_zhang(10 * minute, 2 * minute, 300 * minute);
 
@@ -40,7 +31,7 @@ TEST(ElementModel, UncoupledCaseFollowsEq61) {
   const double gradient = 5.0;
   const GradientSchedule constant = GradientSchedule::constant(gradient);
   const OutputRequest out{300 * minute, 10 * minute};
-  const ErosionConditions c{7.5e-5 * gradient, 50e3, 0.0, 1.6};
+  const ErosionConditions c{p.permeability.initial_m_s * gradient, 50e3, 0.0, 1.6};
   const double m_inf = final_mass_loss(p.erosion, c);
   const double k = rate_constant(p.erosion, c);
   OutputRequest with_alarm = out;
@@ -80,7 +71,7 @@ TEST(ElementModel, ExponentialStepIsExactForUncoupledErosion) {
   p.permeability.pore_geometry_index = 0.0;
   p.erosion.stress_ratio_coefficient = 0.0;
   const ElementModel model(p);
-  const ErosionConditions c{7.5e-5 * 5.0, 50e3, 0.0, 1.6};
+  const ErosionConditions c{p.permeability.initial_m_s * 5.0, 50e3, 0.0, 1.6};
   const double m_inf = final_mass_loss(p.erosion, c);
   const double k = rate_constant(p.erosion, c);
   const ElementSeries s =
@@ -117,6 +108,7 @@ TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
   ElementParams stiff = laboratory(0.0);
   stiff.erosion = thesis_table_6_3_cfd_dem();
   stiff.erosion.critical_velocity_m_s = 2e-4;
+  stiff.permeability.initial_m_s = 7.5e-5;  // v_f = 3.75e-4 m/s at i = 5, above v_fc
   const ElementModel model(stiff);
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const ElementSeries fast = integrate_exponential(model, constant, {30 * minute, minute}, 60.0);
@@ -138,7 +130,7 @@ TEST(ElementModel, JacobianMatchesTheClosedFormOfTheUncoupledCase) {
   p.erosion.stress_ratio_coefficient = 0.0;
   const ElementModel model(p);
   const double gradient = 5.0;
-  const ErosionConditions c{7.5e-5 * gradient, 50e3, 0.0, 1.6};
+  const ErosionConditions c{p.permeability.initial_m_s * gradient, 50e3, 0.0, 1.6};
   const double m_inf = final_mass_loss(p.erosion, c);
   const double k = rate_constant(p.erosion, c);
   const double f0 = 0.35;
@@ -165,7 +157,7 @@ TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
   p.permeability.pore_geometry_index = 0.0;
   p.erosion.stress_ratio_coefficient = 0.0;
   const ElementModel uncoupled(p);
-  const ErosionConditions c{7.5e-5 * 5.0, 50e3, 0.0, 1.6};
+  const ErosionConditions c{p.permeability.initial_m_s * 5.0, 50e3, 0.0, 1.6};
   const double m_inf = final_mass_loss(p.erosion, c);
   const double k = rate_constant(p.erosion, c);
   auto max_error = [&](double step) {
@@ -184,6 +176,7 @@ TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
   ElementParams stiff = laboratory(0.0);
   stiff.erosion = thesis_table_6_3_cfd_dem();
   stiff.erosion.critical_velocity_m_s = 2e-4;
+  stiff.permeability.initial_m_s = 7.5e-5;  // v_f = 3.75e-4 m/s at i = 5, above v_fc
   const ElementModel model(stiff);
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const ElementSeries fast = integrate_rosenbrock(model, constant, {30 * minute, minute}, 60.0);
@@ -218,12 +211,14 @@ TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
 
 // The fixed-step integrator against the reference on GS-C-5 (coupled, with failure): at
 // 1-min steps the mass loss agrees within 1e-3 (0.1 % of the fines) and the axial strain
-// within 1e-4, up to the failure, which both place within a minute.
+// within 1e-4, up to the failure, which both place within a minute. The schedule goes on
+// to 8 h, so that the sample fails (after 7 h).
 TEST(ElementModel, Rk4AgreesWithCvodeOnGsC5) {
   const ElementModel model(laboratory(100e3));
-  const OutputRequest out{300 * minute, minute};
-  const ElementSeries reference = integrate_cvode(model, chang_zhang, out, 1e-10, 1e-14);
-  const ElementSeries rk4 = integrate_rk4(model, chang_zhang, out, 60.0);
+  const OutputRequest out{480 * minute, minute};
+  const GradientSchedule long_schedule = GradientSchedule::chang_zhang(10 * minute, 2 * minute, 480 * minute);
+  const ElementSeries reference = integrate_cvode(model, long_schedule, out, 1e-10, 1e-14);
+  const ElementSeries rk4 = integrate_rk4(model, long_schedule, out, 60.0);
   ASSERT_FALSE(reference.completed);  // GS-C-5 fails with these parameters
   ASSERT_FALSE(rk4.completed);
   EXPECT_NEAR(rk4.stop_time_s, reference.stop_time_s, 1.0 * minute);
@@ -242,6 +237,7 @@ TEST(ElementModel, Rk4StaysStableOnStiffErosion) {
   ElementParams p = laboratory(0.0);
   p.erosion = thesis_table_6_3_cfd_dem();
   p.erosion.critical_velocity_m_s = 2e-4;  // lab velocities above v_fc: fast, strong erosion
+  p.permeability.initial_m_s = 7.5e-5;     // v_f = 3.75e-4 m/s at i = 5
   const ElementModel model(p);
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const OutputRequest out{30 * minute, minute};
