@@ -48,6 +48,8 @@ if(NOT SUFFUSION_SANITIZE)
   set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
 endif()
 
+suffusion_test(thesis_laboratory_test verification verification/thesis_laboratory_test.cpp)
+target_link_libraries(thesis_laboratory_test PRIVATE suffusion::predictor)
 suffusion_test(thesis_cases_test verification verification/thesis_cases_test.cpp)
 target_link_libraries(thesis_cases_test PRIVATE suffusion::predictor_cvode)
 

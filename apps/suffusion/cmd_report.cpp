@@ -14,6 +14,7 @@
 #include "chart.hpp"
 #include "commands.hpp"
 #include "element_run.hpp"
+#include "suffusion/common/format.hpp"
 #include "suffusion/predictor/thesis_cases.hpp"
 
 namespace suffusion::cli {
@@ -104,17 +105,80 @@ void report_thesis_cases(const std::string& out_dir) {
   std::cout << "wrote " << base << ".csv and " << base << ".png\n";
 }
 
+// The laboratory tests GS-C-1, 5, 6 of thesis §6.4 (Table 6.4 parameters, the Chang & Zhang
+// schedule, RK4 at 1-min steps): the series (CSV), a Markdown table every hour on stdout, and
+// mass loss, permeability ratio and axial strain against time (three PNGs, after Fig 6.14).
+void report_thesis_laboratory(const std::string& out_dir) {
+  struct Test {
+    const char* name;
+    double deviatoric_Pa;
+  };
+  constexpr Test tests[] = {{"GS-C-1", 0.0}, {"GS-C-5", 100e3}, {"GS-C-6", 150e3}};
+  constexpr double end_s = 300 * 60.0;
+  const GradientSchedule schedule = GradientSchedule::chang_zhang(600.0, 120.0, end_s);
+  const std::string base = out_dir + "/thesis-laboratory";
+  std::filesystem::create_directories(out_dir);
+  std::ofstream csv(base + ".csv");
+  if (!csv) throw BadInput("report: cannot write " + base + ".csv");
+  csv << "test,time_min,gradient,mass_loss_percent,final_mass_loss_percent,permeability_ratio,"
+         "axial_strain_percent,peak_stress_ratio\n";
+  Chart mass{"GS-C-1, 5, 6 (thesis Fig 6.14a): element model, Table 6.4", "time [min]",
+             "mass loss ratio [% of the fines]", false, false, {}};
+  Chart conductivity{"GS-C-1, 5, 6 (thesis Fig 6.14b): element model, Table 6.4", "time [min]",
+                     "k / k(0) [-]", false, false, {}};
+  Chart strain{"GS-C-1, 5, 6 (thesis Fig 6.14c): element model, Table 6.4", "time [min]",
+               "axial strain [%]", false, false, {}};
+  std::cout << "| test | q [kPa] | m_e at 60 / 120 / 180 / 240 / 300 min [%] | k/k(0) at end | eps_a at end [%] | end |\n"
+            << "|---|---|---|---|---|---|\n";
+  for (const Test& t : tests) {
+    const ElementParams params = thesis_laboratory_params(t.deviatoric_Pa);
+    const double k0 = params.permeability.initial_m_s;
+    const ElementSeries s = integrate_rk4(ElementModel(params), schedule, {end_s, 60.0}, 60.0);
+    ChartSeries m{t.name, {}, {}}, k{t.name, {}, {}}, e{t.name, {}, {}};
+    std::string hourly;
+    for (std::size_t r = 0; r < s.rows.size(); ++r) {
+      const ElementResponse& row = s.rows[r];
+      const double minutes = s.time_s[r] / 60.0;
+      csv << t.name << ',' << minutes << ',' << s.gradient[r] << ',' << 100 * row.mass_loss << ','
+          << 100 * row.final_mass_loss << ',' << row.permeability_m_s / k0 << ',' << 100 * row.axial_strain
+          << ',' << row.peak_stress_ratio << '\n';
+      m.x.push_back(minutes);
+      m.y.push_back(100 * row.mass_loss);
+      k.x.push_back(minutes);
+      k.y.push_back(row.permeability_m_s / k0);
+      e.x.push_back(minutes);
+      e.y.push_back(100 * row.axial_strain);
+      if (r > 0 && r % 60 == 0) hourly += (hourly.empty() ? "" : " / ") + format_fixed(100 * row.mass_loss, 1);
+    }
+    const ElementResponse& end = s.rows.back();
+    const std::string how = s.completed ? "holds" : "fails at " + format_fixed(s.stop_time_s / 60.0, 0) + " min";
+    std::cout << "| " << t.name << " | " << t.deviatoric_Pa / 1e3 << " | " << hourly << " | "
+              << format_fixed(end.permeability_m_s / k0, 2) << " | " << format_fixed(100 * end.axial_strain, 3) << " | "
+              << how << " |\n";
+    mass.series.push_back(m);
+    conductivity.series.push_back(k);
+    strain.series.push_back(e);
+  }
+  draw_png(mass, base + "-mass-loss.png");
+  draw_png(conductivity, base + "-permeability.png");
+  draw_png(strain, base + "-axial-strain.png");
+  std::cout << "wrote " << base << ".csv and " << base << "-{mass-loss,permeability,axial-strain}.png\n";
+}
+
 }  // namespace
 
 void add_report(CLI::App& app, int& exit_code) {
   auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis");
   auto* thesis = report->add_subcommand(
-      "thesis", "the CFD-DEM cases of thesis Table 6.2 as element runs (table, CSV + PNG)");
+      "thesis",
+      "the thesis' CFD-DEM cases (Table 6.2) and laboratory tests (GS-C-1, 5, 6) as element "
+      "runs (tables, CSV + PNG)");
   auto thesis_dir = std::make_shared<std::string>("docs/figures");
   thesis->add_option("--out-dir", *thesis_dir, "where the CSV and PNG go (default: docs/figures)");
   thesis->footer("Example: suffusion report thesis --out-dir docs/figures");
   thesis->callback([thesis_dir, &exit_code] {
     report_thesis_cases(*thesis_dir);
+    report_thesis_laboratory(*thesis_dir);
     exit_code = exit_ok;
   });
   report->require_subcommand(1);

@@ -11,14 +11,6 @@
 
 namespace suffusion::cli {
 
-namespace {
-std::string fixed(double x, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
-  return buffer;
-}
-}  // namespace
-
 void print_summary(const ElementScene& scene, const std::string& file, std::ostream& out) {
   using units::kilopascal;
   using units::minute;
@@ -29,8 +21,8 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
       << ", rho_s = " << format_number(scene.solid_density_kg_m3) << " kg/m^3\n";
   out << "stress       sigma'_r = " << format_number(scene.confining_stress_Pa / kilopascal)
       << " kPa, q = " << format_number(scene.deviatoric_stress_Pa / kilopascal)
-      << " kPa, p' = " << fixed(scene.mean_stress_Pa() / kilopascal, 2)
-      << " kPa, eta = q/p' = " << fixed(scene.stress_ratio(), 3) << '\n';
+      << " kPa, p' = " << format_fixed(scene.mean_stress_Pa() / kilopascal, 2)
+      << " kPa, eta = q/p' = " << format_fixed(scene.stress_ratio(), 3) << '\n';
   out << "permeability ";
   const PermeabilityParams& law = scene.permeability;
   if (law.law == PermeabilityLaw::fines_content) {
@@ -48,7 +40,7 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
     if (p.time_s > scene.end_time_s) break;
     if (p.gradient == last_level) continue;
     last_level = p.gradient;
-    levels.push_back(format_number(p.time_s / minute) + " min: " + fixed(p.gradient, 2));
+    levels.push_back(format_number(p.time_s / minute) + " min: " + format_fixed(p.gradient, 2));
   }
   out << "gradient     " << levels.size() << " levels (reached at):";
   for (std::size_t k = 0; k < levels.size(); ++k) {
@@ -56,7 +48,7 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
   }
   out << '\n';
   const auto rows = static_cast<long long>(std::floor(scene.end_time_s / scene.output_interval_s)) + 1;
-  out << "output       " << fixed(scene.end_time_s / minute, 1) << " min, every "
+  out << "output       " << format_fixed(scene.end_time_s / minute, 1) << " min, every "
       << format_number(scene.output_interval_s / minute) << " min (" << rows << " rows) -> "
       << scene.run_file << '\n';
 }

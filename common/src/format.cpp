@@ -29,4 +29,10 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
+std::string format_fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
+  return buffer;
+}
+
 }  // namespace suffusion

@@ -2,7 +2,8 @@
 // dense samples peak, soften and dilate; loose samples harden and contract; both end on the
 // critical state (eta -> M_c, e -> e_c(p')) at large strain; strength against fines content
 // has its minimum near f_c = 0.35 (thesis §6.6: "decreases ... when f_c0 < 35 %, increases
-// ... when f_c0 > 35 %"); erosion lowers the peak strength of dense samples.
+// ... when f_c0 > 35 %"); erosion lowers the peak strength of dense samples and raises
+// that of loose ones.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,14 +76,20 @@ TEST(DrainedTriaxial, StrengthAgainstFinesContentHasItsMinimumNearThirtyFivePerc
   EXPECT_LT(std::fabs(q40 - q35), 0.02 * q35);  // the flat bottom lies between 35 and 40 %
 }
 
-// Erosion of 30 % of the fines: e rises, f_c falls (volumes of the solids), the dense
-// samples of thesis Fig 6.17 lose peak strength.
-TEST(DrainedTriaxial, ErosionLowersThePeakOfDenseSamples) {
+// Erosion of 30 % of the fines: e rises, f_c falls (volumes of the solids). As in thesis
+// Fig 6.17, the dense samples (e_0 = 0.43, 0.45, 0.47) lose peak strength and the loose one
+// (0.49) gains; so does 0.51. The changes are small (-2.7 % to +0.5 %, against the thesis'
+// -30 % for e_0 = 0.43): docs/critical-state-model.md.
+TEST(DrainedTriaxial, ErosionLowersDensePeaksAndRaisesLooseOnes) {
   const double f_c0 = 0.35, lost = 0.3 * f_c0;
-  for (double e0 : {0.43, 0.45}) {
-    const double before = peak_q(shear(e0, f_c0));
-    const double after = peak_q(shear((e0 + lost) / (1 - lost), f_c0 * 0.7 / (1 - lost)));
-    EXPECT_LT(after, before) << "e0 = " << e0;
+  auto after_erosion = [&](double e0) {
+    return peak_q(shear((e0 + lost) / (1 - lost), f_c0 * 0.7 / (1 - lost)));
+  };
+  for (double e0 : {0.43, 0.45, 0.47}) {
+    EXPECT_LT(after_erosion(e0), peak_q(shear(e0, f_c0))) << "dense e0 = " << e0;
+  }
+  for (double e0 : {0.49, 0.51}) {
+    EXPECT_GT(after_erosion(e0), peak_q(shear(e0, f_c0))) << "loose e0 = " << e0;
   }
 }
 

@@ -8,6 +8,9 @@ namespace suffusion {
 // Shortest text that reads back to the same double ("50", "0.35", "7.5e-05").
 std::string format_number(double x);
 
+// Fixed-point text with `digits` decimals ("0.35" for (0.349, 2)).
+std::string format_fixed(double x, int digits);
+
 // A duration as "45 s", "12 min 05 s" or "3 h 20 min"; "?" for a negative or non-finite one.
 std::string format_duration(double seconds);
 
