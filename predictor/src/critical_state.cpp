@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "power_law.hpp"
+
 namespace suffusion {
 
 CriticalStateParams thesis_table_6_4_critical_state() {
@@ -71,24 +73,115 @@ ParameterCheck check(const SoilState& s) {
   return require_non_negative("deviatoric_stress_Pa", s.deviatoric_stress_Pa);
 }
 
+namespace {
+// tanh x = 1 - 2 / (exp(2x) + 1): one exp, cheaper than std::tanh, exact to rounding and
+// saturating to +-1 without overflow trouble.
+double tanh_of(double x) { return 1.0 - 2.0 / (std::exp(2.0 * x) + 1.0); }
+
+using detail::integer_aware_pow;
+
+// 6 sin phi / (3 - sin phi) for tan phi = x, with sin(atan x) = x / sqrt(1 + x^2); and its
+// slope in x.
+double stress_ratio_from_tangent(double x) {
+  const double sine = x / std::sqrt(1.0 + x * x);
+  return 6.0 * sine / (3.0 - sine);
+}
+double stress_ratio_from_tangent_slope(double x) {
+  const double root = std::sqrt(1.0 + x * x);
+  const double sine = x / root;
+  return 18.0 / ((3.0 - sine) * (3.0 - sine)) / (root * root * root);
+}
+
+// The two skeletons of Eq 6.40 and the tanh weight between them.
+struct CriticalVoidRatioTerms {
+  double coarse, fine, weight;  // e_c0 = coarse (1 - weight)/2 + fine (1 + weight)/2
+};
+CriticalVoidRatioTerms critical_void_ratio_terms(const CriticalStateAtStress& c, double f_c) {
+  const CriticalStateParams& p = c.params;
+  return {p.coarse_critical_void_ratio * (1.0 - f_c) + p.fines_filling * f_c,
+          p.fine_critical_void_ratio * (f_c + (1.0 - f_c) * c.fine_skeleton_factor),
+          tanh_of(p.transition_sharpness * (f_c - p.threshold_fines_content))};
+}
+double critical_void_ratio_reference(const CriticalVoidRatioTerms& t) {
+  return t.coarse * 0.5 * (1.0 - t.weight) + t.fine * 0.5 * (1.0 + t.weight);
+}
+}  // namespace
+
+CriticalStateAtStress at_stress(const CriticalStateParams& p, double mean_stress_Pa,
+                                double deviatoric_stress_Pa) {
+  const double pressure = mean_stress_Pa / atmospheric_pressure_Pa;
+  return {p,
+          mean_stress_Pa,
+          deviatoric_stress_Pa,
+          std::pow(pressure, p.elastic_exponent),
+          p.csl_slope * std::pow(pressure, p.csl_exponent),
+          1.0 / std::pow(p.size_ratio, p.size_ratio_exponent),
+          std::tan(p.critical_friction_angle),
+          1.0 - std::exp(-p.dilatancy_rate * deviatoric_stress_Pa / mean_stress_Pa)};
+}
+
+ElasticModuli elastic_moduli(const CriticalStateAtStress& c, double e) {
+  const double factor = (2.97 - e) * (2.97 - e) / (1.0 + e) * c.pressure_factor;
+  return {c.params.bulk_modulus_ref_Pa * factor, c.params.shear_modulus_ref_Pa * factor};
+}
+
+ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateAtStress& c, double e) {
+  const double a = 2.97 - e;
+  const double slope = -(2.0 * a * (1.0 + e) + a * a) / ((1.0 + e) * (1.0 + e)) * c.pressure_factor;
+  return {c.params.bulk_modulus_ref_Pa * slope, c.params.shear_modulus_ref_Pa * slope};
+}
+
+double critical_void_ratio(const CriticalStateAtStress& c, double f_c) {
+  return critical_void_ratio_reference(critical_void_ratio_terms(c, f_c)) - c.csl_shift;
+}
+
+StrengthRatios strength_ratios(const CriticalStateAtStress& c, double e, double f_c) {
+  const double density = critical_void_ratio(c, f_c) / e;  // e_c / e > 1: dense
+  const CriticalStateParams& p = c.params;
+  return {stress_ratio_from_tangent(integer_aware_pow(density, p.peak_interlocking) * c.tan_critical),
+          stress_ratio_from_tangent(integer_aware_pow(1.0 / density, p.dilatancy_interlocking) * c.tan_critical)};
+}
+
+PeakRatioSlopes peak_ratio_slopes(const CriticalStateAtStress& c, double e, double f_c) {
+  const CriticalStateParams& p = c.params;
+  const CriticalVoidRatioTerms t = critical_void_ratio_terms(c, f_c);
+  const double e_c = critical_void_ratio_reference(t) - c.csl_shift;
+  const double density = e_c / e;
+  const double x = integer_aware_pow(density, p.peak_interlocking) * c.tan_critical;  // tan phi_p
+  const double m_by_x = stress_ratio_from_tangent_slope(x);
+  // d e_c0/d f_c of Eq 6.40, from its terms.
+  const double coarse_slope = p.fines_filling - p.coarse_critical_void_ratio;
+  const double fine_slope = p.fine_critical_void_ratio * (1.0 - c.fine_skeleton_factor);
+  const double weight_slope = p.transition_sharpness * (1.0 - t.weight * t.weight);
+  const double e_c_by_f = coarse_slope * 0.5 * (1.0 - t.weight) + fine_slope * 0.5 * (1.0 + t.weight) +
+                          (t.fine - t.coarse) * 0.5 * weight_slope;
+  // x = (e_c/e)^n_p tan phi_c: dx/de = -n_p x / e, dx/df_c = n_p x / e_c de_c/df_c.
+  return {{stress_ratio_from_tangent(x),
+           stress_ratio_from_tangent(integer_aware_pow(1.0 / density, p.dilatancy_interlocking) * c.tan_critical)},
+          m_by_x * (-p.peak_interlocking * x / e),
+          m_by_x * (p.peak_interlocking * x / e_c * e_c_by_f),
+          e_c_by_f};
+}
+
 ElasticModuli elastic_moduli(const CriticalStateParams& p, const SoilState& s) {
-  const double e = s.void_ratio;
-  const double factor = (2.97 - e) * (2.97 - e) / (1.0 + e) *
-                        std::pow(s.mean_stress_Pa / atmospheric_pressure_Pa, p.elastic_exponent);
-  return {p.bulk_modulus_ref_Pa * factor, p.shear_modulus_ref_Pa * factor};
+  return elastic_moduli(at_stress(p, s.mean_stress_Pa, s.deviatoric_stress_Pa), s.void_ratio);
+}
+
+ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateParams& p, const SoilState& s) {
+  return elastic_moduli_void_ratio_slope(at_stress(p, s.mean_stress_Pa, s.deviatoric_stress_Pa),
+                                         s.void_ratio);
 }
 
 double critical_void_ratio_reference(const CriticalStateParams& p, double f_c) {
-  const double t = std::tanh(p.transition_sharpness * (f_c - p.threshold_fines_content));
-  const double coarse = p.coarse_critical_void_ratio * (1.0 - f_c) + p.fines_filling * f_c;
-  const double fine = p.fine_critical_void_ratio *
-                      (f_c + (1.0 - f_c) / std::pow(p.size_ratio, p.size_ratio_exponent));
-  return coarse * 0.5 * (1.0 - t) + fine * 0.5 * (1.0 + t);
+  return critical_void_ratio_reference(critical_void_ratio_terms(at_stress(p, atmospheric_pressure_Pa, 0.0), f_c));
+}
+
+double critical_void_ratio_reference_slope(const CriticalStateParams& p, double f_c) {
+  return peak_ratio_slopes(at_stress(p, atmospheric_pressure_Pa, 0.0), 1.0, f_c).critical_void_ratio_by_fines_content;
 }
 
 double critical_void_ratio(const CriticalStateParams& p, const SoilState& s) {
-  return critical_void_ratio_reference(p, s.fines_content) -
-         p.csl_slope * std::pow(s.mean_stress_Pa / atmospheric_pressure_Pa, p.csl_exponent);
+  return critical_void_ratio(at_stress(p, s.mean_stress_Pa, s.deviatoric_stress_Pa), s.fines_content);
 }
 
 double stress_ratio_from_friction_angle(double angle_rad) {
@@ -97,11 +190,18 @@ double stress_ratio_from_friction_angle(double angle_rad) {
 }
 
 StrengthRatios strength_ratios(const CriticalStateParams& p, const SoilState& s) {
-  const double density = critical_void_ratio(p, s) / s.void_ratio;  // e_c / e > 1: dense
-  const double tan_c = std::tan(p.critical_friction_angle);
-  const double peak = std::atan(std::pow(density, p.peak_interlocking) * tan_c);
-  const double transition = std::atan(std::pow(1.0 / density, p.dilatancy_interlocking) * tan_c);
-  return {stress_ratio_from_friction_angle(peak), stress_ratio_from_friction_angle(transition)};
+  return strength_ratios(at_stress(p, s.mean_stress_Pa, s.deviatoric_stress_Pa), s.void_ratio,
+                         s.fines_content);
+}
+
+PeakRatioSlopes peak_ratio_slopes(const CriticalStateParams& p, const SoilState& s) {
+  return peak_ratio_slopes(at_stress(p, s.mean_stress_Pa, s.deviatoric_stress_Pa), s.void_ratio,
+                           s.fines_content);
+}
+
+double dilatancy(const CriticalStateAtStress& c, double m_pt) {
+  const double eta = c.deviatoric_stress_Pa / c.mean_stress_Pa;
+  return c.params.dilatancy_magnitude * (m_pt - eta) * c.dilatancy_factor;
 }
 
 double dilatancy(const CriticalStateParams& p, double eta, double m_pt) {

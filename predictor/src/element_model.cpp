@@ -7,7 +7,6 @@
 namespace suffusion {
 
 namespace {
-constexpr double difference_step = 1e-7;  // relative step of the central differences
 constexpr double jacobian_step = 1e-5;    // of jacobian(), which differences the rates again
 // eta within 0.1 % of M_p counts as failure: the shear strain of Eq 6.41 diverges only
 // logarithmically there, and past M_p the model has no state.
@@ -48,6 +47,8 @@ void ElementModel::set_stresses(const ElementStresses& stresses) {
   stresses_ = stresses;
   mean_stress_Pa_ = stresses.confining_Pa + stresses.deviatoric_Pa / 3.0;
   stress_ratio_ = stresses.deviatoric_Pa / mean_stress_Pa_;
+  soil_at_stress_ = at_stress(params_.soil, mean_stress_Pa_, stresses.deviatoric_Pa);
+  erosion_at_stress_ = at_stress(params_.erosion, mean_stress_Pa_, stress_ratio_);
 }
 
 ElementState ElementModel::change_stresses(const ElementState& y, const ElementStresses& stresses) {
@@ -71,16 +72,16 @@ double ElementModel::fines_content(double m) const {
 }
 
 double ElementModel::shear_potential(double e, double f_c) const {
-  const SoilState s{e, f_c, mean_stress_Pa_, stresses_.deviatoric_Pa};
-  const double m_p = strength_ratios(params_.soil, s).peak;
-  if (stress_ratio_ >= m_p) return std::numeric_limits<double>::infinity();
-  const double g_eta = 3.0 * elastic_moduli(params_.soil, s).shear_Pa / mean_stress_Pa_;
-  return -m_p / g_eta * std::log1p(-stress_ratio_ / m_p);
+  return shear_potential_at_peak(e, strength_ratios(soil_at_stress_, e, f_c).peak);
 }
 
-double ElementModel::bulk_modulus(double e) const {
-  return elastic_moduli(params_.soil, SoilState{e, 0.0, mean_stress_Pa_, 0.0}).bulk_Pa;
+double ElementModel::shear_potential_at_peak(double e, double peak_ratio) const {
+  if (stress_ratio_ >= peak_ratio) return std::numeric_limits<double>::infinity();
+  const double g_eta = 3.0 * elastic_moduli(soil_at_stress_, e).shear_Pa / mean_stress_Pa_;
+  return -peak_ratio / g_eta * std::log1p(-stress_ratio_ / peak_ratio);
 }
+
+double ElementModel::bulk_modulus(double e) const { return elastic_moduli(soil_at_stress_, e).bulk_Pa; }
 
 double ElementModel::permeability_of(const ElementState& y) const {
   return permeability(params_.permeability, porosity_of(y.void_ratio), fines_content(y.mass_loss),
@@ -88,32 +89,21 @@ double ElementModel::permeability_of(const ElementState& y) const {
 }
 
 StrengthRatios ElementModel::strengths(const ElementState& y) const {
-  const SoilState s{y.void_ratio, fines_content(y.mass_loss), mean_stress_Pa_,
-                    stresses_.deviatoric_Pa};
-  return strength_ratios(params_.soil, s);
-}
-
-ErosionConditions ElementModel::conditions(double permeability_m_s, double gradient,
-                                           const StrengthRatios& ratios) const {
-  return {permeability_m_s * gradient, mean_stress_Pa_, stress_ratio_, ratios.peak};
-}
-
-ErosionConditions ElementModel::conditions(const ElementState& y, double gradient) const {
-  return conditions(permeability_of(y), gradient, strengths(y));
+  return strength_ratios(soil_at_stress_, y.void_ratio, fines_content(y.mass_loss));
 }
 
 double ElementModel::failure_margin(const ElementState& y) const {
-  const double f_c = fines_content(y.mass_loss);
-  const double shear = shear_potential(y.void_ratio, f_c);
+  const double peak = strengths(y).peak;
+  const double shear = shear_potential_at_peak(y.void_ratio, peak);
   if (!std::isfinite(shear)) return -1.0;
   const double strain_margin = params_.failure_shear_strain - (shear - initial_shear_potential_);
   if (stress_ratio_ == 0.0) return strain_margin;
-  const double strength_margin = strengths(y).peak / stress_ratio_ - 1.0 - failure_strength_margin;
+  const double strength_margin = peak / stress_ratio_ - 1.0 - failure_strength_margin;
   return std::min(strain_margin, strength_margin);
 }
 
 double ElementModel::erosion_rate_constant(const ElementState& y, double gradient) const {
-  return rate_constant(params_.erosion, conditions(y, gradient));
+  return rate_constant(erosion_at_stress_, permeability_of(y) * gradient);
 }
 
 bool ElementModel::failed(const ElementState& y) const { return !(failure_margin(y) > 0.0); }
@@ -123,20 +113,31 @@ ElementState ElementModel::derivative(const ElementState& y, double gradient) co
   const double m = y.mass_loss;
   const double e = y.void_ratio;
   const double f_c = fines_content(m);
-  const StrengthRatios ratios = strengths(y);
-  const double m_rate = mass_loss_rate(params_.erosion, conditions(permeability_of(y), gradient, ratios), m);
+  const PeakRatioSlopes peak = peak_ratio_slopes(soil_at_stress_, e, f_c);
+  const double m_rate = mass_loss_rate(erosion_at_stress_, permeability_of(y) * gradient, peak.ratios.peak, m);
   const double f_rate = -f0 * (1.0 - f0) / ((1.0 - f0 * m) * (1.0 - f0 * m)) * m_rate;
 
-  const double h_e = difference_step * e;
-  const double h_f = difference_step * f_c;
-  const double s_e = (shear_potential(e + h_e, f_c) - shear_potential(e - h_e, f_c)) / (2 * h_e);
-  const double s_f = (shear_potential(e, f_c + h_f) - shear_potential(e, f_c - h_f)) / (2 * h_f);
-  const double k = bulk_modulus(e);
-  const double k_e = (bulk_modulus(e + h_e) - bulk_modulus(e - h_e)) / (2 * h_e);
-  const double d = dilatancy(params_.soil, stress_ratio_, ratios.phase_transition);
+  // Slopes of S = -(M_p/G_eta) ln(1 - eta/M_p), G_eta = 3G/p', in e and f_c.
+  const ElasticModuli moduli = elastic_moduli(soil_at_stress_, e);
+  const ElasticModuli moduli_e = elastic_moduli_void_ratio_slope(soil_at_stress_, e);
+  double s_e = 0.0;
+  double s_f = 0.0;
+  if (stress_ratio_ > 0.0) {
+    const double r = stress_ratio_ / peak.ratios.peak;
+    if (!(r < 1.0)) return {m_rate, std::numeric_limits<double>::quiet_NaN()};  // failed
+    const double g_eta = 3.0 * moduli.shear_Pa / mean_stress_Pa_;
+    const double log_term = std::log1p(-r);
+    const double s = -peak.ratios.peak / g_eta * log_term;
+    const double s_by_peak = -(log_term + r / (1.0 - r)) / g_eta;
+    const double s_by_g_eta = -s / g_eta;
+    s_e = s_by_peak * peak.peak_by_void_ratio + s_by_g_eta * 3.0 * moduli_e.shear_Pa / mean_stress_Pa_;
+    s_f = s_by_peak * peak.peak_by_fines_content;
+  }
+  const double k = moduli.bulk_Pa;
+  const double d = dilatancy(soil_at_stress_, peak.ratios.phase_transition);
 
   // deps_v/dt = a de/dt + b df_c/dt
-  const double a = -mean_stress_Pa_ * k_e / (k * k) + d * s_e;
+  const double a = -mean_stress_Pa_ * moduli_e.bulk_Pa / (k * k) + d * s_e;
   const double b = d * s_f;
   const double e_rate = (1.0 + e) * (f0 * m_rate / (1.0 - f0 * m) - b * f_rate) / (1.0 + (1.0 + e) * a);
   return {m_rate, e_rate};
@@ -175,19 +176,20 @@ ElementJacobian ElementModel::jacobian(const ElementState& y, double gradient) c
 ElementResponse ElementModel::response(const ElementState& y, double gradient) const {
   const double f0 = params_.initial_fines_content;
   const double k = permeability_of(y);
-  const ErosionConditions c = conditions(k, gradient, strengths(y));
+  const double v = k * gradient;  // Darcy
+  const double peak = strengths(y).peak;
   ElementResponse r;
   r.mass_loss = y.mass_loss;
   r.void_ratio = y.void_ratio;
   r.porosity = porosity_of(y.void_ratio);
   r.fines_content = fines_content(y.mass_loss);
-  r.seepage_velocity_m_s = c.seepage_velocity_m_s;
+  r.seepage_velocity_m_s = v;
   r.permeability_m_s = k;
-  r.final_mass_loss = final_mass_loss(params_.erosion, c);
-  r.exchange_rate_per_s = volume_exchange_rate(params_.erosion, c, y.mass_loss, f0);
-  r.peak_stress_ratio = c.peak_stress_ratio;
+  r.final_mass_loss = final_mass_loss(erosion_at_stress_, v, peak);
+  r.exchange_rate_per_s = f0 * mass_loss_rate(erosion_at_stress_, v, peak, y.mass_loss);  // Eq 6.21
+  r.peak_stress_ratio = peak;
   r.volumetric_strain = volumetric_strain(y);
-  r.shear_strain = shear_potential(y.void_ratio, r.fines_content) - initial_shear_potential_;
+  r.shear_strain = shear_potential_at_peak(y.void_ratio, peak) - initial_shear_potential_;
   r.axial_strain = r.volumetric_strain / 3.0 + r.shear_strain;
   r.radial_strain = r.volumetric_strain / 3.0 - r.shear_strain / 2.0;
   return r;

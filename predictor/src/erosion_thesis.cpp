@@ -32,20 +32,22 @@ struct Terms {
   bool capped;      // Eq 6.2 exceeds 1 and m_inf = 1
 };
 
-Terms terms(const ThesisErosionParams& p, const ErosionConditions& c) {
+Terms terms(const ThesisErosionAtStress& at, double v, double peak) {
+  const ThesisErosionParams& p = at.params;
   Terms t{};
-  t.velocity = power(c.seepage_velocity_m_s, p.velocity_exponent);
-  t.stress = std::pow(c.mean_stress_Pa / p.reference_stress_Pa, p.stress_exponent);
+  t.velocity = power(v, p.velocity_exponent);
+  t.stress = at.stress_factor;
   t.rate = p.rate_coefficient * t.velocity.value * t.stress;
-  t.ratio = power(c.stress_ratio / c.peak_stress_ratio, p.stress_ratio_exponent);
-  t.onset = logistic(p.onset_steepness_s_m * (c.seepage_velocity_m_s - p.critical_velocity_m_s));
-  const double final = p.max_final_loss *
-                       std::exp(p.stress_coefficient * c.mean_stress_Pa / p.reference_stress_Pa +
-                                p.stress_ratio_coefficient * t.ratio.value) *
-                       t.onset;
+  t.ratio = power(at.stress_ratio / peak, p.stress_ratio_exponent);
+  t.onset = logistic(p.onset_steepness_s_m * (v - p.critical_velocity_m_s));
+  const double final = at.stress_term * std::exp(p.stress_ratio_coefficient * t.ratio.value) * t.onset;
   t.capped = final > 1.0;
   t.final = t.capped ? 1.0 : final;
   return t;
+}
+
+Terms terms(const ThesisErosionParams& p, const ErosionConditions& c) {
+  return terms(at_stress(p, c.mean_stress_Pa, c.stress_ratio), c.seepage_velocity_m_s, c.peak_stress_ratio);
 }
 
 }  // namespace
@@ -74,8 +76,27 @@ ParameterCheck check(const ErosionConditions& c) {
   return require_positive("peak_stress_ratio", c.peak_stress_ratio);
 }
 
+ThesisErosionAtStress at_stress(const ThesisErosionParams& p, double mean_stress_Pa, double stress_ratio) {
+  const double relative = mean_stress_Pa / p.reference_stress_Pa;
+  return {p, mean_stress_Pa, stress_ratio, std::pow(relative, p.stress_exponent),
+          p.max_final_loss * std::exp(p.stress_coefficient * relative)};
+}
+
+double rate_constant(const ThesisErosionAtStress& at, double v) {
+  // The rate alone (Terms would also evaluate m_inf): the integrators ask for it every step.
+  return at.params.rate_coefficient * power(v, at.params.velocity_exponent).value * at.stress_factor;
+}
+
+double final_mass_loss(const ThesisErosionAtStress& at, double v, double peak) { return terms(at, v, peak).final; }
+
+double mass_loss_rate(const ThesisErosionAtStress& at, double v, double peak, double mass_loss) {
+  const Terms t = terms(at, v, peak);
+  return t.rate * (t.final - mass_loss);
+}
+
 double rate_constant(const ThesisErosionParams& params, const ErosionConditions& conditions) {
-  return terms(params, conditions).rate;
+  return rate_constant(at_stress(params, conditions.mean_stress_Pa, conditions.stress_ratio),
+                       conditions.seepage_velocity_m_s);
 }
 
 double final_mass_loss(const ThesisErosionParams& params, const ErosionConditions& conditions) {

@@ -22,33 +22,34 @@ suffusion_predictor* make_handle(double q_Pa) {
   return p;
 }
 
-// Sensor updates one minute apart on a slowly rising gradient (GS-C-1 stresses, no failure).
-void BM_StepOneMinute(benchmark::State& state) {
-  suffusion_predictor* p = make_handle(0.0);
-  suffusion_output out;
-  double t = 0.0;
-  for (auto _ : state) {
-    t += 60.0;
-    const suffusion_reading r{t, 1e-5 * t, 50e3, 0.0};
-    benchmark::DoNotOptimize(suffusion_step(p, &r, &out));
+// Sensor updates one minute apart through the whole GS-C-5 test (300 readings on the Chang &
+// Zhang schedule, a fresh handle each iteration, so every step does real work: the sample
+// erodes and never fails). ns_per_step = iteration time / 300; the create/destroy pair in
+// each iteration costs about 0.1 % of it.
+void step_through_gs_c_5(benchmark::State& state, double q_swing_Pa) {
+  const auto schedule = suffusion::GradientSchedule::chang_zhang(600.0, 120.0, 18000.0);
+  std::vector<suffusion_reading> readings;
+  for (int minute = 1; minute <= 300; ++minute) {
+    const double q = 100e3 + q_swing_Pa * (minute % 2);
+    readings.push_back({60.0 * minute, schedule.at(60.0 * minute), 50e3, q});
   }
-  suffusion_destroy(p);
-  state.SetLabel("ns per step = time per iteration");
+  suffusion_output out;
+  for (auto _ : state) {
+    suffusion_predictor* p = make_handle(100e3);
+    for (const suffusion_reading& r : readings) benchmark::DoNotOptimize(suffusion_step(p, &r, &out));
+    suffusion_destroy(p);
+  }
+  if (out.flags & SUFFUSION_FLAG_FAILED) state.SkipWithError("the sample failed: not a representative step");
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(readings.size()) * static_cast<double>(state.iterations()) * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// The same with q read anew each minute (GS-C-5 level, +-1 kPa): every step changes stresses.
-void BM_StepOneMinuteStressChange(benchmark::State& state) {
-  suffusion_predictor* p = make_handle(100e3);
-  suffusion_output out;
-  double t = 0.0;
-  int k = 0;
-  for (auto _ : state) {
-    t += 60.0;
-    const suffusion_reading r{t, 1e-5 * t, 50e3, 100e3 + 1e3 * (++k % 2)};
-    benchmark::DoNotOptimize(suffusion_step(p, &r, &out));
-  }
-  suffusion_destroy(p);
-}
+void BM_StepOneMinute(benchmark::State& state) { step_through_gs_c_5(state, 0.0); }
+
+// The same with q read anew each minute, alternating 100 and 101 kPa: every step changes the
+// stresses (the strain jump of Eqs 6.41-6.43).
+void BM_StepOneMinuteStressChange(benchmark::State& state) { step_through_gs_c_5(state, 1e3); }
 
 // The GS-C-5 forecast over 300 min with 1-min outputs under the Chang & Zhang schedule.
 void BM_ForecastGsC5(benchmark::State& state) {
@@ -68,8 +69,8 @@ void BM_ForecastGsC5(benchmark::State& state) {
   state.counters["outputs"] = static_cast<double>(written);
 }
 
-BENCHMARK(BM_StepOneMinute);
-BENCHMARK(BM_StepOneMinuteStressChange);
+BENCHMARK(BM_StepOneMinute)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepOneMinuteStressChange)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForecastGsC5)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

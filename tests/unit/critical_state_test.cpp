@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "suffusion/predictor/critical_state.hpp"
@@ -65,6 +66,38 @@ TEST(CriticalState, StrengthRatiosEq634To637) {
   EXPECT_LT(strength_ratios(params, dense).phase_transition, m_c);  // and dilates earlier
   const double tan_p = at_critical.void_ratio / dense.void_ratio * std::tan(40.5 * pi / 180);
   EXPECT_NEAR(strength_ratios(params, dense).peak, stress_ratio_from_friction_angle(std::atan(tan_p)), 1e-12);
+}
+
+// The analytic slopes against central differences (step 1e-6; relative error <= 1e-7) at
+// states across the transition of Eq 6.40 and on both sides of the critical state.
+TEST(CriticalState, SlopesMatchCentralDifferences) {
+  constexpr double h = 1e-6;
+  const auto close = [](double analytic, double numeric) {
+    return std::fabs(analytic - numeric) <= 1e-7 * std::max(1.0, std::fabs(numeric));
+  };
+  for (double f_c : {0.05, 0.25, 0.30, 0.33, 0.35, 0.5, 0.9}) {
+    const double numeric =
+        (critical_void_ratio_reference(params, f_c + h) - critical_void_ratio_reference(params, f_c - h)) / (2 * h);
+    EXPECT_PRED2(close, critical_void_ratio_reference_slope(params, f_c), numeric) << "f_c = " << f_c;
+    for (double e : {0.40, 0.53, 0.80}) {
+      const SoilState s{e, f_c, 83e3, 100e3};
+      const auto at = [&](double de, double df) { return SoilState{e + de, f_c + df, 83e3, 100e3}; };
+      const ElasticModuli slope = elastic_moduli_void_ratio_slope(params, s);
+      EXPECT_PRED2(close, slope.bulk_Pa,
+                   (elastic_moduli(params, at(h, 0)).bulk_Pa - elastic_moduli(params, at(-h, 0)).bulk_Pa) / (2 * h));
+      EXPECT_PRED2(close, slope.shear_Pa,
+                   (elastic_moduli(params, at(h, 0)).shear_Pa - elastic_moduli(params, at(-h, 0)).shear_Pa) / (2 * h));
+      const PeakRatioSlopes peak = peak_ratio_slopes(params, s);
+      EXPECT_DOUBLE_EQ(peak.ratios.peak, strength_ratios(params, s).peak);
+      EXPECT_DOUBLE_EQ(peak.ratios.phase_transition, strength_ratios(params, s).phase_transition);
+      EXPECT_PRED2(close, peak.peak_by_void_ratio,
+                   (strength_ratios(params, at(h, 0)).peak - strength_ratios(params, at(-h, 0)).peak) / (2 * h))
+          << "e = " << e << ", f_c = " << f_c;
+      EXPECT_PRED2(close, peak.peak_by_fines_content,
+                   (strength_ratios(params, at(0, h)).peak - strength_ratios(params, at(0, -h)).peak) / (2 * h))
+          << "e = " << e << ", f_c = " << f_c;
+    }
+  }
 }
 
 TEST(CriticalState, DilatancyEq638) {

@@ -80,6 +80,40 @@ double stress_ratio_from_friction_angle(double angle_rad);  // 6 sin phi / (3 - 
 double dilatancy(const CriticalStateParams& params, double stress_ratio,
                  double phase_transition_ratio);  // D of Eq 6.38
 
+// Slopes at fixed p' and q, for the element model's rates (analytic; tested against
+// central differences): d e_c0 / d f_c of Eq 6.40, d(K, G)/de of Eqs 6.31-6.32, and
+// dM_p/de, dM_p/df_c of Eqs 6.34 and 6.36.
+double critical_void_ratio_reference_slope(const CriticalStateParams& params, double fines_content);
+ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateParams& params, const SoilState& state);
+struct PeakRatioSlopes {
+  StrengthRatios ratios;                     // M_p, M_pt at the state
+  double peak_by_void_ratio;                 // dM_p/de
+  double peak_by_fines_content;              // dM_p/df_c
+  double critical_void_ratio_by_fines_content;  // de_c/df_c
+};
+PeakRatioSlopes peak_ratio_slopes(const CriticalStateParams& params, const SoilState& state);
+
+// The same functions with what depends only on the parameters and the stresses computed once
+// (the element model holds one between stress changes; the forms above build one per call).
+struct CriticalStateAtStress {
+  CriticalStateParams params;
+  double mean_stress_Pa;              // p'
+  double deviatoric_stress_Pa;        // q
+  double pressure_factor;             // (p'/p_at)^n of Eqs 6.31-6.32
+  double csl_shift;                   // lambda (p'/p_at)^xi of Eq 6.33
+  double fine_skeleton_factor;        // R_d^-m of Eq 6.40
+  double tan_critical;                // tan phi_c
+  double dilatancy_factor;            // 1 - exp(-d eta) of Eq 6.38
+};
+CriticalStateAtStress at_stress(const CriticalStateParams& params, double mean_stress_Pa,
+                                double deviatoric_stress_Pa);
+ElasticModuli elastic_moduli(const CriticalStateAtStress& at, double void_ratio);
+ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateAtStress& at, double void_ratio);
+double critical_void_ratio(const CriticalStateAtStress& at, double fines_content);
+StrengthRatios strength_ratios(const CriticalStateAtStress& at, double void_ratio, double fines_content);
+PeakRatioSlopes peak_ratio_slopes(const CriticalStateAtStress& at, double void_ratio, double fines_content);
+double dilatancy(const CriticalStateAtStress& at, double phase_transition_ratio);
+
 // d p' and d q for strain increments (d eps_v, d eps_d) at `state`: the tangent
 // [[K, -K D], [eta K, 3 G (1 - eta/M_p) - eta K D]].
 struct InvariantTangent {

@@ -10,9 +10,8 @@
 //   dm_e/dt = k_e (m_inf - m_e)                             (Eq 6.18, M_p from the state)
 //   de/dt = (1 + e) [f_c0 dm_e/dt / (1 - f_c0 m_e) - deps_v/dt]          (Eq 6.43)
 //   deps_v/dt = -(p'/K^2) dK/dt + D deps_d/dt               (Eq 6.42)
-// The last two are linear in de/dt and solved together; the partial derivatives of K and S
-// with respect to e and f_c are taken by central differences (smooth functions; relative
-// step 1e-7). Strains: eps_a = eps_v/3 + eps_d, eps_r = eps_v/3 - eps_d/2.
+// The last two are linear in de/dt and solved together, with the analytic slopes of K and S
+// in e and f_c (critical_state.hpp). Strains: eps_a = eps_v/3 + eps_d, eps_r = eps_v/3 - eps_d/2.
 //
 // When erosion lowers the peak ratio M_p toward the applied eta, the shear strain grows
 // without bound (the log of Eq 6.41, slowly: still about 2 % at M_p = 1.00001 eta). The
@@ -108,17 +107,17 @@ class ElementModel {
  private:
   double fines_content(double mass_loss) const;
   double shear_potential(double void_ratio, double fines_content) const;  // S
+  double shear_potential_at_peak(double void_ratio, double peak_ratio) const;  // S given M_p
   double bulk_modulus(double void_ratio) const;
   double permeability_of(const ElementState& state) const;
   StrengthRatios strengths(const ElementState& state) const;  // M_p, M_pt at the state
-  ErosionConditions conditions(double permeability_m_s, double gradient,
-                               const StrengthRatios& ratios) const;
-  ErosionConditions conditions(const ElementState& state, double gradient) const;
 
   void set_stresses(const ElementStresses& stresses);
 
   ElementParams params_;
   ElementStresses stresses_;
+  CriticalStateAtStress soil_at_stress_;     // params_.soil at the current stresses
+  ThesisErosionAtStress erosion_at_stress_;  // params_.erosion at the current stresses
   double mean_stress_Pa_;
   double stress_ratio_;
   double initial_porosity_;

@@ -82,6 +82,23 @@ double volume_exchange_rate(const ThesisErosionParams& params,
 double advance_mass_loss(const ThesisErosionParams& params, const ErosionConditions& conditions,
                          double mass_loss, double dt_s);
 
+// The law at fixed p' and eta with its stress factors computed once (the element model holds
+// one between stress changes; the forms above build one per call).
+struct ThesisErosionAtStress {
+  ThesisErosionParams params;
+  double mean_stress_Pa;   // p'
+  double stress_ratio;     // eta
+  double stress_factor;    // (p'/p_ref)^b_e of Eq 6.1
+  double stress_term;      // m_0 exp(L_1 p'/p_ref) of Eq 6.2
+};
+ThesisErosionAtStress at_stress(const ThesisErosionParams& params, double mean_stress_Pa,
+                                double stress_ratio);
+double rate_constant(const ThesisErosionAtStress& at, double seepage_velocity_m_s);
+double final_mass_loss(const ThesisErosionAtStress& at, double seepage_velocity_m_s,
+                       double peak_stress_ratio);
+double mass_loss_rate(const ThesisErosionAtStress& at, double seepage_velocity_m_s,
+                      double peak_stress_ratio, double mass_loss);
+
 // Derivatives are exact where the law is differentiable. At v_f = 0 with a_e < 1, or
 // eta = 0 with c_e < 1, the derivative is infinite and returned as +inf (one-sided limit).
 ThesisErosionRateDerivatives mass_loss_rate_derivatives(const ThesisErosionParams& params,
