@@ -19,9 +19,13 @@ namespace {
 
 // Steps of at most max_step, landing exactly on `end` when little would be left: the methods
 // that need no stability cut.
-double plain_step_size(double t, double end, double max_step) {
-  return t + 1.01 * max_step >= end ? end - t : max_step;
-}
+struct PlainStepSize {
+  template <class GradientAt>
+  double operator()(const ElementState&, double t, double end, double max_step, const GradientAt&) const {
+    return t + 1.01 * max_step >= end ? end - t : max_step;
+  }
+};
+constexpr PlainStepSize plain_step_size{};
 
 // The fixed-step loop shared by RK4, the exponential midpoint and the Rosenbrock method: steps of at most
 // max_step (and of what step_size allows), aligned with outputs and breakpoints; failure
@@ -97,9 +101,7 @@ ElementSeries integrate_exponential(const ElementModel& model, const GradientSch
       [](const ElementModel& m, const ElementState& y, double t, double h, const auto& g) {
         return exponential_step(m, y, t, h, g);
       },
-      [](const ElementState&, double t, double end, double max_step, const auto&) {
-        return plain_step_size(t, end, max_step);
-      });
+      plain_step_size);
 }
 
 ElementSeries integrate_rosenbrock(const ElementModel& model, const GradientSchedule& schedule,
@@ -109,9 +111,7 @@ ElementSeries integrate_rosenbrock(const ElementModel& model, const GradientSche
       [](const ElementModel& m, const ElementState& y, double t, double h, const auto& g) {
         return rosenbrock_step(m, y, t, h, g);
       },
-      [](const ElementState&, double t, double end, double max_step, const auto&) {
-        return plain_step_size(t, end, max_step);
-      });
+      plain_step_size);
 }
 
 }  // namespace suffusion

@@ -15,25 +15,60 @@ constexpr double minute = 60.0;
 
 ElementParams laboratory(double q_Pa) { return thesis_laboratory_params(q_Pa); }
 
+// GS-C-1 made rigid and non-dilating, with constant permeability and a final loss independent
+// of M_p: m_e follows Eq 6.1 exactly, with k and m_inf of uncoupled_law().
+ElementParams uncoupled_laboratory() {
+  ElementParams p = laboratory(0.0);
+  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;  // strains below 1e-13
+  p.soil.dilatancy_magnitude = 0.0;
+  p.permeability.pore_geometry_index = 0.0;  // k = k_0
+  p.erosion.stress_ratio_coefficient = 0.0;  // m_inf does not depend on M_p
+  return p;
+}
+
+struct UncoupledLaw {
+  double final_mass_loss;  // m_inf
+  double rate_per_s;       // k of Eq 6.18
+};
+UncoupledLaw uncoupled_law(const ElementParams& p, double gradient) {
+  const ErosionConditions c{p.permeability.initial_m_s * gradient, 50e3, 0.0, 1.6};
+  return {final_mass_loss(p.erosion, c), rate_constant(p.erosion, c)};
+}
+
+// GS-C-5 with Table 6.4's k0 read as the initial permeability (configs/scenes/element/
+// gs-c-5-k0.toml): 78 % of the fines go within 2 h and the sample fails at 130 min, the hard
+// case of docs/integrators.md.
+ElementParams fast_gs_c_5() {
+  ElementParams p = laboratory(100e3);
+  p.permeability.initial_m_s = 7.5e-5;
+  return p;
+}
+
+// The CFD-DEM erosion law on the laboratory sample at k_0 = 7.5e-5 m/s, so that v_f = 3.75e-4
+// m/s at i = 5 lies above v_fc = 2e-4 m/s: strong erosion within seconds (stiff).
+ElementParams stiff_laboratory() {
+  ElementParams p = laboratory(0.0);
+  p.erosion = thesis_table_6_3_cfd_dem();
+  p.erosion.critical_velocity_m_s = 2e-4;
+  p.permeability.initial_m_s = 7.5e-5;
+  return p;
+}
+
 const GradientSchedule chang_zhang = GradientSchedule::chang_zhang(10 * minute, 2 * minute, 300 * minute);
 
 // A rigid, non-dilating soil with constant permeability and a final loss independent of M_p:
 // m_e follows Eq 6.1 exactly and e the volume balance e = (e_0 + f_c0 m_e) / (1 - f_c0 m_e).
 // Tolerance 1e-7: RK4 at 1-min steps with time constants above 10 min errs by about 2e-8.
 TEST(ElementModel, UncoupledCaseFollowsEq61) {
-  ElementParams p = laboratory(0.0);
-  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;  // strains below 1e-13
-  p.soil.dilatancy_magnitude = 0.0;
-  p.permeability.pore_geometry_index = 0.0;  // k = k_0
-  p.erosion.stress_ratio_coefficient = 0.0;  // m_inf does not depend on M_p
+  const ElementParams p = uncoupled_laboratory();
   ASSERT_FALSE(check(p).has_value());
   const ElementModel model(p);
   const double gradient = 5.0;
   const GradientSchedule constant = GradientSchedule::constant(gradient);
   const OutputRequest out{300 * minute, 10 * minute};
-  const ErosionConditions c{p.permeability.initial_m_s * gradient, 50e3, 0.0, 1.6};
-  const double m_inf = final_mass_loss(p.erosion, c);
-  const double k = rate_constant(p.erosion, c);
+  const UncoupledLaw law = uncoupled_law(p, gradient);
+  const double m_inf = law.final_mass_loss;
+  const double k = law.rate_per_s;
   OutputRequest with_alarm = out;
   with_alarm.alarm_mass_loss = 0.5 * m_inf;
   // Eq 6.1 inverted: m_e reaches m at t = -ln(1 - m/m_inf) / k.
@@ -65,15 +100,11 @@ TEST(ElementModel, UncoupledCaseFollowsEq61) {
 // The exponential midpoint method is exact for the uncoupled erosion at any step: 10-min steps
 // reproduce Eq 6.1 to rounding (1e-12).
 TEST(ElementModel, ExponentialStepIsExactForUncoupledErosion) {
-  ElementParams p = laboratory(0.0);
-  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
-  p.soil.dilatancy_magnitude = 0.0;
-  p.permeability.pore_geometry_index = 0.0;
-  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementParams p = uncoupled_laboratory();
   const ElementModel model(p);
-  const ErosionConditions c{p.permeability.initial_m_s * 5.0, 50e3, 0.0, 1.6};
-  const double m_inf = final_mass_loss(p.erosion, c);
-  const double k = rate_constant(p.erosion, c);
+  const UncoupledLaw law = uncoupled_law(p, 5.0);
+  const double m_inf = law.final_mass_loss;
+  const double k = law.rate_per_s;
   const ElementSeries s =
       integrate_exponential(model, GradientSchedule::constant(5.0), {300 * minute, 10 * minute}, 600.0);
   ASSERT_TRUE(s.completed);
@@ -82,14 +113,15 @@ TEST(ElementModel, ExponentialStepIsExactForUncoupledErosion) {
   }
 }
 
-// Second order: on GS-C-5 the largest error in m_e against CVODE is below 1 % of the fines
-// at 1-min steps and falls by more than 4 when the step shrinks 3-fold (9 for exact second
-// order; the error peaks just before failure). Stable on the stiff CFD-DEM set at 1-min steps
-// without any step cut.
+// Second order: on the fast GS-C-5 the largest error in m_e against CVODE is below 1 % of the
+// fines at 1-min steps and falls by more than 4 when the step shrinks 3-fold (9 for exact
+// second order; the error peaks just before failure, which it finds within a minute). Stable
+// on the stiff CFD-DEM set at 1-min steps without any step cut.
 TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
-  const ElementModel gs_c_5(laboratory(100e3));
+  const ElementModel gs_c_5(fast_gs_c_5());
   const OutputRequest out{300 * minute, minute};
   const ElementSeries reference = integrate_cvode(gs_c_5, chang_zhang, out, 1e-10, 1e-14);
+  ASSERT_FALSE(reference.completed);
   auto max_error = [&](double step) {
     const ElementSeries s = integrate_exponential(gs_c_5, chang_zhang, out, step);
     EXPECT_NEAR(s.stop_time_s, reference.stop_time_s, 1.0 * minute) << "step " << step;
@@ -105,11 +137,7 @@ TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
   EXPECT_LT(error_20, error_60 / 4.0) << error_20 << " vs " << error_60;
 
   // The CFD-DEM set at 1-min steps, with no step cut: stable.
-  ElementParams stiff = laboratory(0.0);
-  stiff.erosion = thesis_table_6_3_cfd_dem();
-  stiff.erosion.critical_velocity_m_s = 2e-4;
-  stiff.permeability.initial_m_s = 7.5e-5;  // v_f = 3.75e-4 m/s at i = 5, above v_fc
-  const ElementModel model(stiff);
+  const ElementModel model(stiff_laboratory());
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const ElementSeries fast = integrate_exponential(model, constant, {30 * minute, minute}, 60.0);
   const ElementSeries slow = integrate_cvode(model, constant, {30 * minute, minute}, 1e-10, 1e-14);
@@ -123,16 +151,12 @@ TEST(ElementModel, ExponentialStepConvergesOnGsC5AndStaysStableOnStiffErosion) {
 // m_inf constant, dm/dt = k (m_inf - m) and de/dt = (1 + e) f_c0 dm/dt / (1 - f_c0 m).
 // ElementModel::jacobian differences the rates twice; it agrees to 1e-6 (relative).
 TEST(ElementModel, JacobianMatchesTheClosedFormOfTheUncoupledCase) {
-  ElementParams p = laboratory(0.0);
-  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
-  p.soil.dilatancy_magnitude = 0.0;
-  p.permeability.pore_geometry_index = 0.0;
-  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementParams p = uncoupled_laboratory();
   const ElementModel model(p);
   const double gradient = 5.0;
-  const ErosionConditions c{p.permeability.initial_m_s * gradient, 50e3, 0.0, 1.6};
-  const double m_inf = final_mass_loss(p.erosion, c);
-  const double k = rate_constant(p.erosion, c);
+  const UncoupledLaw law = uncoupled_law(p, gradient);
+  const double m_inf = law.final_mass_loss;
+  const double k = law.rate_per_s;
   const double f0 = 0.35;
   const ElementState y{0.2, 0.6};
   const double m = y.mass_loss, e = y.void_ratio;
@@ -148,18 +172,15 @@ TEST(ElementModel, JacobianMatchesTheClosedFormOfTheUncoupledCase) {
 // ROS2 is second order: on the uncoupled case its largest error against Eq 6.1 falls by
 // 4 (3.5 to 4.5 accepted) when the step halves from 75 to 37.5 s. L-stable: on the stiff
 // CFD-DEM set (a 2-s transient) at 1-min steps, with no step cut, its first step overshoots
-// by under 3 % of the fines and from the third minute on it is within 1e-4 of CVODE; on
-// GS-C-5 it finds the failure within a minute of CVODE's.
+// by under 3 % of the fines and from the third minute on it is within 1e-4 of CVODE; at
+// 20-s steps it finds the failure of the fast GS-C-5 within 10 s of CVODE's (at 1-min steps
+// it is 9 s late: docs/integrators.md).
 TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
-  ElementParams p = laboratory(0.0);
-  p.soil.bulk_modulus_ref_Pa = p.soil.shear_modulus_ref_Pa = 1e18;
-  p.soil.dilatancy_magnitude = 0.0;
-  p.permeability.pore_geometry_index = 0.0;
-  p.erosion.stress_ratio_coefficient = 0.0;
+  const ElementParams p = uncoupled_laboratory();
   const ElementModel uncoupled(p);
-  const ErosionConditions c{p.permeability.initial_m_s * 5.0, 50e3, 0.0, 1.6};
-  const double m_inf = final_mass_loss(p.erosion, c);
-  const double k = rate_constant(p.erosion, c);
+  const UncoupledLaw law = uncoupled_law(p, 5.0);
+  const double m_inf = law.final_mass_loss;
+  const double k = law.rate_per_s;
   auto max_error = [&](double step) {
     const ElementSeries s = integrate_rosenbrock(uncoupled, GradientSchedule::constant(5.0),
                                                  {300 * minute, 10 * minute}, step);
@@ -173,11 +194,7 @@ TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
   EXPECT_GT(ratio, 3.5);
   EXPECT_LT(ratio, 4.5);
 
-  ElementParams stiff = laboratory(0.0);
-  stiff.erosion = thesis_table_6_3_cfd_dem();
-  stiff.erosion.critical_velocity_m_s = 2e-4;
-  stiff.permeability.initial_m_s = 7.5e-5;  // v_f = 3.75e-4 m/s at i = 5, above v_fc
-  const ElementModel model(stiff);
+  const ElementModel model(stiff_laboratory());
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const ElementSeries fast = integrate_rosenbrock(model, constant, {30 * minute, minute}, 60.0);
   const ElementSeries slow = integrate_cvode(model, constant, {30 * minute, minute}, 1e-10, 1e-14);
@@ -187,10 +204,12 @@ TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
     ASSERT_NEAR(fast.rows[r].mass_loss, slow.rows[r].mass_loss, 1e-4) << r;
   }
 
-  const ElementModel gs_c_5(laboratory(100e3));
-  const ElementSeries ros = integrate_rosenbrock(gs_c_5, chang_zhang, {300 * minute, minute}, 60.0);
+  const ElementModel gs_c_5(fast_gs_c_5());
+  const ElementSeries ros = integrate_rosenbrock(gs_c_5, chang_zhang, {300 * minute, minute}, 20.0);
   const ElementSeries ref = integrate_cvode(gs_c_5, chang_zhang, {300 * minute, minute}, 1e-10, 1e-14);
-  EXPECT_NEAR(ros.stop_time_s, ref.stop_time_s, 1.0 * minute);
+  ASSERT_FALSE(ref.completed);
+  ASSERT_FALSE(ros.completed);
+  EXPECT_NEAR(ros.stop_time_s, ref.stop_time_s, 10.0);
 }
 
 TEST(ElementModel, ErosionRaisesPorosityLowersFinesAndStrainsTheSample) {
@@ -234,11 +253,7 @@ TEST(ElementModel, Rk4AgreesWithCvodeOnGsC5) {
 // or it would diverge at 1-min steps; with the cut it stays within 1e-3 of CVODE (about 1 %
 // of the 9 % lost: at k h = 2 the steps are stable, not very accurate).
 TEST(ElementModel, Rk4StaysStableOnStiffErosion) {
-  ElementParams p = laboratory(0.0);
-  p.erosion = thesis_table_6_3_cfd_dem();
-  p.erosion.critical_velocity_m_s = 2e-4;  // lab velocities above v_fc: fast, strong erosion
-  p.permeability.initial_m_s = 7.5e-5;     // v_f = 3.75e-4 m/s at i = 5
-  const ElementModel model(p);
+  const ElementModel model(stiff_laboratory());
   const GradientSchedule constant = GradientSchedule::constant(5.0);
   const OutputRequest out{30 * minute, minute};
   const ElementSeries rk4 = integrate_rk4(model, constant, out, 60.0);
