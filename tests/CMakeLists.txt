@@ -53,6 +53,14 @@ target_link_libraries(thesis_laboratory_test PRIVATE suffusion::predictor)
 suffusion_test(thesis_cases_test verification verification/thesis_cases_test.cpp)
 target_link_libraries(thesis_cases_test PRIVATE suffusion::predictor_cvode)
 
+suffusion_test(dem_contact_test verification verification/dem_contact_test.cpp)
+target_link_libraries(dem_contact_test PRIVATE suffusion::dem)
+add_executable(dem_threads_test verification/dem_threads_test.cpp)
+target_link_libraries(dem_threads_test PRIVATE suffusion::dem GTest::gtest_main)
+suffusion_warnings(dem_threads_test)
+gtest_discover_tests(dem_threads_test PROPERTIES LABELS verification RUN_SERIAL TRUE
+                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE DISCOVERY_TIMEOUT 60)
+
 suffusion_test(run_file_test verification verification/run_file_test.cpp)
 target_link_libraries(run_file_test PRIVATE hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE

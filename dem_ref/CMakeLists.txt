@@ -1,0 +1,14 @@
+# dem_ref: the DEM half of the CFD-DEM reference solver (thesis Ch. 3, 4, 6).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(suffusion_dem
+  src/hertz_mindlin.cpp
+  src/material.cpp
+  src/neighbor_list.cpp
+  src/particles.cpp
+  src/system.cpp
+)
+add_library(suffusion::dem ALIAS suffusion_dem)
+target_include_directories(suffusion_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(suffusion_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+suffusion_warnings(suffusion_dem)

@@ -1,0 +1,46 @@
+// Contact candidates: a Verlet list with a skin, built on a cell grid sized by the FINE grains,
+// in which each pair is searched for by its larger sphere only (ties: the lower index). A fine
+// grain then scans 27-125 small cells for fine partners, and only the few coarse grains scan
+// the wider neighbourhood their size needs, so the size ratio 6 of these mixtures costs no
+// more than a monodisperse packing of fines. The list is rebuilt when a sphere has moved more
+// than half the skin; contact histories move with their pairs across rebuilds.
+//
+// Storage: compressed rows, one row per owner (the larger sphere of its pairs), partners in
+// ascending order; the history of pair k is histories[k].
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "suffusion/dem/hertz_mindlin.hpp"
+#include "suffusion/dem/particles.hpp"
+
+namespace suffusion::dem {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin_m) : skin_m_(skin_m) {}
+
+  // True when a rebuild is due (never built, or a sphere moved more than skin / 2).
+  bool stale(const Particles& particles) const;
+  void build(const Particles& particles);
+
+  std::size_t owners() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
+  std::size_t begin(std::size_t owner) const { return row_start_[owner]; }
+  std::size_t end(std::size_t owner) const { return row_start_[owner + 1]; }
+  std::size_t partner(std::size_t pair) const { return partner_[pair]; }
+  ContactHistory& history(std::size_t pair) { return history_[pair]; }
+  std::size_t pairs() const { return partner_.size(); }
+  long builds() const { return builds_; }
+  double skin_m() const { return skin_m_; }
+
+ private:
+  double skin_m_;
+  std::vector<std::size_t> row_start_;
+  std::vector<std::size_t> partner_;
+  std::vector<ContactHistory> history_;
+  std::vector<Eigen::Vector3d> built_at_;  // positions at the last build
+  long builds_ = 0;
+};
+
+}  // namespace suffusion::dem

@@ -1,0 +1,88 @@
+// A DEM system: spheres, plane walls and the contact law, advanced by velocity Verlet
+// (translation and rotation, second order; LIGGGHTS `fix nve/sphere` does the same: half
+// kick, drift, forces, half kick). Forces are computed over the Verlet list in parallel with
+// OpenMP, each thread into its own force buffer, the buffers summed in thread order: results
+// are bit-identical for a given thread count.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <vector>
+
+#include "suffusion/dem/hertz_mindlin.hpp"
+#include "suffusion/dem/material.hpp"
+#include "suffusion/dem/neighbor_list.hpp"
+#include "suffusion/dem/particles.hpp"
+#include "suffusion/dem/walls.hpp"
+
+namespace suffusion::dem {
+
+struct DemSettings {
+  double time_step_s = 0.0;
+  Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d::Zero();
+  double skin_m = 0.0;      // Verlet skin; 0: a tenth of the smallest radius
+  int threads = 1;
+  // The time step may be at most this fraction of the smallest Rayleigh time step.
+  double rayleigh_fraction = 0.2;
+  // Run anyway, watched: every 100 steps the mechanical energy (kinetic, elastic, gravity's
+  // potential) may not exceed twice its initial value while the walls stand still.
+  bool allow_unstable_time_step = false;
+};
+
+// Thrown for a time step above the stability limit (unless allowed) and for a run whose
+// energy grows without a source (the watch of an allowed unstable time step).
+struct UnstableTimeStep : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct EnergyBudget {
+  double kinetic_J = 0.0;    // translation + rotation
+  double elastic_J = 0.0;    // normal Hertz springs: 8/15 E* sqrt(R*) delta^(5/2)
+  double potential_J = 0.0;  // -m g . x
+  double total() const { return kinetic_J + elastic_J + potential_J; }
+};
+
+class DemSystem {
+ public:
+  // particle_material for sphere-sphere contacts, wall_material for the walls' side of a
+  // sphere-wall contact (thesis Table 3.2 lists both).
+  DemSystem(Particles particles, std::vector<PlaneWall> walls, const Material& particle_material,
+            const Material& wall_material, const DemSettings& settings);
+
+  void step();
+  void run(long steps);
+
+  const Particles& particles() const { return particles_; }
+  Particles& particles() { return particles_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  std::vector<PlaneWall>& walls() { return walls_; }
+  double time_s() const { return time_s_; }
+  long steps() const { return steps_; }
+  double time_step_s() const { return settings_.time_step_s; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
+  EnergyBudget energy() const;
+
+  // The largest time step allowed: rayleigh_fraction of the smallest sphere's Rayleigh step.
+  static double stable_time_step_s(const Particles& particles, const Material& material,
+                                   double rayleigh_fraction);
+
+ private:
+  void compute_forces();
+  void move_walls(double dt);
+
+  Particles particles_;
+  std::vector<PlaneWall> walls_;
+  MaterialPair sphere_pair_;
+  MaterialPair wall_pair_;
+  DemSettings settings_;
+  NeighborList neighbors_;
+  std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
+  std::vector<std::vector<Eigen::Vector3d>> thread_force_, thread_torque_;
+  double time_s_ = 0.0;
+  long steps_ = 0;
+  std::size_t contacts_ = 0;
+  double watched_energy_J_ = -1.0;  // energy at the start of an allowed unstable run
+};
+
+}  // namespace suffusion::dem

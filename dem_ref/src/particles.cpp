@@ -1,0 +1,21 @@
+#include "suffusion/dem/particles.hpp"
+
+namespace suffusion::dem {
+
+std::size_t Particles::add(const Eigen::Vector3d& position, double radius, double density, Grain kind,
+                           const Eigen::Vector3d& velocity) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const double mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
+  position_m.push_back(position);
+  velocity_m_s.push_back(velocity);
+  angular_velocity_rad_s.push_back(Eigen::Vector3d::Zero());
+  force_N.push_back(Eigen::Vector3d::Zero());
+  torque_Nm.push_back(Eigen::Vector3d::Zero());
+  radius_m.push_back(radius);
+  mass_kg.push_back(mass);
+  inertia_kg_m2.push_back(0.4 * mass * radius * radius);
+  grain.push_back(kind);
+  return size() - 1;
+}
+
+}  // namespace suffusion::dem

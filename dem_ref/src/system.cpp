@@ -1,0 +1,229 @@
+#include "suffusion/dem/system.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace suffusion::dem {
+
+namespace {
+
+// The relative motion of sphere i against a partner j at contact normal n (from j to i).
+ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j, const Eigen::Vector3d& n,
+                             double overlap) {
+  const Eigen::Vector3d spin = p.radius_m[i] * p.angular_velocity_rad_s[i] + p.radius_m[j] * p.angular_velocity_rad_s[j];
+  return {n, overlap, p.velocity_m_s[i] - p.velocity_m_s[j] - spin.cross(n),
+          p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j]};
+}
+
+// Elastic energy of a normal Hertz contact: the integral of 4/3 E* sqrt(R*) delta^(3/2).
+double hertz_energy(const MaterialPair& m, double effective_radius, double overlap) {
+  return 8.0 / 15.0 * m.effective_modulus_Pa * std::sqrt(effective_radius) * std::pow(overlap, 2.5);
+}
+
+int thread_id() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace
+
+double DemSystem::stable_time_step_s(const Particles& p, const Material& m, double fraction) {
+  double limit = std::numeric_limits<double>::infinity();
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius_m[i];
+    const double density = p.mass_kg[i] / (4.0 / 3.0 * pi * r * r * r);
+    limit = std::min(limit, fraction * rayleigh_time_step_s(m, r, density));
+  }
+  return limit;
+}
+
+DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Material& particle_material,
+                     const Material& wall_material, const DemSettings& settings)
+    : particles_(std::move(particles)),
+      walls_(std::move(walls)),
+      sphere_pair_(material_pair(particle_material, particle_material)),
+      wall_pair_(material_pair(particle_material, wall_material)),
+      settings_(settings),
+      neighbors_(settings.skin_m) {
+  if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
+  if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
+  if (!(settings_.threads >= 1)) throw std::invalid_argument("DEM system: threads must be >= 1");
+  const double smallest = *std::min_element(particles_.radius_m.begin(), particles_.radius_m.end());
+  if (settings_.skin_m <= 0.0) settings_.skin_m = 0.1 * smallest;
+  neighbors_ = NeighborList(settings_.skin_m);
+  const double stable = stable_time_step_s(particles_, particle_material, settings_.rayleigh_fraction);
+  if (settings_.time_step_s > stable && !settings_.allow_unstable_time_step) {
+    throw UnstableTimeStep("DEM time step " + std::to_string(settings_.time_step_s) +
+                           " s is above the stability limit " + std::to_string(stable) + " s (" +
+                           std::to_string(settings_.rayleigh_fraction) +
+                           " of the smallest sphere's Rayleigh time step); accepted: dt <= " +
+                           std::to_string(stable) + " s");
+  }
+  wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
+  thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
+  thread_torque_.assign(static_cast<std::size_t>(settings_.threads), {});
+  neighbors_.build(particles_);
+  compute_forces();
+  if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
+}
+
+void DemSystem::compute_forces() {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  const double dt = settings_.time_step_s;
+  const int threads = settings_.threads;
+  std::size_t touching = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : touching)
+  {
+    const auto t = static_cast<std::size_t>(thread_id());
+    std::vector<Eigen::Vector3d>& force = thread_force_[t];
+    std::vector<Eigen::Vector3d>& torque = thread_torque_[t];
+    force.assign(n, Eigen::Vector3d::Zero());
+    torque.assign(n, Eigen::Vector3d::Zero());
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
+        const std::size_t j = neighbors_.partner(k);
+        const Eigen::Vector3d d = p.position_m[i] - p.position_m[j];
+        const double distance = d.norm();
+        const double overlap = p.radius_m[i] + p.radius_m[j] - distance;
+        ContactHistory& history = neighbors_.history(k);
+        if (overlap <= 0.0) {
+          history = ContactHistory{};
+          continue;
+        }
+        ++touching;
+        const Eigen::Vector3d normal = d / distance;
+        const PairConstants pair =
+            pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
+        const ContactForce f = hertz_mindlin(pair, kinematics(p, i, j, normal, overlap), dt, history);
+        const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
+        force[i] += f.force_N;
+        force[j] -= f.force_N;
+        torque[i] += -p.radius_m[i] * shear_torque + f.rolling_torque_Nm;
+        torque[j] += -p.radius_m[j] * shear_torque - f.rolling_torque_Nm;
+      }
+    }
+  }
+  contacts_ = touching;
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d f = p.mass_kg[i] * settings_.gravity_m_s2;
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (int t = 0; t < threads; ++t) {
+      f += thread_force_[static_cast<std::size_t>(t)][i];
+      m += thread_torque_[static_cast<std::size_t>(t)][i];
+    }
+    p.force_N[i] = f;
+    p.torque_Nm[i] = m;
+  }
+
+  // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
+  // velocity and not turning.
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    PlaneWall& wall = walls_[w];
+    wall.force_on_wall_N.setZero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double overlap = p.radius_m[i] - wall.distance(p.position_m[i]);
+      ContactHistory& history = wall_history_[w][i];
+      if (overlap <= 0.0) {
+        history = ContactHistory{};
+        continue;
+      }
+      const Eigen::Vector3d& normal = wall.normal;
+      const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
+      const ContactKinematics c{normal, overlap,
+                                p.velocity_m_s[i] - wall.velocity_m_s -
+                                    (p.radius_m[i] * p.angular_velocity_rad_s[i]).cross(normal),
+                                p.angular_velocity_rad_s[i]};
+      const ContactForce f = hertz_mindlin(pair, c, dt, history);
+      p.force_N[i] += f.force_N;
+      p.torque_Nm[i] += -p.radius_m[i] * normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
+      wall.force_on_wall_N -= f.force_N;
+    }
+    wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);
+  }
+}
+
+void DemSystem::move_walls(double dt) {
+  for (PlaneWall& wall : walls_) {
+    if (wall.servo) {
+      const StressServo& s = *wall.servo;
+      const double stress = wall.normal_force_N / s.area_m2;
+      const double speed = std::clamp(s.gain_m_per_s_Pa * (s.target_stress_Pa - stress), -s.max_speed_m_s,
+                                      s.max_speed_m_s);
+      wall.velocity_m_s = speed * wall.normal;  // below target: into the domain
+    }
+    wall.point_m += dt * wall.velocity_m_s;
+  }
+}
+
+void DemSystem::step() {
+  Particles& p = particles_;
+  const double dt = settings_.time_step_s;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
+    p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
+    p.position_m[i] += dt * p.velocity_m_s[i];
+  }
+  move_walls(dt);
+  if (neighbors_.stale(p)) neighbors_.build(p);
+  compute_forces();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
+    p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
+  }
+  time_s_ += dt;
+  ++steps_;
+  if (watched_energy_J_ >= 0.0 && steps_ % 100 == 0) {
+    const bool walls_still = std::all_of(walls_.begin(), walls_.end(), [](const PlaneWall& w) {
+      return !w.servo && w.velocity_m_s.isZero();
+    });
+    const double now = energy().total();
+    if (walls_still && now > 2.0 * std::fabs(watched_energy_J_) + 1e-12) {
+      throw UnstableTimeStep("DEM run stopped at step " + std::to_string(steps_) +
+                             ": its energy grew from " + std::to_string(watched_energy_J_) + " J to " +
+                             std::to_string(now) + " J with nothing feeding it; the time step " +
+                             std::to_string(dt) + " s is too large");
+    }
+  }
+}
+
+void DemSystem::run(long steps) {
+  for (long s = 0; s < steps; ++s) step();
+}
+
+EnergyBudget DemSystem::energy() const {
+  const Particles& p = particles_;
+  EnergyBudget e;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.kinetic_J += 0.5 * p.mass_kg[i] * p.velocity_m_s[i].squaredNorm() +
+                   0.5 * p.inertia_kg_m2[i] * p.angular_velocity_rad_s[i].squaredNorm();
+    e.potential_J -= p.mass_kg[i] * settings_.gravity_m_s2.dot(p.position_m[i]);
+    for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
+      const std::size_t j = neighbors_.partner(k);
+      const double overlap = p.radius_m[i] + p.radius_m[j] - (p.position_m[i] - p.position_m[j]).norm();
+      if (overlap > 0.0) {
+        const double r = p.radius_m[i] * p.radius_m[j] / (p.radius_m[i] + p.radius_m[j]);
+        e.elastic_J += hertz_energy(sphere_pair_, r, overlap);
+      }
+    }
+    for (const PlaneWall& wall : walls_) {
+      const double overlap = p.radius_m[i] - wall.distance(p.position_m[i]);
+      if (overlap > 0.0) e.elastic_J += hertz_energy(wall_pair_, p.radius_m[i], overlap);
+    }
+  }
+  return e;
+}
+
+}  // namespace suffusion::dem

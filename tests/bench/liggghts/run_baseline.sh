@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# LIGGGHTS 3.8 throughput baseline for the gap-graded DEM benchmark.
+# See tests/bench/liggghts/README.md.
+#
+# usage: run_baseline.sh [N] [STEPS] [NPROCS...]
+#   N       particle count(s), comma separated        (default 20000,100000)
+#   STEPS   timed steps, comma separated, one per N   (default 4e8/N each, i.e.
+#           20000 for 20k and 4000 for 100k; about 30-60 s per 1-process run)
+#   NPROCS  MPI process counts to run ("THREADS"; the Debian LIGGGHTS build has
+#           no OpenMP, so parallelism is MPI only)      (default: 1 2, or 1
+#           if mpirun is missing). 1 runs the binary directly, >1 via mpirun.
+# environment:
+#   LIGGGHTS=liggghts  MPIRUN=mpirun  SEED=1  SHRINK=0.98  REPEATS=1
+#   ROLLING=epsd2 (rolling_friction model; off/cdt only for comparisons)
+#   WORKDIR=<temp dir> (packings, logs)   KEEP=0 (1 keeps WORKDIR)
+#
+# Prints one table row per run: N, processes, steps, loop wall seconds (the
+# "Loop time" LIGGGHTS reports, setup excluded), particle-steps per second
+# and per second per core, and the mean contacts per particle (compute
+# contact/atom) at the first and the last step, and how many cores other
+# processes kept busy in the second before the run (the numbers are only
+# meaningful on otherwise idle cores).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../../.." && pwd)"
+input="$here/in.gapgraded"
+gen_src="$root/tests/bench/packing/make_packing.cpp"
+
+LIGGGHTS="${LIGGGHTS:-liggghts}"
+MPIRUN="${MPIRUN:-mpirun}"
+SEED="${SEED:-1}"
+SHRINK="${SHRINK:-0.98}"
+ROLLING="${ROLLING:-epsd2}"
+REPEATS="${REPEATS:-1}"
+KEEP="${KEEP:-0}"
+
+IFS=, read -r -a sizes <<< "${1:-20000,100000}"
+steps_list=()
+if [[ $# -ge 2 ]]; then IFS=, read -r -a steps_list <<< "$2"; fi
+shift $(( $# < 2 ? $# : 2 ))
+
+if ! command -v "$LIGGGHTS" > /dev/null; then
+  echo "error: '$LIGGGHTS' not found (apt-get install -y liggghts)" >&2
+  exit 1
+fi
+have_mpirun=0
+command -v "$MPIRUN" > /dev/null && have_mpirun=1
+if [[ $# -gt 0 ]]; then
+  nprocs=("$@")
+elif [[ $have_mpirun -eq 1 ]]; then
+  nprocs=(1 2)
+else
+  nprocs=(1)
+fi
+
+if [[ -n "${WORKDIR:-}" ]]; then
+  work="$WORKDIR"; mkdir -p "$work"
+else
+  work="$(mktemp -d "${TMPDIR:-/tmp}/liggghts_baseline.XXXXXX")"
+fi
+if [[ "$KEEP" != 1 && -z "${WORKDIR:-}" ]]; then trap 'rm -rf "$work"' EXIT; fi
+
+ncpu="$(nproc)"
+mpi_flags=()
+if [[ $have_mpirun -eq 1 ]]; then
+  # Open MPI refuses to start as root without this flag.
+  [[ "$(id -u)" -eq 0 ]] && mpi_flags+=(--allow-run-as-root)
+fi
+
+echo "# LIGGGHTS baseline  $(date -u '+%Y-%m-%dT%H:%M:%SZ')"
+echo "# host: $(uname -srm), $ncpu cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
+# (-log none: otherwise "liggghts -h" leaves a log.liggghts in the current directory)
+echo "# liggghts: $(command -v "$LIGGGHTS") ($("$LIGGGHTS" -log none -h 2>&1 | head -1 | sed 's/^LIGGGHTS (//; s/)$//'))"
+if [[ $have_mpirun -eq 1 ]]; then
+  echo "# mpirun: $(command -v "$MPIRUN") ($("$MPIRUN" --version 2>&1 | head -1))"
+else
+  echo "# mpirun: not found, 1-process runs only"
+fi
+echo "# seed=$SEED shrink=$SHRINK rolling=$ROLLING repeats=$REPEATS workdir=$work"
+
+g++ -O2 -std=c++17 "$gen_src" -o "$work/make_packing"
+
+# Cores kept busy by other processes, measured over 1 s from /proc/stat.
+busy_cores() {
+  local a b
+  a=($(head -1 /proc/stat)); sleep 1; b=($(head -1 /proc/stat))
+  awk -v n="$ncpu" -v i0="$(( a[4] + a[5] ))" -v i1="$(( b[4] + b[5] ))" \
+      -v t0="$(( a[1] + a[2] + a[3] + a[4] + a[5] + a[6] + a[7] + a[8] ))" \
+      -v t1="$(( b[1] + b[2] + b[3] + b[4] + b[5] + b[6] + b[7] + b[8] ))" \
+      'BEGIN {dt = t1 - t0; b = dt > 0 ? n * (1 - (i1 - i0) / dt) : 0; printf "%.2f", b}'
+}
+
+rows=()
+for idx in "${!sizes[@]}"; do
+  n="${sizes[$idx]}"
+  steps="${steps_list[$idx]:-${steps_list[0]:-}}"
+  [[ -z "$steps" ]] && steps=$(( 400000000 / n < 100 ? 100 : 400000000 / n ))
+  data="$work/packing_$n.data"
+  echo "# --- make_packing $n $data $SEED"
+  "$work/make_packing" "$n" "$data" "$SEED" | sed 's/^/#   /'
+  for np in "${nprocs[@]}"; do
+    if [[ "$np" -gt 1 && $have_mpirun -eq 0 ]]; then
+      echo "# skipping np=$np: no mpirun" >&2; continue
+    fi
+    for rep in $(seq 1 "$REPEATS"); do
+      log="$work/log.n${n}.np${np}.r${rep}"
+      args=(-in "$input" -var data "$data" -var nsteps "$steps" -var shrink "$SHRINK" -var rolling "$ROLLING" -log "$log" -screen none)
+      if [[ "$np" -eq 1 ]]; then
+        cmd=("$LIGGGHTS" "${args[@]}")
+      else
+        extra=()
+        [[ "$np" -gt "$ncpu" ]] && extra+=(--oversubscribe)
+        cmd=("$MPIRUN" "${mpi_flags[@]}" "${extra[@]}" -np "$np" "$LIGGGHTS" "${args[@]}")
+      fi
+      load0="$(busy_cores)"
+      echo "# run (cores busy with other work just before: $load0): ${cmd[*]}"
+      (cd "$work" && "${cmd[@]}") > "$work/stdout.n${n}.np${np}.r${rep}" 2>&1 || {
+        echo "error: LIGGGHTS failed, see $log and $work/stdout.n${n}.np${np}.r${rep}" >&2
+        tail -20 "$log" >&2 || true
+        KEEP=1; trap - EXIT; exit 1
+      }
+      # "Loop time of T on P procs for S steps with M atoms"
+      read -r loop p s m < <(awk '/^Loop time of/ {print $4, $6, $9, $12; exit}' "$log")
+      # first and last thermo rows: Step Atoms KinEng rke cnavg cngavg CPU
+      read -r cn0 cn1 < <(awk '/^ *Step /{t=1; next} /^Loop time/{t=0} t && $1 ~ /^[0-9]+$/ {if (!f) {a=$5; f=1}; b=$5} END {print a, b}' "$log")
+      rows+=("$(awk -v n="$m" -v p="$p" -v s="$s" -v t="$loop" -v a="$cn0" -v b="$cn1" -v r="$rep" -v l="$load0" \
+        'BEGIN {ps = n * s / t; printf "%8d %5d %7d %4d %10.3f %14.4e %16.4e %8.3f %8.3f %6.2f", n, p, s, r, t, ps, ps / p, a, b, l}')")
+      echo "${rows[-1]}"
+    done
+  done
+done
+
+echo
+echo "# N = atoms; procs = MPI processes; loop_s = LIGGGHTS 'Loop time' (wall, setup excluded)"
+echo "# particle-steps/s = N*steps/loop_s; per core = divided by procs; cn = contacts/particle (r < ri+rj)"
+echo "# busy = cores busy with other processes in the 1 s before the run (>~0.1: the run shared the cores)"
+printf '%8s %5s %7s %4s %10s %14s %16s %8s %8s %6s\n' N procs steps rep loop_s part-steps/s part-steps/s/core cn_start cn_end busy
+for r in "${rows[@]}"; do echo "$r"; done

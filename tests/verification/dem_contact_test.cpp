@@ -1,0 +1,267 @@
+// The DEM engine against analytical cases (DESIGN verification ladder), each named after its
+// case with its tolerance: Hertz impacts of two spheres and of a sphere on a wall (contact
+// duration 2.87 (m*^2/(R* E*^2 v))^(1/5), peak overlap (15 m* v^2/(16 E* sqrt R*))^(2/5), the
+// restitution coefficient), a sphere sliding on a plane (Coulomb: v = v0 - mu g t until it
+// rolls at 5/7 v0), rolling-resistance decay (a = -5/7 mu_r g), energy conservation without
+// damping, and a settled bed whose wall forces carry its weight.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "suffusion/dem/system.hpp"
+
+namespace suffusion::dem {
+namespace {
+
+constexpr double radius = 1e-3;      // m
+constexpr double density = 2650.0;   // kg/m^3
+constexpr double g = 9.81;
+
+Material elastic(double friction = 0.5) {
+  Material m;
+  m.restitution = 1.0;
+  m.friction = friction;
+  m.rolling_friction = 0.0;
+  return m;
+}
+
+struct Impact {
+  double duration_s = 0.0;
+  double peak_overlap_m = 0.0;
+  double speed_after_m_s = 0.0;  // relative separation speed
+};
+
+// Head-on impact at relative speed v: two spheres, or one sphere on a wall.
+Impact impact(const Material& material, double v, bool on_wall) {
+  Particles p;
+  p.add({0, 0, radius * 1.0001}, radius, density, Grain::coarse, {0, 0, on_wall ? -v : -0.5 * v});
+  std::vector<PlaneWall> walls;
+  if (on_wall) {
+    walls.push_back(PlaneWall{});
+  } else {
+    p.add({0, 0, -radius * 1.0001}, radius, density, Grain::coarse, {0, 0, 0.5 * v});
+  }
+  const double mass = p.mass_kg[0];
+  const MaterialPair pair = material_pair(material, material);
+  const PairConstants c = on_wall ? pair_constants(pair, radius, mass, infinite, infinite)
+                                  : pair_constants(pair, radius, mass, radius, mass);
+  DemSettings settings;
+  settings.time_step_s = hertz_contact_duration_s(c, v) / 4000.0;
+  DemSystem system(p, walls, material, material, settings);
+  Impact out;
+  bool touched = false;
+  for (int step = 0; step < 20000; ++step) {
+    system.step();
+    const Particles& q = system.particles();
+    const double gap = on_wall ? q.position_m[0].z() - radius : (q.position_m[0] - q.position_m[1]).norm() - 2 * radius;
+    if (gap < 0.0) {
+      touched = true;
+      out.duration_s += settings.time_step_s;
+      out.peak_overlap_m = std::max(out.peak_overlap_m, -gap);
+    } else if (touched) {
+      out.speed_after_m_s = on_wall ? q.velocity_m_s[0].z() : q.velocity_m_s[0].z() - q.velocity_m_s[1].z();
+      break;
+    }
+  }
+  return out;
+}
+
+// Tolerances: 1 % for duration and peak overlap (the constant 2.87 is itself rounded to 0.1 %,
+// and the duration is counted in steps of 1/4000 of it), 2 % for restitution.
+TEST(DemVerification, HertzImpactOfTwoSpheres) {
+  const double v = 0.5;
+  const Material m = elastic();
+  const MaterialPair pair = material_pair(m, m);
+  const double mass = density * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  const PairConstants c = pair_constants(pair, radius, mass, radius, mass);
+  const Impact r = impact(m, v, false);
+  EXPECT_NEAR(r.duration_s / hertz_contact_duration_s(c, v), 1.0, 0.01);
+  EXPECT_NEAR(r.peak_overlap_m / hertz_peak_overlap_m(c, v), 1.0, 0.01);
+  EXPECT_NEAR(r.speed_after_m_s / v, 1.0, 1e-3);  // elastic: no loss
+  for (double e : {0.3, 0.5, 0.9}) {
+    Material damped = m;
+    damped.restitution = e;
+    EXPECT_NEAR(impact(damped, v, false).speed_after_m_s / v, e, 0.02 * e) << "e = " << e;
+  }
+}
+
+TEST(DemVerification, HertzImpactOfASphereOnAWall) {
+  const double v = 0.3;
+  const Material m = elastic();
+  const double mass = density * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  const PairConstants c = pair_constants(material_pair(m, m), radius, mass, infinite, infinite);
+  const Impact r = impact(m, v, true);
+  EXPECT_NEAR(r.duration_s / hertz_contact_duration_s(c, v), 1.0, 0.01);
+  EXPECT_NEAR(r.peak_overlap_m / hertz_peak_overlap_m(c, v), 1.0, 0.01);
+  Material damped = m;
+  damped.restitution = 0.5;
+  EXPECT_NEAR(impact(damped, v, true).speed_after_m_s / v, 0.5, 0.01);
+}
+
+// One sphere resting on a plane wall under gravity, at its static overlap.
+DemSystem sphere_on_plane(const Material& m, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin,
+                          double dt) {
+  Particles p;
+  const double mass = density * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  const PairConstants c = pair_constants(material_pair(m, m), radius, mass, infinite, infinite);
+  const double overlap = std::pow(mass * g / (4.0 / 3.0 * c.effective_modulus_Pa * std::sqrt(radius)), 2.0 / 3.0);
+  p.add({0, 0, radius - overlap}, radius, density, Grain::coarse, velocity);
+  p.angular_velocity_rad_s[0] = spin;
+  DemSettings s;
+  s.time_step_s = dt;
+  s.gravity_m_s2 = {0, 0, -g};
+  return DemSystem(p, {PlaneWall{}}, m, m, s);
+}
+
+// Coulomb: sliding, the sphere slows at mu g and spins up until v = omega R, at
+// t* = 2 v0 / (7 mu g), and rolls on at 5/7 v0. Tolerance 1 % of v0.
+TEST(DemVerification, SphereSlidingOnAPlaneFollowsCoulomb) {
+  Material m;
+  m.friction = 0.3;
+  m.rolling_friction = 0.0;
+  m.restitution = 0.3;
+  const double v0 = 0.1;
+  DemSystem system = sphere_on_plane(m, {v0, 0, 0}, Eigen::Vector3d::Zero(), 1e-6);
+  const double t_roll = 2.0 * v0 / (7.0 * m.friction * g);
+  system.run(static_cast<long>(0.5 * t_roll / 1e-6));
+  EXPECT_NEAR(system.particles().velocity_m_s[0].x(), v0 - m.friction * g * system.time_s(), 0.01 * v0);
+  system.run(static_cast<long>(t_roll / 1e-6));  // well past t*
+  const Particles& p = system.particles();
+  EXPECT_NEAR(p.velocity_m_s[0].x(), 5.0 / 7.0 * v0, 0.01 * v0);
+  EXPECT_NEAR(p.angular_velocity_rad_s[0].y() * radius, p.velocity_m_s[0].x(), 0.01 * v0);  // rolls
+}
+
+// Rolling resistance: a sphere rolling at v0 loses (7/10) m v^2 of kinetic energy to the
+// torque mu_r R m g, so it decelerates at 5/7 mu_r g and stops at t = 7 v0 / (5 mu_r g).
+// Tolerance 2 % of that time.
+TEST(DemVerification, RollingResistanceDecayOfARollingSphere) {
+  Material m;
+  m.friction = 0.5;
+  m.rolling_friction = 0.1;
+  m.restitution = 0.3;
+  const double v0 = 0.05;
+  DemSystem system = sphere_on_plane(m, {v0, 0, 0}, {0, v0 / radius, 0}, 2e-6);
+  const double t_stop = 7.0 * v0 / (5.0 * m.rolling_friction * g);
+  double stopped_at = -1.0;
+  for (long step = 0; step < static_cast<long>(2.0 * t_stop / 2e-6); ++step) {
+    system.step();
+    if (system.particles().velocity_m_s[0].x() <= 0.0) {
+      stopped_at = system.time_s();
+      break;
+    }
+  }
+  EXPECT_NEAR(stopped_at, t_stop, 0.02 * t_stop);
+}
+
+// Spheres in a closed box, elastic and frictionless, no gravity: kinetic + elastic energy is
+// conserved; relative drift below 1e-4 over 40,000 steps (several thousand collisions).
+TEST(DemVerification, EnergyConservationWithoutDamping) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Particles p;
+  const double box = 0.02;
+  for (int x = 0; x < 6; ++x) {
+    for (int y = 0; y < 6; ++y) {
+      for (int z = 0; z < 6; ++z) {
+        const double r = radius * (0.8 + 0.4 * unit(random));
+        p.add({(x + 0.5) * box / 6, (y + 0.5) * box / 6, (z + 0.5) * box / 6}, r, density,
+              Grain::coarse, {unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5});
+      }
+    }
+  }
+  std::vector<PlaneWall> walls;
+  for (int d = 0; d < 3; ++d) {
+    PlaneWall low, high;
+    low.normal = Eigen::Vector3d::Unit(d);
+    high.normal = -Eigen::Vector3d::Unit(d);
+    high.point_m = box * Eigen::Vector3d::Unit(d);
+    walls.push_back(low);
+    walls.push_back(high);
+  }
+  const Material m = elastic(0.0);
+  DemSettings s;
+  s.time_step_s = 1e-6;
+  DemSystem system(p, walls, m, m, s);
+  const double before = system.energy().total();
+  long collisions = 0;
+  double worst = 0.0;
+  for (int block = 0; block < 40; ++block) {
+    system.run(1000);
+    collisions += static_cast<long>(system.contacts());
+    worst = std::max(worst, std::fabs(system.energy().total() / before - 1.0));
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(system.neighbors().builds(), 10);  // the spheres did move across the grid
+}
+
+// A bed of 400 spheres settles under gravity onto the bottom of a box: the bottom wall
+// carries the weight (within 0.5 %), the side walls' horizontal forces balance.
+TEST(DemVerification, SettledBedWallForcesEqualTheWeight) {
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Particles p;
+  const double box = 0.012;
+  double weight = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const int x = k % 6, y = (k / 6) % 6, z = k / 36;
+    const double r = radius * (0.45 + 0.05 * unit(random));
+    p.add({(x + 0.5) * box / 6, (y + 0.5) * box / 6, (z + 0.5) * box / 6}, r, density, Grain::coarse);
+    weight += p.mass_kg.back() * g;
+  }
+  std::vector<PlaneWall> walls;
+  for (int d = 0; d < 3; ++d) {
+    PlaneWall low;
+    low.normal = Eigen::Vector3d::Unit(d);
+    walls.push_back(low);
+    if (d < 2) {
+      PlaneWall high;
+      high.normal = -Eigen::Vector3d::Unit(d);
+      high.point_m = box * Eigen::Vector3d::Unit(d);
+      walls.push_back(high);
+    }
+  }
+  Material m;
+  m.restitution = 0.3;
+  DemSettings s;
+  s.time_step_s = 2e-6;
+  s.gravity_m_s2 = {0, 0, -g};
+  DemSystem system(p, walls, m, m, s);
+  system.run(100000);  // 0.2 s: fallen and at rest
+  EXPECT_LT(system.energy().kinetic_J, 1e-9);
+  const PlaneWall& bottom = system.walls()[4];
+  EXPECT_NEAR(bottom.normal_force_N / weight, 1.0, 5e-3);
+  Eigen::Vector3d sides = Eigen::Vector3d::Zero();
+  for (int w = 0; w < 4; ++w) sides += system.walls()[static_cast<std::size_t>(w)].force_on_wall_N;
+  EXPECT_LT(std::hypot(sides.x(), sides.y()), 5e-3 * weight);
+}
+
+TEST(DemTimeStep, AboveTheStabilityLimitIsRefused) {
+  Particles p;
+  p.add({0, 0, 0.01}, radius, density, Grain::coarse);
+  DemSettings s;
+  const double limit = DemSystem::stable_time_step_s(p, Material{}, s.rayleigh_fraction);
+  s.time_step_s = 10.0 * limit;
+  try {
+    DemSystem system(p, {PlaneWall{}}, Material{}, Material{}, s);
+    FAIL() << "accepted a time step 10 times the limit";
+  } catch (const UnstableTimeStep& e) {
+    EXPECT_NE(std::string(e.what()).find("above the stability limit"), std::string::npos) << e.what();
+  }
+}
+
+// Forced past the limit, a bouncing sphere gains energy from the integrator; the watch stops
+// the run with a message instead of producing garbage.
+TEST(DemTimeStep, AForcedUnstableRunIsStopped) {
+  Particles p;
+  p.add({0, 0, 0.99 * radius}, radius, density, Grain::coarse);
+  p.add({0, 0, 2.97 * radius}, radius, density, Grain::coarse);
+  DemSettings s;
+  s.time_step_s = 50.0 * DemSystem::stable_time_step_s(p, elastic(), s.rayleigh_fraction);
+  s.allow_unstable_time_step = true;
+  DemSystem system(p, {PlaneWall{}}, elastic(), elastic(), s);
+  EXPECT_THROW(system.run(100000), UnstableTimeStep);
+}
+
+}  // namespace
+}  // namespace suffusion::dem
