@@ -54,13 +54,13 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
       sphere_pair_(material_pair(particle_material, particle_material)),
       wall_pair_(material_pair(particle_material, wall_material)),
       settings_(settings),
-      neighbors_(settings.skin_m) {
+      neighbors_(settings.skin_m, settings.periodic) {
   if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
   if (!(settings_.threads >= 1)) throw std::invalid_argument("DEM system: threads must be >= 1");
   const double smallest = *std::min_element(particles_.radius_m.begin(), particles_.radius_m.end());
   if (settings_.skin_m <= 0.0) settings_.skin_m = 0.1 * smallest;
-  neighbors_ = NeighborList(settings_.skin_m);
+  neighbors_ = NeighborList(settings_.skin_m, settings_.periodic);
   const double stable = stable_time_step_s(particles_, particle_material, settings_.rayleigh_fraction);
   if (settings_.time_step_s > stable && !settings_.allow_unstable_time_step) {
     throw UnstableTimeStep("DEM time step " + std::to_string(settings_.time_step_s) +
@@ -94,7 +94,7 @@ void DemSystem::compute_forces() {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
         const std::size_t j = neighbors_.partner(k);
-        const Eigen::Vector3d d = p.position_m[i] - p.position_m[j];
+        const Eigen::Vector3d d = settings_.periodic.separation(p.position_m[i], p.position_m[j]);
         const double distance = d.norm();
         const double overlap = p.radius_m[i] + p.radius_m[j] - distance;
         ContactHistory& history = neighbors_.history(k);
@@ -175,6 +175,7 @@ void DemSystem::step() {
     p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
     p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
     p.position_m[i] += dt * p.velocity_m_s[i];
+    settings_.periodic.wrap(p.position_m[i]);
   }
   move_walls(dt);
   if (neighbors_.stale(p)) neighbors_.build(p);
@@ -212,7 +213,8 @@ EnergyBudget DemSystem::energy() const {
     e.potential_J -= p.mass_kg[i] * settings_.gravity_m_s2.dot(p.position_m[i]);
     for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
       const std::size_t j = neighbors_.partner(k);
-      const double overlap = p.radius_m[i] + p.radius_m[j] - (p.position_m[i] - p.position_m[j]).norm();
+      const double overlap =
+          p.radius_m[i] + p.radius_m[j] - settings_.periodic.separation(p.position_m[i], p.position_m[j]).norm();
       if (overlap > 0.0) {
         const double r = p.radius_m[i] * p.radius_m[j] / (p.radius_m[i] + p.radius_m[j]);
         e.elastic_J += hertz_energy(sphere_pair_, r, overlap);

@@ -9,6 +9,7 @@
 // ascending order; the history of pair k is histories[k].
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -17,9 +18,38 @@
 
 namespace suffusion::dem {
 
+// An optional periodic box: along each periodic axis, positions stay in [lower, upper) and
+// distances are taken to the nearest image.
+struct PeriodicBox {
+  Eigen::Vector3d lower_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d upper_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix<bool, 3, 1> periodic = Eigen::Matrix<bool, 3, 1>::Constant(false);
+
+  bool any() const { return periodic.any(); }
+  // x_i - x_j, to the nearest image.
+  Eigen::Vector3d separation(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
+    Eigen::Vector3d d = xi - xj;
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[a]) {
+        const double length = upper_m[a] - lower_m[a];
+        d[a] -= length * std::round(d[a] / length);
+      }
+    }
+    return d;
+  }
+  void wrap(Eigen::Vector3d& x) const {
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[a]) {
+        const double length = upper_m[a] - lower_m[a];
+        x[a] -= length * std::floor((x[a] - lower_m[a]) / length);
+      }
+    }
+  }
+};
+
 class NeighborList {
  public:
-  explicit NeighborList(double skin_m) : skin_m_(skin_m) {}
+  explicit NeighborList(double skin_m, const PeriodicBox& box = {}) : skin_m_(skin_m), box_(box) {}
 
   // True when a rebuild is due (never built, or a sphere moved more than skin / 2).
   bool stale(const Particles& particles) const;
@@ -36,6 +66,7 @@ class NeighborList {
 
  private:
   double skin_m_;
+  PeriodicBox box_;
   std::vector<std::size_t> row_start_;
   std::vector<std::size_t> partner_;
   std::vector<ContactHistory> history_;

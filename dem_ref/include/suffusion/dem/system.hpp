@@ -22,6 +22,7 @@ struct DemSettings {
   Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d::Zero();
   double skin_m = 0.0;      // Verlet skin; 0: a tenth of the smallest radius
   int threads = 1;
+  PeriodicBox periodic;     // periodic axes (none by default)
   // The time step may be at most this fraction of the smallest Rayleigh time step.
   double rayleigh_fraction = 0.2;
   // Run anyway, watched: every 100 steps the mechanical energy (kinetic, elastic, gravity's
@@ -60,6 +61,7 @@ class DemSystem {
   long steps() const { return steps_; }
   double time_step_s() const { return settings_.time_step_s; }
   const NeighborList& neighbors() const { return neighbors_; }
+  const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
   EnergyBudget energy() const;
 
