@@ -89,3 +89,7 @@ suffusion_warnings(run_file_bench)
 add_executable(predictor_bench bench/predictor_bench.cpp)
 target_link_libraries(predictor_bench PRIVATE suffusion::predictor benchmark::benchmark)
 suffusion_warnings(predictor_bench)
+
+add_executable(dem_bench bench/dem_bench.cpp)
+target_link_libraries(dem_bench PRIVATE suffusion::dem)
+suffusion_warnings(dem_bench)

@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace suffusion::dem {
 
 bool NeighborList::stale(const Particles& p) const {
@@ -14,6 +18,12 @@ bool NeighborList::stale(const Particles& p) const {
   }
   return false;
 }
+
+void NeighborList::moved(double largest_squared_displacement_m2) {
+  largest_displacement_m_ += std::sqrt(largest_squared_displacement_m2);
+}
+
+bool NeighborList::due() const { return builds_ == 0 || largest_displacement_m_ > 0.5 * skin_m_; }
 
 namespace {
 
@@ -84,69 +94,106 @@ bool owns(const Particles& p, std::size_t i, std::size_t j) {
 
 }  // namespace
 
-void NeighborList::build(const Particles& p) {
-  std::vector<std::size_t> old_start = std::move(row_start_);
-  std::vector<std::size_t> old_partner = std::move(partner_);
-  std::vector<ContactHistory> old_history = std::move(history_);
-  row_start_.assign(p.size() + 1, 0);
+void NeighborList::build(const Particles& p, int threads) {
+  const std::vector<std::size_t> old_start = std::move(row_start_);
+  const std::vector<std::size_t> old_partner = std::move(partner_);
+  const std::vector<ContactHistory> old_history = std::move(history_);
+  const std::size_t n = p.size();
+  row_start_.assign(n + 1, 0);
   partner_.clear();
   history_.clear();
-  if (p.size() == 0) return;
+  if (n == 0) return;
 
-  const double smallest = *std::min_element(p.radius_m.begin(), p.radius_m.end());
-  const CellGrid grid = make_grid(p, 2.0 * smallest + skin_m_, box_);
-  std::vector<std::size_t> row;
-  // The cells of one axis within `reach` of cell c: clamped on open axes; wrapped, each once,
-  // on periodic ones.
-  std::array<std::vector<int>, 3> axis_cells;
-  const auto fill_axis = [&](int d, int c, int reach) {
-    std::vector<int>& cells = axis_cells[static_cast<std::size_t>(d)];
-    cells.clear();
-    const int n = grid.dims[d];
-    if (box_.periodic[d]) {
-      if (2 * reach + 1 >= n) {
-        for (int k = 0; k < n; ++k) cells.push_back(k);
+  // Cells as wide as the pairs of the small spheres reach: 2 r + skin for the radius below
+  // which 90 % of the spheres lie, so that most spheres scan 27 cells.
+  std::vector<double> radii = p.radius_m;
+  const auto quantile = radii.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(n - 1));
+  std::nth_element(radii.begin(), quantile, radii.end());
+  const CellGrid grid = make_grid(p, 2.0 * *quantile + skin_m_, box_);
+
+  // Threads list rows in interleaved chunks of owners (coarse owners have long rows and
+  // tend to come together); each row is recorded as (thread, offset) and the rows are then
+  // joined in owner order, so the list does not depend on the thread count.
+  std::vector<std::vector<std::size_t>> block_partner(static_cast<std::size_t>(threads));
+  std::vector<std::vector<ContactHistory>> block_history(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> row_thread(n), row_offset(n);
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#else
+    const std::size_t t = 0;
+#endif
+    std::vector<std::size_t>& partners = block_partner[t];
+    std::vector<ContactHistory>& histories = block_history[t];
+    std::vector<std::size_t> row;
+    std::array<std::vector<int>, 3> axis_cells;
+    // The cells of one axis within `reach` of cell c: clamped on open axes; wrapped, each
+    // once, on periodic ones.
+    const auto fill_axis = [&](int d, int c, int reach) {
+      std::vector<int>& cells = axis_cells[static_cast<std::size_t>(d)];
+      cells.clear();
+      const int count = grid.dims[d];
+      if (box_.periodic[d]) {
+        if (2 * reach + 1 >= count) {
+          for (int k = 0; k < count; ++k) cells.push_back(k);
+        } else {
+          for (int k = c - reach; k <= c + reach; ++k) cells.push_back(((k % count) + count) % count);
+        }
       } else {
-        for (int k = c - reach; k <= c + reach; ++k) cells.push_back(((k % n) + n) % n);
+        for (int k = std::max(0, c - reach); k <= std::min(count - 1, c + reach); ++k) cells.push_back(k);
       }
-    } else {
-      for (int k = std::max(0, c - reach); k <= std::min(n - 1, c + reach); ++k) cells.push_back(k);
-    }
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r_i = p.radius_m[i];
-    const Eigen::Vector3i c = grid.cell_of(p.position_m[i]);
-    for (int d = 0; d < 3; ++d) {
-      fill_axis(d, c[d], static_cast<int>(std::ceil((2.0 * r_i + skin_m_) / grid.width[d])));
-    }
-    row.clear();
-    for (int z : axis_cells[2]) {
-      for (int y : axis_cells[1]) {
-        for (int x : axis_cells[0]) {
-          const std::size_t cell = grid.index({x, y, z});
-          for (std::size_t k = grid.start[cell]; k < grid.start[cell + 1]; ++k) {
-            const std::size_t j = grid.members[k];
-            if (!owns(p, i, j)) continue;
-            const double reach_ij = r_i + p.radius_m[j] + skin_m_;
-            if (box_.separation(p.position_m[i], p.position_m[j]).squaredNorm() < reach_ij * reach_ij) {
-              row.push_back(j);
+    };
+#pragma omp for schedule(static, 64)
+    for (std::size_t i = 0; i < n; ++i) {
+      row_thread[i] = t;
+      row_offset[i] = partners.size();
+      const double r_i = p.radius_m[i];
+      const Eigen::Vector3i c = grid.cell_of(p.position_m[i]);
+      for (int d = 0; d < 3; ++d) {
+        fill_axis(d, c[d], static_cast<int>(std::ceil((2.0 * r_i + skin_m_) / grid.width[d])));
+      }
+      row.clear();
+      for (int z : axis_cells[2]) {
+        for (int y : axis_cells[1]) {
+          for (int x : axis_cells[0]) {
+            const std::size_t cell = grid.index({x, y, z});
+            for (std::size_t k = grid.start[cell]; k < grid.start[cell + 1]; ++k) {
+              const std::size_t j = grid.members[k];
+              if (!owns(p, i, j)) continue;
+              const double reach_ij = r_i + p.radius_m[j] + skin_m_;
+              if (box_.separation(p.position_m[i], p.position_m[j]).squaredNorm() < reach_ij * reach_ij) {
+                row.push_back(j);
+              }
             }
           }
         }
       }
+      std::sort(row.begin(), row.end());
+      // Histories of pairs that were already listed move along (both rows are sorted).
+      std::size_t old_k = i + 1 < old_start.size() ? old_start[i] : 0;
+      const std::size_t old_end = i + 1 < old_start.size() ? old_start[i + 1] : 0;
+      for (std::size_t j : row) {
+        while (old_k < old_end && old_partner[old_k] < j) ++old_k;
+        partners.push_back(j);
+        histories.push_back(old_k < old_end && old_partner[old_k] == j ? old_history[old_k] : ContactHistory{});
+      }
+      row_start_[i + 1] = row.size();  // the row's length, summed below
     }
-    std::sort(row.begin(), row.end());
-    // Histories of pairs that were already listed move along (both rows are sorted).
-    std::size_t old_k = i + 1 < old_start.size() ? old_start[i] : 0;
-    const std::size_t old_end = i + 1 < old_start.size() ? old_start[i + 1] : 0;
-    for (std::size_t j : row) {
-      while (old_k < old_end && old_partner[old_k] < j) ++old_k;
-      partner_.push_back(j);
-      history_.push_back(old_k < old_end && old_partner[old_k] == j ? old_history[old_k] : ContactHistory{});
-    }
-    row_start_[i + 1] = partner_.size();
+  }
+  for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
+  partner_.resize(row_start_[n]);
+  history_.resize(row_start_[n]);
+#pragma omp parallel for num_threads(threads) schedule(static, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t length = row_start_[i + 1] - row_start_[i];
+    const auto from = static_cast<std::ptrdiff_t>(row_offset[i]);
+    const auto to = static_cast<std::ptrdiff_t>(row_start_[i]);
+    std::copy_n(block_partner[row_thread[i]].begin() + from, length, partner_.begin() + to);
+    std::copy_n(block_history[row_thread[i]].begin() + from, length, history_.begin() + to);
   }
   built_at_ = p.position_m;
+  largest_displacement_m_ = 0.0;
   ++builds_;
 }
 

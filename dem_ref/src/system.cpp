@@ -72,7 +72,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
   thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
   thread_torque_.assign(static_cast<std::size_t>(settings_.threads), {});
-  neighbors_.build(particles_);
+  neighbors_.build(particles_, settings_.threads);
   compute_forces();
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
 }
@@ -90,18 +90,23 @@ void DemSystem::compute_forces() {
     std::vector<Eigen::Vector3d>& torque = thread_torque_[t];
     force.assign(n, Eigen::Vector3d::Zero());
     torque.assign(n, Eigen::Vector3d::Zero());
-#pragma omp for schedule(static)
+    // Interleaved chunks: the coarse owners' long rows spread over the threads.
+#pragma omp for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
         const std::size_t j = neighbors_.partner(k);
-        const Eigen::Vector3d d = settings_.periodic.separation(p.position_m[i], p.position_m[j]);
-        const double distance = d.norm();
-        const double overlap = p.radius_m[i] + p.radius_m[j] - distance;
+        const Eigen::Vector3d d = settings_.periodic.any()
+                                      ? settings_.periodic.separation(p.position_m[i], p.position_m[j])
+                                      : Eigen::Vector3d(p.position_m[i] - p.position_m[j]);
+        const double touch = p.radius_m[i] + p.radius_m[j];
+        const double squared = d.squaredNorm();
         ContactHistory& history = neighbors_.history(k);
-        if (overlap <= 0.0) {
+        if (squared >= touch * touch) {
           history = ContactHistory{};
           continue;
         }
+        const double distance = std::sqrt(squared);
+        const double overlap = touch - distance;
         ++touching;
         const Eigen::Vector3d normal = d / distance;
         const PairConstants pair =
@@ -114,18 +119,20 @@ void DemSystem::compute_forces() {
         torque[j] += -p.radius_m[j] * shear_torque - f.rolling_torque_Nm;
       }
     }
+    // Sum the threads' buffers in thread order (deterministic), spheres split among threads.
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Vector3d f = p.mass_kg[i] * settings_.gravity_m_s2;
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (int b = 0; b < threads; ++b) {
+        f += thread_force_[static_cast<std::size_t>(b)][i];
+        m += thread_torque_[static_cast<std::size_t>(b)][i];
+      }
+      p.force_N[i] = f;
+      p.torque_Nm[i] = m;
+    }
   }
   contacts_ = touching;
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d f = p.mass_kg[i] * settings_.gravity_m_s2;
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (int t = 0; t < threads; ++t) {
-      f += thread_force_[static_cast<std::size_t>(t)][i];
-      m += thread_torque_[static_cast<std::size_t>(t)][i];
-    }
-    p.force_N[i] = f;
-    p.torque_Nm[i] = m;
-  }
 
   // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
   // velocity and not turning.
@@ -171,15 +178,21 @@ void DemSystem::step() {
   Particles& p = particles_;
   const double dt = settings_.time_step_s;
   const std::size_t n = p.size();
+  double largest_step = 0.0;  // squared
+  const bool periodic = settings_.periodic.any();
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(max : largest_step)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
     p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
+    largest_step = std::max(largest_step, p.velocity_m_s[i].squaredNorm());
     p.position_m[i] += dt * p.velocity_m_s[i];
-    settings_.periodic.wrap(p.position_m[i]);
+    if (periodic) settings_.periodic.wrap(p.position_m[i]);
   }
   move_walls(dt);
-  if (neighbors_.stale(p)) neighbors_.build(p);
+  neighbors_.moved(largest_step * dt * dt);
+  if (neighbors_.due()) neighbors_.build(p, settings_.threads);
   compute_forces();
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
     p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];

@@ -51,9 +51,14 @@ class NeighborList {
  public:
   explicit NeighborList(double skin_m, const PeriodicBox& box = {}) : skin_m_(skin_m), box_(box) {}
 
-  // True when a rebuild is due (never built, or a sphere moved more than skin / 2).
+  // True when a sphere has moved more than skin / 2 since the last build (or none was made),
+  // by comparing positions: exact, and a pass over all spheres.
   bool stale(const Particles& particles) const;
-  void build(const Particles& particles);
+  // The cheap test the time loop uses: it reports the largest step of any sphere, and the
+  // sum of those since the last build bounds every sphere's displacement.
+  void moved(double largest_squared_displacement_m2);
+  bool due() const;
+  void build(const Particles& particles, int threads = 1);
 
   std::size_t owners() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
   std::size_t begin(std::size_t owner) const { return row_start_[owner]; }
@@ -71,6 +76,7 @@ class NeighborList {
   std::vector<std::size_t> partner_;
   std::vector<ContactHistory> history_;
   std::vector<Eigen::Vector3d> built_at_;  // positions at the last build
+  double largest_displacement_m_ = 0.0;    // bound since the last build
   long builds_ = 0;
 };
 
