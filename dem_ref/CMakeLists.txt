@@ -7,6 +7,7 @@ add_library(suffusion_dem
   src/neighbor_list.cpp
   src/particles.cpp
   src/system.cpp
+  src/walls.cpp
 )
 add_library(suffusion::dem ALIAS suffusion_dem)
 target_include_directories(suffusion_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

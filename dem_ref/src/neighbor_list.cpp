@@ -19,6 +19,25 @@ bool NeighborList::stale(const Particles& p) const {
   return false;
 }
 
+void NeighborList::renumber(const std::vector<std::size_t>& new_index, std::size_t kept) {
+  std::vector<std::size_t> start(kept + 1, 0);
+  std::vector<std::size_t> partner;
+  std::vector<ContactHistory> history;
+  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
+    if (new_index[i] == removed_sphere) continue;
+    for (std::size_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      if (new_index[partner_[k]] == removed_sphere) continue;
+      partner.push_back(new_index[partner_[k]]);  // still ascending: renumbering keeps order
+      history.push_back(history_[k]);
+    }
+    start[new_index[i] + 1] = partner.size();
+  }
+  row_start_ = std::move(start);
+  partner_ = std::move(partner);
+  history_ = std::move(history);
+  built_at_.clear();  // positions changed places: the next build is due
+}
+
 void NeighborList::moved(double largest_squared_displacement_m2) {
   largest_displacement_m_ += std::sqrt(largest_squared_displacement_m2);
 }
@@ -57,6 +76,11 @@ CellGrid make_grid(const Particles& p, double cell, const PeriodicBox& box) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
+  // At most about 8 cells per sphere: a few far-flung spheres must not blow up the grid (the
+  // cells then grow, which costs time, not correctness).
+  const Eigen::Vector3d extent = (hi - lo).cwiseMax(cell);
+  const double budget = 8.0 * static_cast<double>(p.size()) + 27.0;
+  cell = std::max(cell, std::cbrt(extent.prod() / budget));
   g.cell = cell;
   for (int d = 0; d < 3; ++d) {
     if (box.periodic[d]) {

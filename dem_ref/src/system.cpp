@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #ifdef _OPENMP
@@ -24,6 +25,12 @@ ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j, c
 // Elastic energy of a normal Hertz contact: the integral of 4/3 E* sqrt(R*) delta^(3/2).
 double hertz_energy(const MaterialPair& m, double effective_radius, double overlap) {
   return 8.0 / 15.0 * m.effective_modulus_Pa * std::sqrt(effective_radius) * std::pow(overlap, 2.5);
+}
+
+std::string text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
 }
 
 int thread_id() {
@@ -63,11 +70,10 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   neighbors_ = NeighborList(settings_.skin_m, settings_.periodic);
   const double stable = stable_time_step_s(particles_, particle_material, settings_.rayleigh_fraction);
   if (settings_.time_step_s > stable && !settings_.allow_unstable_time_step) {
-    throw UnstableTimeStep("DEM time step " + std::to_string(settings_.time_step_s) +
-                           " s is above the stability limit " + std::to_string(stable) + " s (" +
-                           std::to_string(settings_.rayleigh_fraction) +
-                           " of the smallest sphere's Rayleigh time step); accepted: dt <= " +
-                           std::to_string(stable) + " s");
+    throw UnstableTimeStep("DEM time step " + text(settings_.time_step_s) + " s is above the stability limit " +
+                           text(stable) + " s (" + text(settings_.rayleigh_fraction) +
+                           " of the smallest sphere's Rayleigh time step); accepted: dt <= " + text(stable) +
+                           " s");
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
   thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
@@ -140,13 +146,25 @@ void DemSystem::compute_forces() {
     PlaneWall& wall = walls_[w];
     wall.force_on_wall_N.setZero();
     for (std::size_t i = 0; i < n; ++i) {
-      const double overlap = p.radius_m[i] - wall.distance(p.position_m[i]);
       ContactHistory& history = wall_history_[w][i];
-      if (overlap <= 0.0) {
+      const double height = wall.distance(p.position_m[i]);
+      if (height >= p.radius_m[i] || (!wall.sieve && height <= 0.0)) {
         history = ContactHistory{};
         continue;
       }
-      const Eigen::Vector3d& normal = wall.normal;
+      // The contact: with the plane, or with the sieve's solid part nearest the centre.
+      Eigen::Vector3d normal = wall.normal;
+      double overlap = p.radius_m[i] - height;
+      if (wall.sieve) {
+        const Eigen::Vector3d gap = p.position_m[i] - wall.nearest_solid_point(p.position_m[i]);
+        const double distance = gap.norm();
+        overlap = p.radius_m[i] - distance;
+        if (overlap <= 0.0 || distance == 0.0) {
+          history = ContactHistory{};
+          continue;
+        }
+        normal = gap / distance;
+      }
       const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
       const ContactKinematics c{normal, overlap,
                                 p.velocity_m_s[i] - wall.velocity_m_s -
@@ -199,18 +217,63 @@ void DemSystem::step() {
   }
   time_s_ += dt;
   ++steps_;
+  remove_passed_grains();
   if (watched_energy_J_ >= 0.0 && steps_ % 100 == 0) {
     const bool walls_still = std::all_of(walls_.begin(), walls_.end(), [](const PlaneWall& w) {
       return !w.servo && w.velocity_m_s.isZero();
     });
     const double now = energy().total();
     if (walls_still && now > 2.0 * std::fabs(watched_energy_J_) + 1e-12) {
-      throw UnstableTimeStep("DEM run stopped at step " + std::to_string(steps_) +
-                             ": its energy grew from " + std::to_string(watched_energy_J_) + " J to " +
-                             std::to_string(now) + " J with nothing feeding it; the time step " +
-                             std::to_string(dt) + " s is too large");
+      throw UnstableTimeStep("DEM run stopped at step " + std::to_string(steps_) + ": its energy grew from " +
+                             text(watched_energy_J_) + " J to " + text(now) +
+                             " J with nothing feeding it; the time step " + text(dt) + " s is too large");
     }
   }
+}
+
+void DemSystem::remove_passed_grains() {
+  Particles& p = particles_;
+  std::vector<bool> gone(p.size(), false);
+  bool any = false;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!walls_[w].sieve) continue;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!gone[i] && walls_[w].distance(p.position_m[i]) < -p.radius_m[i]) {
+        gone[i] = true;
+        any = true;
+        passed_.push_back({time_s_, w, p.mass_kg[i], p.radius_m[i], static_cast<int>(p.grain[i])});
+      }
+    }
+  }
+  if (!any) return;
+  // Compact the arrays; the new index of each kept sphere maps the histories over.
+  std::vector<std::size_t> new_index(p.size(), NeighborList::removed_sphere);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (gone[i]) continue;
+    new_index[i] = kept;
+    p.position_m[kept] = p.position_m[i];
+    p.velocity_m_s[kept] = p.velocity_m_s[i];
+    p.angular_velocity_rad_s[kept] = p.angular_velocity_rad_s[i];
+    p.force_N[kept] = p.force_N[i];
+    p.torque_Nm[kept] = p.torque_Nm[i];
+    p.radius_m[kept] = p.radius_m[i];
+    p.mass_kg[kept] = p.mass_kg[i];
+    p.inertia_kg_m2[kept] = p.inertia_kg_m2[i];
+    p.grain[kept] = p.grain[i];
+    for (auto& history : wall_history_) history[kept] = history[i];
+    ++kept;
+  }
+  for (auto* array : {&p.position_m, &p.velocity_m_s, &p.angular_velocity_rad_s, &p.force_N, &p.torque_Nm}) {
+    array->resize(kept);
+  }
+  p.radius_m.resize(kept);
+  p.mass_kg.resize(kept);
+  p.inertia_kg_m2.resize(kept);
+  p.grain.resize(kept);
+  for (auto& history : wall_history_) history.resize(kept);
+  neighbors_.renumber(new_index, kept);
+  neighbors_.build(p, settings_.threads);
 }
 
 void DemSystem::run(long steps) {
@@ -234,8 +297,10 @@ EnergyBudget DemSystem::energy() const {
       }
     }
     for (const PlaneWall& wall : walls_) {
-      const double overlap = p.radius_m[i] - wall.distance(p.position_m[i]);
-      if (overlap > 0.0) e.elastic_J += hertz_energy(wall_pair_, p.radius_m[i], overlap);
+      const double overlap = p.radius_m[i] - (p.position_m[i] - wall.nearest_solid_point(p.position_m[i])).norm();
+      if (overlap > 0.0 && (wall.sieve || wall.distance(p.position_m[i]) > 0.0)) {
+        e.elastic_J += hertz_energy(wall_pair_, p.radius_m[i], overlap);
+      }
     }
   }
   return e;

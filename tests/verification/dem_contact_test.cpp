@@ -265,6 +265,73 @@ TEST(DemVerification, SettledBedWallForcesEqualTheWeight) {
   EXPECT_LT(std::hypot(sides.x(), sides.y()), 5e-3 * weight);
 }
 
+// A sieve with 1-mm openings at a 1.1-mm pitch, periodic sideways (no side wall to make a
+// corner with a bar). Of the fine grains (0.15 mm radius) dropped on it, each either passes,
+// counted with its mass and time, or rests on a bar with its centre over the bar (a fine
+// landing so can stay, as on a real sieve); the masses add up to rounding, and most pass.
+// Coarse grains (0.9-1 mm radius) dropped on it all stay, at rest on the bars, which then
+// carry their weight (within 1 %).
+DemSystem sieve_test(bool fines) {
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double box = 8 * 1.1e-3;  // 8 pitches
+  Particles p;
+  for (int k = 0; k < (fines ? 64 : 16); ++k) {
+    if (fines) {  // 4 layers of 4 x 4, 0.6 mm apart, jittered so that none sits on a bar's crest
+      const double jitter = 0.2e-3 * unit(random);
+      p.add({(k % 4 + 0.5) * box / 4 + jitter, (k / 4 % 4 + 0.5) * box / 4 + jitter, 0.001 + 0.6e-3 * (k / 16)},
+            0.15e-3, density, Grain::fine);
+    } else {
+      p.add({(k % 4 + 0.5) * box / 4, (k / 4 + 0.5) * box / 4, 0.0015}, radius * (0.9 + 0.1 * unit(random)), density,
+            Grain::coarse);
+    }
+  }
+  PlaneWall sieve;
+  sieve.sieve = SieveOpenings{1.0e-3, 1.1e-3};
+  Material m;
+  m.restitution = 0.3;
+  DemSettings s;
+  s.time_step_s = 8e-7;
+  s.gravity_m_s2 = {0, 0, -g};
+  s.periodic.upper_m = {box, box, 0.0};
+  s.periodic.periodic = {true, true, false};
+  return DemSystem(p, {sieve}, m, m, s);
+}
+
+TEST(DemVerification, SieveWallPassesFinesAndHoldsCoarse) {
+  DemSystem fines = sieve_test(true);
+  double fine_mass = 0.0;
+  for (double mass : fines.particles().mass_kg) fine_mass += mass;
+  fines.run(125000);  // 0.1 s
+  double passed_mass = 0.0;
+  for (const PassedGrain& grain : fines.passed()) {
+    EXPECT_EQ(grain.wall, 0u);
+    EXPECT_EQ(grain.grain, static_cast<int>(Grain::fine));
+    EXPECT_GT(grain.time_s, 0.0);
+    passed_mass += grain.mass_kg;
+  }
+  double resting_mass = 0.0;
+  for (std::size_t i = 0; i < fines.particles().size(); ++i) {
+    const Eigen::Vector3d& x = fines.particles().position_m[i];
+    const PlaneWall& sieve = fines.walls()[0];
+    EXPECT_LT((sieve.nearest_solid_point(x) - (x - sieve.distance(x) * sieve.normal)).norm(), 1e-12)
+        << "a fine left over an opening at " << x.transpose();
+    EXPECT_LT(fines.particles().velocity_m_s[i].norm(), 1e-4);  // settled (rocking at most)
+    resting_mass += fines.particles().mass_kg[i];
+  }
+  EXPECT_NEAR((passed_mass + resting_mass) / fine_mass, 1.0, 1e-12);
+  EXPECT_GT(passed_mass / fine_mass, 0.9);
+
+  DemSystem coarse = sieve_test(false);
+  double weight = 0.0;
+  for (double mass : coarse.particles().mass_kg) weight += mass * g;
+  coarse.run(250000);  // 0.2 s
+  EXPECT_TRUE(coarse.passed().empty());
+  EXPECT_EQ(coarse.particles().size(), 16u);
+  EXPECT_LT(coarse.energy().kinetic_J, 1e-9);
+  EXPECT_NEAR(coarse.walls()[0].normal_force_N / weight, 1.0, 0.01);
+}
+
 TEST(DemTimeStep, AboveTheStabilityLimitIsRefused) {
   Particles p;
   p.add({0, 0, 0.01}, radius, density, Grain::coarse);

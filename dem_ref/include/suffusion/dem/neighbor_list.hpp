@@ -59,6 +59,10 @@ class NeighborList {
   void moved(double largest_squared_displacement_m2);
   bool due() const;
   void build(const Particles& particles, int threads = 1);
+  // Spheres were removed: sphere i is now new_index[i] (removed_sphere for a removed one).
+  // Keeps the surviving pairs' histories for the next build.
+  static constexpr std::size_t removed_sphere = static_cast<std::size_t>(-1);
+  void renumber(const std::vector<std::size_t>& new_index, std::size_t kept);
 
   std::size_t owners() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
   std::size_t begin(std::size_t owner) const { return row_start_[owner]; }

@@ -64,6 +64,8 @@ class DemSystem {
   const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
   EnergyBudget energy() const;
+  // Grains that passed the sieve walls so far, in order of passing.
+  const std::vector<PassedGrain>& passed() const { return passed_; }
 
   // The largest time step allowed: rayleigh_fraction of the smallest sphere's Rayleigh step.
   static double stable_time_step_s(const Particles& particles, const Material& material,
@@ -72,6 +74,7 @@ class DemSystem {
  private:
   void compute_forces();
   void move_walls(double dt);
+  void remove_passed_grains();
 
   Particles particles_;
   std::vector<PlaneWall> walls_;
@@ -84,6 +87,7 @@ class DemSystem {
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;
+  std::vector<PassedGrain> passed_;
   double watched_energy_J_ = -1.0;  // energy at the start of an allowed unstable run
 };
 

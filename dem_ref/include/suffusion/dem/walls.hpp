@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 
 namespace suffusion::dem {
@@ -18,11 +19,24 @@ struct StressServo {
   double max_speed_m_s = 0.0;
 };
 
+// A sieve (thesis Figs 3.7, 4.5): the plane has square openings of side `opening_m` on a
+// square lattice of pitch `pitch_m` (bars pitch - opening wide), aligned with the in-plane
+// axes u, v of the wall (u = normal x e, e the coordinate axis least aligned with the normal;
+// v = normal x u) and starting at the wall's point. A sphere touches the bars only: at the
+// point of the solid plate nearest its centre (an opening's edge when its centre lies over
+// the opening). Spheres that come out on the far side, more than their radius beyond the
+// plane, have passed: they are recorded and removed.
+struct SieveOpenings {
+  double opening_m = 0.0;
+  double pitch_m = 0.0;
+};
+
 struct PlaneWall {
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, into the domain
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   std::optional<StressServo> servo;
+  std::optional<SieveOpenings> sieve;
   // Of the last force evaluation: the total force the spheres exert on the wall, and its
   // component against the normal (compression positive).
   Eigen::Vector3d force_on_wall_N = Eigen::Vector3d::Zero();
@@ -30,6 +44,17 @@ struct PlaneWall {
 
   // Signed distance of a point from the plane (positive on the domain side).
   double distance(const Eigen::Vector3d& x) const { return (x - point_m).dot(normal); }
+  // The point of the wall's solid part nearest to x (the plane, less the sieve's openings).
+  Eigen::Vector3d nearest_solid_point(const Eigen::Vector3d& x) const;
+};
+
+// A grain that passed a sieve wall.
+struct PassedGrain {
+  double time_s;
+  std::size_t wall;      // index into the system's walls
+  double mass_kg;
+  double radius_m;
+  int grain;             // Grain as an integer (0 coarse, 1 fine)
 };
 
 }  // namespace suffusion::dem
