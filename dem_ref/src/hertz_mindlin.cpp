@@ -22,39 +22,35 @@ ContactForce hertz_mindlin(const PairConstants& p, const ContactKinematics& c, d
   ContactForce out;
   out.normal_force_N = k_n * c.overlap_m - gamma_n * v_n;
 
-  // Tangential history: turned into the current tangent plane, keeping its length.
+  // Tangential history, projected onto the current tangent plane.
   Eigen::Vector3d& xi = h.tangential_displacement_m;
-  const double length = xi.norm();
-  xi -= xi.dot(n) * n;
-  const double projected = xi.norm();
-  if (projected > 0.0) xi *= length / projected;
   xi += v_t * dt;
-  Eigen::Vector3d f_t = -s_t * xi - gamma_t * v_t;
+  xi -= xi.dot(n) * n;
+  Eigen::Vector3d f_t = -s_t * xi;
   const double cap = p.friction * std::fabs(out.normal_force_N);
-  const double magnitude = f_t.norm();
-  out.sliding = magnitude > cap;
+  const double spring = f_t.norm();
+  out.sliding = spring > cap;
   if (out.sliding) {
-    const double scale = magnitude > 0.0 ? cap / magnitude : 0.0;
-    // The history that gives |F_t| = mu F_n with the same damping (LIGGGHTS' cut-back).
-    xi = scale * (xi + gamma_t / s_t * v_t) - gamma_t / s_t * v_t;
-    f_t *= scale;
+    // Coulomb on the spring part; the history shrinks to what the cap allows, no damping.
+    f_t *= cap / spring;
+    xi = -f_t / s_t;
+  } else {
+    f_t -= gamma_t * v_t;
   }
   out.tangential_force_N = f_t;
   out.force_N = out.normal_force_N * n + f_t;
 
-  // Rolling: a spring on the rolling part of the relative rotation, capped.
+  // Rolling (epsd2): a spring k_r = k_t R*^2 on the rolling part of the relative rotation,
+  // capped at mu_r |F_n| R*; this body gets -M.
   Eigen::Vector3d& m_r = h.rolling_torque_Nm;
   if (p.rolling_friction > 0.0) {
     const Eigen::Vector3d rolling = c.rolling_rate_rad_s - c.rolling_rate_rad_s.dot(n) * n;
-    const double k_r = 2.25 * k_n * p.rolling_friction * p.rolling_friction * p.effective_radius_m *
-                       p.effective_radius_m;
-    m_r -= m_r.dot(n) * n;
-    m_r -= k_r * dt * rolling;
-    const double limit = p.rolling_friction * p.effective_radius_m * std::fabs(out.normal_force_N);
+    m_r += s_t * p.effective_radius_m * p.effective_radius_m * dt * rolling;
+    const double limit = p.rolling_friction * std::fabs(out.normal_force_N) * p.effective_radius_m;
     const double size = m_r.norm();
     if (size > limit) m_r *= limit / size;
   }
-  out.rolling_torque_Nm = m_r;
+  out.rolling_torque_Nm = -m_r;
   return out;
 }
 

@@ -14,10 +14,12 @@ namespace suffusion::dem {
 
 namespace {
 
-// The relative motion of sphere i against a partner j at contact normal n (from j to i).
+// The relative motion of sphere i against a partner j at contact normal n (from j to i), with
+// the contact radii c = R - delta/2 of LIGGGHTS.
 ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j, const Eigen::Vector3d& n,
                              double overlap) {
-  const Eigen::Vector3d spin = p.radius_m[i] * p.angular_velocity_rad_s[i] + p.radius_m[j] * p.angular_velocity_rad_s[j];
+  const Eigen::Vector3d spin = (p.radius_m[i] - 0.5 * overlap) * p.angular_velocity_rad_s[i] +
+                               (p.radius_m[j] - 0.5 * overlap) * p.angular_velocity_rad_s[j];
   return {n, overlap, p.velocity_m_s[i] - p.velocity_m_s[j] - spin.cross(n),
           p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j]};
 }
@@ -79,14 +81,14 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
   thread_torque_.assign(static_cast<std::size_t>(settings_.threads), {});
   neighbors_.build(particles_, settings_.threads);
-  compute_forces();
+  compute_forces(0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
 }
 
-void DemSystem::compute_forces() {
+void DemSystem::compute_forces(double history_dt) {
   Particles& p = particles_;
   const std::size_t n = p.size();
-  const double dt = settings_.time_step_s;
+  const double dt = history_dt;
   const int threads = settings_.threads;
   std::size_t touching = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : touching)
@@ -121,8 +123,8 @@ void DemSystem::compute_forces() {
         const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
         force[i] += f.force_N;
         force[j] -= f.force_N;
-        torque[i] += -p.radius_m[i] * shear_torque + f.rolling_torque_Nm;
-        torque[j] += -p.radius_m[j] * shear_torque - f.rolling_torque_Nm;
+        torque[i] += -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
+        torque[j] += -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
       }
     }
     // Sum the threads' buffers in thread order (deterministic), spheres split among threads.
@@ -166,13 +168,13 @@ void DemSystem::compute_forces() {
         normal = gap / distance;
       }
       const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
+      const double arm = p.radius_m[i] - overlap;  // centre to the contact point on the wall
       const ContactKinematics c{normal, overlap,
-                                p.velocity_m_s[i] - wall.velocity_m_s -
-                                    (p.radius_m[i] * p.angular_velocity_rad_s[i]).cross(normal),
+                                p.velocity_m_s[i] - wall.velocity_m_s - (arm * p.angular_velocity_rad_s[i]).cross(normal),
                                 p.angular_velocity_rad_s[i]};
       const ContactForce f = hertz_mindlin(pair, c, dt, history);
       p.force_N[i] += f.force_N;
-      p.torque_Nm[i] += -p.radius_m[i] * normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
+      p.torque_Nm[i] += -arm * normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
       wall.force_on_wall_N -= f.force_N;
     }
     wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);
@@ -209,7 +211,7 @@ void DemSystem::step() {
   move_walls(dt);
   neighbors_.moved(largest_step * dt * dt);
   if (neighbors_.due()) neighbors_.build(p, settings_.threads);
-  compute_forces();
+  compute_forces(dt);
 #pragma omp parallel for num_threads(settings_.threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];

@@ -67,6 +67,39 @@ Impact impact(const Material& material, double v, bool on_wall) {
   return out;
 }
 
+// Against LIGGGHTS 3.8 itself (tests/bench/liggghts/README.md, "Two-sphere check"): a coarse
+// sphere (d = 2 mm, spinning) and a fine one (d = 0.3 mm, sliding past) 10 um into each other,
+// E 1e8, nu 0.3, e 0.3, mu 0.5, mu_r 0.1, dt 2e-7 s. LIGGGHTS printed the force and torque on
+// the coarse sphere at the setup and after 40 steps (with Coulomb sliding and the rolling
+// torque at its limit on the way) to 10 digits. The setup force, which tests the kinematics,
+// the normal law and the tangential damping, agrees to 1e-8. The torques do not: LIGGGHTS'
+// lever arm at the setup is 0.99969 R_i where ours is the contact radius R_i - delta/2 =
+// 0.995 R_i, a 0.5 % difference we have not traced; after 40 steps the forces agree to 0.3 %
+// and the torques to 0.5 %.
+TEST(DemVerification, TwoSpheresAgainstLiggghts) {
+  Material m;  // the defaults are the benchmark material
+  Particles p;
+  p.add({0, 0, 0}, 1.0e-3, density, Grain::coarse);
+  p.angular_velocity_rad_s[0] = {500, 0, 3000};
+  p.add({1.14e-3, 0, 0}, 0.15e-3, density, Grain::fine, {-0.1, 2.0, 0});
+  DemSettings s;
+  s.time_step_s = 2e-7;
+  DemSystem system(p, {}, m, m, s);
+  const auto expect_close = [](const Eigen::Vector3d& ours, const Eigen::Vector3d& liggghts, double tolerance,
+                               const char* what) {
+    EXPECT_LT((ours - liggghts).norm(), tolerance * liggghts.norm()) << what << ": " << ours.transpose();
+  };
+  expect_close(system.particles().force_N[0], {-2.7253762608e-02, -7.1092696363e-03, 0}, 1e-8, "setup force");
+  expect_close(system.particles().torque_Nm[0], {0, 0, -7.1070868584e-06}, 5e-3, "setup torque");
+  system.run(40);
+  expect_close(system.particles().force_N[0], {4.4166486863e-03, 8.2301612659e-05, -9.8738254971e-06}, 3e-3,
+               "force at step 40");
+  expect_close(system.particles().torque_Nm[0], {-1.6575929331e-10, 1.0191026455e-08, -4.7384187297e-08}, 5e-3,
+               "torque at step 40");
+  expect_close(system.particles().torque_Nm[1], {-1.9983969467e-11, 1.1882875737e-09, 5.9149957110e-08}, 5e-3,
+               "torque on the fine sphere at step 40");
+}
+
 // Tolerances: 1 % for duration and peak overlap (the constant 2.87 is itself rounded to 0.1 %,
 // and the duration is counted in steps of 1/4000 of it), 2 % for restitution.
 TEST(DemVerification, HertzImpactOfTwoSpheres) {

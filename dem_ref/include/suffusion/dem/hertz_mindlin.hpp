@@ -6,10 +6,13 @@
 // With overlap delta > 0 and S_n = 2 E* sqrt(R* delta), S_t = 8 G* sqrt(R* delta):
 //   normal:     F_n = k_n delta - gamma_n v_n,   k_n = 4/3 E* sqrt(R* delta),
 //               gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*)       (v_n > 0: separating)
-//   tangential: xi += v_t dt (kept in the tangent plane),  F_t = -k_t xi - gamma_t v_t,
-//               k_t = S_t, gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*); if |F_t| > mu F_n the
-//               history is cut back so that |F_t| = mu F_n (sliding)
-//   rolling:    M_r += -k_r omega_r dt,  k_r = 2.25 k_n mu_r^2 R*^2, |M_r| <= mu_r R* F_n
+//   tangential: xi += v_t dt, projected onto the tangent plane; k_t = S_t,
+//               gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*); if k_t |xi| > mu |F_n| (sliding)
+//               F_t = -mu |F_n| xi/|xi| and xi is cut back to -F_t/k_t, else
+//               F_t = -k_t xi - gamma_t v_t
+//   rolling:    M += k_r omega_roll dt,  k_r = k_t R*^2,  |M| <= mu_r |F_n| R*, torque -M
+// (LIGGGHTS 3.8 sources and manual; tests/bench/liggghts/README.md lists the formulas and a
+// two-sphere check against LIGGGHTS to 10 digits).
 // As in LIGGGHTS by default (`limitForce off`), F_n may pull slightly while the spheres
 // separate fast: the damping then acts to the end of the contact, which is what makes the
 // restitution equal the input e (capping F_n at 0 raised e = 0.3 to 0.40 in our impact test).
@@ -26,7 +29,7 @@ namespace suffusion::dem {
 // What a contact remembers between steps.
 struct ContactHistory {
   Eigen::Vector3d tangential_displacement_m = Eigen::Vector3d::Zero();  // xi
-  Eigen::Vector3d rolling_torque_Nm = Eigen::Vector3d::Zero();          // M_r
+  Eigen::Vector3d rolling_torque_Nm = Eigen::Vector3d::Zero();          // M (the spring's)
 };
 
 // The relative motion at a contact: this body minus the partner.

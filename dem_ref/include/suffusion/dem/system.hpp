@@ -72,7 +72,7 @@ class DemSystem {
                                    double rayleigh_fraction);
 
  private:
-  void compute_forces();
+  void compute_forces(double history_dt);  // 0: evaluate without advancing the histories
   void move_walls(double dt);
   void remove_passed_grains();
 
