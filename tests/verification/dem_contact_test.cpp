@@ -365,6 +365,45 @@ TEST(DemVerification, SieveWallPassesFinesAndHoldsCoarse) {
   EXPECT_NEAR(coarse.walls()[0].normal_force_N / weight, 1.0, 0.01);
 }
 
+// A servo-controlled lid compresses a loose cloud of spheres (no gravity) in a box to 10 kPa
+// (thesis §3.2.2): the lid's stress settles at the target (within 2 %) and the floor, across
+// the packing, carries the same force (within 2 %: the packing is in equilibrium).
+TEST(DemVerification, ServoWallHoldsItsTargetStress) {
+  std::mt19937_64 random(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double box = 0.008;
+  Particles p;
+  for (int k = 0; k < 256; ++k) {
+    p.add({(k % 8 + 0.5) * box / 8, (k / 8 % 8 + 0.5) * box / 8, (k / 64 + 0.5) * box / 8},
+          0.45e-3 * (0.9 + 0.1 * unit(random)), density, Grain::coarse);
+  }
+  std::vector<PlaneWall> walls;
+  for (int d = 0; d < 3; ++d) {
+    PlaneWall low, high;
+    low.normal = Eigen::Vector3d::Unit(d);
+    high.normal = -Eigen::Vector3d::Unit(d);
+    high.point_m = (d == 2 ? 4.2e-3 : box) * Eigen::Vector3d::Unit(d);  // the lid 0.2 mm above the top layer
+    walls.push_back(low);
+    walls.push_back(high);
+  }
+  const double target = 10e3, area = box * box;
+  walls[5].servo = StressServo{target, area, 2e-6, 0.05};  // lid: 2 mm/s per kPa, at most 5 cm/s
+  Material m;
+  m.restitution = 0.3;
+  DemSettings s;
+  s.time_step_s = 5e-7;
+  DemSystem system(p, walls, m, m, s);
+  system.run(250000);  // 0.125 s
+  double lid = 0.0, floor = 0.0;  // averaged over the last 5000 steps
+  for (int k = 0; k < 5000; ++k) {
+    system.step();
+    lid += system.walls()[5].normal_force_N / 5000;
+    floor += system.walls()[4].normal_force_N / 5000;
+  }
+  EXPECT_NEAR(lid / area / target, 1.0, 0.02);
+  EXPECT_NEAR(floor / lid, 1.0, 0.02);
+}
+
 TEST(DemTimeStep, AboveTheStabilityLimitIsRefused) {
   Particles p;
   p.add({0, 0, 0.01}, radius, density, Grain::coarse);
