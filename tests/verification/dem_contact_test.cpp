@@ -26,6 +26,21 @@ Material elastic(double friction = 0.5) {
   return m;
 }
 
+// The six walls of a box [0, size): in the order x low, x high, y low, y high, z low, z high;
+// without the z high one (an open top) when `lid` is false.
+std::vector<PlaneWall> box_walls(const Eigen::Vector3d& size, bool lid = true) {
+  std::vector<PlaneWall> walls;
+  for (int d = 0; d < 3; ++d) {
+    PlaneWall low, high;
+    low.normal = Eigen::Vector3d::Unit(d);
+    high.normal = -Eigen::Vector3d::Unit(d);
+    high.point_m = size[d] * Eigen::Vector3d::Unit(d);
+    walls.push_back(low);
+    if (d < 2 || lid) walls.push_back(high);
+  }
+  return walls;
+}
+
 struct Impact {
   double duration_s = 0.0;
   double peak_overlap_m = 0.0;
@@ -232,15 +247,7 @@ TEST(DemVerification, EnergyConservationWithoutDamping) {
       }
     }
   }
-  std::vector<PlaneWall> walls;
-  for (int d = 0; d < 3; ++d) {
-    PlaneWall low, high;
-    low.normal = Eigen::Vector3d::Unit(d);
-    high.normal = -Eigen::Vector3d::Unit(d);
-    high.point_m = box * Eigen::Vector3d::Unit(d);
-    walls.push_back(low);
-    walls.push_back(high);
-  }
+  const std::vector<PlaneWall> walls = box_walls(Eigen::Vector3d::Constant(box));
   const Material m = elastic(0.0);
   DemSettings s;
   s.time_step_s = 1e-6;
@@ -271,18 +278,7 @@ TEST(DemVerification, SettledBedWallForcesEqualTheWeight) {
     p.add({(x + 0.5) * box / 6, (y + 0.5) * box / 6, (z + 0.5) * box / 6}, r, density, Grain::coarse);
     weight += p.mass_kg.back() * g;
   }
-  std::vector<PlaneWall> walls;
-  for (int d = 0; d < 3; ++d) {
-    PlaneWall low;
-    low.normal = Eigen::Vector3d::Unit(d);
-    walls.push_back(low);
-    if (d < 2) {
-      PlaneWall high;
-      high.normal = -Eigen::Vector3d::Unit(d);
-      high.point_m = box * Eigen::Vector3d::Unit(d);
-      walls.push_back(high);
-    }
-  }
+  const std::vector<PlaneWall> walls = box_walls(Eigen::Vector3d::Constant(box), false);
   Material m;
   m.restitution = 0.3;
   DemSettings s;
@@ -377,15 +373,7 @@ TEST(DemVerification, ServoWallHoldsItsTargetStress) {
     p.add({(k % 8 + 0.5) * box / 8, (k / 8 % 8 + 0.5) * box / 8, (k / 64 + 0.5) * box / 8},
           0.45e-3 * (0.9 + 0.1 * unit(random)), density, Grain::coarse);
   }
-  std::vector<PlaneWall> walls;
-  for (int d = 0; d < 3; ++d) {
-    PlaneWall low, high;
-    low.normal = Eigen::Vector3d::Unit(d);
-    high.normal = -Eigen::Vector3d::Unit(d);
-    high.point_m = (d == 2 ? 4.2e-3 : box) * Eigen::Vector3d::Unit(d);  // the lid 0.2 mm above the top layer
-    walls.push_back(low);
-    walls.push_back(high);
-  }
+  std::vector<PlaneWall> walls = box_walls({box, box, 4.2e-3});  // the lid 0.2 mm above the top layer
   const double target = 10e3, area = box * box;
   walls[5].servo = StressServo{target, area, 2e-6, 0.05};  // lid: 2 mm/s per kPa, at most 5 cm/s
   Material m;
