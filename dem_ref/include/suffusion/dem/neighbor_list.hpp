@@ -26,13 +26,18 @@ struct PeriodicBox {
   Eigen::Matrix<bool, 3, 1> periodic = Eigen::Matrix<bool, 3, 1>::Constant(false);
 
   bool any() const { return periodic.any(); }
-  // x_i - x_j, to the nearest image.
+  // x_i - x_j, to the nearest image, for positions inside the box (as wrap() keeps them):
+  // then |d| < length, and one correction by a period suffices.
   Eigen::Vector3d separation(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
     Eigen::Vector3d d = xi - xj;
     for (int a = 0; a < 3; ++a) {
       if (periodic[a]) {
         const double length = upper_m[a] - lower_m[a];
-        d[a] -= length * std::round(d[a] / length);
+        if (d[a] > 0.5 * length) {
+          d[a] -= length;
+        } else if (d[a] < -0.5 * length) {
+          d[a] += length;
+        }
       }
     }
     return d;
