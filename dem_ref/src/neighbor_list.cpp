@@ -10,15 +10,6 @@
 
 namespace suffusion::dem {
 
-bool NeighborList::stale(const Particles& p) const {
-  if (built_at_.size() != p.size()) return true;
-  const double limit = 0.25 * skin_m_ * skin_m_;  // (skin / 2)^2
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (box_.separation(p.position_m[i], built_at_[i]).squaredNorm() > limit) return true;
-  }
-  return false;
-}
-
 void NeighborList::renumber(const std::vector<std::size_t>& new_index, std::size_t kept) {
   std::vector<std::size_t> start(kept + 1, 0);
   std::vector<std::size_t> partner;
@@ -35,7 +26,6 @@ void NeighborList::renumber(const std::vector<std::size_t>& new_index, std::size
   row_start_ = std::move(start);
   partner_ = std::move(partner);
   history_ = std::move(history);
-  built_at_.clear();  // positions changed places: the next build is due
 }
 
 void NeighborList::moved(double largest_squared_displacement_m2) {
@@ -216,7 +206,6 @@ void NeighborList::build(const Particles& p, int threads) {
     std::copy_n(block_partner[row_thread[i]].begin() + from, length, partner_.begin() + to);
     std::copy_n(block_history[row_thread[i]].begin() + from, length, history_.begin() + to);
   }
-  built_at_ = p.position_m;
   largest_displacement_m_ = 0.0;
   ++builds_;
 }

@@ -43,6 +43,14 @@ int thread_id() {
 #endif
 }
 
+// The settings with the default skin filled in: a tenth of the smallest radius.
+DemSettings with_default_skin(DemSettings settings, const Particles& particles) {
+  if (settings.skin_m <= 0.0 && particles.size() > 0) {
+    settings.skin_m = 0.1 * *std::min_element(particles.radius_m.begin(), particles.radius_m.end());
+  }
+  return settings;
+}
+
 }  // namespace
 
 double DemSystem::stable_time_step_s(const Particles& p, const Material& m, double fraction) {
@@ -62,14 +70,11 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
       walls_(std::move(walls)),
       sphere_pair_(material_pair(particle_material, particle_material)),
       wall_pair_(material_pair(particle_material, wall_material)),
-      settings_(settings),
-      neighbors_(settings.skin_m, settings.periodic) {
+      settings_(with_default_skin(settings, particles_)),
+      neighbors_(settings_.skin_m, settings_.periodic) {
   if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
   if (!(settings_.threads >= 1)) throw std::invalid_argument("DEM system: threads must be >= 1");
-  const double smallest = *std::min_element(particles_.radius_m.begin(), particles_.radius_m.end());
-  if (settings_.skin_m <= 0.0) settings_.skin_m = 0.1 * smallest;
-  neighbors_ = NeighborList(settings_.skin_m, settings_.periodic);
   const double stable = stable_time_step_s(particles_, particle_material, settings_.rayleigh_fraction);
   if (settings_.time_step_s > stable && !settings_.allow_unstable_time_step) {
     throw UnstableTimeStep("DEM time step " + text(settings_.time_step_s) + " s is above the stability limit " +

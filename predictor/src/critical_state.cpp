@@ -96,14 +96,25 @@ double stress_ratio_from_tangent_slope(double x) {
 struct CriticalVoidRatioTerms {
   double coarse, fine, weight;  // e_c0 = coarse (1 - weight)/2 + fine (1 + weight)/2
 };
-CriticalVoidRatioTerms critical_void_ratio_terms(const CriticalStateAtStress& c, double f_c) {
-  const CriticalStateParams& p = c.params;
+// R_d^-m of Eq 6.40.
+double fine_skeleton_factor(const CriticalStateParams& p) { return 1.0 / std::pow(p.size_ratio, p.size_ratio_exponent); }
+
+CriticalVoidRatioTerms critical_void_ratio_terms(const CriticalStateParams& p, double fine_factor, double f_c) {
   return {p.coarse_critical_void_ratio * (1.0 - f_c) + p.fines_filling * f_c,
-          p.fine_critical_void_ratio * (f_c + (1.0 - f_c) * c.fine_skeleton_factor),
+          p.fine_critical_void_ratio * (f_c + (1.0 - f_c) * fine_factor),
           tanh_of(p.transition_sharpness * (f_c - p.threshold_fines_content))};
 }
 double critical_void_ratio_reference(const CriticalVoidRatioTerms& t) {
   return t.coarse * 0.5 * (1.0 - t.weight) + t.fine * 0.5 * (1.0 + t.weight);
+}
+// d e_c0 / d f_c of Eq 6.40, from its terms.
+double critical_void_ratio_reference_slope(const CriticalStateParams& p, double fine_factor,
+                                           const CriticalVoidRatioTerms& t) {
+  const double coarse_slope = p.fines_filling - p.coarse_critical_void_ratio;
+  const double fine_slope = p.fine_critical_void_ratio * (1.0 - fine_factor);
+  const double weight_slope = p.transition_sharpness * (1.0 - t.weight * t.weight);
+  return coarse_slope * 0.5 * (1.0 - t.weight) + fine_slope * 0.5 * (1.0 + t.weight) +
+         (t.fine - t.coarse) * 0.5 * weight_slope;
 }
 }  // namespace
 
@@ -115,7 +126,7 @@ CriticalStateAtStress at_stress(const CriticalStateParams& p, double mean_stress
           deviatoric_stress_Pa,
           std::pow(pressure, p.elastic_exponent),
           p.csl_slope * std::pow(pressure, p.csl_exponent),
-          1.0 / std::pow(p.size_ratio, p.size_ratio_exponent),
+          fine_skeleton_factor(p),
           std::tan(p.critical_friction_angle),
           1.0 - std::exp(-p.dilatancy_rate * deviatoric_stress_Pa / mean_stress_Pa)};
 }
@@ -132,7 +143,8 @@ ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateAtStress& c, do
 }
 
 double critical_void_ratio(const CriticalStateAtStress& c, double f_c) {
-  return critical_void_ratio_reference(critical_void_ratio_terms(c, f_c)) - c.csl_shift;
+  return critical_void_ratio_reference(critical_void_ratio_terms(c.params, c.fine_skeleton_factor, f_c)) -
+         c.csl_shift;
 }
 
 StrengthRatios strength_ratios(const CriticalStateAtStress& c, double e, double f_c) {
@@ -144,17 +156,12 @@ StrengthRatios strength_ratios(const CriticalStateAtStress& c, double e, double 
 
 PeakRatioSlopes peak_ratio_slopes(const CriticalStateAtStress& c, double e, double f_c) {
   const CriticalStateParams& p = c.params;
-  const CriticalVoidRatioTerms t = critical_void_ratio_terms(c, f_c);
+  const CriticalVoidRatioTerms t = critical_void_ratio_terms(p, c.fine_skeleton_factor, f_c);
   const double e_c = critical_void_ratio_reference(t) - c.csl_shift;
   const double density = e_c / e;
   const double x = integer_aware_pow(density, p.peak_interlocking) * c.tan_critical;  // tan phi_p
   const double m_by_x = stress_ratio_from_tangent_slope(x);
-  // d e_c0/d f_c of Eq 6.40, from its terms.
-  const double coarse_slope = p.fines_filling - p.coarse_critical_void_ratio;
-  const double fine_slope = p.fine_critical_void_ratio * (1.0 - c.fine_skeleton_factor);
-  const double weight_slope = p.transition_sharpness * (1.0 - t.weight * t.weight);
-  const double e_c_by_f = coarse_slope * 0.5 * (1.0 - t.weight) + fine_slope * 0.5 * (1.0 + t.weight) +
-                          (t.fine - t.coarse) * 0.5 * weight_slope;
+  const double e_c_by_f = critical_void_ratio_reference_slope(p, c.fine_skeleton_factor, t);
   // x = (e_c/e)^n_p tan phi_c: dx/de = -n_p x / e, dx/df_c = n_p x / e_c de_c/df_c.
   return {{stress_ratio_from_tangent(x),
            stress_ratio_from_tangent(integer_aware_pow(1.0 / density, p.dilatancy_interlocking) * c.tan_critical)},
@@ -173,11 +180,12 @@ ElasticModuli elastic_moduli_void_ratio_slope(const CriticalStateParams& p, cons
 }
 
 double critical_void_ratio_reference(const CriticalStateParams& p, double f_c) {
-  return critical_void_ratio_reference(critical_void_ratio_terms(at_stress(p, atmospheric_pressure_Pa, 0.0), f_c));
+  return critical_void_ratio_reference(critical_void_ratio_terms(p, fine_skeleton_factor(p), f_c));
 }
 
 double critical_void_ratio_reference_slope(const CriticalStateParams& p, double f_c) {
-  return peak_ratio_slopes(at_stress(p, atmospheric_pressure_Pa, 0.0), 1.0, f_c).critical_void_ratio_by_fines_content;
+  const double factor = fine_skeleton_factor(p);
+  return critical_void_ratio_reference_slope(p, factor, critical_void_ratio_terms(p, factor, f_c));
 }
 
 double critical_void_ratio(const CriticalStateParams& p, const SoilState& s) {

@@ -7,7 +7,7 @@
 namespace suffusion {
 
 namespace {
-constexpr double jacobian_step = 1e-5;    // of jacobian(), which differences the rates again
+constexpr double jacobian_step = 1e-5;  // of jacobian()
 // eta within 0.1 % of M_p counts as failure: the shear strain of Eq 6.41 diverges only
 // logarithmically there, and past M_p the model has no state.
 constexpr double failure_strength_margin = 1e-3;
@@ -59,7 +59,7 @@ ElementState ElementModel::change_stresses(const ElementState& y, const ElementS
   const double shear_after = shear_potential(y.void_ratio, f_c);
   if (!std::isfinite(shear_after)) return y;  // eta at or past M_p: failed() says so
   const double elastic_after = mean_stress_Pa_ / bulk_modulus(y.void_ratio);
-  const double d = dilatancy(params_.soil, stress_ratio_, strengths(y).phase_transition);
+  const double d = dilatancy(soil_at_stress_, strengths(y).phase_transition);
   const double volumetric_jump = elastic_after - elastic_before + d * (shear_after - shear_before);
   return {y.mass_loss, y.void_ratio - (1.0 + y.void_ratio) * volumetric_jump};
 }

@@ -2,8 +2,8 @@
 // in which each pair is searched for by its larger sphere only (ties: the lower index). A fine
 // grain then scans 27-125 small cells for fine partners, and only the few coarse grains scan
 // the wider neighbourhood their size needs, so the size ratio 6 of these mixtures costs no
-// more than a monodisperse packing of fines. The list is rebuilt when a sphere has moved more
-// than half the skin; contact histories move with their pairs across rebuilds.
+// more than a monodisperse packing of fines. The list is rebuilt when a sphere may have moved
+// more than half the skin; contact histories move with their pairs across rebuilds.
 //
 // Storage: compressed rows, one row per owner (the larger sphere of its pairs), partners in
 // ascending order; the history of pair k is histories[k].
@@ -56,11 +56,9 @@ class NeighborList {
  public:
   explicit NeighborList(double skin_m, const PeriodicBox& box = {}) : skin_m_(skin_m), box_(box) {}
 
-  // True when a sphere has moved more than skin / 2 since the last build (or none was made),
-  // by comparing positions: exact, and a pass over all spheres.
-  bool stale(const Particles& particles) const;
-  // The cheap test the time loop uses: it reports the largest step of any sphere, and the
-  // sum of those since the last build bounds every sphere's displacement.
+  // The time loop reports the largest step of any sphere; the sum of those since the last
+  // build bounds every sphere's displacement, and a rebuild is due (or none was made yet)
+  // once it exceeds half the skin.
   void moved(double largest_squared_displacement_m2);
   bool due() const;
   void build(const Particles& particles, int threads = 1);
@@ -84,7 +82,6 @@ class NeighborList {
   std::vector<std::size_t> row_start_;
   std::vector<std::size_t> partner_;
   std::vector<ContactHistory> history_;
-  std::vector<Eigen::Vector3d> built_at_;  // positions at the last build
   double largest_displacement_m_ = 0.0;    // bound since the last build
   long builds_ = 0;
 };

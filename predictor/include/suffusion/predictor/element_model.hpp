@@ -84,9 +84,8 @@ class ElementModel {
 
   ElementState initial_state() const;
   ElementState derivative(const ElementState& state, double gradient) const;  // d/dt [1/s]
-  // By central differences of derivative() (four evaluations; steps 1e-5 in m_e and 1e-5 e,
-  // which balance the truncation error against the rates' own difference error). For the
-  // implicit integrators: CVODE's Newton iteration and the Rosenbrock method.
+  // By central differences of derivative() (four evaluations; steps 1e-5 in m_e and 1e-5 e).
+  // For CVODE's Newton iteration.
   ElementJacobian jacobian(const ElementState& state, double gradient) const;
   ElementResponse response(const ElementState& state, double gradient) const;
   bool failed(const ElementState& state) const;
