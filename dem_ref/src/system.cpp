@@ -85,6 +85,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
   thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
   thread_torque_.assign(static_cast<std::size_t>(settings_.threads), {});
+  thread_force_sum_.assign(static_cast<std::size_t>(settings_.threads), 0.0);
   neighbors_.build(particles_, settings_.threads);
   compute_forces(0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
@@ -103,6 +104,7 @@ void DemSystem::compute_forces(double history_dt) {
     std::vector<Eigen::Vector3d>& torque = thread_torque_[t];
     force.assign(n, Eigen::Vector3d::Zero());
     torque.assign(n, Eigen::Vector3d::Zero());
+    double force_sum = 0.0;
     // Interleaved chunks: the coarse owners' long rows spread over the threads.
 #pragma omp for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
@@ -126,12 +128,14 @@ void DemSystem::compute_forces(double history_dt) {
             pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
         const ContactForce f = hertz_mindlin(pair, kinematics(p, i, j, normal, overlap), dt, history);
         const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
+        force_sum += f.force_N.norm();
         force[i] += f.force_N;
         force[j] -= f.force_N;
         torque[i] += -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
         torque[j] += -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
       }
     }
+    thread_force_sum_[t] = force_sum;
     // Sum the threads' buffers in thread order (deterministic), spheres split among threads.
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -146,6 +150,9 @@ void DemSystem::compute_forces(double history_dt) {
     }
   }
   contacts_ = touching;
+  // In thread order (deterministic; a reduction clause combines in arrival order).
+  contact_force_sum_N_ = 0.0;
+  for (const double sum : thread_force_sum_) contact_force_sum_N_ += sum;
 
   // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
   // velocity and not turning.

@@ -63,6 +63,11 @@ class DemSystem {
   const NeighborList& neighbors() const { return neighbors_; }
   const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
+  // Mean magnitude of the sphere-sphere contact forces of the last step (0 without contacts).
+  double mean_contact_force_N() const { return contacts_ ? contact_force_sum_N_ / static_cast<double>(contacts_) : 0.0; }
+  // Gravity is set per stage (sample preparation runs without it, thesis §3.2.2).
+  void set_gravity(const Eigen::Vector3d& gravity_m_s2) { settings_.gravity_m_s2 = gravity_m_s2; }
+  const Eigen::Vector3d& gravity() const { return settings_.gravity_m_s2; }
   EnergyBudget energy() const;
   // Grains that passed the sieve walls so far, in order of passing.
   const std::vector<PassedGrain>& passed() const { return passed_; }
@@ -84,9 +89,11 @@ class DemSystem {
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
   std::vector<std::vector<Eigen::Vector3d>> thread_force_, thread_torque_;
+  std::vector<double> thread_force_sum_;
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;
+  double contact_force_sum_N_ = 0.0;
   std::vector<PassedGrain> passed_;
   double watched_energy_J_ = -1.0;  // energy at the start of an allowed unstable run
 };
