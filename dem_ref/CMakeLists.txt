@@ -7,9 +7,11 @@ add_library(suffusion_dem
   src/neighbor_list.cpp
   src/particles.cpp
   src/system.cpp
+  src/system_checkpoint.cpp
+  src/vtk_output.cpp
   src/walls.cpp
 )
 add_library(suffusion::dem ALIAS suffusion_dem)
 target_include_directories(suffusion_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(suffusion_dem PUBLIC Eigen3::Eigen suffusion::common PRIVATE OpenMP::OpenMP_CXX)
 suffusion_warnings(suffusion_dem)

@@ -55,6 +55,10 @@ target_link_libraries(thesis_cases_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(dem_contact_test verification verification/dem_contact_test.cpp)
 target_link_libraries(dem_contact_test PRIVATE suffusion::dem)
+suffusion_test(dem_restart_test verification verification/dem_restart_test.cpp)
+target_link_libraries(dem_restart_test PRIVATE suffusion::dem)
+target_compile_definitions(dem_restart_test PRIVATE
+  SUFFUSION_VTP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/verification/read_vtp.py")
 add_executable(dem_threads_test verification/dem_threads_test.cpp)
 target_link_libraries(dem_threads_test PRIVATE suffusion::dem GTest::gtest_main)
 suffusion_warnings(dem_threads_test)

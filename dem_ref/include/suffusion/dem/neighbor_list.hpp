@@ -77,6 +77,7 @@ class NeighborList {
   double skin_m() const { return skin_m_; }
 
  private:
+  friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
   double skin_m_;
   PeriodicBox box_;
   std::vector<std::size_t> row_start_;

@@ -77,6 +77,7 @@ class DemSystem {
                                    double rayleigh_fraction);
 
  private:
+  friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
   void compute_forces(double history_dt);  // 0: evaluate without advancing the histories
   void move_walls(double dt);
   void remove_passed_grains();
