@@ -2,6 +2,8 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(suffusion_dem
+  src/analysis.cpp
+  src/contact_list.cpp
   src/hertz_mindlin.cpp
   src/material.cpp
   src/neighbor_list.cpp

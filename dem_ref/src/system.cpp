@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "contact_kinematics.hpp"
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -13,16 +15,6 @@
 namespace suffusion::dem {
 
 namespace {
-
-// The relative motion of sphere i against a partner j at contact normal n (from j to i), with
-// the contact radii c = R - delta/2 of LIGGGHTS.
-ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j, const Eigen::Vector3d& n,
-                             double overlap) {
-  const Eigen::Vector3d spin = (p.radius_m[i] - 0.5 * overlap) * p.angular_velocity_rad_s[i] +
-                               (p.radius_m[j] - 0.5 * overlap) * p.angular_velocity_rad_s[j];
-  return {n, overlap, p.velocity_m_s[i] - p.velocity_m_s[j] - spin.cross(n),
-          p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j]};
-}
 
 // Elastic energy of a normal Hertz contact: the integral of 4/3 E* sqrt(R*) delta^(3/2).
 double hertz_energy(const MaterialPair& m, double effective_radius, double overlap) {
@@ -126,7 +118,7 @@ void DemSystem::compute_forces(double history_dt) {
         const Eigen::Vector3d normal = d / distance;
         const PairConstants pair =
             pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
-        const ContactForce f = hertz_mindlin(pair, kinematics(p, i, j, normal, overlap), dt, history);
+        const ContactForce f = hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, history);
         const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
         force_sum += f.force_N.norm();
         force[i] += f.force_N;
@@ -161,32 +153,16 @@ void DemSystem::compute_forces(double history_dt) {
     wall.force_on_wall_N.setZero();
     for (std::size_t i = 0; i < n; ++i) {
       ContactHistory& history = wall_history_[w][i];
-      const double height = wall.distance(p.position_m[i]);
-      if (height >= p.radius_m[i] || (!wall.sieve && height <= 0.0)) {
+      // The contact: with the plane, or with the sieve's solid part nearest the centre.
+      const std::optional<detail::WallTouch> touch = detail::wall_touch(wall, p, i);
+      if (!touch) {
         history = ContactHistory{};
         continue;
       }
-      // The contact: with the plane, or with the sieve's solid part nearest the centre.
-      Eigen::Vector3d normal = wall.normal;
-      double overlap = p.radius_m[i] - height;
-      if (wall.sieve) {
-        const Eigen::Vector3d gap = p.position_m[i] - wall.nearest_solid_point(p.position_m[i]);
-        const double distance = gap.norm();
-        overlap = p.radius_m[i] - distance;
-        if (overlap <= 0.0 || distance == 0.0) {
-          history = ContactHistory{};
-          continue;
-        }
-        normal = gap / distance;
-      }
       const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
-      const double arm = p.radius_m[i] - overlap;  // centre to the contact point on the wall
-      const ContactKinematics c{normal, overlap,
-                                p.velocity_m_s[i] - wall.velocity_m_s - (arm * p.angular_velocity_rad_s[i]).cross(normal),
-                                p.angular_velocity_rad_s[i]};
-      const ContactForce f = hertz_mindlin(pair, c, dt, history);
+      const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(wall, p, i, *touch), dt, history);
       p.force_N[i] += f.force_N;
-      p.torque_Nm[i] += -arm * normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
+      p.torque_Nm[i] += -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
       wall.force_on_wall_N -= f.force_N;
     }
     wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);

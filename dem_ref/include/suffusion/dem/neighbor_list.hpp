@@ -72,6 +72,7 @@ class NeighborList {
   std::size_t end(std::size_t owner) const { return row_start_[owner + 1]; }
   std::size_t partner(std::size_t pair) const { return partner_[pair]; }
   ContactHistory& history(std::size_t pair) { return history_[pair]; }
+  const ContactHistory& history(std::size_t pair) const { return history_[pair]; }
   std::size_t pairs() const { return partner_.size(); }
   long builds() const { return builds_; }
   double skin_m() const { return skin_m_; }

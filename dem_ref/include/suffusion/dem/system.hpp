@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "suffusion/dem/contact_list.hpp"
 #include "suffusion/dem/hertz_mindlin.hpp"
 #include "suffusion/dem/material.hpp"
 #include "suffusion/dem/neighbor_list.hpp"
@@ -69,6 +70,11 @@ class DemSystem {
   void set_gravity(const Eigen::Vector3d& gravity_m_s2) { settings_.gravity_m_s2 = gravity_m_s2; }
   const Eigen::Vector3d& gravity() const { return settings_.gravity_m_s2; }
   EnergyBudget energy() const;
+  // Every touching sphere-sphere pair and sphere-wall contact of the current state, with the
+  // forces of the contact law on the current positions and velocities, evaluated as the force
+  // loop does but on copies of the histories with dt = 0: the system does not change
+  // (contact_list.cpp; analysis in suffusion/dem/analysis.hpp).
+  ContactList contact_list() const;
   // Grains that passed the sieve walls so far, in order of passing.
   const std::vector<PassedGrain>& passed() const { return passed_; }
 
