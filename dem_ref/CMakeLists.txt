@@ -4,12 +4,17 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(suffusion_dem
   src/analysis.cpp
   src/contact_list.cpp
+  src/cuboid_sample.cpp
+  src/equilibrium.cpp
+  src/grain_dispersal.cpp
   src/hertz_mindlin.cpp
   src/material.cpp
   src/neighbor_list.cpp
   src/particles.cpp
+  src/sample_preparation.cpp
   src/system.cpp
   src/system_checkpoint.cpp
+  src/triaxial_test.cpp
   src/vtk_output.cpp
   src/walls.cpp
 )

@@ -57,6 +57,8 @@ suffusion_test(dem_contact_test verification verification/dem_contact_test.cpp)
 target_link_libraries(dem_contact_test PRIVATE suffusion::dem)
 suffusion_test(dem_analysis_test verification verification/dem_analysis_test.cpp)
 target_link_libraries(dem_analysis_test PRIVATE suffusion::dem)
+suffusion_test(dem_preparation_test verification verification/dem_preparation_test.cpp)
+target_link_libraries(dem_preparation_test PRIVATE suffusion::dem)
 suffusion_test(dem_restart_test verification verification/dem_restart_test.cpp)
 target_link_libraries(dem_restart_test PRIVATE suffusion::dem)
 target_compile_definitions(dem_restart_test PRIVATE

@@ -151,6 +151,8 @@ void DemSystem::compute_forces(double history_dt) {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     PlaneWall& wall = walls_[w];
     wall.force_on_wall_N.setZero();
+    wall.contact_stiffness_N_m = 0.0;
+    wall.elastic_normal_force_N = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       ContactHistory& history = wall_history_[w][i];
       // The contact: with the plane, or with the sieve's solid part nearest the centre.
@@ -164,6 +166,9 @@ void DemSystem::compute_forces(double history_dt) {
       p.force_N[i] += f.force_N;
       p.torque_Nm[i] += -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
       wall.force_on_wall_N -= f.force_N;
+      const double sqrt_r_delta = std::sqrt(pair.effective_radius_m * touch->overlap_m);
+      wall.contact_stiffness_N_m += 2.0 * pair.effective_modulus_Pa * sqrt_r_delta;
+      wall.elastic_normal_force_N += 4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m;
     }
     wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);
   }
@@ -173,7 +178,7 @@ void DemSystem::move_walls(double dt) {
   for (PlaneWall& wall : walls_) {
     if (wall.servo) {
       const StressServo& s = *wall.servo;
-      const double stress = wall.normal_force_N / s.area_m2;
+      const double stress = wall.elastic_normal_force_N / s.area_m2;
       const double speed = std::clamp(s.gain_m_per_s_Pa * (s.target_stress_Pa - stress), -s.max_speed_m_s,
                                       s.max_speed_m_s);
       wall.velocity_m_s = speed * wall.normal;  // below target: into the domain

@@ -152,6 +152,8 @@ Checkpoint StateAccess::save(const DemSystem& s) {
   Reals& velocity = r["walls.velocity_m_s"];
   Reals& force = r["walls.force_on_wall_N"];
   Reals& normal_force = r["walls.normal_force_N"];
+  Reals& elastic_force = r["walls.elastic_normal_force_N"];
+  Reals& stiffness = r["walls.contact_stiffness_N_m"];
   Reals& servo = r["walls.servo"];  // target stress, area, gain, top speed; zeros without
   Reals& sieve = r["walls.sieve"];  // opening, pitch; zeros without
   Integers& has_servo = z["walls.has_servo"];
@@ -163,6 +165,8 @@ Checkpoint StateAccess::save(const DemSystem& s) {
     force.insert(force.end(),
                  {w.force_on_wall_N.x(), w.force_on_wall_N.y(), w.force_on_wall_N.z()});
     normal_force.push_back(w.normal_force_N);
+    elastic_force.push_back(w.elastic_normal_force_N);
+    stiffness.push_back(w.contact_stiffness_N_m);
     const StressServo v = w.servo.value_or(StressServo{});
     servo.insert(servo.end(), {v.target_stress_Pa, v.area_m2, v.gain_m_per_s_Pa, v.max_speed_m_s});
     const SieveOpenings o = w.sieve.value_or(SieveOpenings{});
@@ -305,6 +309,8 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   const Reals& velocity = a.reals("walls.velocity_m_s", 3 * walls, "3 per wall");
   const Reals& force = a.reals("walls.force_on_wall_N", 3 * walls, "3 per wall");
   const Reals& normal_force = a.reals("walls.normal_force_N");
+  const Reals& elastic_force = a.reals("walls.elastic_normal_force_N", walls, "1 per wall");
+  const Reals& stiffness = a.reals("walls.contact_stiffness_N_m", walls, "1 per wall");
   const Reals& servo = a.reals("walls.servo", 4 * walls, "4 per wall");
   const Reals& sieve = a.reals("walls.sieve", 2 * walls, "2 per wall");
   const Integers& has_servo = a.integers("walls.has_servo", walls, "1 per wall");
@@ -319,6 +325,8 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
     wall.velocity_m_s = vector_at(velocity, w);
     wall.force_on_wall_N = vector_at(force, w);
     wall.normal_force_N = normal_force[w];
+    wall.elastic_normal_force_N = elastic_force[w];
+    wall.contact_stiffness_N_m = stiffness[w];
     wall.servo.reset();
     if (has_servo[w])
       wall.servo = StressServo{servo[4 * w], servo[4 * w + 1], servo[4 * w + 2], servo[4 * w + 3]};

@@ -10,8 +10,9 @@
 namespace suffusion::dem {
 
 // Servo: each step the wall moves along its normal at
-//   v = clamp(gain * (sigma_measured - sigma_target), -max_speed, max_speed)
-// (into the domain when the measured stress is below the target), with sigma = F_n / area.
+//   v = clamp(gain * (sigma_target - sigma_measured), -max_speed, max_speed)
+// (into the domain when the measured stress is below the target), with sigma = F_el / area,
+// F_el the elastic part of the wall's normal force (PlaneWall::elastic_normal_force_N).
 struct StressServo {
   double target_stress_Pa = 0.0;
   double area_m2 = 0.0;
@@ -41,6 +42,13 @@ struct PlaneWall {
   // component against the normal (compression positive).
   Eigen::Vector3d force_on_wall_N = Eigen::Vector3d::Zero();
   double normal_force_N = 0.0;
+  // The springs' part of normal_force_N (4/3 E* sqrt(R*) delta^(3/2) summed), which the servo
+  // measures: the damping part responds at once to the wall's own speed and would make the
+  // servo loop unstable. Equal to normal_force_N at rest.
+  double elastic_normal_force_N = 0.0;
+  // Sum of the normal contact stiffnesses dF_n/d(delta) = 2 E* sqrt(R* delta) of its contacts:
+  // what a servo needs for a stable gain.
+  double contact_stiffness_N_m = 0.0;
 
   // Signed distance of a point from the plane (positive on the domain side).
   double distance(const Eigen::Vector3d& x) const { return (x - point_m).dot(normal); }

@@ -1,0 +1,57 @@
+// The end of a quasi-static stage (thesis §3.2.2: compression, servo to the target stresses,
+// gravity balance): the servoed stresses on target and the sample at rest, judged by
+//   unbalanced-force ratio  UFR = mean_i |F_i| / mean_c |f_c|   (net force on each sphere,
+//                                 gravity included, over the mean sphere-sphere contact force)
+//   kinetic energy ratio    KE / E_el                             (translation + rotation over
+//                                 the elastic energy stored in the contacts)
+// checked every `check_interval` steps; the stage ends at the first check that meets all three.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+
+#include "suffusion/dem/cuboid_sample.hpp"
+#include "suffusion/dem/system.hpp"
+
+namespace suffusion::dem {
+
+struct EquilibriumCriteria {
+  double stress_tolerance = 0.02;          // |sigma - target| <= this * target, servoed axes
+  double unbalanced_force_ratio = 0.01;
+  double kinetic_energy_ratio = 1e-3;
+  double max_time_s = 1.0;                 // stage time after which it has failed
+  long check_interval = 200;               // steps
+};
+
+// What a check saw.
+struct EquilibriumCheck {
+  double stage_time_s = 0.0;
+  Eigen::Vector3d stress_Pa = Eigen::Vector3d::Zero();
+  double unbalanced_force_ratio = 0.0;
+  double kinetic_energy_ratio = 0.0;
+  bool stress_on_target = false;   // every servoed axis within the tolerance
+  bool at_rest = false;            // both ratios below theirs
+  bool met() const { return stress_on_target && at_rest; }
+};
+
+double unbalanced_force_ratio(const DemSystem& system);
+
+// The walls of the axes `servoed` follow a stress servo (CuboidSample::servo); the others
+// stand still.
+struct StageTarget {
+  Eigen::Vector3d stress_Pa = Eigen::Vector3d::Zero();
+  Eigen::Matrix<bool, 3, 1> servoed = Eigen::Matrix<bool, 3, 1>::Constant(false);
+  double servo_max_speed_m_s = 0.1;
+};
+
+// Runs the system, its first six walls the faces of a cuboid servoed to `target`, until
+// equilibrium or max_time_s. `observe` is called at every check (for output and
+// checkpoints). Returns the last check; its `met()` tells whether the stage converged.
+EquilibriumCheck run_to_equilibrium(DemSystem& system, const StageTarget& target, const EquilibriumCriteria& criteria,
+                                    const std::function<void(const EquilibriumCheck&)>& observe = {});
+
+// One check of the current state against the criteria.
+EquilibriumCheck check_equilibrium(const DemSystem& system, const StageTarget& target,
+                                   const EquilibriumCriteria& criteria, double stage_time_s);
+
+}  // namespace suffusion::dem

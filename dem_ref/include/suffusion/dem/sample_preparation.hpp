@@ -1,0 +1,50 @@
+// RVE sample preparation (thesis §3.2.2, steps 1-2), after the grains were dispersed in a tall
+// box (grain_dispersal.hpp) held by six walls (cuboid_walls()):
+//   1. precompression: gravity off, the top and bottom walls servoed to a small stress
+//      (thesis: 10 kPa), the lateral walls still;
+//   2. consolidation: gravity off, all six walls servoed to the target (sigma_r, sigma_r,
+//      sigma_a) of thesis Table 3.1;
+//   3. gravity balance: gravity on along -z, the servos holding the targets (skipped when
+//      gravity is 0).
+// Each stage ends at equilibrium (equilibrium.hpp); one that does not reach it within its
+// maximum time stops the preparation with std::runtime_error naming what was not met.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "suffusion/dem/equilibrium.hpp"
+#include "suffusion/dem/system.hpp"
+
+namespace suffusion::dem {
+
+struct PreparationSettings {
+  double precompression_stress_Pa = 10e3;
+  double axial_stress_Pa = 50e3;      // sigma_a (z)
+  double radial_stress_Pa = 50e3;     // sigma_r (x and y)
+  double gravity_m_s2 = 9.81;         // magnitude, along -z; 0: no gravity-balance stage
+  double servo_max_speed_m_s = 0.5;
+  EquilibriumCriteria criteria;
+};
+
+enum class PreparationStage { precompression = 1, consolidation = 2, gravity_balance = 3 };
+const char* stage_name(PreparationStage stage);
+
+struct StageEnd {
+  PreparationStage stage;
+  EquilibriumCheck check;
+  double time_s;   // system time at the end of the stage
+};
+
+// The stages from `first` on (a restarted preparation resumes at its stage; the servos are
+// set anew at the start of each stage). `observe` sees every check of every stage.
+std::vector<StageEnd> prepare_sample(
+    DemSystem& system, const PreparationSettings& settings, PreparationStage first = PreparationStage::precompression,
+    const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe = {});
+
+// Void ratio of the spheres inside the cuboid of the system's first six walls:
+// (V_box - V_s) / V_s with V_s the spheres' volume (thesis Eq 4.1).
+double cuboid_void_ratio(const DemSystem& system);
+
+}  // namespace suffusion::dem

@@ -1,0 +1,77 @@
+#include "suffusion/dem/sample_preparation.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "suffusion/dem/cuboid_sample.hpp"
+
+namespace suffusion::dem {
+
+namespace {
+
+std::string why_not(const EquilibriumCheck& c, const EquilibriumCriteria& criteria) {
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "stresses (x, y, z) = (%.4g, %.4g, %.4g) kPa %s; unbalanced-force ratio %.3g (accepted <= %.3g); "
+                "kinetic energy ratio %.3g (accepted <= %.3g)",
+                c.stress_Pa.x() / 1e3, c.stress_Pa.y() / 1e3, c.stress_Pa.z() / 1e3,
+                c.stress_on_target ? "on target" : "off target", c.unbalanced_force_ratio,
+                criteria.unbalanced_force_ratio, c.kinetic_energy_ratio, criteria.kinetic_energy_ratio);
+  return text;
+}
+
+StageTarget target_of(PreparationStage stage, const PreparationSettings& s) {
+  StageTarget target;
+  target.servo_max_speed_m_s = s.servo_max_speed_m_s;
+  if (stage == PreparationStage::precompression) {
+    target.stress_Pa = {0.0, 0.0, s.precompression_stress_Pa};
+    target.servoed = {false, false, true};
+  } else {
+    target.stress_Pa = {s.radial_stress_Pa, s.radial_stress_Pa, s.axial_stress_Pa};
+    target.servoed.setConstant(true);
+  }
+  return target;
+}
+
+}  // namespace
+
+const char* stage_name(PreparationStage stage) {
+  switch (stage) {
+    case PreparationStage::precompression: return "precompression";
+    case PreparationStage::consolidation: return "consolidation";
+    case PreparationStage::gravity_balance: return "gravity balance";
+  }
+  return "?";
+}
+
+std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSettings& settings, PreparationStage first,
+                                     const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe) {
+  std::vector<StageEnd> ends;
+  const auto last = settings.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance : PreparationStage::consolidation;
+  for (int k = static_cast<int>(first); k <= static_cast<int>(last); ++k) {
+    const auto stage = static_cast<PreparationStage>(k);
+    system.set_gravity(stage == PreparationStage::gravity_balance ? Eigen::Vector3d(0.0, 0.0, -settings.gravity_m_s2)
+                                                                  : Eigen::Vector3d::Zero());
+    const EquilibriumCheck end = run_to_equilibrium(
+        system, target_of(stage, settings), settings.criteria,
+        [&](const EquilibriumCheck& check) {
+          if (observe) observe(stage, check);
+        });
+    if (!end.met()) {
+      throw std::runtime_error(std::string("sample preparation: the ") + stage_name(stage) +
+                               " stage did not reach equilibrium within " +
+                               std::to_string(settings.criteria.max_time_s) + " s: " + why_not(end, settings.criteria));
+    }
+    ends.push_back({stage, end, system.time_s()});
+  }
+  return ends;
+}
+
+double cuboid_void_ratio(const DemSystem& system) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  double solids = 0.0;
+  for (const double r : system.particles().radius_m) solids += 4.0 / 3.0 * pi * r * r * r;
+  return (cuboid_size_m(system.walls()).prod() - solids) / solids;
+}
+
+}  // namespace suffusion::dem

@@ -1,0 +1,171 @@
+// RVE sample preparation (thesis §3.2.2) and the strain-controlled drained triaxial test of the
+// DEM, on a small gap-graded sample (40 coarse grains 1.8-2.0 mm, fines 0.60-0.66 mm, 25 %
+// fines by mass; the size ratio is 3 instead of 6 to keep the test short):
+// - dispersal: no overlaps, inside the box, the fines content met to within one fine grain,
+//   the same sample from the same seed;
+// - each stage ends with its servoed stresses within 2 % of their targets and the sample at
+//   rest (unbalanced-force ratio <= 0.01, kinetic / elastic energy <= 1e-3), checked on the
+//   final state independently of the stage loop;
+// - a stage that cannot converge stops with a message naming it;
+// - triaxial: the lateral stress held within 5 % of sigma_r, the drained path
+//   p' = sigma_r + q / 3 (exact from the wall stresses, to 1e-9), the void ratio consistent with
+//   the volumetric strain e = (1 + e0)(1 - eps_v) - 1 (to 1e-9), and q rising from zero.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "suffusion/dem/cuboid_sample.hpp"
+#include "suffusion/dem/grain_dispersal.hpp"
+#include "suffusion/dem/sample_preparation.hpp"
+#include "suffusion/dem/triaxial_test.hpp"
+
+namespace suffusion::dem {
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+Grading small_grading() {
+  Grading g;
+  g.fine_diameter_min_m = 0.60e-3;
+  g.fine_diameter_max_m = 0.66e-3;
+  g.coarse_grains = 40;
+  return g;
+}
+
+DemSystem dispersed_system(std::uint64_t seed = 1) {
+  DispersedSample sample = disperse_grains(small_grading(), 0.17, 80.0 / 15.0, seed);
+  Material wall;
+  wall.young_modulus_Pa = 1e10;  // thesis Table 3.2
+  wall.friction = 0.0;
+  DemSettings settings;
+  settings.time_step_s = 1e-6;
+  return DemSystem(std::move(sample.particles), cuboid_walls(sample.lower_m, sample.upper_m), Material{}, wall,
+                   settings);
+}
+
+PreparationSettings preparation() {
+  PreparationSettings s;
+  s.axial_stress_Pa = 75e3;  // thesis Table 3.1 T2-D1-CP50-1: sigma_a / sigma_r = 1.5
+  s.radial_stress_Pa = 50e3;
+  s.criteria.check_interval = 500;
+  return s;
+}
+
+TEST(GrainDispersal, NoOverlapsInsideTheBoxFinesContentMet) {
+  const Grading g = small_grading();
+  const DispersedSample a = disperse_grains(g, 0.17, 80.0 / 15.0, 7);
+  const Particles& p = a.particles;
+  double fines = 0.0, solids = 0.0, largest_fine = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v = 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);
+    solids += v;
+    if (p.grain[i] == Grain::fine) {
+      fines += v;
+      largest_fine = std::max(largest_fine, v);
+    }
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(p.position_m[i][k] - p.radius_m[i], a.lower_m[k]);
+      ASSERT_LE(p.position_m[i][k] + p.radius_m[i], a.upper_m[k]);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      ASSERT_GE((p.position_m[i] - p.position_m[j]).norm(), p.radius_m[i] + p.radius_m[j]);
+    }
+  }
+  EXPECT_NEAR(solids, a.solid_volume_m3, 1e-12 * solids);
+  EXPECT_NEAR(fines / solids, g.fines_content, largest_fine / solids);
+  EXPECT_NEAR(solids / (a.upper_m - a.lower_m).prod(), 0.17, 1e-12);
+
+  const DispersedSample b = disperse_grains(g, 0.17, 80.0 / 15.0, 7);
+  EXPECT_EQ(b.particles.position_m, a.particles.position_m);
+  EXPECT_NE(disperse_grains(g, 0.17, 80.0 / 15.0, 8).particles.position_m, a.particles.position_m);
+}
+
+TEST(GrainDispersal, RefusesBadGradingsAndOverfullBoxes) {
+  Grading g = small_grading();
+  g.fine_diameter_max_m = 1.9e-3;
+  EXPECT_THROW(disperse_grains(g, 0.17, 5.0, 1), std::invalid_argument);
+  EXPECT_THROW(disperse_grains(small_grading(), 0.6, 5.0, 1), std::invalid_argument);
+  Grading h = small_grading();
+  h.fines_content = 1.0;
+  EXPECT_THROW(disperse_grains(h, 0.17, 5.0, 1), std::invalid_argument);
+}
+
+// One prepared sample shared by the tests below (preparing it is the expensive part).
+class PreparedSample : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    system_ = std::make_unique<DemSystem>(dispersed_system());
+    ends_ = prepare_sample(*system_, preparation());
+  }
+  static void TearDownTestSuite() { system_.reset(); }
+  static std::unique_ptr<DemSystem> system_;
+  static std::vector<StageEnd> ends_;
+};
+std::unique_ptr<DemSystem> PreparedSample::system_;
+std::vector<StageEnd> PreparedSample::ends_;
+
+TEST_F(PreparedSample, EveryStageEndsOnTargetAndAtRest) {
+  ASSERT_EQ(ends_.size(), 3u);
+  EXPECT_EQ(ends_[0].stage, PreparationStage::precompression);
+  EXPECT_NEAR(ends_[0].check.stress_Pa.z(), 10e3, 0.02 * 10e3);
+  for (const StageEnd& end : ends_) {
+    EXPECT_TRUE(end.check.met()) << stage_name(end.stage);
+    EXPECT_LE(end.check.unbalanced_force_ratio, 0.01);
+    EXPECT_LE(end.check.kinetic_energy_ratio, 1e-3);
+  }
+  // The final state, judged afresh.
+  StageTarget target;
+  target.stress_Pa = {50e3, 50e3, 75e3};
+  target.servoed.setConstant(true);
+  const EquilibriumCheck now = check_equilibrium(*system_, target, preparation().criteria, 0.0);
+  EXPECT_TRUE(now.met());
+  EXPECT_NEAR(now.stress_Pa.x(), 50e3, 1e3);
+  EXPECT_NEAR(now.stress_Pa.y(), 50e3, 1e3);
+  EXPECT_NEAR(now.stress_Pa.z(), 75e3, 1.5e3);
+  EXPECT_EQ(system_->gravity(), Eigen::Vector3d(0.0, 0.0, -9.81));
+  // A dense packing of these grains: between the loosest random packing of spheres and none.
+  const double e = cuboid_void_ratio(*system_);
+  EXPECT_GT(e, 0.3);
+  EXPECT_LT(e, 1.0);
+}
+
+TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
+  DemSystem system = *system_;
+  const double e0 = cuboid_void_ratio(system);
+  TriaxialSettings settings;
+  settings.radial_stress_Pa = 50e3;
+  settings.final_axial_strain = 0.03;
+  settings.output_interval = 2000;
+  std::vector<TriaxialState> path;
+  run_triaxial_test(system, settings, [&](const TriaxialState& s) { path.push_back(s); });
+  ASSERT_GT(path.size(), 5u);
+  EXPECT_EQ(path.front().axial_strain, 0.0);
+  EXPECT_GE(path.back().axial_strain, 0.03);
+  for (const TriaxialState& s : path) {
+    EXPECT_NEAR(s.mean_stress_Pa, s.radial_stress_Pa + s.deviatoric_stress_Pa / 3.0, 1e-9 * s.mean_stress_Pa);
+    EXPECT_NEAR(s.void_ratio, (1.0 + e0) * (1.0 - s.volumetric_strain) - 1.0, 1e-9);
+    if (s.axial_strain > 0.005) {
+      EXPECT_NEAR(s.radial_stress_Pa, 50e3, 0.05 * 50e3) << s.axial_strain;
+    }
+  }
+  // Loaded from sigma_a = 75 kPa: q starts near 25 kPa and the sample stiffens against it.
+  EXPECT_NEAR(path.front().deviatoric_stress_Pa, 25e3, 1.5e3);
+  EXPECT_GT(path.back().deviatoric_stress_Pa, path.front().deviatoric_stress_Pa + 10e3);
+}
+
+TEST(SamplePreparation, AStageThatCannotConvergeStopsWithItsName) {
+  DemSystem system = dispersed_system();
+  PreparationSettings s = preparation();
+  s.criteria.max_time_s = 1e-3;  // far too short to compress the dispersed grains
+  try {
+    prepare_sample(system, s);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("precompression stage did not reach equilibrium"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace suffusion::dem
