@@ -2,15 +2,17 @@
 add_executable(suffusion
   suffusion/main.cpp
   suffusion/cmd_check.cpp
+  suffusion/cmd_dem.cpp
   suffusion/cmd_export.cpp
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/chart.cpp
+  suffusion/dem_run.cpp
   suffusion/cmd_predict.cpp
   suffusion/cmd_report.cpp
   suffusion/element_run.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::predictor_cvode CLI11::CLI11)
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::predictor_cvode CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

@@ -5,6 +5,7 @@ add_library(suffusion_common
   src/config.cpp
   src/config_docs.cpp
   src/config_schema.cpp
+  src/dem_scene.cpp
   src/element_params_file.cpp
   src/element_scene.cpp
   src/format.cpp

@@ -5,6 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include <stdexcept>
+#include <string>
+
+#include "suffusion/common/config.hpp"
 
 namespace suffusion::cli {
 
@@ -19,6 +22,9 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The validated scene in `file`; BadInput when it is of another kind.
+config::SceneTable load_kind(const std::string& file, const std::string& kind);
+
 struct GlobalOptions {
   bool quiet = false;
 };
@@ -30,5 +36,6 @@ void add_keys(CLI::App& app, int& exit_code);
 void add_info(CLI::App& app, int& exit_code);
 void add_export(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void add_report(CLI::App& app, int& exit_code);
+void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code);
 
 }  // namespace suffusion::cli

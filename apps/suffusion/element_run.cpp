@@ -59,7 +59,6 @@ double peak_permeability(const ElementSeries& s) {
 
 }  // namespace
 
-namespace {
 config::SceneTable load_kind(const std::string& file, const std::string& kind) {
   config::SceneTable table = config::load_scene(file);
   if (table.schema().kind != kind) {
@@ -67,7 +66,6 @@ config::SceneTable load_kind(const std::string& file, const std::string& kind) {
   }
   return table;
 }
-}  // namespace
 
 ElementParamsFile load_params(const std::string& file) {
   if (file.empty()) {

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_info(app, exit_code);
   add_export(app, global, exit_code);
   add_report(app, exit_code);
+  add_dem(app, global, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 
 #include <toml++/toml.h>
 
+#include "suffusion/common/dem_scene.hpp"
 #include "suffusion/common/element_params_file.hpp"
 #include "suffusion/common/element_scene.hpp"
 #include "suffusion/common/format.hpp"
@@ -361,8 +362,8 @@ Diagnostic SceneTable::diagnose(const std::string& path, std::string message) co
 void SceneTable::set(const std::string& path, Entry entry) { entries_[path] = std::move(entry); }
 
 const std::vector<const SceneSchema*>& scene_schemas() {
-  static const std::vector<const SceneSchema*> schemas = {&element_schema(),
-                                                           &element_params_schema()};
+  static const std::vector<const SceneSchema*> schemas = {&element_schema(), &element_params_schema(),
+                                                           &dem_schema()};
   return schemas;
 }
 

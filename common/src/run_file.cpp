@@ -80,9 +80,10 @@ struct RunWriter::Impl {
   std::optional<Checkpoint> checkpoint;
   bool closed = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  double earlier_wall_seconds = 0.0;  // of the runs this one resumes
 
   double wall_seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return earlier_wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
 
   void write_file(bool complete) const {
@@ -138,6 +139,37 @@ RunWriter::RunWriter(const std::filesystem::path& file, const RunInfo& info,
   s.columns.assign(s.specs.size() + 1, {});
   s.write_file(false);
 }
+
+RunWriter::RunWriter(const std::filesystem::path& file, const RunInfo& info, std::vector<SeriesSpec> series,
+                     ResumeAtCheckpoint)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const RunReader reader(file);
+  if (reader.complete()) throw std::runtime_error("run file " + file.string() + " is complete; nothing to resume");
+  s.checkpoint = reader.checkpoint();
+  if (!s.checkpoint) throw std::runtime_error("run file " + file.string() + " has no checkpoint to resume from");
+  std::vector<std::string> names{"t"};
+  for (const SeriesSpec& spec : series) names.push_back(spec.name);
+  if (reader.series_names() != names) {
+    throw std::runtime_error("run file " + file.string() + " holds other series than this run writes");
+  }
+  s.path = file;
+  s.info = info;
+  s.specs = std::move(series);
+  s.created_utc = reader.text_attribute("created_utc");
+  s.earlier_wall_seconds = reader.real_attribute("wall_seconds");
+  for (const std::string& name : names) {
+    std::vector<double> values = reader.series(name).values;
+    if (values.size() < s.checkpoint->series_rows) {
+      throw std::runtime_error("run file " + file.string() + ": series " + name + " is shorter than its checkpoint");
+    }
+    values.resize(s.checkpoint->series_rows);
+    s.columns.push_back(std::move(values));
+  }
+  s.summary = reader.summary();
+}
+
+const std::optional<Checkpoint>& RunWriter::checkpoint() const { return impl_->checkpoint; }
 
 RunWriter::~RunWriter() {
   if (impl_->closed) return;

@@ -26,20 +26,23 @@ EquilibriumCheck check_equilibrium(const DemSystem& system, const StageTarget& t
     }
   }
   check.unbalanced_force_ratio = unbalanced_force_ratio(system);
-  const EnergyBudget energy = system.energy();
-  check.kinetic_energy_ratio = energy.elastic_J > 0.0 ? energy.kinetic_J / energy.elastic_J
-                                                       : std::numeric_limits<double>::infinity();
+  const Particles& p = system.particles();
+  double translation_J = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) translation_J += 0.5 * p.mass_kg[i] * p.velocity_m_s[i].squaredNorm();
+  const double elastic_J = system.energy().elastic_J;
+  check.kinetic_energy_ratio = elastic_J > 0.0 ? translation_J / elastic_J : std::numeric_limits<double>::infinity();
   check.at_rest = check.unbalanced_force_ratio <= criteria.unbalanced_force_ratio &&
                   check.kinetic_energy_ratio <= criteria.kinetic_energy_ratio;
   return check;
 }
 
 EquilibriumCheck run_to_equilibrium(DemSystem& system, const StageTarget& target, const EquilibriumCriteria& criteria,
-                                    const std::function<void(const EquilibriumCheck&)>& observe) {
+                                    const std::function<void(const EquilibriumCheck&)>& observe,
+                                    double stage_start_s) {
   CuboidSample sample(system.walls());
   sample.servo(target.stress_Pa, target.servoed, target.servo_max_speed_m_s);
   sample.update_servos(system.time_step_s());
-  const double start_s = system.time_s();
+  const double start_s = stage_start_s >= 0.0 ? stage_start_s : system.time_s();
   while (true) {
     for (long s = 0; s < criteria.check_interval; ++s) {
       system.step();

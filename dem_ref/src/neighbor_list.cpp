@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -11,21 +13,42 @@
 namespace suffusion::dem {
 
 void NeighborList::renumber(const std::vector<std::size_t>& new_index, std::size_t kept) {
+  // Count the surviving pairs per new owner, place them, then sort each row by partner (a
+  // reordering does not keep the partners ascending).
   std::vector<std::size_t> start(kept + 1, 0);
-  std::vector<std::size_t> partner;
-  std::vector<ContactHistory> history;
+  const auto survives = [&](std::size_t i, std::size_t k) {
+    return new_index[i] != removed_sphere && new_index[partner_[k]] != removed_sphere;
+  };
   for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
-    if (new_index[i] == removed_sphere) continue;
+    for (std::size_t k = row_start_[i]; k < row_start_[i + 1]; ++k) start[new_index[i] + 1] += survives(i, k);
+  }
+  for (std::size_t i = 0; i < kept; ++i) start[i + 1] += start[i];
+  struct Pair {
+    std::size_t partner;
+    ContactHistory history;
+    std::uint8_t touched;
+  };
+  std::vector<Pair> pairs(start[kept]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
     for (std::size_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-      if (new_index[partner_[k]] == removed_sphere) continue;
-      partner.push_back(new_index[partner_[k]]);  // still ascending: renumbering keeps order
-      history.push_back(history_[k]);
+      if (survives(i, k)) pairs[fill[new_index[i]]++] = {new_index[partner_[k]], history_[k], touched_[k]};
     }
-    start[new_index[i] + 1] = partner.size();
+  }
+  partner_.resize(pairs.size());
+  history_.resize(pairs.size());
+  touched_.resize(pairs.size());
+  for (std::size_t i = 0; i < kept; ++i) {
+    const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(start[i]);
+    const auto last = pairs.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
+    std::sort(first, last, [](const Pair& a, const Pair& b) { return a.partner < b.partner; });
+    for (std::size_t k = start[i]; k < start[i + 1]; ++k) {
+      partner_[k] = pairs[k].partner;
+      history_[k] = pairs[k].history;
+      touched_[k] = pairs[k].touched;
+    }
   }
   row_start_ = std::move(start);
-  partner_ = std::move(partner);
-  history_ = std::move(history);
 }
 
 void NeighborList::moved(double largest_squared_displacement_m2) {
@@ -101,9 +124,35 @@ CellGrid make_grid(const Particles& p, double cell, const PeriodicBox& box) {
   return g;
 }
 
-// i owns the pair (i, j) when it is the larger sphere, or the lower index of two equal ones.
+// i owns the pair (i, j) when it is the larger sphere, or the lower id of two equal ones.
 bool owns(const Particles& p, std::size_t i, std::size_t j) {
-  return p.radius_m[j] < p.radius_m[i] || (p.radius_m[j] == p.radius_m[i] && j > i);
+  return p.radius_m[j] < p.radius_m[i] || (p.radius_m[j] == p.radius_m[i] && p.id[j] > p.id[i]);
+}
+
+// Cells as wide as the pairs of the small spheres reach: 2 r + skin for the radius below
+// which 90 % of the spheres lie, so that most spheres scan 27 cells.
+CellGrid fine_grid(const Particles& p, double skin_m, const PeriodicBox& box) {
+  std::vector<double> radii = p.radius_m;
+  const auto quantile = radii.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(p.size() - 1));
+  std::nth_element(radii.begin(), quantile, radii.end());
+  return make_grid(p, 2.0 * *quantile + skin_m, box);
+}
+
+// The bits of x spread to every third bit. Only 21 bits per axis count: a grid wider than 2^21
+// cells along an axis loses locality there, not correctness.
+std::uint64_t spread_bits(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+std::uint64_t morton_key(const Eigen::Vector3i& c) {
+  return spread_bits(static_cast<std::uint64_t>(c.x())) | spread_bits(static_cast<std::uint64_t>(c.y())) << 1 |
+         spread_bits(static_cast<std::uint64_t>(c.z())) << 2;
 }
 
 }  // namespace
@@ -112,24 +161,21 @@ void NeighborList::build(const Particles& p, int threads) {
   const std::vector<std::size_t> old_start = std::move(row_start_);
   const std::vector<std::size_t> old_partner = std::move(partner_);
   const std::vector<ContactHistory> old_history = std::move(history_);
+  const std::vector<std::uint8_t> old_touched = std::move(touched_);
   const std::size_t n = p.size();
   row_start_.assign(n + 1, 0);
   partner_.clear();
   history_.clear();
+  touched_.clear();
   if (n == 0) return;
-
-  // Cells as wide as the pairs of the small spheres reach: 2 r + skin for the radius below
-  // which 90 % of the spheres lie, so that most spheres scan 27 cells.
-  std::vector<double> radii = p.radius_m;
-  const auto quantile = radii.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(n - 1));
-  std::nth_element(radii.begin(), quantile, radii.end());
-  const CellGrid grid = make_grid(p, 2.0 * *quantile + skin_m_, box_);
+  const CellGrid grid = fine_grid(p, skin_m_, box_);
 
   // Threads list rows in interleaved chunks of owners (coarse owners have long rows and
   // tend to come together); each row is recorded as (thread, offset) and the rows are then
   // joined in owner order, so the list does not depend on the thread count.
   std::vector<std::vector<std::size_t>> block_partner(static_cast<std::size_t>(threads));
   std::vector<std::vector<ContactHistory>> block_history(static_cast<std::size_t>(threads));
+  std::vector<std::vector<std::uint8_t>> block_touched(static_cast<std::size_t>(threads));
   std::vector<std::size_t> row_thread(n), row_offset(n);
 #pragma omp parallel num_threads(threads)
   {
@@ -140,6 +186,7 @@ void NeighborList::build(const Particles& p, int threads) {
 #endif
     std::vector<std::size_t>& partners = block_partner[t];
     std::vector<ContactHistory>& histories = block_history[t];
+    std::vector<std::uint8_t>& touched = block_touched[t];
     std::vector<std::size_t> row;
     std::array<std::vector<int>, 3> axis_cells;
     // The cells of one axis within `reach` of cell c: clamped on open axes; wrapped, each
@@ -189,8 +236,10 @@ void NeighborList::build(const Particles& p, int threads) {
       const std::size_t old_end = i + 1 < old_start.size() ? old_start[i + 1] : 0;
       for (std::size_t j : row) {
         while (old_k < old_end && old_partner[old_k] < j) ++old_k;
+        const bool listed = old_k < old_end && old_partner[old_k] == j;
         partners.push_back(j);
-        histories.push_back(old_k < old_end && old_partner[old_k] == j ? old_history[old_k] : ContactHistory{});
+        histories.push_back(listed ? old_history[old_k] : ContactHistory{});
+        touched.push_back(listed ? old_touched[old_k] : 0);
       }
       row_start_[i + 1] = row.size();  // the row's length, summed below
     }
@@ -198,6 +247,7 @@ void NeighborList::build(const Particles& p, int threads) {
   for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
   partner_.resize(row_start_[n]);
   history_.resize(row_start_[n]);
+  touched_.resize(row_start_[n]);
 #pragma omp parallel for num_threads(threads) schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t length = row_start_[i + 1] - row_start_[i];
@@ -205,9 +255,20 @@ void NeighborList::build(const Particles& p, int threads) {
     const auto to = static_cast<std::ptrdiff_t>(row_start_[i]);
     std::copy_n(block_partner[row_thread[i]].begin() + from, length, partner_.begin() + to);
     std::copy_n(block_history[row_thread[i]].begin() + from, length, history_.begin() + to);
+    std::copy_n(block_touched[row_thread[i]].begin() + from, length, touched_.begin() + to);
   }
   largest_displacement_m_ = 0.0;
   ++builds_;
+}
+
+std::vector<std::size_t> NeighborList::locality_order(const Particles& p) const {
+  const CellGrid grid = fine_grid(p, skin_m_, box_);
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) keyed[i] = {morton_key(grid.cell_of(p.position_m[i])), i};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) order[k] = keyed[k].second;
+  return order;
 }
 
 }  // namespace suffusion::dem

@@ -15,7 +15,17 @@ std::size_t Particles::add(const Eigen::Vector3d& position, double radius, doubl
   mass_kg.push_back(mass);
   inertia_kg_m2.push_back(0.4 * mass * radius * radius);
   grain.push_back(kind);
+  id.push_back(id.size());
   return size() - 1;
+}
+
+void Particles::reorder(const std::vector<std::size_t>& order) {
+  for (auto* array : {&position_m, &velocity_m_s, &angular_velocity_rad_s, &force_N, &torque_Nm}) {
+    *array = gathered(*array, order);
+  }
+  for (auto* array : {&radius_m, &mass_kg, &inertia_kg_m2}) *array = gathered(*array, order);
+  grain = gathered(grain, order);
+  id = gathered(id, order);
 }
 
 }  // namespace suffusion::dem

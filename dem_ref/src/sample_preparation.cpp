@@ -45,7 +45,8 @@ const char* stage_name(PreparationStage stage) {
 }
 
 std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSettings& settings, PreparationStage first,
-                                     const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe) {
+                                     const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe,
+                                     double first_stage_start_s) {
   std::vector<StageEnd> ends;
   const auto last = settings.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance : PreparationStage::consolidation;
   for (int k = static_cast<int>(first); k <= static_cast<int>(last); ++k) {
@@ -56,7 +57,8 @@ std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSetting
         system, target_of(stage, settings), settings.criteria,
         [&](const EquilibriumCheck& check) {
           if (observe) observe(stage, check);
-        });
+        },
+        k == static_cast<int>(first) ? first_stage_start_s : -1.0);
     if (!end.met()) {
       throw std::runtime_error(std::string("sample preparation: the ") + stage_name(stage) +
                                " stage did not reach equilibrium within " +

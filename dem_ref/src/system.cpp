@@ -3,7 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include "contact_kinematics.hpp"
@@ -34,6 +37,43 @@ int thread_id() {
   return 0;
 #endif
 }
+
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
+// Half a kick of velocity Verlet.
+inline void kick(Particles& p, std::size_t i, double dt) {
+  p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
+  p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
+}
+
+// x_i - x_j to the nearest image, as PeriodicBox::separation, with the box's axes resolved once
+// for the force loop: half = infinity on an open axis.
+struct NearestImage {
+  Eigen::Array3d length, half;
+  explicit NearestImage(const PeriodicBox& box) {
+    for (int a = 0; a < 3; ++a) {
+      length[a] = box.periodic[a] ? box.upper_m[a] - box.lower_m[a] : 0.0;
+      half[a] = box.periodic[a] ? 0.5 * length[a] : std::numeric_limits<double>::infinity();
+    }
+  }
+  Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
+    Eigen::Vector3d d = xi - xj;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] > half[a]) {
+        d[a] -= length[a];
+      } else if (d[a] < -half[a]) {
+        d[a] += length[a];
+      }
+    }
+    return d;
+  }
+};
 
 // The settings with the default skin filled in: a tenth of the smallest radius.
 DemSettings with_default_skin(DemSettings settings, const Particles& particles) {
@@ -75,103 +115,172 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
                            " s");
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
-  thread_force_.assign(static_cast<std::size_t>(settings_.threads), {});
-  thread_torque_.assign(static_cast<std::size_t>(settings_.threads), {});
-  thread_force_sum_.assign(static_cast<std::size_t>(settings_.threads), 0.0);
-  neighbors_.build(particles_, settings_.threads);
-  compute_forces(0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
+  pair_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
+  wall_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
+  rebuild_neighbors();
+  compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
 }
 
-void DemSystem::compute_forces(double history_dt) {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
-  const double dt = history_dt;
-  const int threads = settings_.threads;
-  std::size_t touching = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : touching)
+void DemSystem::compute_forces(double history_dt, double kick_dt) {
+  const std::size_t n = particles_.size();
+#pragma omp parallel num_threads(settings_.threads)
   {
-    const auto t = static_cast<std::size_t>(thread_id());
-    std::vector<Eigen::Vector3d>& force = thread_force_[t];
-    std::vector<Eigen::Vector3d>& torque = thread_torque_[t];
-    force.assign(n, Eigen::Vector3d::Zero());
-    torque.assign(n, Eigen::Vector3d::Zero());
-    double force_sum = 0.0;
-    // Interleaved chunks: the coarse owners' long rows spread over the threads.
-#pragma omp for schedule(static, 64)
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
-        const std::size_t j = neighbors_.partner(k);
-        const Eigen::Vector3d d = settings_.periodic.any()
-                                      ? settings_.periodic.separation(p.position_m[i], p.position_m[j])
-                                      : Eigen::Vector3d(p.position_m[i] - p.position_m[j]);
-        const double touch = p.radius_m[i] + p.radius_m[j];
-        const double squared = d.squaredNorm();
-        ContactHistory& history = neighbors_.history(k);
-        if (squared >= touch * touch) {
-          history = ContactHistory{};
-          continue;
-        }
-        const double distance = std::sqrt(squared);
-        const double overlap = touch - distance;
-        ++touching;
-        const Eigen::Vector3d normal = d / distance;
-        const PairConstants pair =
-            pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
-        const ContactForce f = hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, history);
-        const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-        force_sum += f.force_N.norm();
-        force[i] += f.force_N;
-        force[j] -= f.force_N;
-        torque[i] += -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
-        torque[j] += -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
-      }
-    }
-    thread_force_sum_[t] = force_sum;
-    // Sum the threads' buffers in thread order (deterministic), spheres split among threads.
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      Eigen::Vector3d f = p.mass_kg[i] * settings_.gravity_m_s2;
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (int b = 0; b < threads; ++b) {
-        f += thread_force_[static_cast<std::size_t>(b)][i];
-        m += thread_torque_[static_cast<std::size_t>(b)][i];
-      }
-      p.force_N[i] = f;
-      p.torque_Nm[i] = m;
+    const int t = thread_id();
+    const int threads = thread_count();
+    std::vector<PairForce>& pairs = pair_forces_[static_cast<std::size_t>(t)];
+    std::vector<WallForce>& walls = wall_forces_[static_cast<std::size_t>(t)];
+    record_contacts(owner_split(t, threads), owner_split(t + 1, threads), history_dt, pairs, walls);
+#pragma omp barrier
+    const auto share = [&](int part) { return n * static_cast<std::size_t>(part) / static_cast<std::size_t>(threads); };
+    sum_contacts(share(t), share(t + 1), kick_dt);
+#pragma omp single nowait
+    total_contacts();
+  }
+}
+
+// Owners [owner_split(t), owner_split(t + 1)) are part t: the parts cut the work, one unit per
+// owner and one per listed pair, evenly (the coarse owners' rows are long).
+std::size_t DemSystem::owner_split(int part, int parts) const {
+  const std::size_t n = particles_.size();
+  const std::size_t work = n + neighbors_.pairs();
+  const std::size_t goal = work * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+  std::size_t lo = 0, hi = n;  // the first owner whose work before it reaches the goal
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (neighbors_.begin(mid) + mid < goal) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
     }
   }
-  contacts_ = touching;
-  // In thread order (deterministic; a reduction clause combines in arrival order).
-  contact_force_sum_N_ = 0.0;
-  for (const double sum : thread_force_sum_) contact_force_sum_N_ += sum;
+  return lo;
+}
 
-  // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
-  // velocity and not turning.
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    PlaneWall& wall = walls_[w];
-    wall.force_on_wall_N.setZero();
-    wall.contact_stiffness_N_m = 0.0;
-    wall.elastic_normal_force_N = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+// The contacts of owners [first, last): a record for each touching pair and sphere-wall
+// contact, in owner order; a pair that parted gets its history reset.
+void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, std::vector<PairForce>& pairs,
+                                std::vector<WallForce>& walls) {
+  Particles& p = particles_;
+  pairs.clear();
+  walls.clear();
+  const NearestImage separation(settings_.periodic);
+  for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
+      const std::size_t j = neighbors_.partner(k);
+      const Eigen::Vector3d d = separation(p.position_m[i], p.position_m[j]);
+      const double touch = p.radius_m[i] + p.radius_m[j];
+      const double squared = d.squaredNorm();
+      std::uint8_t& touched = neighbors_.touched(k);
+      if (squared >= touch * touch) {
+        if (touched) neighbors_.history(k) = ContactHistory{};
+        touched = 0;
+        continue;
+      }
+      touched = 1;
+      const double distance = std::sqrt(squared);
+      const double overlap = touch - distance;
+      const Eigen::Vector3d normal = d / distance;
+      const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
+      const ContactForce f =
+          hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
+      const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
+      pairs.push_back({i, j, f.force_N, -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
+                       -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
+    }
+    // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
+    // velocity and not turning.
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
       ContactHistory& history = wall_history_[w][i];
       // The contact: with the plane, or with the sieve's solid part nearest the centre.
-      const std::optional<detail::WallTouch> touch = detail::wall_touch(wall, p, i);
+      const std::optional<detail::WallTouch> touch = detail::wall_touch(walls_[w], p, i);
       if (!touch) {
         history = ContactHistory{};
         continue;
       }
       const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
-      const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(wall, p, i, *touch), dt, history);
-      p.force_N[i] += f.force_N;
-      p.torque_Nm[i] += -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm;
-      wall.force_on_wall_N -= f.force_N;
+      const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(walls_[w], p, i, *touch), dt, history);
       const double sqrt_r_delta = std::sqrt(pair.effective_radius_m * touch->overlap_m);
-      wall.contact_stiffness_N_m += 2.0 * pair.effective_modulus_Pa * sqrt_r_delta;
-      wall.elastic_normal_force_N += 4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m;
+      walls.push_back({i, w, f.force_N,
+                       -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm,
+                       2.0 * pair.effective_modulus_Pa * sqrt_r_delta,
+                       4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m});
     }
-    wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);
   }
+}
+
+// Force and torque of spheres [first, last): gravity, then every record that concerns them in
+// record order (the threads' records joined in thread order are in owner order whatever the
+// thread count), then the half kick.
+void DemSystem::sum_contacts(std::size_t first, std::size_t last, double kick_dt) {
+  Particles& p = particles_;
+  for (std::size_t i = first; i < last; ++i) {
+    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2;
+    p.torque_Nm[i].setZero();
+  }
+  const auto mine = [&](std::size_t i) { return i >= first && i < last; };
+  for (const std::vector<PairForce>& records : pair_forces_) {
+    for (const PairForce& r : records) {
+      if (mine(r.i)) {
+        p.force_N[r.i] += r.force_N;
+        p.torque_Nm[r.i] += r.torque_i_Nm;
+      }
+      if (mine(r.j)) {
+        p.force_N[r.j] -= r.force_N;
+        p.torque_Nm[r.j] += r.torque_j_Nm;
+      }
+    }
+  }
+  for (const std::vector<WallForce>& records : wall_forces_) {
+    for (const WallForce& r : records) {
+      if (!mine(r.sphere)) continue;
+      p.force_N[r.sphere] += r.force_N;
+      p.torque_Nm[r.sphere] += r.torque_Nm;
+    }
+  }
+  if (kick_dt > 0.0) {
+    for (std::size_t i = first; i < last; ++i) kick(p, i, kick_dt);
+  }
+}
+
+// The contact count and force sum, and the walls' forces, summed in record order.
+void DemSystem::total_contacts() {
+  contacts_ = 0;
+  contact_force_sum_N_ = 0.0;
+  for (const std::vector<PairForce>& records : pair_forces_) {
+    contacts_ += records.size();
+    for (const PairForce& r : records) contact_force_sum_N_ += r.force_N.norm();
+  }
+  for (PlaneWall& wall : walls_) {
+    wall.force_on_wall_N.setZero();
+    wall.contact_stiffness_N_m = 0.0;
+    wall.elastic_normal_force_N = 0.0;
+  }
+  for (const std::vector<WallForce>& records : wall_forces_) {
+    for (const WallForce& r : records) {
+      PlaneWall& wall = walls_[r.wall];
+      wall.force_on_wall_N -= r.force_N;
+      wall.contact_stiffness_N_m += r.stiffness_N_m;
+      wall.elastic_normal_force_N += r.elastic_normal_force_N;
+    }
+  }
+  for (PlaneWall& wall : walls_) wall.normal_force_N = -wall.force_on_wall_N.dot(wall.normal);
+}
+
+// Large systems are sorted at every sort_every_builds-th build (the first included): a
+// sort costs about a build, and the spheres stay close to their places for several builds.
+void DemSystem::rebuild_neighbors() {
+  constexpr long sort_every_builds = 4;
+  const std::size_t n = particles_.size();
+  if (n >= settings_.sort_min_spheres && neighbors_.builds() % sort_every_builds == 0) {
+    const std::vector<std::size_t> order = neighbors_.locality_order(particles_);
+    std::vector<std::size_t> new_index(n);
+    for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = k;
+    particles_.reorder(order);
+    for (auto& history : wall_history_) history = gathered(history, order);
+    neighbors_.renumber(new_index, n);
+  }
+  neighbors_.build(particles_, settings_.threads);
 }
 
 void DemSystem::move_walls(double dt) {
@@ -195,21 +304,15 @@ void DemSystem::step() {
   const bool periodic = settings_.periodic.any();
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(max : largest_step)
   for (std::size_t i = 0; i < n; ++i) {
-    p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
-    p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
+    kick(p, i, dt);
     largest_step = std::max(largest_step, p.velocity_m_s[i].squaredNorm());
     p.position_m[i] += dt * p.velocity_m_s[i];
     if (periodic) settings_.periodic.wrap(p.position_m[i]);
   }
   move_walls(dt);
   neighbors_.moved(largest_step * dt * dt);
-  if (neighbors_.due()) neighbors_.build(p, settings_.threads);
-  compute_forces(dt);
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    p.velocity_m_s[i] += 0.5 * dt / p.mass_kg[i] * p.force_N[i];
-    p.angular_velocity_rad_s[i] += 0.5 * dt / p.inertia_kg_m2[i] * p.torque_Nm[i];
-  }
+  if (neighbors_.due()) rebuild_neighbors();
+  compute_forces(dt, dt);
   time_s_ += dt;
   ++steps_;
   remove_passed_grains();
@@ -236,37 +339,22 @@ void DemSystem::remove_passed_grains() {
       if (!gone[i] && walls_[w].distance(p.position_m[i]) < -p.radius_m[i]) {
         gone[i] = true;
         any = true;
-        passed_.push_back({time_s_, w, p.mass_kg[i], p.radius_m[i], static_cast<int>(p.grain[i])});
+        passed_.push_back({time_s_, w, p.mass_kg[i], p.radius_m[i], static_cast<int>(p.grain[i]), p.id[i]});
       }
     }
   }
   if (!any) return;
   // Compact the arrays; the new index of each kept sphere maps the histories over.
   std::vector<std::size_t> new_index(p.size(), NeighborList::removed_sphere);
-  std::size_t kept = 0;
+  std::vector<std::size_t> kept_spheres;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (gone[i]) continue;
-    new_index[i] = kept;
-    p.position_m[kept] = p.position_m[i];
-    p.velocity_m_s[kept] = p.velocity_m_s[i];
-    p.angular_velocity_rad_s[kept] = p.angular_velocity_rad_s[i];
-    p.force_N[kept] = p.force_N[i];
-    p.torque_Nm[kept] = p.torque_Nm[i];
-    p.radius_m[kept] = p.radius_m[i];
-    p.mass_kg[kept] = p.mass_kg[i];
-    p.inertia_kg_m2[kept] = p.inertia_kg_m2[i];
-    p.grain[kept] = p.grain[i];
-    for (auto& history : wall_history_) history[kept] = history[i];
-    ++kept;
+    new_index[i] = kept_spheres.size();
+    kept_spheres.push_back(i);
   }
-  for (auto* array : {&p.position_m, &p.velocity_m_s, &p.angular_velocity_rad_s, &p.force_N, &p.torque_Nm}) {
-    array->resize(kept);
-  }
-  p.radius_m.resize(kept);
-  p.mass_kg.resize(kept);
-  p.inertia_kg_m2.resize(kept);
-  p.grain.resize(kept);
-  for (auto& history : wall_history_) history.resize(kept);
+  const std::size_t kept = kept_spheres.size();
+  p.reorder(kept_spheres);
+  for (auto& history : wall_history_) history = gathered(history, kept_spheres);
   neighbors_.renumber(new_index, kept);
   neighbors_.build(p, settings_.threads);
 }

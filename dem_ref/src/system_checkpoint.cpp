@@ -135,6 +135,8 @@ Checkpoint StateAccess::save(const DemSystem& s) {
   r["particles.inertia_kg_m2"] = p.inertia_kg_m2;
   Integers& grain = z["particles.grain"];
   for (const Grain g : p.grain) grain.push_back(static_cast<std::int64_t>(g));
+  Integers& id = z["particles.id"];
+  for (const std::size_t i : p.id) id.push_back(to_int(i));
 
   const NeighborList& list = s.neighbors_;
   Integers& start = z["neighbors.row_start"];
@@ -185,12 +187,14 @@ Checkpoint StateAccess::save(const DemSystem& s) {
   Reals& passed_radius = r["passed.radius_m"];
   Integers& passed_wall = z["passed.wall"];
   Integers& passed_grain = z["passed.grain"];
+  Integers& passed_id = z["passed.id"];
   for (const PassedGrain& g : s.passed_) {
     passed_time.push_back(g.time_s);
     passed_mass.push_back(g.mass_kg);
     passed_radius.push_back(g.radius_m);
     passed_wall.push_back(to_int(g.wall));
     passed_grain.push_back(g.grain);
+    passed_id.push_back(to_int(g.id));
   }
 
   const DemSettings& settings = s.settings_;
@@ -275,6 +279,7 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
       fail("grain " + std::to_string(g) + " is neither 0 (coarse) nor 1 (fine)");
     p.grain.push_back(static_cast<Grain>(g));
   }
+  for (const std::int64_t i : a.integers("particles.id", n, "1 per sphere")) p.id.push_back(count(i, "an id"));
 
   const Integers& start = a.integers("neighbors.row_start", n + 1, "spheres + 1");
   const Integers& partner = a.integers("neighbors.partner");
@@ -341,12 +346,13 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   const Reals& passed_radius = a.reals("passed.radius_m", passed, "1 per passed grain");
   const Integers& passed_wall = a.integers("passed.wall", passed, "1 per passed grain");
   const Integers& passed_grain = a.integers("passed.grain", passed, "1 per passed grain");
+  const Integers& passed_id = a.integers("passed.id", passed, "1 per passed grain");
   for (std::size_t k = 0; k < passed; ++k) {
     const std::size_t wall = count(passed_wall[k], "a passed grain's wall");
     if (wall >= walls)
       fail("a passed grain's wall " + std::to_string(wall) + " of " + std::to_string(walls));
     passed_grains[k] = {passed_time[k], wall, passed_mass[k], passed_radius[k],
-                        static_cast<int>(passed_grain[k])};
+                        static_cast<int>(passed_grain[k]), count(passed_id[k], "a passed grain's id")};
   }
 
   const Reals& gravity = a.reals("system.gravity_m_s2", 3, "x, y, z");
@@ -364,6 +370,7 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   list.row_start_ = std::move(row_start);
   list.partner_ = std::move(partners);
   list.history_ = std::move(histories);
+  list.touched_.assign(pairs, 1);  // "may have a history": the next evaluation resets the parted
   list.largest_displacement_m_ = largest_displacement;
   list.builds_ = builds;
   s.settings_.gravity_m_s2 = {gravity[0], gravity[1], gravity[2]};

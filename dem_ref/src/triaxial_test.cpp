@@ -7,14 +7,18 @@
 
 namespace suffusion::dem {
 
-TriaxialState triaxial_state(const DemSystem& system, double initial_height_m, double initial_volume_m3,
-                             double start_time_s) {
+TriaxialReference triaxial_reference(const DemSystem& system) {
+  const Eigen::Vector3d size = cuboid_size_m(system.walls());
+  return {size.z(), size.prod(), system.time_s()};
+}
+
+TriaxialState triaxial_state(const DemSystem& system, const TriaxialReference& reference) {
   const Eigen::Vector3d size = cuboid_size_m(system.walls());
   const Eigen::Vector3d stress = cuboid_stress_Pa(system.walls());
   TriaxialState s;
-  s.time_s = system.time_s() - start_time_s;
-  s.axial_strain = (initial_height_m - size.z()) / initial_height_m;
-  s.volumetric_strain = (initial_volume_m3 - size.prod()) / initial_volume_m3;
+  s.time_s = system.time_s() - reference.start_time_s;
+  s.axial_strain = (reference.initial_height_m - size.z()) / reference.initial_height_m;
+  s.volumetric_strain = (reference.initial_volume_m3 - size.prod()) / reference.initial_volume_m3;
   s.axial_stress_Pa = stress.z();
   s.radial_stress_Pa = 0.5 * (stress.x() + stress.y());
   s.mean_stress_Pa = (s.axial_stress_Pa + 2.0 * s.radial_stress_Pa) / 3.0;
@@ -23,7 +27,7 @@ TriaxialState triaxial_state(const DemSystem& system, double initial_height_m, d
   return s;
 }
 
-TriaxialState run_triaxial_test(DemSystem& system, const TriaxialSettings& settings,
+TriaxialState run_triaxial_test(DemSystem& system, const TriaxialSettings& settings, const TriaxialReference& reference,
                                 const std::function<void(const TriaxialState&)>& observe) {
   if (!(settings.axial_strain_rate_1_s > 0.0) || !(settings.final_axial_strain > 0.0 && settings.final_axial_strain < 1.0) ||
       settings.output_interval < 1) {
@@ -33,18 +37,16 @@ TriaxialState run_triaxial_test(DemSystem& system, const TriaxialSettings& setti
   sample.servo({settings.radial_stress_Pa, settings.radial_stress_Pa, 0.0}, {true, true, false},
                settings.servo_max_speed_m_s);
   sample.update_servos(system.time_step_s());
-  const double height = sample.size_m().z();
-  const double volume = sample.volume_m3();
-  const double start = system.time_s();
-  sample.wall(Face::z_upper).velocity_m_s = Eigen::Vector3d(0.0, 0.0, -settings.axial_strain_rate_1_s * height);
-  TriaxialState state = triaxial_state(system, height, volume, start);
+  sample.wall(Face::z_upper).velocity_m_s =
+      Eigen::Vector3d(0.0, 0.0, -settings.axial_strain_rate_1_s * reference.initial_height_m);
+  TriaxialState state = triaxial_state(system, reference);
   if (observe) observe(state);
   while (state.axial_strain < settings.final_axial_strain) {
     for (long s = 0; s < settings.output_interval; ++s) {
       system.step();
       sample.update_servos(system.time_step_s());
     }
-    state = triaxial_state(system, height, volume, start);
+    state = triaxial_state(system, reference);
     if (observe) observe(state);
   }
   return state;

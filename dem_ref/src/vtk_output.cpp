@@ -152,7 +152,7 @@ void write_spheres_vtp(const std::filesystem::path& file, const DemSystem& syste
   vectors(out, "force_N", p.force_N);
   data_array(out, "UInt8", "grain", 1, n,
              [&](std::size_t k) { return static_cast<std::int64_t>(p.grain[k]); });
-  data_array(out, "Int64", "id", 1, n, [&](std::size_t k) { return static_cast<std::int64_t>(k); });
+  data_array(out, "Int64", "id", 1, n, [&](std::size_t k) { return static_cast<std::int64_t>(p.id[k]); });
   out += "      </PointData>\n      <Points>\n";
   vectors(out, "position_m", p.position_m);
   out += "      </Points>\n      <Verts>\n";

@@ -138,7 +138,7 @@ TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
   settings.final_axial_strain = 0.03;
   settings.output_interval = 2000;
   std::vector<TriaxialState> path;
-  run_triaxial_test(system, settings, [&](const TriaxialState& s) { path.push_back(s); });
+  run_triaxial_test(system, settings, triaxial_reference(system), [&](const TriaxialState& s) { path.push_back(s); });
   ASSERT_GT(path.size(), 5u);
   EXPECT_EQ(path.front().axial_strain, 0.0);
   EXPECT_GE(path.back().axial_strain, 0.03);

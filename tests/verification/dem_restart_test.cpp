@@ -11,6 +11,7 @@
 // of the run, grains collide and slide on each other and on the bars, the lid moves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +41,8 @@ Material material() {
   return m;
 }
 
-DemSystem scene(int threads) {
+// sort_min_spheres 0: the spheres are reordered along a space-filling curve at the builds.
+DemSystem scene(int threads, std::size_t sort_min_spheres = DemSettings{}.sort_min_spheres) {
   std::mt19937_64 random(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Particles p;
@@ -79,6 +81,7 @@ DemSystem scene(int threads) {
   DemSettings s;
   s.time_step_s = time_step;
   s.threads = threads;
+  s.sort_min_spheres = sort_min_spheres;
   s.gravity_m_s2 = {0, 0, -9.81};
   s.periodic.upper_m = {box, box, 0.0};
   s.periodic.periodic = {true, true, false};
@@ -123,11 +126,13 @@ void expect_same_state(const DemSystem& a, const DemSystem& b) {
   EXPECT_TRUE(same_bits(p.mass_kg, q.mass_kg));
   EXPECT_TRUE(same_bits(p.inertia_kg_m2, q.inertia_kg_m2));
   EXPECT_TRUE(same_bits(p.grain, q.grain));
+  EXPECT_EQ(p.id, q.id);
   ASSERT_EQ(a.passed().size(), b.passed().size());
   for (std::size_t k = 0; k < a.passed().size(); ++k) {
     EXPECT_EQ(a.passed()[k].time_s, b.passed()[k].time_s);
     EXPECT_EQ(a.passed()[k].mass_kg, b.passed()[k].mass_kg);
     EXPECT_EQ(a.passed()[k].wall, b.passed()[k].wall);
+    EXPECT_EQ(a.passed()[k].id, b.passed()[k].id);
   }
   for (std::size_t w = 0; w < a.walls().size(); ++w) {
     EXPECT_EQ(a.walls()[w].point_m, b.walls()[w].point_m);
@@ -148,13 +153,14 @@ bool any_nonzero(const std::vector<double>& values) {
 
 // From `start`, m steps, checkpoint, m more (A); a fresh system restored from the checkpoint,
 // m steps (B): A and B bit-identical.
-void continued_is_bit_identical(const Checkpoint& start, int threads, long m) {
-  DemSystem a = scene(threads);
+void continued_is_bit_identical(const Checkpoint& start, int threads, long m,
+                                std::size_t sort_min_spheres = DemSettings{}.sort_min_spheres) {
+  DemSystem a = scene(threads, sort_min_spheres);
   restore(a, start);
   a.run(m);
   const Checkpoint saved = checkpoint(a);
   a.run(m);
-  DemSystem b = scene(threads);
+  DemSystem b = scene(threads, sort_min_spheres);
   restore(b, saved);
   expect_bit_identical(checkpoint(b), saved);
   b.run(m);
@@ -191,6 +197,21 @@ TEST(DemRestart, ContinuedFromACheckpointIsBitIdenticalWithTwoThreads) {
   DemSystem a = scene(1);
   a.run(4000);
   continued_is_bit_identical(checkpoint(a), 2, 300);
+}
+
+// Sorted at the builds: a checkpoint stores the current order, and the sorting is a function
+// of the state, so the continuation is the same; the ids of the spheres and of the passed
+// grains stay a permutation of those set up.
+TEST(DemRestart, ContinuedFromACheckpointIsBitIdenticalWhenSorted) {
+  DemSystem a = scene(1, 0);
+  a.run(4000);
+  std::vector<std::size_t> ids = a.particles().id;
+  for (const PassedGrain& g : a.passed()) ids.push_back(g.id);
+  std::sort(ids.begin(), ids.end());
+  for (std::size_t k = 0; k < spheres; ++k) ASSERT_EQ(ids[k], k);
+  EXPECT_FALSE(std::is_sorted(a.particles().id.begin(), a.particles().id.end())) << "not reordered";
+  continued_is_bit_identical(checkpoint(a), 1, 1500, 0);
+  continued_is_bit_identical(checkpoint(a), 2, 300, 0);
 }
 
 TEST(DemRestart, ContinuedFromARunFileIsBitIdentical) {
@@ -408,7 +429,7 @@ TEST(DemParaView, SnapshotsAndCollectionReadBackExactly) {
   for (std::size_t i = 0; i < n; ++i) {
     diameter.push_back(2.0 * first.radius_m[i]);
     grain.push_back(static_cast<double>(first.grain[i]));
-    id.push_back(static_cast<double>(i));
+    id.push_back(static_cast<double>(first.id[i]));
   }
   EXPECT_EQ(array("diameter_m"), diameter);
   EXPECT_EQ(array("grain"), grain);

@@ -1,4 +1,6 @@
-// OpenMP with a fixed thread count is deterministic: two threads, twice, give the same bits.
+// OpenMP is deterministic: two threads, twice, give the same bits, and so do one thread and
+// two (each sphere sums its contacts in owner order whatever the thread count), with the
+// spheres sorted along a space-filling curve at the list builds too.
 // Its own binary, run alone (RUN_SERIAL): two threads beside another test on two cores spin.
 #include <gtest/gtest.h>
 
@@ -14,32 +16,45 @@ constexpr double density = 2650.0;
 constexpr double g = 9.81;
 
 // Two threads, twice: the same bits.
-TEST(DemThreads, AFixedThreadCountGivesBitIdenticalResults) {
-  auto run = [](int threads) {
-    std::mt19937_64 random(11);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    // A loose cloud of coarse and fine grains (size ratio 6) falling onto a plane.
-    Particles p;
-    for (int k = 0; k < 300; ++k) {
-      const bool coarse = k % 10 == 0;
-      p.add({0.01 * unit(random), 0.01 * unit(random), 0.002 + 0.01 * unit(random)},
-            coarse ? radius : radius / 6.0, density, coarse ? Grain::coarse : Grain::fine,
-            {0.0, 0.0, -0.5 - unit(random)});
-    }
-    Material m;
-    DemSettings s;
-    s.time_step_s = 1e-7;
-    s.threads = threads;
-    s.gravity_m_s2 = {0, 0, -g};
-    DemSystem system(p, {PlaneWall{}}, m, m, s);
-    system.run(500);
-    EXPECT_GT(system.contacts(), 0u);
-    return system.particles().position_m;
-  };
-  const auto first = run(2);
-  const auto second = run(2);
+// A loose cloud of coarse and fine grains (size ratio 6) falling onto a plane, 500 steps;
+// the positions by sphere id.
+std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_spheres) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Particles p;
+  for (int k = 0; k < 300; ++k) {
+    const bool coarse = k % 10 == 0;
+    p.add({0.01 * unit(random), 0.01 * unit(random), 0.002 + 0.01 * unit(random)},
+          coarse ? radius : radius / 6.0, density, coarse ? Grain::coarse : Grain::fine,
+          {0.0, 0.0, -0.5 - unit(random)});
+  }
+  Material m;
+  DemSettings s;
+  s.time_step_s = 1e-7;
+  s.threads = threads;
+  s.sort_min_spheres = sort_min_spheres;
+  s.gravity_m_s2 = {0, 0, -g};
+  DemSystem system(p, {PlaneWall{}}, m, m, s);
+  system.run(500);
+  EXPECT_GT(system.contacts(), 0u);
+  const Particles& q = system.particles();
+  std::vector<Eigen::Vector3d> by_id(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) by_id.at(q.id[i]) = q.position_m[i];
+  return by_id;
+}
+
+void expect_same_bits(const std::vector<Eigen::Vector3d>& first, const std::vector<Eigen::Vector3d>& second) {
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], second[i]) << i;
+}
+
+TEST(DemThreads, AFixedThreadCountGivesBitIdenticalResults) {
+  expect_same_bits(falling_cloud(2, 0), falling_cloud(2, 0));
+}
+
+TEST(DemThreads, OneAndTwoThreadsGiveBitIdenticalResults) {
+  expect_same_bits(falling_cloud(1, 0), falling_cloud(2, 0));
+  expect_same_bits(falling_cloud(1, 1000), falling_cloud(2, 1000));  // unsorted
 }
 
 }  // namespace

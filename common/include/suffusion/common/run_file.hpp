@@ -55,6 +55,13 @@ class RunWriter {
   // when the file exists unless options.overwrite.
   RunWriter(const std::filesystem::path& file, const RunInfo& info,
             std::vector<SeriesSpec> series, RunWriterOptions options = {});
+  // Reopens the run file of an interrupted run at its checkpoint: the rows up to the
+  // checkpoint's series_rows, the summary and the checkpoint are kept, later rows dropped. The
+  // file on disk is left as it is until the next flush or commit. Throws std::runtime_error
+  // when the file has no checkpoint, is complete, or its series differ from `series`.
+  struct ResumeAtCheckpoint {};
+  RunWriter(const std::filesystem::path& file, const RunInfo& info, std::vector<SeriesSpec> series,
+            ResumeAtCheckpoint);
   ~RunWriter();  // without close(): flushes, leaving complete = 0; errors are swallowed
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -71,6 +78,7 @@ class RunWriter {
   void close();                        // final flush with complete = 1
 
   std::uint64_t rows() const;  // appended so far
+  const std::optional<Checkpoint>& checkpoint() const;  // of the last commit (or resumed)
   const std::filesystem::path& path() const;
 
  private:

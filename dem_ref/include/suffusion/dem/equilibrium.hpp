@@ -2,8 +2,10 @@
 // gravity balance): the servoed stresses on target and the sample at rest, judged by
 //   unbalanced-force ratio  UFR = mean_i |F_i| / mean_c |f_c|   (net force on each sphere,
 //                                 gravity included, over the mean sphere-sphere contact force)
-//   kinetic energy ratio    KE / E_el                             (translation + rotation over
-//                                 the elastic energy stored in the contacts)
+//   kinetic energy ratio    KE / E_el                             (translation over the elastic
+//                                 energy stored in the contacts; rotation is left out: a
+//                                 grain touching only smooth walls keeps its spin for ever
+//                                 without bearing on the sample)
 // checked every `check_interval` steps; the stage ends at the first check that meets all three.
 #pragma once
 
@@ -45,10 +47,12 @@ struct StageTarget {
 };
 
 // Runs the system, its first six walls the faces of a cuboid servoed to `target`, until
-// equilibrium or max_time_s. `observe` is called at every check (for output and
+// equilibrium or max_time_s (of stage time, from stage_start_s; < 0: now). `observe` is called at every check (for output and
 // checkpoints). Returns the last check; its `met()` tells whether the stage converged.
+// A stage resumed from a checkpoint taken at one of its checks passes the time it started at.
 EquilibriumCheck run_to_equilibrium(DemSystem& system, const StageTarget& target, const EquilibriumCriteria& criteria,
-                                    const std::function<void(const EquilibriumCheck&)>& observe = {});
+                                    const std::function<void(const EquilibriumCheck&)>& observe = {},
+                                    double stage_start_s = -1.0);
 
 // One check of the current state against the criteria.
 EquilibriumCheck check_equilibrium(const DemSystem& system, const StageTarget& target,

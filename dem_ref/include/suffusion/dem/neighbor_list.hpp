@@ -1,16 +1,21 @@
 // Contact candidates: a Verlet list with a skin, built on a cell grid sized by the FINE grains,
-// in which each pair is searched for by its larger sphere only (ties: the lower index). A fine
+// in which each pair is searched for by its larger sphere only (ties: the lower id, so that
+// reordering the spheres never swaps a pair's sides). A fine
 // grain then scans 27-125 small cells for fine partners, and only the few coarse grains scan
 // the wider neighbourhood their size needs, so the size ratio 6 of these mixtures costs no
 // more than a monodisperse packing of fines. The list is rebuilt when a sphere may have moved
 // more than half the skin; contact histories move with their pairs across rebuilds.
 //
 // Storage: compressed rows, one row per owner (the larger sphere of its pairs), partners in
-// ascending order; the history of pair k is histories[k].
+// ascending order; the history of pair k is histories[k], and touched(k) says whether the pair
+// touched at its last evaluation (only then can its history be nonzero: the force loop resets
+// a history when its pair parts, and a flag spares it rewriting the histories of the many
+// listed pairs that do not touch).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "suffusion/dem/hertz_mindlin.hpp"
@@ -44,7 +49,8 @@ struct PeriodicBox {
   }
   void wrap(Eigen::Vector3d& x) const {
     for (int a = 0; a < 3; ++a) {
-      if (periodic[a]) {
+      // Only a sphere that left the box pays for the division.
+      if (periodic[a] && (x[a] < lower_m[a] || x[a] >= upper_m[a])) {
         const double length = upper_m[a] - lower_m[a];
         x[a] -= length * std::floor((x[a] - lower_m[a]) / length);
       }
@@ -62,10 +68,14 @@ class NeighborList {
   void moved(double largest_squared_displacement_m2);
   bool due() const;
   void build(const Particles& particles, int threads = 1);
-  // Spheres were removed: sphere i is now new_index[i] (removed_sphere for a removed one).
-  // Keeps the surviving pairs' histories for the next build.
+  // Spheres were removed or reordered: sphere i is now new_index[i] (removed_sphere for a
+  // removed one). Keeps the surviving pairs' histories for the next build.
   static constexpr std::size_t removed_sphere = static_cast<std::size_t>(-1);
   void renumber(const std::vector<std::size_t>& new_index, std::size_t kept);
+  // An order of the spheres along a Morton curve over the cells of the list's grid (ties: the
+  // current index), so that spheres close in space are close in memory: a deterministic
+  // function of the positions and radii.
+  std::vector<std::size_t> locality_order(const Particles& particles) const;
 
   std::size_t owners() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
   std::size_t begin(std::size_t owner) const { return row_start_[owner]; }
@@ -73,6 +83,7 @@ class NeighborList {
   std::size_t partner(std::size_t pair) const { return partner_[pair]; }
   ContactHistory& history(std::size_t pair) { return history_[pair]; }
   const ContactHistory& history(std::size_t pair) const { return history_[pair]; }
+  std::uint8_t& touched(std::size_t pair) { return touched_[pair]; }
   std::size_t pairs() const { return partner_.size(); }
   long builds() const { return builds_; }
   double skin_m() const { return skin_m_; }
@@ -84,6 +95,7 @@ class NeighborList {
   std::vector<std::size_t> row_start_;
   std::vector<std::size_t> partner_;
   std::vector<ContactHistory> history_;
+  std::vector<std::uint8_t> touched_;  // per pair, 0 or 1
   double largest_displacement_m_ = 0.0;    // bound since the last build
   long builds_ = 0;
 };

@@ -37,11 +37,13 @@ struct StageEnd {
   double time_s;   // system time at the end of the stage
 };
 
-// The stages from `first` on (a restarted preparation resumes at its stage; the servos are
-// set anew at the start of each stage). `observe` sees every check of every stage.
+// The stages from `first` on; `observe` sees every check of every stage. A preparation
+// restarted from a checkpoint taken at a check resumes at that check's stage, passing the time
+// the stage started at (the servos are set anew from the stage's targets, as at its start).
 std::vector<StageEnd> prepare_sample(
     DemSystem& system, const PreparationSettings& settings, PreparationStage first = PreparationStage::precompression,
-    const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe = {});
+    const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe = {},
+    double first_stage_start_s = -1.0);
 
 // Void ratio of the spheres inside the cuboid of the system's first six walls:
 // (V_box - V_s) / V_s with V_s the spheres' volume (thesis Eq 4.1).

@@ -1,8 +1,10 @@
 // A DEM system: spheres, plane walls and the contact law, advanced by velocity Verlet
 // (translation and rotation, second order; LIGGGHTS `fix nve/sphere` does the same: half
 // kick, drift, forces, half kick). Forces are computed over the Verlet list in parallel with
-// OpenMP, each thread into its own force buffer, the buffers summed in thread order: results
-// are bit-identical for a given thread count.
+// OpenMP: threads take contiguous ranges of owners with equal work and record each touching
+// pair's force; each sphere then sums its records in owner order, so results do not depend on
+// the thread count except through the wall servos' sums. Large systems are sorted along a
+// Morton curve at neighbour-list builds (Particles::id names a sphere through that).
 #pragma once
 
 #include <Eigen/Core>
@@ -29,6 +31,10 @@ struct DemSettings {
   // Run anyway, watched: every 100 steps the mechanical energy (kinetic, elastic, gravity's
   // potential) may not exceed twice its initial value while the walls stand still.
   bool allow_unstable_time_step = false;
+  // Systems of at least this many spheres are reordered along a space-filling curve at every
+  // fourth neighbour-list build, for memory locality; smaller ones keep their order (their
+  // arrays sit in cache, and sorting would gain nothing).
+  std::size_t sort_min_spheres = 4096;
 };
 
 // Thrown for a time step above the stability limit (unless allowed) and for a run whose
@@ -84,7 +90,27 @@ class DemSystem {
 
  private:
   friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
-  void compute_forces(double history_dt);  // 0: evaluate without advancing the histories
+  // A touching pair's force on its owner i and the torques on both, or a sphere-wall
+  // contact's force and torque on the sphere: recorded by the force pass, in owner order, and
+  // summed per sphere in that order.
+  struct PairForce {
+    std::size_t i, j;
+    Eigen::Vector3d force_N, torque_i_Nm, torque_j_Nm;
+  };
+  struct WallForce {
+    std::size_t sphere, wall;
+    Eigen::Vector3d force_N, torque_Nm;
+    double stiffness_N_m, elastic_normal_force_N;
+  };
+  // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
+  // half kick of velocity Verlet.
+  void compute_forces(double history_dt, double kick_dt);
+  void record_contacts(std::size_t first, std::size_t last, double dt, std::vector<PairForce>& pairs,
+                       std::vector<WallForce>& walls);
+  void sum_contacts(std::size_t first, std::size_t last, double kick_dt);
+  void total_contacts();
+  std::size_t owner_split(int part, int parts) const;
+  void rebuild_neighbors();
   void move_walls(double dt);
   void remove_passed_grains();
 
@@ -95,8 +121,8 @@ class DemSystem {
   DemSettings settings_;
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
-  std::vector<std::vector<Eigen::Vector3d>> thread_force_, thread_torque_;
-  std::vector<double> thread_force_sum_;
+  std::vector<std::vector<PairForce>> pair_forces_;  // per thread
+  std::vector<std::vector<WallForce>> wall_forces_;  // per thread
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;

@@ -26,7 +26,7 @@
 
 namespace suffusion::dem {
 
-inline constexpr std::int64_t checkpoint_format_version = 1;
+inline constexpr std::int64_t checkpoint_format_version = 2;
 
 Checkpoint checkpoint(const DemSystem& system);
 

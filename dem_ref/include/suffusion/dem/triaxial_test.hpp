@@ -32,12 +32,20 @@ struct TriaxialState {
   double void_ratio = 0.0;
 };
 
-TriaxialState triaxial_state(const DemSystem& system, double initial_height_m, double initial_volume_m3,
-                             double start_time_s);
+// What the strains are measured from: the sample at the start of the test.
+struct TriaxialReference {
+  double initial_height_m = 0.0;
+  double initial_volume_m3 = 0.0;
+  double start_time_s = 0.0;
+};
+TriaxialReference triaxial_reference(const DemSystem& system);
 
-// Runs from the current state (eps = 0 here) to the final axial strain; `observe` is called
-// at the start and every output_interval steps. Returns the last state.
-TriaxialState run_triaxial_test(DemSystem& system, const TriaxialSettings& settings,
+TriaxialState triaxial_state(const DemSystem& system, const TriaxialReference& reference);
+
+// Runs from the current state to the final axial strain; `observe` is called now and every
+// output_interval steps. A test restarted from a checkpoint taken at an observation passes the
+// reference of its start. Returns the last state.
+TriaxialState run_triaxial_test(DemSystem& system, const TriaxialSettings& settings, const TriaxialReference& reference,
                                 const std::function<void(const TriaxialState&)>& observe = {});
 
 }  // namespace suffusion::dem

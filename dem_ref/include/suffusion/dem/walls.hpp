@@ -63,6 +63,7 @@ struct PassedGrain {
   double mass_kg;
   double radius_m;
   int grain;             // Grain as an integer (0 coarse, 1 fine)
+  std::size_t id;        // Particles::id
 };
 
 }  // namespace suffusion::dem

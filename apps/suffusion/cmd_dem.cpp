@@ -1,0 +1,43 @@
+// `suffusion dem SCENE [--out FILE.h5] [--resume]`: prepares the DEM sample of a `dem` scene
+// and runs its test, writing the run file and ParaView snapshots.
+#include <iostream>
+
+#include "commands.hpp"
+#include "dem_run.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+struct DemOptions {
+  std::string scene_file;
+  std::string out;
+  bool resume = false;
+};
+}  // namespace
+
+void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
+  auto* command = app.add_subcommand("dem", "prepare a DEM sample (and test it) as a `dem` scene says");
+  auto options = std::make_shared<DemOptions>();
+  command->add_option("scene", options->scene_file, "scene file (TOML, kind = \"dem\")")->required();
+  command->add_option("-o,--out", options->out, "run file (.h5; default from the scene)");
+  command->add_flag("--resume", options->resume,
+                    "continue an interrupted run from the checkpoint in its run file");
+  command->footer("Example: suffusion dem configs/scenes/dem/rve-small.toml\n"
+                  "         suffusion dem configs/scenes/dem/t1-d0-cp50.toml --resume");
+  command->callback([options, &global, &exit_code] {
+    if (!options->out.empty() && options->out.size() < 4) throw BadInput("dem: --out must end in .h5");
+    if (!options->out.empty() && options->out.compare(options->out.size() - 3, 3, ".h5") != 0) {
+      throw BadInput("dem: --out must end in .h5, got '" + options->out + "'");
+    }
+    const DemScene scene = load_dem_scene(options->scene_file);
+    std::cout << "scene        " << scene.name << " (" << options->scene_file << ")\n";
+    DemRunOptions run;
+    run.run_file = options->out;
+    run.resume = options->resume;
+    run.progress = global.quiet ? ProgressStyle::quiet : ProgressStyle::lines;
+    run_dem_scene(scene, run, std::cout);
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace suffusion::cli

@@ -1,0 +1,378 @@
+#include "dem_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include "commands.hpp"
+#include "suffusion/common/run_file.hpp"
+#include "suffusion/dem/analysis.hpp"
+#include "suffusion/dem/cuboid_sample.hpp"
+#include "suffusion/dem/grain_dispersal.hpp"
+#include "suffusion/dem/sample_preparation.hpp"
+#include "suffusion/dem/system_checkpoint.hpp"
+#include "suffusion/dem/triaxial_test.hpp"
+#include "suffusion/dem/vtk_output.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+using namespace suffusion::dem;
+
+// The run's phases, as stored in the `phase` series and the checkpoint: the preparation
+// stages 1-3 (PreparationStage), then the triaxial test.
+constexpr int triaxial_phase = 4;
+
+const std::vector<SeriesSpec>& dem_series() {
+  static const std::vector<SeriesSpec> specs{
+      {"phase", "-", "1 precompression, 2 consolidation, 3 gravity balance, 4 drained triaxial test"},
+      {"stress_x", "Pa", "normal stress on the x walls, compression positive"},
+      {"stress_y", "Pa", "normal stress on the y walls"},
+      {"stress_z", "Pa", "normal stress on the z walls (axial)"},
+      {"void_ratio", "-", "e of the box between the walls (thesis Eq 4.1)"},
+      {"unbalanced_force_ratio", "-", "mean net force on a grain / mean contact force"},
+      {"kinetic_energy_ratio", "-", "kinetic energy / elastic energy of the contacts"},
+      {"coordination_number", "-", "2 C / N over the sphere-sphere contacts (thesis Eq 3.6)"},
+      {"axial_strain", "-", "eps_a of the triaxial test, compression positive (NaN before it)"},
+      {"volumetric_strain", "-", "eps_v of the triaxial test, compaction positive (NaN before it)"},
+      {"mean_stress", "Pa", "p' = (sigma_a + 2 sigma_r) / 3 from the walls"},
+      {"deviatoric_stress", "Pa", "q = sigma_a - sigma_r from the walls"},
+  };
+  return specs;
+}
+
+Material grain_material(const DemScene& s) {
+  return {s.young_modulus_Pa, s.poisson_ratio, s.friction, s.restitution, s.rolling_friction};
+}
+
+Material wall_material(const DemScene& s) {
+  return {s.wall_young_modulus_Pa, s.wall_poisson_ratio, s.wall_friction, s.restitution, 0.0};
+}
+
+PreparationSettings preparation_settings(const DemScene& s) {
+  PreparationSettings p;
+  p.precompression_stress_Pa = s.precompression_stress_Pa;
+  p.axial_stress_Pa = s.axial_stress_Pa;
+  p.radial_stress_Pa = s.radial_stress_Pa;
+  p.gravity_m_s2 = s.gravity_m_s2;
+  p.servo_max_speed_m_s = s.servo_max_speed_m_s;
+  p.criteria.stress_tolerance = s.stress_tolerance;
+  p.criteria.unbalanced_force_ratio = s.unbalanced_force_ratio;
+  p.criteria.kinetic_energy_ratio = s.kinetic_energy_ratio;
+  p.criteria.max_time_s = s.stage_max_time_s;
+  p.criteria.check_interval = s.check_interval;
+  return p;
+}
+
+TriaxialSettings triaxial_settings(const DemScene& s) {
+  TriaxialSettings t;
+  t.radial_stress_Pa = s.radial_stress_Pa;
+  t.axial_strain_rate_1_s = s.axial_strain_rate_1_s;
+  t.final_axial_strain = s.final_axial_strain;
+  t.servo_max_speed_m_s = s.triaxial_servo_max_speed_m_s;
+  t.output_interval = s.output_interval;
+  return t;
+}
+
+// The system of the scene's dispersed grains (the start of every run, resumed or not: a
+// checkpoint is restored into it).
+DemSystem initial_system(const DemScene& s) {
+  Grading g;
+  g.coarse_diameter_min_m = s.coarse_diameter_min_m;
+  g.coarse_diameter_max_m = s.coarse_diameter_max_m;
+  g.fine_diameter_min_m = s.fine_diameter_min_m;
+  g.fine_diameter_max_m = s.fine_diameter_max_m;
+  g.fines_content = s.fines_content;
+  g.density_kg_m3 = s.density_kg_m3;
+  g.coarse_grains = static_cast<std::size_t>(s.coarse_grains);
+  DispersedSample sample =
+      disperse_grains(g, s.initial_solid_fraction, s.initial_height_to_width, static_cast<std::uint64_t>(s.seed));
+  DemSettings settings;
+  settings.time_step_s = s.time_step_s;
+  settings.threads = static_cast<int>(s.threads);
+  settings.rayleigh_fraction = s.rayleigh_fraction;
+  try {
+    return DemSystem(std::move(sample.particles), cuboid_walls(sample.lower_m, sample.upper_m), grain_material(s),
+                     wall_material(s), settings);
+  } catch (const UnstableTimeStep& error) {
+    throw BadInput("scene " + s.name + ": " + error.what() + " (key time.step)");
+  }
+}
+
+double coordination(const DemSystem& system) {
+  return 2.0 * static_cast<double>(system.contacts()) / static_cast<double>(system.particles().size());
+}
+
+// The analysis of a state in /summary, each name prefixed (e.g. "prepared_").
+void write_analysis(RunWriter& writer, const std::string& prefix, const DemSystem& system) {
+  const Particles& p = system.particles();
+  const ContactList contacts = system.contact_list();
+  const Eigen::Vector3d size = cuboid_size_m(system.walls());
+  const Eigen::Vector3d walls = cuboid_stress_Pa(system.walls());
+  const Eigen::Matrix3d stress = contact_stress_Pa(contacts, size.prod());
+  auto put = [&](const std::string& name, double value, const char* units, const std::string& what) {
+    writer.write_summary(prefix + name, value, units, what);
+  };
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  double coarse = 0.0, fine = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    (p.grain[i] == Grain::fine ? fine : coarse) += 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);
+  }
+  const VoidRatios e = void_ratios(size.prod(), coarse, fine);
+  put("grains", static_cast<double>(p.size()), "-", "spheres in the sample");
+  put("fines_content", e.fines_content, "-", "fines share of the solid volume (= by mass)");
+  put("void_ratio", e.e, "-", "e (thesis Eq 4.1)");
+  put("intergranular_void_ratio", e.e_c, "-", "e_c (thesis Eq 4.2)");
+  put("interfine_void_ratio", e.e_f, "-", "e_f (thesis Eq 4.3)");
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis(1, static_cast<char>('x' + a));
+    put("size_" + axis, size[a], "m", "sample size between the walls along " + axis);
+    put("wall_stress_" + axis, walls[a], "Pa", "normal stress from the " + axis + " walls");
+    put("contact_stress_" + axis + axis, stress(a, a), "Pa",
+        "Love-Weber stress of the contacts (with the wall contacts), " + axis + axis);
+  }
+  const CoordinationNumber z = coordination_number(p, contacts.spheres, false);
+  put("coordination_number", z.total, "-", "Z = 2C/N (thesis Eq 3.6)");
+  put("coordination_cc", z.coarse_coarse, "-", "2 C_cc / N");
+  put("coordination_cf", z.coarse_fine, "-", "2 C_cf / N");
+  put("coordination_ff", z.fine_fine, "-", "2 C_ff / N");
+  put("mechanical_coordination_number", coordination_number(p, contacts.spheres, true).total, "-",
+      "Z without rattlers (spheres with fewer than 2 contacts)");
+  const Fabric normals = contact_fabric(contacts.spheres);
+  const Fabric forces = normal_force_fabric(contacts.spheres);
+  put("contact_anisotropy_alpha", normals.plane.alpha, "-", "alpha_c of the contact normals (thesis Eq 3.3)");
+  put("contact_anisotropy_beta", normals.plane.beta_deg, "deg", "beta_c, 0 along z (thesis Eq 3.4)");
+  put("force_anisotropy_alpha", forces.plane.alpha, "-", "alpha_n of the normal forces (thesis Eq 3.3)");
+  put("force_anisotropy_beta", forces.plane.beta_deg, "deg", "beta_n, 0 along z (thesis Eq 3.4)");
+  put("fabric_deviator", normals.deviatoric_invariant, "-", "sqrt(3/2 Phi':Phi') of the contact fabric tensor");
+  const StrongChains chains = strong_force_chains(p, contacts.spheres, 1.2);
+  const double all = std::max<double>(1.0, static_cast<double>(chains.contacts));
+  put("strong_chain_fraction", static_cast<double>(chains.strong) / all, "-",
+      "contacts with F_n > 1.2 <F_n> (thesis §3.4.4)");
+  put("strong_chains_cc", static_cast<double>(chains.coarse_coarse) / all, "-", "... of them c-c, share of all");
+  put("strong_chains_cf", static_cast<double>(chains.coarse_fine) / all, "-", "... c-f");
+  put("strong_chains_ff", static_cast<double>(chains.fine_fine) / all, "-", "... f-f");
+  LayerBox box;
+  box.lower_m = {system.walls()[0].point_m.x(), system.walls()[2].point_m.y(), system.walls()[4].point_m.z()};
+  box.upper_m = box.lower_m + size;
+  const std::vector<Layer> layers = layer_void_ratios(p, box);
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    put("layer_void_ratio_" + std::to_string(k + 1), layers[k].ratios.e, "-",
+        "e of layer " + std::to_string(k + 1) + " of 4 along z, from the bottom (thesis Fig 3.10)");
+  }
+}
+
+class DemRun {
+ public:
+  DemRun(const DemScene& scene, const DemRunOptions& options, std::ostream& out)
+      : scene_(scene),
+        out_(out),
+        file_(options.run_file.empty() ? scene.run_file : options.run_file),
+        system_(initial_system(scene)),
+        writer_(open_writer(options.resume)),
+        vtk_(std::filesystem::path(file_).replace_extension(".vtk"), scene.name, 0.0),
+        progress_style_(options.progress) {
+    if (writer_.checkpoint()) resume_from(*writer_.checkpoint());
+  }
+
+  void run() {
+    const PreparationSettings preparation = preparation_settings(scene_);
+    if (phase_ < triaxial_phase) {
+      std::vector<StageEnd> ends;
+      if (phase_ == 0) {
+        out_ << "grains       " << system_.particles().size() << " dispersed\n";
+        phase_ = 1;
+        phase_start_s_ = system_.time_s();
+      }
+      ends = prepare_sample(
+          system_, preparation, static_cast<PreparationStage>(phase_),
+          [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
+      write_analysis(writer_, "prepared_", system_);
+      writer_.write_summary("prepared_time", system_.time_s(), "s", "simulated time at the end of the preparation");
+      char line[200];
+      std::snprintf(line, sizeof line, "prepared     e = %.4f, stresses (x, y, z) = (%.2f, %.2f, %.2f) kPa at t = %.4f s\n",
+                    cuboid_void_ratio(system_), cuboid_stress_Pa(system_.walls()).x() / 1e3,
+                    cuboid_stress_Pa(system_.walls()).y() / 1e3, cuboid_stress_Pa(system_.walls()).z() / 1e3,
+                    system_.time_s());
+      out_ << line;
+      phase_ = scene_.triaxial ? triaxial_phase : triaxial_phase + 1;
+      phase_start_s_ = system_.time_s();
+      reference_ = triaxial_reference(system_);
+      commit();
+    }
+    if (phase_ == triaxial_phase) run_triaxial();
+    writer_.close();
+    out_ << "run file     " << file_ << "\nparaview     " << vtk_.collection_file().string() << '\n';
+  }
+
+ private:
+  RunWriter open_writer(bool resume) {
+    const RunInfo info{"dem_ref", std::string(SUFFUSION_VERSION) + " DEM (Hertz-Mindlin, rolling resistance)",
+                       scene_.name, scene_.scene_toml, scene_.seed, scene_.threads};
+    if (resume) return RunWriter(file_, info, dem_series(), RunWriter::ResumeAtCheckpoint{});
+    RunWriterOptions options;
+    options.overwrite = true;
+    return RunWriter(file_, info, dem_series(), options);
+  }
+
+  void resume_from(const Checkpoint& checkpoint) {
+    restore(system_, checkpoint);
+    phase_ = static_cast<int>(checkpoint.integers.at("run.phase").at(0));
+    phase_start_s_ = checkpoint.reals.at("run.phase_start_s").at(0);
+    const std::vector<double>& r = checkpoint.reals.at("run.triaxial_reference");
+    reference_ = {r.at(0), r.at(1), r.at(2)};
+    const std::vector<double>& q = checkpoint.reals.at("run.triaxial_peak");
+    peak_.deviatoric_stress_Pa = q.at(0);
+    peak_.axial_strain = q.at(1);
+    peak_.mean_stress_Pa = q.at(2);
+    next_snapshot_strain_ = q.at(3);
+    triaxial_started_ = checkpoint.integers.at("run.triaxial_started").at(0) != 0;
+    resumed_row_pending_ = triaxial_started_;
+    out_ << "resumed      at t = " << system_.time_s() << " s, phase " << phase_ << '\n';
+  }
+
+  void commit() {
+    Checkpoint c = checkpoint(system_);
+    c.integers["run.phase"] = {phase_};
+    c.reals["run.phase_start_s"] = {phase_start_s_};
+    c.reals["run.triaxial_reference"] = {reference_.initial_height_m, reference_.initial_volume_m3,
+                                         reference_.start_time_s};
+    c.reals["run.triaxial_peak"] = {peak_.deviatoric_stress_Pa, peak_.axial_strain, peak_.mean_stress_Pa,
+                                    next_snapshot_strain_};
+    c.integers["run.triaxial_started"] = {triaxial_started_ ? 1 : 0};
+    writer_.commit(std::move(c));
+    last_commit_ = std::chrono::steady_clock::now();
+  }
+
+  bool commit_due() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_commit_).count() >=
+           scene_.checkpoint_interval_s;
+  }
+
+  void append(int phase, const Eigen::Vector3d& stress, double ufr, double ke, double axial, double volumetric) {
+    const double nan = std::nan("");
+    const bool triaxial = phase == triaxial_phase;
+    const double radial = 0.5 * (stress.x() + stress.y());
+    const std::vector<double> row{static_cast<double>(phase),
+                                  stress.x(),
+                                  stress.y(),
+                                  stress.z(),
+                                  cuboid_void_ratio(system_),
+                                  ufr,
+                                  ke,
+                                  coordination(system_),
+                                  triaxial ? axial : nan,
+                                  triaxial ? volumetric : nan,
+                                  (stress.z() + 2.0 * radial) / 3.0,
+                                  stress.z() - radial};
+    writer_.append(system_.time_s(), row);
+  }
+
+  // A stage's checks are its rows. A check that ends a stage (but the last, whose commit
+  // follows the analysis) commits with the next stage's start, so that a resumed run goes on
+  // exactly as an uninterrupted one.
+  void observe_stage(PreparationStage stage, const EquilibriumCheck& check) {
+    append(static_cast<int>(stage), check.stress_Pa, check.unbalanced_force_ratio, check.kinetic_energy_ratio, 0.0, 0.0);
+    if (check.met()) {
+      vtk_.add(system_);
+      if (static_cast<int>(stage) < last_stage()) {
+        phase_ = static_cast<int>(stage) + 1;
+        phase_start_s_ = system_.time_s();
+        commit();
+      }
+    } else if (commit_due()) {
+      commit();
+    }
+    if (progress_style_ != ProgressStyle::quiet && (check.met() || report_due())) {
+      char line[240];
+      std::snprintf(line, sizeof line,
+                    "%-15s t = %.4f s: stresses (%.2f, %.2f, %.2f) kPa, UFR %.3g, KE ratio %.3g%s\n",
+                    stage_name(stage), system_.time_s(), check.stress_Pa.x() / 1e3, check.stress_Pa.y() / 1e3,
+                    check.stress_Pa.z() / 1e3, check.unbalanced_force_ratio, check.kinetic_energy_ratio,
+                    check.met() ? " (reached)" : "");
+      std::fputs(line, stderr);
+    }
+  }
+
+  int last_stage() const {
+    return static_cast<int>(scene_.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance
+                                                       : PreparationStage::consolidation);
+  }
+
+  void run_triaxial() {
+    const TriaxialSettings settings = triaxial_settings(scene_);
+    const double snapshot_strain = scene_.snapshots > 0 ? settings.final_axial_strain / static_cast<double>(scene_.snapshots)
+                                                        : INFINITY;
+    TriaxialState& peak = peak_;
+    const TriaxialState last = run_triaxial_test(system_, settings, reference_, [&](const TriaxialState& s) {
+      if (resumed_row_pending_) {
+        resumed_row_pending_ = false;  // the checkpoint's own row is in the file already
+        return;
+      }
+      triaxial_started_ = true;
+      append(triaxial_phase, cuboid_stress_Pa(system_.walls()), unbalanced_force_ratio(system_), NAN, s.axial_strain,
+             s.volumetric_strain);
+      if (s.deviatoric_stress_Pa > peak.deviatoric_stress_Pa) peak = s;
+      if (s.axial_strain >= next_snapshot_strain_) {
+        vtk_.add(system_);
+        next_snapshot_strain_ = (std::floor(s.axial_strain / snapshot_strain) + 1.0) * snapshot_strain;
+      }
+      if (commit_due()) commit();
+      if (progress_style_ != ProgressStyle::quiet && report_due()) {
+        std::fprintf(stderr, "triaxial        eps_a = %.4f, q = %.2f kPa, p' = %.2f kPa, eps_v = %.4f\n", s.axial_strain,
+                     s.deviatoric_stress_Pa / 1e3, s.mean_stress_Pa / 1e3, s.volumetric_strain);
+      }
+    });
+    writer_.write_summary("peak_deviatoric_stress", peak.deviatoric_stress_Pa, "Pa", "largest q of the triaxial test");
+    writer_.write_summary("peak_axial_strain", peak.axial_strain, "-", "eps_a at the largest q");
+    writer_.write_summary("peak_stress_ratio", peak.deviatoric_stress_Pa / peak.mean_stress_Pa, "-", "q/p' at the largest q");
+    writer_.write_summary("final_stress_ratio", last.deviatoric_stress_Pa / last.mean_stress_Pa, "-", "q/p' at the end");
+    writer_.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the end");
+    write_analysis(writer_, "final_", system_);
+    vtk_.add(system_);
+    phase_ = triaxial_phase + 1;
+    commit();
+    char line[200];
+    std::snprintf(line, sizeof line, "triaxial     peak q = %.2f kPa at eps_a = %.4f (q/p' = %.3f); end q/p' = %.3f, eps_v = %.4f\n",
+                  peak.deviatoric_stress_Pa / 1e3, peak.axial_strain, peak.deviatoric_stress_Pa / peak.mean_stress_Pa,
+                  last.deviatoric_stress_Pa / last.mean_stress_Pa, last.volumetric_strain);
+    out_ << line;
+  }
+
+  bool report_due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_report_).count() < 10.0) return false;
+    last_report_ = now;
+    return true;
+  }
+
+  const DemScene& scene_;
+  std::ostream& out_;
+  std::string file_;
+  DemSystem system_;
+  RunWriter writer_;
+  ParaViewSeries vtk_;
+  ProgressStyle progress_style_;
+  int phase_ = 0;                   // 0 not started, 1-3 preparation, 4 triaxial, 5 done
+  double phase_start_s_ = 0.0;
+  TriaxialReference reference_;
+  double next_snapshot_strain_ = 0.0;
+  TriaxialState peak_;               // of the triaxial test so far
+  bool triaxial_started_ = false;    // its first row is written
+  bool resumed_row_pending_ = false; // resumed inside it: its first observation is the checkpoint's row
+  std::chrono::steady_clock::time_point last_commit_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+DemScene load_dem_scene(const std::string& file) { return make_dem_scene(load_kind(file, "dem")); }
+
+void run_dem_scene(const DemScene& scene, const DemRunOptions& options, std::ostream& out) {
+  DemRun(scene, options, out).run();
+}
+
+}  // namespace suffusion::cli
