@@ -87,6 +87,9 @@ add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
 suffusion_test(cli_test regression regression/cli_test.cpp)
 target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
 add_dependencies(cli_test suffusion)
+suffusion_test(dem_cli_test regression regression/dem_cli_test.cpp)
+target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+add_dependencies(dem_cli_test suffusion)
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)

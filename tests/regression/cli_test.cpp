@@ -65,7 +65,8 @@ TEST(Cli, PredictDefaultSceneWritesItsRunFile) {
 
 TEST(Cli, EveryShippedSceneValidates) {
   const Result r = run("check configs/default.toml configs/scenes/element/gs-c-1.toml "
-                       "configs/scenes/element/gs-c-5.toml configs/scenes/element/gs-c-6.toml");
+                       "configs/scenes/element/gs-c-5.toml configs/scenes/element/gs-c-6.toml "
+                       "configs/scenes/dem/rve-small.toml configs/scenes/dem/t1-d0-cp50.toml");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("invalid"), std::string::npos) << r.output;
 }
@@ -90,7 +91,7 @@ TEST(Cli, UsageErrorsAreExitCodeTwo) {
 }
 
 TEST(Cli, HelpOnEverySubcommandHasAnExample) {
-  for (const char* command : {"predict", "check", "keys", "info", "export", "report"}) {
+  for (const char* command : {"predict", "check", "keys", "info", "export", "report", "dem"}) {
     const Result r = run(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.output.find("Example: suffusion " + std::string(command)), std::string::npos)

@@ -1,0 +1,154 @@
+// `suffusion dem` end to end on the small RVE scene (configs/scenes/dem/rve-small.toml): the
+// run file holds every phase, the analysis and a ParaView series; a run killed twice (in the
+// preparation and in the triaxial test) and resumed with --resume ends with a run file whose
+// series and summary are bit-identical to an uninterrupted run's.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "suffusion/common/run_file.hpp"
+#include "temp_dir.hpp"
+
+namespace suffusion {
+namespace {
+
+// The shipped scene with checkpoints every 0.2 s of wall-clock time.
+std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& dir) {
+  std::ifstream in("configs/scenes/dem/rve-small.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const std::string output = "[output]\n";
+  scene.insert(scene.find(output) + output.size(), "checkpoint_interval = 0.2\n");
+  const auto file = dir / "rve.toml";
+  std::ofstream(file) << scene;
+  return file;
+}
+
+pid_t start(const std::vector<std::string>& arguments) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(SUFFUSION_CLI)};
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(SUFFUSION_CLI, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Kills the run once its run file holds a checkpoint that `ready` accepts; false when the run
+// ended first.
+bool kill_when(pid_t pid, const std::filesystem::path& file, const std::function<bool(const Checkpoint&)>& ready) {
+  while (true) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
+    try {
+      if (std::filesystem::exists(file)) {
+        const std::optional<Checkpoint> c = RunReader(file).checkpoint();
+        if (c && ready(*c)) {
+          ::kill(pid, SIGKILL);
+          ::waitpid(pid, &status, 0);
+          return true;
+        }
+      }
+    } catch (const std::exception&) {
+      // renamed under us: look again
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
+  testing::TempDir dir;
+  const std::string scene = scene_with_frequent_checkpoints(dir).string();
+  const std::string whole = (dir / "whole.h5").string();
+  const std::string resumed = (dir / "resumed.h5").string();
+  ASSERT_EQ(wait_for(start({"dem", scene, "--out", whole})), 0);
+
+  const auto phase = [](const Checkpoint& c) { return c.integers.at("run.phase").at(0); };
+  const pid_t first = start({"dem", scene, "--out", resumed});
+  ASSERT_TRUE(kill_when(first, resumed, [&](const Checkpoint& c) { return phase(c) >= 2; }));
+  const pid_t second = start({"dem", scene, "--out", resumed, "--resume"});
+  ASSERT_TRUE(kill_when(second, resumed, [&](const Checkpoint& c) {
+    return phase(c) == 4 && c.integers.at("run.triaxial_started").at(0) == 1;
+  }));
+  ASSERT_EQ(wait_for(start({"dem", scene, "--out", resumed, "--resume"})), 0);
+
+  const RunReader a(whole), b(resumed);
+  ASSERT_TRUE(a.complete());
+  ASSERT_TRUE(b.complete());
+  ASSERT_EQ(a.series_names(), b.series_names());
+  for (const std::string& name : a.series_names()) {
+    const std::vector<double> x = a.series(name).values, y = b.series(name).values;
+    ASSERT_EQ(x.size(), y.size()) << name;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      // Bitwise, NaN included.
+      ASSERT_EQ(std::memcmp(&x[k], &y[k], sizeof(double)), 0) << name << " row " << k << ": " << x[k] << " vs " << y[k];
+    }
+  }
+  const std::vector<SummaryValue> sa = a.summary(), sb = b.summary();
+  ASSERT_EQ(sa.size(), sb.size());
+  for (std::size_t k = 0; k < sa.size(); ++k) {
+    EXPECT_EQ(sa[k].name, sb[k].name);
+    EXPECT_EQ(sa[k].value, sb[k].value) << sa[k].name;
+  }
+}
+
+TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
+  testing::TempDir dir;
+  const auto file = dir / "rve.h5";
+  ASSERT_EQ(wait_for(start({"dem", "configs/scenes/dem/rve-small.toml", "--out", file.string()})), 0);
+  const RunReader run(file);
+  EXPECT_EQ(run.text_attribute("solver"), "dem_ref");
+  const std::vector<double> phases = run.series("phase").values;
+  for (const double p : {1.0, 2.0, 3.0, 4.0}) {
+    EXPECT_NE(std::find(phases.begin(), phases.end(), p), phases.end()) << "phase " << p;
+  }
+  std::map<std::string, double> summary;
+  for (const SummaryValue& v : run.summary()) summary[v.name] = v.value;
+  // In equilibrium the stress of the contacts equals the walls' (static balance of every grain).
+  for (const char* axis : {"x", "y", "z"}) {
+    const double walls = summary.at(std::string("prepared_wall_stress_") + axis);
+    EXPECT_NEAR(summary.at(std::string("prepared_contact_stress_") + axis + axis), walls, 0.01 * walls) << axis;
+  }
+  EXPECT_NEAR(summary.at("prepared_wall_stress_z"), 75e3, 0.02 * 75e3);
+  EXPECT_NEAR(summary.at("prepared_wall_stress_x"), 50e3, 0.02 * 50e3);
+  EXPECT_NEAR(summary.at("prepared_fines_content"), 0.25, 0.01);
+  EXPECT_GT(summary.at("peak_deviatoric_stress"), 25e3);
+  std::ifstream pvd(dir / "rve.vtk" / "rve-small.pvd");
+  std::ostringstream text;
+  text << pvd.rdbuf();
+  EXPECT_NE(text.str().find("<DataSet timestep="), std::string::npos) << text.str();
+}
+
+TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
+  testing::TempDir dir;
+  std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";
+  const pid_t pid = start({"dem", (dir / "fast.toml").string()});
+  EXPECT_EQ(wait_for(pid), 2);
+}
+
+}  // namespace
+}  // namespace suffusion
