@@ -156,7 +156,7 @@ void write_analysis(RunWriter& writer, const std::string& prefix, const DemSyste
   put("strong_chains_cf", static_cast<double>(chains.coarse_fine) / all, "-", "... c-f");
   put("strong_chains_ff", static_cast<double>(chains.fine_fine) / all, "-", "... f-f");
   LayerBox box;
-  box.lower_m = {system.walls()[0].point_m.x(), system.walls()[2].point_m.y(), system.walls()[4].point_m.z()};
+  box.lower_m = cuboid_lower_m(system.walls());
   box.upper_m = box.lower_m + size;
   const std::vector<Layer> layers = layer_void_ratios(p, box);
   for (std::size_t k = 0; k < layers.size(); ++k) {

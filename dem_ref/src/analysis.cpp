@@ -181,45 +181,4 @@ Eigen::Matrix3d contact_stress_Pa(const ContactList& contacts, double volume_m3)
   return sum / volume_m3;
 }
 
-Eigen::Vector3d CuboidWalls::mean_stress_Pa() const {
-  return {0.5 * (normal_stress_Pa[0] + normal_stress_Pa[1]), 0.5 * (normal_stress_Pa[2] + normal_stress_Pa[3]),
-          0.5 * (normal_stress_Pa[4] + normal_stress_Pa[5])};
-}
-
-CuboidWalls cuboid_walls(const std::vector<PlaneWall>& walls) {
-  if (walls.size() != 6) {
-    throw std::invalid_argument("cuboid walls: " + std::to_string(walls.size()) + " walls given, 6 needed");
-  }
-  constexpr std::size_t none = static_cast<std::size_t>(-1);
-  CuboidWalls out;
-  out.wall.fill(none);
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    const Eigen::Vector3d& n = walls[w].normal;
-    Eigen::Index axis = 0;
-    n.cwiseAbs().maxCoeff(&axis);
-    if (std::fabs(std::fabs(n[axis]) - 1.0) > 1e-12) {
-      throw std::invalid_argument("cuboid walls: wall " + std::to_string(w) + " is not axis-aligned");
-    }
-    const std::size_t face = 2 * static_cast<std::size_t>(axis) + (n[axis] > 0.0 ? 0 : 1);  // +e: the low face
-    if (out.wall[face] != none) {
-      throw std::invalid_argument("cuboid walls: walls " + std::to_string(out.wall[face]) + " and " +
-                                  std::to_string(w) + " face the same way");
-    }
-    out.wall[face] = w;
-    (face % 2 == 0 ? out.lower_m : out.upper_m)[axis] = walls[w].point_m[axis];
-  }
-  for (Eigen::Index a = 0; a < 3; ++a) {
-    if (!(out.upper_m[a] > out.lower_m[a])) {
-      throw std::invalid_argument("cuboid walls: the walls of axis " + std::to_string(a) + " do not enclose a box");
-    }
-  }
-  const Eigen::Vector3d size = out.upper_m - out.lower_m;
-  for (std::size_t face = 0; face < 6; ++face) {
-    const auto a = static_cast<Eigen::Index>(face / 2);
-    const double area = size.prod() / size[a];
-    out.normal_stress_Pa[face] = walls[out.wall[face]].normal_force_N / area;
-  }
-  return out;
-}
-
 }  // namespace suffusion::dem

@@ -35,6 +35,11 @@ const PlaneWall& wall_of(const std::vector<PlaneWall>& walls, int axis, int side
 
 }  // namespace
 
+Eigen::Vector3d cuboid_lower_m(const std::vector<PlaneWall>& walls) {
+  require_cuboid(walls);
+  return {wall_of(walls, 0, 0).point_m.x(), wall_of(walls, 1, 0).point_m.y(), wall_of(walls, 2, 0).point_m.z()};
+}
+
 Eigen::Vector3d cuboid_size_m(const std::vector<PlaneWall>& walls) {
   require_cuboid(walls);
   Eigen::Vector3d size;
@@ -45,6 +50,11 @@ Eigen::Vector3d cuboid_size_m(const std::vector<PlaneWall>& walls) {
 Eigen::Vector3d cuboid_face_areas_m2(const std::vector<PlaneWall>& walls) {
   const Eigen::Vector3d s = cuboid_size_m(walls);
   return {s.y() * s.z(), s.x() * s.z(), s.x() * s.y()};
+}
+
+double cuboid_face_stress_Pa(const std::vector<PlaneWall>& walls, Face face) {
+  const auto w = static_cast<int>(face);
+  return wall_of(walls, w / 2, w % 2).normal_force_N / cuboid_face_areas_m2(walls)[w / 2];
 }
 
 Eigen::Vector3d cuboid_stress_Pa(const std::vector<PlaneWall>& walls) {

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "suffusion/dem/analysis.hpp"
+#include "suffusion/dem/cuboid_sample.hpp"
 #include "suffusion/dem/system.hpp"
 
 namespace suffusion::dem {
@@ -303,14 +304,15 @@ TEST(DemAnalysis, CompressedPackingContactStressEqualsTheWallStress) {
   system.run(std::lround(0.5 * (box - closed) / speed / 1e-6));
   for (PlaneWall& w : system.walls()) w.velocity_m_s.setZero();
   system.run(30000);
-  const CuboidWalls cuboid = cuboid_walls(system.walls());
-  EXPECT_NEAR(cuboid.upper_m.x() - cuboid.lower_m.x(), closed, 1e-9);
-  const Eigen::Matrix3d sigma = contact_stress_Pa(system.contact_list(), cuboid.volume_m3());
-  const Eigen::Vector3d walls_Pa = cuboid.mean_stress_Pa();
+  const std::vector<PlaneWall>& sides = system.walls();
+  EXPECT_NEAR(cuboid_size_m(sides).x(), closed, 1e-9);
+  const Eigen::Matrix3d sigma = contact_stress_Pa(system.contact_list(), cuboid_size_m(sides).prod());
+  const Eigen::Vector3d walls_Pa = cuboid_stress_Pa(sides);
   EXPECT_GT(walls_Pa.minCoeff(), 1e3) << "the packing should be jammed";
   for (int d = 0; d < 3; ++d) {
-    const auto face = static_cast<std::size_t>(2 * d);
-    EXPECT_NEAR(cuboid.normal_stress_Pa[face] / cuboid.normal_stress_Pa[face + 1], 1.0, 1e-3) << "axis " << d;
+    const double low = cuboid_face_stress_Pa(sides, static_cast<Face>(2 * d));
+    const double high = cuboid_face_stress_Pa(sides, static_cast<Face>(2 * d + 1));
+    EXPECT_NEAR(low / high, 1.0, 1e-3) << "axis " << d;
     EXPECT_NEAR(sigma(d, d) / walls_Pa[d], 1.0, 1e-3) << "axis " << d << ": " << sigma(d, d) << " vs " << walls_Pa[d];
   }
   std::printf("wall stresses %.6g %.6g %.6g Pa, contact stress / wall stress - 1: %.2g %.2g %.2g, Z %.3f\n",
@@ -318,11 +320,11 @@ TEST(DemAnalysis, CompressedPackingContactStressEqualsTheWallStress) {
               sigma(2, 2) / walls_Pa[2] - 1, coordination_number(system.particles(), system.contact_list().spheres).total);
 }
 
-TEST(DemAnalysis, CuboidWallsRefusesASetThatIsNotACuboid) {
+TEST(DemAnalysis, CuboidMeasuresRefuseWallsThatAreNotACuboid) {
   std::vector<PlaneWall> walls(6);  // all facing +z
-  EXPECT_THROW(cuboid_walls(walls), std::invalid_argument);
+  EXPECT_THROW(cuboid_size_m(walls), std::invalid_argument);
   walls.resize(5);
-  EXPECT_THROW(cuboid_walls(walls), std::invalid_argument);
+  EXPECT_THROW(cuboid_stress_Pa(walls), std::invalid_argument);
 }
 
 }  // namespace

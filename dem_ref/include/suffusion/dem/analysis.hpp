@@ -148,23 +148,8 @@ std::vector<Layer> layer_void_ratios(const Particles& particles, const LayerBox&
 // two spheres pressed together have f and l both along n, f (x) l = F_n |l| n (x) n > 0. With
 // the wall contacts the sum is exact in static equilibrium: it then equals 1/V sum x (x) t of
 // the wall tractions, for a cuboid of walls the wall force over the area on the diagonal
-// (cuboid_walls()). V is the box's volume (between the walls, or the periodic cell).
+// (cuboid_stress_Pa() of cuboid_sample.hpp). V is the box's volume (between the walls, or the periodic cell).
 Eigen::Matrix3d contact_stress_Pa(const ContactList& contacts, double volume_m3);
 
-// An axis-aligned cuboid of six plane walls, one with each normal +-x, +-y, +-z (in any order
-// in the list): its current bounds and the normal stress on each wall, the wall's normal force
-// (PlaneWall::normal_force_N, compression positive) over the area between the other walls.
-// Order of normal_stress_Pa: x low, x high, y low, y high, z low, z high. Throws
-// std::invalid_argument for any other set of walls.
-struct CuboidWalls {
-  Eigen::Vector3d lower_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d upper_m = Eigen::Vector3d::Zero();
-  std::array<std::size_t, 6> wall{};          // index of each face's wall in the list
-  std::array<double, 6> normal_stress_Pa{};
-  double volume_m3() const { return (upper_m - lower_m).prod(); }
-  // The mean of the two walls' stresses on each axis.
-  Eigen::Vector3d mean_stress_Pa() const;
-};
-CuboidWalls cuboid_walls(const std::vector<PlaneWall>& walls);
 
 }  // namespace suffusion::dem

@@ -17,9 +17,11 @@ std::vector<PlaneWall> cuboid_walls(const Eigen::Vector3d& lower_m, const Eigen:
 
 // What follows from the positions and forces of the first six walls, those of cuboid_walls()
 // (throws std::invalid_argument when they are not).
+Eigen::Vector3d cuboid_lower_m(const std::vector<PlaneWall>& walls);   // the corner at the lower walls
 Eigen::Vector3d cuboid_size_m(const std::vector<PlaneWall>& walls);
 Eigen::Vector3d cuboid_face_areas_m2(const std::vector<PlaneWall>& walls);  // faces normal to x, y, z
 Eigen::Vector3d cuboid_stress_Pa(const std::vector<PlaneWall>& walls);      // sigma_xx, yy, zz
+double cuboid_face_stress_Pa(const std::vector<PlaneWall>& walls, Face face);  // one wall's
 
 // Control of those walls.
 class CuboidSample {
