@@ -58,6 +58,7 @@ PreparationSettings preparation_settings(const DemScene& s) {
   p.axial_stress_Pa = s.axial_stress_Pa;
   p.radial_stress_Pa = s.radial_stress_Pa;
   p.gravity_m_s2 = s.gravity_m_s2;
+  p.gravity_balance_min_time_s = s.gravity_balance_min_time_s;
   p.servo_max_speed_m_s = s.servo_max_speed_m_s;
   p.criteria.stress_tolerance = s.stress_tolerance;
   p.criteria.unbalanced_force_ratio = s.unbalanced_force_ratio;
@@ -141,6 +142,11 @@ void write_analysis(RunWriter& writer, const std::string& prefix, const DemSyste
   put("coordination_ff", z.fine_fine, "-", "2 C_ff / N");
   put("mechanical_coordination_number", coordination_number(p, contacts.spheres, true).total, "-",
       "Z without rattlers (spheres with fewer than 2 contacts)");
+  const std::vector<std::size_t> connectivity = fines_connectivity(p, contacts.spheres);
+  for (std::size_t k = 0; k < connectivity.size(); ++k) {
+    put("fines_with_" + std::to_string(k) + "_contacts", static_cast<double>(connectivity[k]), "-",
+        "fine grains with " + std::to_string(k) + " contacts (connectivity, thesis Fig 3.20)");
+  }
   const Fabric normals = contact_fabric(contacts.spheres);
   const Fabric forces = normal_force_fabric(contacts.spheres);
   put("contact_anisotropy_alpha", normals.plane.alpha, "-", "alpha_c of the contact normals (thesis Eq 3.3)");

@@ -80,6 +80,9 @@ std::vector<KeySpec> dem_keys() {
        "top speed of a servoed wall during preparation"},
       {"preparation.gravity", K::real, "m/s^2", 1.0, 9.81, false, closed(0.0, 1000.0), {},
        "gravity of the gravity-balance stage (along -z; 0 skips the stage)"},
+      {"preparation.gravity_balance_min_time", K::real, "s", second, 0.01, false, closed(0.0, 1e3), {},
+       "the gravity balance lasts at least this long, so that fines loose in the pores settle "
+       "(a free fall through a 0.5 mm pore takes 0.01 s; the thesis ran 4 s)"},
       {"preparation.stress_tolerance", K::real, "-", 1.0, 0.02, false, open(0.0, 1.0), {},
        "a stage ends with every servoed stress within this fraction of its target"},
       {"preparation.unbalanced_force_ratio", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
@@ -189,6 +192,7 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.precompression_stress_Pa = t.real("preparation.precompression_stress");
   s.servo_max_speed_m_s = t.real("preparation.servo_max_speed");
   s.gravity_m_s2 = t.real("preparation.gravity");
+  s.gravity_balance_min_time_s = t.real("preparation.gravity_balance_min_time");
   s.stress_tolerance = t.real("preparation.stress_tolerance");
   s.unbalanced_force_ratio = t.real("preparation.unbalanced_force_ratio");
   s.kinetic_energy_ratio = t.real("preparation.kinetic_energy_ratio");

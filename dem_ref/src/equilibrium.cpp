@@ -51,7 +51,7 @@ EquilibriumCheck run_to_equilibrium(DemSystem& system, const StageTarget& target
     const double stage_time_s = system.time_s() - start_s;
     const EquilibriumCheck check = check_equilibrium(system, target, criteria, stage_time_s);
     if (observe) observe(check);
-    if (check.met() || stage_time_s >= criteria.max_time_s) return check;
+    if ((check.met() && stage_time_s >= criteria.min_time_s) || stage_time_s >= criteria.max_time_s) return check;
   }
 }
 

@@ -53,8 +53,10 @@ std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSetting
     const auto stage = static_cast<PreparationStage>(k);
     system.set_gravity(stage == PreparationStage::gravity_balance ? Eigen::Vector3d(0.0, 0.0, -settings.gravity_m_s2)
                                                                   : Eigen::Vector3d::Zero());
+    EquilibriumCriteria criteria = settings.criteria;
+    if (stage == PreparationStage::gravity_balance) criteria.min_time_s = settings.gravity_balance_min_time_s;
     const EquilibriumCheck end = run_to_equilibrium(
-        system, target_of(stage, settings), settings.criteria,
+        system, target_of(stage, settings), criteria,
         [&](const EquilibriumCheck& check) {
           if (observe) observe(stage, check);
         },

@@ -41,6 +41,7 @@ struct DemScene {
   double precompression_stress_Pa = 0.0;
   double servo_max_speed_m_s = 0.0;
   double gravity_m_s2 = 0.0;
+  double gravity_balance_min_time_s = 0.0;
   double stress_tolerance = 0.0;
   double unbalanced_force_ratio = 0.0;
   double kinetic_energy_ratio = 0.0;

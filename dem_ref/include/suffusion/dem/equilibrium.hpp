@@ -21,6 +21,7 @@ struct EquilibriumCriteria {
   double stress_tolerance = 0.02;          // |sigma - target| <= this * target, servoed axes
   double unbalanced_force_ratio = 0.01;
   double kinetic_energy_ratio = 1e-3;
+  double min_time_s = 0.0;                 // stage time before which it does not end
   double max_time_s = 1.0;                 // stage time after which it has failed
   long check_interval = 200;               // steps
 };

@@ -24,6 +24,9 @@ struct PreparationSettings {
   double axial_stress_Pa = 50e3;      // sigma_a (z)
   double radial_stress_Pa = 50e3;     // sigma_r (x and y)
   double gravity_m_s2 = 9.81;         // magnitude, along -z; 0: no gravity-balance stage
+  // The gravity balance lasts at least this long: grains without contacts (fines loose in
+  // the coarse pores) bear on no criterion until gravity has settled them onto others.
+  double gravity_balance_min_time_s = 0.01;
   double servo_max_speed_m_s = 0.5;
   EquilibriumCriteria criteria;
 };
