@@ -17,6 +17,7 @@ EquilibriumCheck check_equilibrium(const DemSystem& system, const StageTarget& t
                                    const EquilibriumCriteria& criteria, double stage_time_s) {
   EquilibriumCheck check;
   check.stage_time_s = stage_time_s;
+  check.long_enough = stage_time_s >= criteria.min_time_s;
   check.stress_Pa = cuboid_stress_Pa(system.walls());
   check.stress_on_target = true;
   for (int a = 0; a < 3; ++a) {
@@ -51,7 +52,7 @@ EquilibriumCheck run_to_equilibrium(DemSystem& system, const StageTarget& target
     const double stage_time_s = system.time_s() - start_s;
     const EquilibriumCheck check = check_equilibrium(system, target, criteria, stage_time_s);
     if (observe) observe(check);
-    if ((check.met() && stage_time_s >= criteria.min_time_s) || stage_time_s >= criteria.max_time_s) return check;
+    if (check.met() || stage_time_s >= criteria.max_time_s) return check;
   }
 }
 

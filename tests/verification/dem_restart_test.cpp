@@ -191,8 +191,8 @@ TEST(DemRestart, ContinuedFromACheckpointIsBitIdentical) {
   expect_same_state(a, b);
 }
 
-// Two threads, from a state with contacts (reached on one thread: a checkpoint restores on
-// any thread count, bit-identical continuation needs the same count on both sides).
+// Two threads, from a state with contacts reached on one thread (a checkpoint restores on any
+// thread count).
 TEST(DemRestart, ContinuedFromACheckpointIsBitIdenticalWithTwoThreads) {
   DemSystem a = scene(1);
   a.run(4000);

@@ -6,7 +6,8 @@
 //                                 energy stored in the contacts; rotation is left out: a
 //                                 grain touching only smooth walls keeps its spin for ever
 //                                 without bearing on the sample)
-// checked every `check_interval` steps; the stage ends at the first check that meets all three.
+// checked every `check_interval` steps; the stage ends at the first check that meets all three
+// once it has lasted its minimum time.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,7 +35,8 @@ struct EquilibriumCheck {
   double kinetic_energy_ratio = 0.0;
   bool stress_on_target = false;   // every servoed axis within the tolerance
   bool at_rest = false;            // both ratios below theirs
-  bool met() const { return stress_on_target && at_rest; }
+  bool long_enough = false;        // the stage has lasted its minimum time
+  bool met() const { return stress_on_target && at_rest && long_enough; }  // the stage ends
 };
 
 double unbalanced_force_ratio(const DemSystem& system);
