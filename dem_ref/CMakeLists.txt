@@ -2,6 +2,9 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(suffusion_dem
+  src/cfd/drag.cpp
+  src/cfd/fluid_grid.cpp
+  src/cfd/seepage.cpp
   src/analysis.cpp
   src/contact_list.cpp
   src/cuboid_sample.cpp

@@ -1,0 +1,62 @@
+// The seepage model of the CFD-DEM (DESIGN §6: a Darcy-Forchheimer mode where the fluid's
+// inertia is negligible, Re_p << 1 in the pores): the steady pressure field through the grains,
+// which stand still on the fluid's time scale.
+//
+// In each cell the pressure gradient on the fluid balances the drag of the cell's spheres
+// (thesis Eqs 2.4-2.5 without inertia and viscous stress):
+//   -alpha_f grad p = (1 / V_c) sum_i f_d,i,   f_d,i = K_i w,   w = U / alpha_f,
+// with U the superficial velocity and K_i the drag law's exchange coefficient at |w| (drag.hpp).
+// So U = -c grad p with the cell conductance c = alpha_f^2 V_c / sum_i K_i, and div U = 0.
+// K_i depends on |w| (the Forchheimer part of the laws): Picard iterations update it from the
+// mean of the last two velocities until the flux changes by less than the tolerance.
+//
+// Finite volumes on the grid's cells: face conductances are the harmonic means of the two
+// cells; the inlet and outlet are the bottom and top faces of the grid (flow along +z, thesis
+// §3.2.1: upward), at given pressures; the lateral faces are walls (no flux). Every cell must
+// hold grains (a cell of free fluid has no resistance in this model): the grid covers the sample.
+//
+// The force of the fluid on sphere i is its drag plus the pressure-gradient force
+// f_i = K_i w - V_i grad p (Eqs 2.6-2.7). Its reaction on the fluid is the drag's only; the
+// -alpha_f grad p of the fluid and the -V_i grad p of the spheres together make the -grad p of the
+// mixture (CFD-DEM "model A").
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "suffusion/cfd/drag.hpp"
+#include "suffusion/cfd/fluid_grid.hpp"
+
+namespace suffusion::cfd {
+
+struct SeepageSettings {
+  DragLaw drag = DragLaw::gidaspow_lu;
+  Fluid fluid;
+  double inlet_pressure_Pa = 0.0;    // bottom face (z = origin)
+  double outlet_pressure_Pa = 0.0;   // top face
+  double min_fluid_fraction = 0.2;
+  double tolerance = 1e-10;          // relative change of the outlet flux between Picard iterations
+  int max_iterations = 200;
+};
+
+struct SeepageField {
+  std::vector<double> pressure_Pa;                  // per cell centre
+  std::vector<Eigen::Vector3d> velocity_m_s;        // superficial U per cell (mean of its face fluxes)
+  std::vector<Eigen::Vector3d> pressure_gradient_Pa_m;
+  std::vector<double> fluid_fraction;
+  double flow_rate_m3_s = 0.0;                      // through the outlet (= inlet)
+  double inflow_m3_s = 0.0;                         // through the inlet
+  int iterations = 0;
+  std::size_t clamped_cells = 0;
+};
+
+// Throws std::invalid_argument for a cell without grains, std::runtime_error when Picard does
+// not converge.
+SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particles, const SeepageSettings& settings);
+
+// The fluid's force on each sphere (drag + pressure gradient) in the field; spheres outside
+// the grid get none.
+std::vector<Eigen::Vector3d> seepage_forces_N(const FluidGrid& grid, const dem::Particles& particles,
+                                              const SeepageSettings& settings, const SeepageField& field);
+
+}  // namespace suffusion::cfd

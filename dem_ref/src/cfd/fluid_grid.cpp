@@ -1,0 +1,74 @@
+#include "suffusion/cfd/fluid_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace suffusion::cfd {
+
+namespace {
+constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr int shells = 4;
+constexpr int points_per_shell = 16;
+}  // namespace
+
+std::optional<std::size_t> FluidGrid::cell_of(const Eigen::Vector3d& x) const {
+  const Eigen::Vector3d local = (x - origin_m) / cell_m;
+  const Eigen::Vector3i c = local.array().floor().cast<int>();
+  if ((c.array() < 0).any() || (c.array() >= cells.array()).any()) return std::nullopt;
+  return index(c.x(), c.y(), c.z());
+}
+
+Eigen::Vector3d FluidGrid::centre(std::size_t cell) const {
+  const auto n = static_cast<std::size_t>(cells.x()), m = static_cast<std::size_t>(cells.y());
+  const Eigen::Vector3d ijk(static_cast<double>(cell % n), static_cast<double>(cell / n % m),
+                            static_cast<double>(cell / (n * m)));
+  return origin_m + cell_m * (ijk.array() + 0.5).matrix();
+}
+
+const std::vector<Eigen::Vector3d>& unit_sphere_parts() {
+  static const std::vector<Eigen::Vector3d> parts = [] {
+    std::vector<Eigen::Vector3d> points;
+    const double golden = pi * (3.0 - std::sqrt(5.0));
+    for (int s = 0; s < shells; ++s) {
+      // Shell s spans the radii of volume fractions s/4 to (s+1)/4; its points sit at the
+      // radius that halves its volume.
+      const double radius = std::cbrt((s + 0.5) / shells);
+      for (int k = 0; k < points_per_shell; ++k) {
+        const double z = 1.0 - (2.0 * k + 1.0) / points_per_shell;
+        const double ring = std::sqrt(1.0 - z * z);
+        const double angle = golden * k + s;  // turned per shell, so the shells do not line up
+        points.emplace_back(radius * ring * std::cos(angle), radius * ring * std::sin(angle), radius * z);
+      }
+    }
+    return points;
+  }();
+  return parts;
+}
+
+VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particles, double min_fluid_fraction) {
+  VoidFraction out;
+  out.solid_volume_m3.assign(grid.size(), 0.0);
+  const std::vector<Eigen::Vector3d>& parts = unit_sphere_parts();
+  const double share = 1.0 / static_cast<double>(parts.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const double r = particles.radius_m[i];
+    const double part_volume = share * 4.0 / 3.0 * pi * r * r * r;
+    for (const Eigen::Vector3d& u : parts) {
+      if (const std::optional<std::size_t> cell = grid.cell_of(particles.position_m[i] + r * u)) {
+        out.solid_volume_m3[*cell] += part_volume;
+      } else {
+        out.outside_volume_m3 += part_volume;
+      }
+    }
+  }
+  out.fluid_fraction.resize(grid.size());
+  const double volume = grid.cell_volume_m3();
+  for (std::size_t c = 0; c < grid.size(); ++c) {
+    const double fraction = 1.0 - out.solid_volume_m3[c] / volume;
+    out.fluid_fraction[c] = std::clamp(fraction, min_fluid_fraction, 1.0);
+    if (fraction < min_fluid_fraction) ++out.clamped_cells;
+  }
+  return out;
+}
+
+}  // namespace suffusion::cfd

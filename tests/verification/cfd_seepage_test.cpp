@@ -1,0 +1,208 @@
+// The fluid half of the CFD-DEM, its parts against closed forms (tolerances stated per test):
+// - drag laws: Ergun's law summed over a cell is Ergun's bed equation; Wen-Yu and Di Felice
+//   reduce to the single-sphere curves (Schiller-Naumann, Dallavalle) in free fluid and to
+//   Stokes' 3 pi mu d w as Re_p -> 0; the Gidaspow-Lu weight is 1/2 at alpha_f = 0.8;
+// - void fraction: the solid volume on the grid equals the spheres' (1e-12), a sphere on a cell
+//   corner shares its volume among the 8 cells, volume outside the grid is reported;
+// - seepage: through a uniform lattice the flow equals Ergun's equation (1e-8), through a
+//   random packing Ergun's equation at its mean porosity (5 %), inflow equals outflow (1e-10),
+//   and the fluid's force on the spheres equals the pressure drop times the area (1e-9).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "suffusion/cfd/drag.hpp"
+#include "suffusion/cfd/fluid_grid.hpp"
+#include "suffusion/cfd/seepage.hpp"
+
+namespace suffusion::cfd {
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+const Fluid water{};
+
+// Ergun's bed equation: pressure drop per length at superficial velocity U.
+double ergun_gradient(double alpha_f, double d, double U) {
+  const double a_s = 1.0 - alpha_f;
+  return 150.0 * a_s * a_s * water.viscosity_Pa_s * U / (alpha_f * alpha_f * alpha_f * d * d) +
+         1.75 * a_s * water.density_kg_m3 * U * U / (alpha_f * alpha_f * alpha_f * d);
+}
+
+TEST(DragLaws, ErgunSummedOverACellIsErgunsBedEquation) {
+  const double d = 1e-3;
+  for (const double alpha : {0.35, 0.45, 0.6}) {
+    for (const double U : {1e-5, 1e-3, 3e-2}) {
+      // n spheres per volume: alpha_s / V_p; drag per fluid volume n f_d / alpha_f.
+      const double n = (1.0 - alpha) / (pi / 6.0 * d * d * d);
+      const double f = drag_force_N(DragLaw::ergun, water, alpha, d, Eigen::Vector3d(0, 0, U / alpha)).z();
+      EXPECT_NEAR(n * f / alpha, ergun_gradient(alpha, d, U), 1e-12 * ergun_gradient(alpha, d, U));
+    }
+  }
+}
+
+TEST(DragLaws, FreeFluidLimitsAreTheSingleSphereCurves) {
+  const double d = 1e-3;
+  for (const double re : {0.1, 1.0, 50.0, 800.0, 5000.0}) {
+    const double speed = re * water.viscosity_Pa_s / (water.density_kg_m3 * d);
+    const double f = drag_force_N(DragLaw::wen_yu, water, 1.0, d, Eigen::Vector3d(speed, 0, 0)).x();
+    const double schiller = std::max(24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)), 0.44);
+    const double stokes_area = 0.5 * water.density_kg_m3 * pi * d * d / 4.0 * speed * speed;
+    EXPECT_NEAR(f, schiller * stokes_area, 1e-12 * f) << re;
+    const double g = drag_force_N(DragLaw::di_felice, water, 1.0, d, Eigen::Vector3d(speed, 0, 0)).x();
+    const double dallavalle = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
+    EXPECT_NEAR(g, dallavalle * stokes_area, 1e-12 * g) << re;
+  }
+  // Stokes: 3 pi mu d w as Re_p -> 0, and no force at rest.
+  const double slow = 1e-9;
+  EXPECT_NEAR(drag_force_N(DragLaw::wen_yu, water, 1.0, d, Eigen::Vector3d(0, 0, slow)).z(),
+              3.0 * pi * water.viscosity_Pa_s * d * slow, 1e-4 * 3.0 * pi * water.viscosity_Pa_s * d * slow);
+  EXPECT_EQ(drag_force_N(DragLaw::gidaspow_lu, water, 0.4, d, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero());
+}
+
+TEST(DragLaws, GidaspowLuBlendsErgunIntoWenYuAtPointEight) {
+  EXPECT_DOUBLE_EQ(gidaspow_lu_weight(0.8), 0.5);
+  EXPECT_GT(gidaspow_lu_weight(0.5), 0.99);
+  EXPECT_LT(gidaspow_lu_weight(0.95), 0.01);
+  // The blend is continuous where the laws switch.
+  const double below = drag_coefficient_times_reynolds(DragLaw::gidaspow_lu, 0.8 - 1e-9, 10.0);
+  const double above = drag_coefficient_times_reynolds(DragLaw::gidaspow_lu, 0.8 + 1e-9, 10.0);
+  EXPECT_NEAR(below, above, 1e-6 * below);
+  EXPECT_THROW(drag_coefficient_times_reynolds(DragLaw::ergun, 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(drag_coefficient_times_reynolds(DragLaw::ergun, 1.2, 1.0), std::invalid_argument);
+}
+
+TEST(VoidFraction, ConservesSolidVolumeAndSharesSpheresAmongCells) {
+  FluidGrid grid;
+  grid.cell_m = 2e-3;
+  grid.cells = {4, 4, 4};
+  dem::Particles p;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> where(1e-3, 7e-3);
+  double volume = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const double r = 0.2e-3 + 0.1e-3 * (k % 3);
+    p.add({where(random), where(random), where(random)}, r, 2650.0, dem::Grain::fine);
+    volume += 4.0 / 3.0 * pi * r * r * r;
+  }
+  const VoidFraction v = void_fraction(grid, p);
+  double on_grid = 0.0;
+  for (const double s : v.solid_volume_m3) on_grid += s;
+  EXPECT_NEAR(on_grid, volume, 1e-12 * volume);
+  EXPECT_EQ(v.outside_volume_m3, 0.0);
+
+  // One sphere on the corner of 8 cells: an eighth each (the 64 parts fall 8 to a cell to within 2).
+  dem::Particles corner;
+  corner.add({4e-3, 4e-3, 4e-3}, 0.9e-3, 2650.0, dem::Grain::coarse);
+  const VoidFraction c = void_fraction(grid, corner);
+  const double sphere = 4.0 / 3.0 * pi * std::pow(0.9e-3, 3);
+  for (int i = 1; i <= 2; ++i) {
+    for (int j = 1; j <= 2; ++j) {
+      for (int k = 1; k <= 2; ++k) EXPECT_NEAR(c.solid_volume_m3[grid.index(i, j, k)], sphere / 8.0, 2.0 / 64.0 * sphere);
+    }
+  }
+  // Half a sphere out of the grid is reported, not lost.
+  dem::Particles edge;
+  edge.add({4e-3, 4e-3, 0.0}, 0.5e-3, 2650.0, dem::Grain::fine);
+  const VoidFraction e = void_fraction(grid, edge);
+  const double half = 2.0 / 3.0 * pi * std::pow(0.5e-3, 3);
+  EXPECT_NEAR(e.outside_volume_m3, half, 4.0 / 64.0 * 2.0 * half);
+}
+
+TEST(VoidFraction, ClampsOverfullCellsAndCountsThem) {
+  FluidGrid grid;
+  grid.cell_m = 1e-3;
+  grid.cells = {1, 1, 1};
+  dem::Particles p;
+  for (int k = 0; k < 3; ++k) p.add({0.5e-3, 0.5e-3, 0.5e-3}, 0.49e-3, 2650.0, dem::Grain::fine);  // overlapping
+  const VoidFraction v = void_fraction(grid, p, 0.2);
+  EXPECT_EQ(v.clamped_cells, 1u);
+  EXPECT_EQ(v.fluid_fraction[0], 0.2);
+}
+
+// A simple cubic lattice of touching 1 mm spheres, 27 to a 3 mm cell: every cell alike, so
+// the flow is one-dimensional and Ergun's equation holds exactly.
+dem::Particles lattice(const Eigen::Vector3i& spheres, double d) {
+  dem::Particles p;
+  for (int k = 0; k < spheres.z(); ++k) {
+    for (int j = 0; j < spheres.y(); ++j) {
+      for (int i = 0; i < spheres.x(); ++i) p.add(d * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5), 0.5 * d, 2650.0, dem::Grain::coarse);
+    }
+  }
+  return p;
+}
+
+TEST(Seepage, UniformLatticeFollowsErgunExactly) {
+  const double d = 1e-3;
+  FluidGrid grid;
+  grid.cell_m = 3e-3;
+  grid.cells = {2, 2, 4};
+  const dem::Particles p = lattice({6, 6, 12}, d);
+  const double alpha = 1.0 - pi / 6.0;
+  const double length = 12e-3, area = 36e-6;
+  for (const double drop : {1.0, 100.0, 5000.0}) {  // Pa: from Darcy into the Forchheimer range
+    SeepageSettings s;
+    s.drag = DragLaw::ergun;
+    s.inlet_pressure_Pa = drop;
+    const SeepageField f = solve_seepage(grid, p, s);
+    EXPECT_NEAR(f.fluid_fraction[0], alpha, 1e-12);
+    const double U = f.flow_rate_m3_s / area;
+    EXPECT_NEAR(ergun_gradient(alpha, d, U), drop / length, 1e-8 * drop / length) << drop;
+    EXPECT_NEAR(f.inflow_m3_s, f.flow_rate_m3_s, 1e-10 * f.flow_rate_m3_s);
+    // The spheres carry the whole pressure drop: sum of drag and pressure-gradient forces.
+    double lift = 0.0;
+    for (const Eigen::Vector3d& force : seepage_forces_N(grid, p, s, f)) lift += force.z();
+    EXPECT_NEAR(lift, drop * area, 1e-9 * drop * area) << drop;
+  }
+}
+
+TEST(Seepage, RandomPackingFollowsErgunAtItsMeanPorosity) {
+  // Random sequential addition of 1 mm spheres to a solid fraction of 0.30 in a 16 x 16 x 24 mm
+  // box of 4 mm cells (about 35 spheres to a cell); candidates are checked against the spheres
+  // in the 27 bins of side d around them.
+  const double d = 1e-3, side = 16e-3, height = 24e-3;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  FluidGrid grid;
+  grid.cell_m = 4e-3;
+  grid.cells = {4, 4, 6};
+  const Eigen::Vector3i bins(16, 16, 24);
+  std::vector<std::vector<std::size_t>> bin(static_cast<std::size_t>(bins.prod()));
+  auto bin_of = [&](const Eigen::Vector3i& b) { return static_cast<std::size_t>(b.x() + bins.x() * (b.y() + bins.y() * b.z())); };
+  dem::Particles p;
+  const double target = 0.30 * side * side * height;
+  double solids = 0.0;
+  while (solids < target) {
+    const Eigen::Vector3d x(0.5 * d + (side - d) * unit(random), 0.5 * d + (side - d) * unit(random),
+                            0.5 * d + (height - d) * unit(random));
+    const Eigen::Vector3i b = (x / d).array().floor().cast<int>();
+    bool free = true;
+    for (int dz = -1; dz <= 1 && free; ++dz) {
+      for (int dy = -1; dy <= 1 && free; ++dy) {
+        for (int dx = -1; dx <= 1 && free; ++dx) {
+          const Eigen::Vector3i c = b + Eigen::Vector3i(dx, dy, dz);
+          if ((c.array() < 0).any() || (c.array() >= bins.array()).any()) continue;
+          for (const std::size_t j : bin[bin_of(c)]) free = free && (x - p.position_m[j]).squaredNorm() >= d * d;
+        }
+      }
+    }
+    if (!free) continue;
+    bin[bin_of(b)].push_back(p.add(x, 0.5 * d, 2650.0, dem::Grain::coarse));
+    solids += pi / 6.0 * d * d * d;
+  }
+  const double alpha = 1.0 - solids / (side * side * height);
+  for (const double drop : {2.0, 200.0, 2000.0}) {
+    SeepageSettings s;
+    s.drag = DragLaw::ergun;
+    s.inlet_pressure_Pa = drop;
+    const SeepageField f = solve_seepage(grid, p, s);
+    const double U = f.flow_rate_m3_s / (side * side);
+    const double re = water.density_kg_m3 * U * d / water.viscosity_Pa_s;
+    EXPECT_NEAR(ergun_gradient(alpha, d, U) / (drop / height), 1.0, 0.05) << "drop " << drop << " Pa, Re " << re;
+    std::printf("drop %g Pa: U %.4g m/s (Re %.3g), Ergun/actual %.4f, %d Picard iterations\n", drop, U, re,
+                ergun_gradient(alpha, d, U) / (drop / height), f.iterations);
+  }
+}
+
+}  // namespace
+}  // namespace suffusion::cfd
