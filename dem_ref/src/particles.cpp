@@ -11,6 +11,7 @@ std::size_t Particles::add(const Eigen::Vector3d& position, double radius, doubl
   angular_velocity_rad_s.push_back(Eigen::Vector3d::Zero());
   force_N.push_back(Eigen::Vector3d::Zero());
   torque_Nm.push_back(Eigen::Vector3d::Zero());
+  external_force_N.push_back(Eigen::Vector3d::Zero());
   radius_m.push_back(radius);
   mass_kg.push_back(mass);
   inertia_kg_m2.push_back(0.4 * mass * radius * radius);
@@ -20,7 +21,7 @@ std::size_t Particles::add(const Eigen::Vector3d& position, double radius, doubl
 }
 
 void Particles::reorder(const std::vector<std::size_t>& order) {
-  for (auto* array : {&position_m, &velocity_m_s, &angular_velocity_rad_s, &force_N, &torque_Nm}) {
+  for (auto* array : {&position_m, &velocity_m_s, &angular_velocity_rad_s, &force_N, &torque_Nm, &external_force_N}) {
     *array = gathered(*array, order);
   }
   for (auto* array : {&radius_m, &mass_kg, &inertia_kg_m2}) *array = gathered(*array, order);

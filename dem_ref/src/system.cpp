@@ -215,7 +215,7 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
 void DemSystem::sum_contacts(std::size_t first, std::size_t last, double kick_dt) {
   Particles& p = particles_;
   for (std::size_t i = first; i < last; ++i) {
-    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2;
+    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
     p.torque_Nm[i].setZero();
   }
   const auto mine = [&](std::size_t i) { return i >= first && i < last; };

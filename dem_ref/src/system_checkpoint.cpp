@@ -130,6 +130,7 @@ Checkpoint StateAccess::save(const DemSystem& s) {
   r["particles.angular_velocity_rad_s"] = flatten(p.angular_velocity_rad_s);
   r["particles.force_N"] = flatten(p.force_N);
   r["particles.torque_Nm"] = flatten(p.torque_Nm);
+  r["particles.external_force_N"] = flatten(p.external_force_N);
   r["particles.radius_m"] = p.radius_m;
   r["particles.mass_kg"] = p.mass_kg;
   r["particles.inertia_kg_m2"] = p.inertia_kg_m2;
@@ -271,6 +272,7 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
       unflatten(a.reals("particles.angular_velocity_rad_s", 3 * n, "3 per sphere"));
   p.force_N = unflatten(a.reals("particles.force_N", 3 * n, "3 per sphere"));
   p.torque_Nm = unflatten(a.reals("particles.torque_Nm", 3 * n, "3 per sphere"));
+  p.external_force_N = unflatten(a.reals("particles.external_force_N", 3 * n, "3 per sphere"));
   p.radius_m = a.reals("particles.radius_m");
   p.mass_kg = a.reals("particles.mass_kg", n, "1 per sphere");
   p.inertia_kg_m2 = a.reals("particles.inertia_kg_m2", n, "1 per sphere");

@@ -19,6 +19,9 @@ struct Particles {
   std::vector<Eigen::Vector3d> angular_velocity_rad_s;
   std::vector<Eigen::Vector3d> force_N;
   std::vector<Eigen::Vector3d> torque_Nm;
+  // Forces from outside the DEM (the fluid of the CFD-DEM coupling), added at each force
+  // evaluation until changed; zero by default.
+  std::vector<Eigen::Vector3d> external_force_N;
   std::vector<double> radius_m;
   std::vector<double> mass_kg;
   std::vector<double> inertia_kg_m2;  // 2/5 m r^2
