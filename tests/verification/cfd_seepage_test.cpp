@@ -7,6 +7,7 @@
 // - seepage: through a uniform lattice the flow equals Ergun's equation (1e-8), through a
 //   random packing Ergun's equation at its mean porosity (5 %), inflow equals outflow (1e-10),
 //   and the fluid's force on the spheres equals the pressure drop times the area (1e-9).
+// - coupling: a sphere settling in still water reaches the terminal velocity of its drag law.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "suffusion/cfd/drag.hpp"
 #include "suffusion/cfd/fluid_grid.hpp"
 #include "suffusion/cfd/seepage.hpp"
+#include "suffusion/dem/system.hpp"
 
 namespace suffusion::cfd {
 namespace {
@@ -74,7 +76,7 @@ TEST(DragLaws, GidaspowLuBlendsErgunIntoWenYuAtPointEight) {
 
 TEST(VoidFraction, ConservesSolidVolumeAndSharesSpheresAmongCells) {
   FluidGrid grid;
-  grid.cell_m = 2e-3;
+  grid.cell_m.setConstant(2e-3);
   grid.cells = {4, 4, 4};
   dem::Particles p;
   std::mt19937_64 random(3);
@@ -111,7 +113,7 @@ TEST(VoidFraction, ConservesSolidVolumeAndSharesSpheresAmongCells) {
 
 TEST(VoidFraction, ClampsOverfullCellsAndCountsThem) {
   FluidGrid grid;
-  grid.cell_m = 1e-3;
+  grid.cell_m.setConstant(1e-3);
   grid.cells = {1, 1, 1};
   dem::Particles p;
   for (int k = 0; k < 3; ++k) p.add({0.5e-3, 0.5e-3, 0.5e-3}, 0.49e-3, 2650.0, dem::Grain::fine);  // overlapping
@@ -135,7 +137,7 @@ dem::Particles lattice(const Eigen::Vector3i& spheres, double d) {
 TEST(Seepage, UniformLatticeFollowsErgunExactly) {
   const double d = 1e-3;
   FluidGrid grid;
-  grid.cell_m = 3e-3;
+  grid.cell_m.setConstant(3e-3);
   grid.cells = {2, 2, 4};
   const dem::Particles p = lattice({6, 6, 12}, d);
   const double alpha = 1.0 - pi / 6.0;
@@ -164,7 +166,7 @@ TEST(Seepage, RandomPackingFollowsErgunAtItsMeanPorosity) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   FluidGrid grid;
-  grid.cell_m = 4e-3;
+  grid.cell_m.setConstant(4e-3);
   grid.cells = {4, 4, 6};
   const Eigen::Vector3i bins(16, 16, 24);
   std::vector<std::vector<std::size_t>> bin(static_cast<std::size_t>(bins.prod()));
@@ -201,6 +203,47 @@ TEST(Seepage, RandomPackingFollowsErgunAtItsMeanPorosity) {
     EXPECT_NEAR(ergun_gradient(alpha, d, U) / (drop / height), 1.0, 0.05) << "drop " << drop << " Pa, Re " << re;
     std::printf("drop %g Pa: U %.4g m/s (Re %.3g), Ergun/actual %.4f, %d Picard iterations\n", drop, U, re,
                 ergun_gradient(alpha, d, U) / (drop / height), f.iterations);
+  }
+}
+
+}  // namespace
+}  // namespace suffusion::cfd
+
+namespace suffusion::cfd {
+namespace {
+
+// A sphere settling in still water, the drag applied through the DEM's external forces every
+// step: its speed tends to the terminal speed at which drag and buoyancy carry its weight,
+// found independently by bisection on the drag law (2 %; reached: 1e-12).
+TEST(Coupling, SphereSettlesAtTheTerminalVelocityOfTheDragLaw) {
+  const double d = 0.3e-3, density = 2650.0, g = 9.81;
+  for (const DragLaw law : {DragLaw::wen_yu, DragLaw::di_felice}) {
+    const double volume = pi / 6.0 * d * d * d;
+    const double weight = (density - water.density_kg_m3) * volume * g;
+    double low = 0.0, high = 1.0;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (low + high);
+      (drag_force_N(law, water, 1.0, d, Eigen::Vector3d(0, 0, mid)).z() < weight ? low : high) = mid;
+    }
+    const double terminal = 0.5 * (low + high);
+
+    dem::Particles p;
+    p.add(Eigen::Vector3d::Zero(), 0.5 * d, density, dem::Grain::fine);
+    dem::DemSettings settings;
+    settings.time_step_s = 8e-7;
+    settings.gravity_m_s2 = {0.0, 0.0, -g};
+    dem::DemSystem system(p, {}, dem::Material{}, dem::Material{}, settings);
+    for (long step = 0; step < 250000; ++step) {  // 0.2 s, 15 relaxation times
+      dem::Particles& s = system.particles();
+      // Buoyancy is the pressure-gradient force of the hydrostatic pressure (Eq 2.7).
+      s.external_force_N[0] = drag_force_N(law, water, 1.0, d, -s.velocity_m_s[0]) +
+                              Eigen::Vector3d(0.0, 0.0, water.density_kg_m3 * volume * g);
+      system.step();
+    }
+    const double speed = -system.particles().velocity_m_s[0].z();
+    EXPECT_NEAR(speed, terminal, 0.02 * terminal) << drag_law_name(law);
+    std::printf("%s: terminal %.6g m/s, DEM %.6g m/s (%.2g)\n", drag_law_name(law), terminal, speed,
+                speed / terminal - 1.0);
   }
 }
 

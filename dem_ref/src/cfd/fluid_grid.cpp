@@ -11,8 +11,19 @@ constexpr int shells = 4;
 constexpr int points_per_shell = 16;
 }  // namespace
 
+FluidGrid FluidGrid::covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, double target_cell_m) {
+  FluidGrid grid;
+  grid.origin_m = lower_m;
+  const Eigen::Vector3d size = upper_m - lower_m;
+  for (int a = 0; a < 3; ++a) {
+    grid.cells[a] = std::max(1, static_cast<int>(std::lround(size[a] / target_cell_m)));
+    grid.cell_m[a] = size[a] / grid.cells[a];
+  }
+  return grid;
+}
+
 std::optional<std::size_t> FluidGrid::cell_of(const Eigen::Vector3d& x) const {
-  const Eigen::Vector3d local = (x - origin_m) / cell_m;
+  const Eigen::Vector3d local = (x - origin_m).cwiseQuotient(cell_m);
   const Eigen::Vector3i c = local.array().floor().cast<int>();
   if ((c.array() < 0).any() || (c.array() >= cells.array()).any()) return std::nullopt;
   return index(c.x(), c.y(), c.z());
@@ -22,7 +33,7 @@ Eigen::Vector3d FluidGrid::centre(std::size_t cell) const {
   const auto n = static_cast<std::size_t>(cells.x()), m = static_cast<std::size_t>(cells.y());
   const Eigen::Vector3d ijk(static_cast<double>(cell % n), static_cast<double>(cell / n % m),
                             static_cast<double>(cell / (n * m)));
-  return origin_m + cell_m * (ijk.array() + 0.5).matrix();
+  return origin_m + cell_m.cwiseProduct((ijk.array() + 0.5).matrix());
 }
 
 const std::vector<Eigen::Vector3d>& unit_sphere_parts() {

@@ -34,7 +34,9 @@ SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particle
   field.fluid_fraction = voids.fluid_fraction;
   field.clamped_cells = voids.clamped_cells;
   const std::size_t n = grid.size();
-  const double h = grid.cell_m, area = h * h, volume = grid.cell_volume_m3();
+  const Eigen::Vector3d h = grid.cell_m;
+  const Eigen::Vector3d area(h.y() * h.z(), h.x() * h.z(), h.x() * h.y());  // of the faces normal to x, y, z
+  const double volume = grid.cell_volume_m3();
   const Eigen::Vector3i& c = grid.cells;
   field.velocity_m_s.assign(n, Eigen::Vector3d::Zero());
   field.pressure_Pa.assign(n, 0.5 * (s.inlet_pressure_Pa + s.outlet_pressure_Pa));
@@ -54,11 +56,11 @@ SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particle
       }
       conductance[k] = field.fluid_fraction[k] * field.fluid_fraction[k] * volume / sums[k];
     }
-    // Face transmissibilities T = c_face A / h; a boundary face is half a cell away.
-    auto face = [&](std::size_t a, std::size_t b) {
-      return 2.0 * conductance[a] * conductance[b] / (conductance[a] + conductance[b]) * area / h;
+    // Face transmissibilities T = c_face A / h across axis `a`; a boundary face is half a cell away.
+    auto face = [&](std::size_t one, std::size_t other, int a) {
+      return 2.0 * conductance[one] * conductance[other] / (conductance[one] + conductance[other]) * area[a] / h[a];
     };
-    auto boundary = [&](std::size_t a) { return conductance[a] * area / (0.5 * h); };
+    auto boundary = [&](std::size_t one) { return conductance[one] * area.z() / (0.5 * h.z()); };
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
     for (int k = 0; k < c.z(); ++k) {
@@ -67,19 +69,19 @@ SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particle
           const std::size_t me = grid.index(i, j, k);
           const auto row = static_cast<int>(me);
           double diagonal = 0.0;
-          auto link = [&](int ii, int jj, int kk) {
+          auto link = [&](int ii, int jj, int kk, int a) {
             if (ii < 0 || jj < 0 || ii >= c.x() || jj >= c.y() || kk < 0 || kk >= c.z()) return;
             const std::size_t other = grid.index(ii, jj, kk);
-            const double t = face(me, other);
+            const double t = face(me, other, a);
             diagonal += t;
             entries.emplace_back(row, static_cast<int>(other), -t);
           };
-          link(i - 1, j, k);
-          link(i + 1, j, k);
-          link(i, j - 1, k);
-          link(i, j + 1, k);
-          link(i, j, k - 1);
-          link(i, j, k + 1);
+          link(i - 1, j, k, 0);
+          link(i + 1, j, k, 0);
+          link(i, j - 1, k, 1);
+          link(i, j + 1, k, 1);
+          link(i, j, k - 1, 2);
+          link(i, j, k + 1, 2);
           if (k == 0) {
             diagonal += boundary(me);
             rhs[row] += boundary(me) * s.inlet_pressure_Pa;
@@ -118,25 +120,25 @@ SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particle
             hi[a] += 1;
             if (ijk[a] > 0) {
               const std::size_t o = grid.index(lo[0], lo[1], lo[2]);
-              below = face(me, o) * (field.pressure_Pa[o] - field.pressure_Pa[me]) / area;
+              below = face(me, o, a) * (field.pressure_Pa[o] - field.pressure_Pa[me]) / area[a];
               p_below = field.pressure_Pa[o];
-              d_below = h;
+              d_below = h[a];
             } else if (a == 2) {
-              below = boundary(me) * (s.inlet_pressure_Pa - field.pressure_Pa[me]) / area;
+              below = boundary(me) * (s.inlet_pressure_Pa - field.pressure_Pa[me]) / area.z();
               p_below = s.inlet_pressure_Pa;
-              d_below = 0.5 * h;
-              field.inflow_m3_s += below * area;
+              d_below = 0.5 * h.z();
+              field.inflow_m3_s += below * area.z();
             }
             if (ijk[a] < c[a] - 1) {
               const std::size_t o = grid.index(hi[0], hi[1], hi[2]);
-              above = face(me, o) * (field.pressure_Pa[me] - field.pressure_Pa[o]) / area;
+              above = face(me, o, a) * (field.pressure_Pa[me] - field.pressure_Pa[o]) / area[a];
               p_above = field.pressure_Pa[o];
-              d_above = h;
+              d_above = h[a];
             } else if (a == 2) {
-              above = boundary(me) * (field.pressure_Pa[me] - s.outlet_pressure_Pa) / area;
+              above = boundary(me) * (field.pressure_Pa[me] - s.outlet_pressure_Pa) / area.z();
               p_above = s.outlet_pressure_Pa;
-              d_above = 0.5 * h;
-              field.flow_rate_m3_s += above * area;
+              d_above = 0.5 * h.z();
+              field.flow_rate_m3_s += above * area.z();
             }
             velocity[a] = 0.5 * (below + above);
             gradient[a] = d_below + d_above > 0.0 ? (p_above - p_below) / (d_below + d_above) : 0.0;

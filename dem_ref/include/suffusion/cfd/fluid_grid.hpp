@@ -1,7 +1,6 @@
-// The structured fluid grid of the unresolved CFD-DEM (thesis §2.3.2, Fig 3.6): cubic cells of
-// side h (about the coarse diameter: thesis 2 mm, 6 fine diameters) on a box from `origin`,
-// cells (nx, ny, nz), numbered x fastest. The DEM sample fills the lower part; free fluid
-// lies above it.
+// The structured fluid grid of the unresolved CFD-DEM (thesis §2.3.2, Fig 3.6): box cells of
+// sides (hx, hy, hz) (about the coarse diameter: thesis 2 mm, 6 fine diameters) on a box from
+// `origin`, cells (nx, ny, nz), numbered x fastest.
 //
 // Void fraction by division (the "divided" scheme of public CFD-DEM codes): each sphere is
 // cut into equal-volume parts, 4 shells of equal volume with 16 points each on a Fibonacci
@@ -23,11 +22,14 @@ namespace suffusion::cfd {
 
 struct FluidGrid {
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();
-  double cell_m = 2e-3;
+  Eigen::Vector3d cell_m = Eigen::Vector3d::Constant(2e-3);
   Eigen::Vector3i cells = Eigen::Vector3i::Ones();
 
+  // The grid of cells about `target_cell_m` on a side that fills the box [lower, upper].
+  static FluidGrid covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, double target_cell_m);
+
   std::size_t size() const { return static_cast<std::size_t>(cells.prod()); }
-  double cell_volume_m3() const { return cell_m * cell_m * cell_m; }
+  double cell_volume_m3() const { return cell_m.prod(); }
   std::size_t index(int i, int j, int k) const {
     return static_cast<std::size_t>(i + cells.x() * (j + cells.y() * k));
   }
