@@ -9,12 +9,14 @@ add_library(suffusion_dem
   src/contact_list.cpp
   src/cuboid_sample.cpp
   src/equilibrium.cpp
+  src/erosion_measures.cpp
   src/grain_dispersal.cpp
   src/hertz_mindlin.cpp
   src/material.cpp
   src/neighbor_list.cpp
   src/particles.cpp
   src/sample_preparation.cpp
+  src/seepage_erosion.cpp
   src/system.cpp
   src/system_checkpoint.cpp
   src/triaxial_test.cpp

@@ -11,7 +11,9 @@
 #include "suffusion/dem/analysis.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 #include "suffusion/dem/grain_dispersal.hpp"
+#include "suffusion/dem/erosion_measures.hpp"
 #include "suffusion/dem/sample_preparation.hpp"
+#include "suffusion/dem/seepage_erosion.hpp"
 #include "suffusion/dem/system_checkpoint.hpp"
 #include "suffusion/dem/triaxial_test.hpp"
 #include "suffusion/dem/vtk_output.hpp"
@@ -23,26 +25,40 @@ namespace {
 using namespace suffusion::dem;
 
 // The run's phases, as stored in the `phase` series and the checkpoint: the preparation
-// stages 1-3 (PreparationStage), then the triaxial test.
-constexpr int triaxial_phase = 4;
+// stages 1-3 (PreparationStage), the test, done.
+constexpr int test_phase = 4;
+constexpr int done_phase = 5;
 
 const std::vector<SeriesSpec>& dem_series() {
   static const std::vector<SeriesSpec> specs{
-      {"phase", "-", "1 precompression, 2 consolidation, 3 gravity balance, 4 drained triaxial test"},
+      {"phase", "-", "1 precompression, 2 consolidation, 3 gravity balance, 4 the test (triaxial or suffusion)"},
       {"stress_x", "Pa", "normal stress on the x walls, compression positive"},
       {"stress_y", "Pa", "normal stress on the y walls"},
       {"stress_z", "Pa", "normal stress on the z walls (axial)"},
       {"void_ratio", "-", "e of the box between the walls (thesis Eq 4.1)"},
       {"unbalanced_force_ratio", "-", "mean net force on a grain / mean contact force"},
-      {"kinetic_energy_ratio", "-", "kinetic energy / elastic energy of the contacts"},
+      {"kinetic_energy_ratio", "-", "translational kinetic energy / elastic energy of the contacts (preparation)"},
       {"coordination_number", "-", "2 C / N over the sphere-sphere contacts (thesis Eq 3.6)"},
-      {"axial_strain", "-", "eps_a of the triaxial test, compression positive (NaN before it)"},
-      {"volumetric_strain", "-", "eps_v of the triaxial test, compaction positive (NaN before it)"},
+      {"axial_strain", "-", "eps_a of the triaxial test, compression positive (NaN outside it)"},
+      {"volumetric_strain", "-", "eps_v of the triaxial test, compaction positive (NaN outside it)"},
       {"mean_stress", "Pa", "p' = (sigma_a + 2 sigma_r) / 3 from the walls"},
       {"deviatoric_stress", "Pa", "q = sigma_a - sigma_r from the walls"},
+      {"hydraulic_gradient", "-", "i of the suffusion test (NaN outside it)"},
+      {"mass_loss_ratio", "-", "eroded fines mass / initial fines mass (suffusion test)"},
+      {"superficial_velocity", "m/s", "q_w / A at the outlet (suffusion test)"},
+      {"permeability", "m/s", "hydraulic conductivity k = q / (A i), thesis Eq 4.4 (suffusion test)"},
+      {"surface_velocity", "m/s", "mean vertical velocity of the fines near the sieve (thesis §3.3.3)"},
+      {"mean_fines_drag", "N", "mean fluid force (drag and pressure gradient) on a fine grain"},
   };
   return specs;
 }
+
+// One row of the series; what a phase does not measure stays NaN.
+struct Row {
+  int phase = 0;
+  double ufr = NAN, ke = NAN, axial = NAN, volumetric = NAN;
+  double gradient = NAN, mass_loss = NAN, superficial = NAN, permeability = NAN, surface = NAN, drag = NAN;
+};
 
 Material grain_material(const DemScene& s) {
   return {s.young_modulus_Pa, s.poisson_ratio, s.friction, s.restitution, s.rolling_friction};
@@ -76,6 +92,34 @@ TriaxialSettings triaxial_settings(const DemScene& s) {
   t.servo_max_speed_m_s = s.triaxial_servo_max_speed_m_s;
   t.output_interval = s.output_interval;
   return t;
+}
+
+cfd::DragLaw drag_law(const std::string& name) {
+  for (const cfd::DragLaw law : {cfd::DragLaw::ergun, cfd::DragLaw::wen_yu, cfd::DragLaw::gidaspow_lu,
+                                 cfd::DragLaw::di_felice}) {
+    if (name == cfd::drag_law_name(law)) return law;
+  }
+  throw BadInput("unknown drag law '" + name + "'");
+}
+
+ErosionSettings erosion_settings(const DemScene& s) {
+  ErosionSettings e;
+  e.drag = drag_law(s.drag_law);
+  e.fluid = {s.fluid_density_kg_m3, s.fluid_viscosity_Pa_s};
+  e.gradient = s.schedule == "constant" ? GradientSchedule::constant(s.constant_gradient)
+                                        : GradientSchedule::cfd_dem_staged(s.stage_duration_s);
+  e.duration_s = s.erosion_duration_s;
+  e.gravity_m_s2 = s.gravity_m_s2;
+  e.fluid_cell_m = s.fluid_cell_m;
+  e.dem_steps_per_fluid_step = s.dem_steps_per_fluid_step;
+  e.sieve_opening_m = s.sieve_opening_m;
+  e.sieve_pitch_m = s.sieve_pitch_m;
+  e.axial_stress_Pa = s.axial_stress_Pa;
+  e.radial_stress_Pa = s.radial_stress_Pa;
+  e.servo_max_speed_m_s = s.triaxial_servo_max_speed_m_s;
+  e.surface_layer_m = s.surface_layer_m;
+  e.output_interval = s.output_interval;
+  return e;
 }
 
 // The system of the scene's dispersed grains (the start of every run, resumed or not: a
@@ -186,7 +230,7 @@ class DemRun {
 
   void run() {
     const PreparationSettings preparation = preparation_settings(scene_);
-    if (phase_ < triaxial_phase) {
+    if (phase_ < test_phase) {
       std::vector<StageEnd> ends;
       if (phase_ == 0) {
         out_ << "grains       " << system_.particles().size() << " dispersed\n";
@@ -204,12 +248,14 @@ class DemRun {
                     cuboid_stress_Pa(system_.walls()).y() / 1e3, cuboid_stress_Pa(system_.walls()).z() / 1e3,
                     system_.time_s());
       out_ << line;
-      phase_ = scene_.triaxial ? triaxial_phase : triaxial_phase + 1;
+      phase_ = scene_.test == DemScene::Test::none ? done_phase : test_phase;
       phase_start_s_ = system_.time_s();
       reference_ = triaxial_reference(system_);
+      erosion_reference_ = erosion_reference(system_);
       commit();
     }
-    if (phase_ == triaxial_phase) run_triaxial();
+    if (phase_ == test_phase && scene_.test == DemScene::Test::drained_triaxial) run_triaxial();
+    if (phase_ == test_phase && scene_.test == DemScene::Test::suffusion) run_suffusion();
     writer_.close();
     out_ << "run file     " << file_ << "\nparaview     " << vtk_.collection_file().string() << '\n';
   }
@@ -235,8 +281,10 @@ class DemRun {
     peak_.axial_strain = q.at(1);
     peak_.mean_stress_Pa = q.at(2);
     next_snapshot_strain_ = q.at(3);
-    triaxial_started_ = checkpoint.integers.at("run.triaxial_started").at(0) != 0;
-    resumed_row_pending_ = triaxial_started_;
+    const std::vector<double>& e = checkpoint.reals.at("run.erosion_reference");
+    erosion_reference_ = {e.at(0), e.at(1), e.at(2), static_cast<std::size_t>(e.at(3))};
+    test_started_ = checkpoint.integers.at("run.test_started").at(0) != 0;
+    resumed_row_pending_ = test_started_;
     out_ << "resumed      at t = " << system_.time_s() << " s, phase " << phase_ << '\n';
   }
 
@@ -248,7 +296,10 @@ class DemRun {
                                          reference_.start_time_s};
     c.reals["run.triaxial_peak"] = {peak_.deviatoric_stress_Pa, peak_.axial_strain, peak_.mean_stress_Pa,
                                     next_snapshot_strain_};
-    c.integers["run.triaxial_started"] = {triaxial_started_ ? 1 : 0};
+    c.reals["run.erosion_reference"] = {erosion_reference_.start_time_s, erosion_reference_.fines_mass_kg,
+                                        erosion_reference_.solids_mass_kg,
+                                        static_cast<double>(erosion_reference_.passed_before)};
+    c.integers["run.test_started"] = {test_started_ ? 1 : 0};
     writer_.commit(std::move(c));
     last_commit_ = std::chrono::steady_clock::now();
   }
@@ -258,30 +309,50 @@ class DemRun {
            scene_.checkpoint_interval_s;
   }
 
-  void append(int phase, const Eigen::Vector3d& stress, double ufr, double ke, double axial, double volumetric) {
-    const double nan = std::nan("");
-    const bool triaxial = phase == triaxial_phase;
+  void append(const Row& r) {
+    const Eigen::Vector3d stress = cuboid_stress_Pa(system_.walls());
     const double radial = 0.5 * (stress.x() + stress.y());
-    const std::vector<double> row{static_cast<double>(phase),
+    const std::vector<double> row{static_cast<double>(r.phase),
                                   stress.x(),
                                   stress.y(),
                                   stress.z(),
                                   cuboid_void_ratio(system_),
-                                  ufr,
-                                  ke,
+                                  std::isnan(r.ufr) ? unbalanced_force_ratio(system_) : r.ufr,
+                                  r.ke,
                                   coordination(system_),
-                                  triaxial ? axial : nan,
-                                  triaxial ? volumetric : nan,
+                                  r.axial,
+                                  r.volumetric,
                                   (stress.z() + 2.0 * radial) / 3.0,
-                                  stress.z() - radial};
+                                  stress.z() - radial,
+                                  r.gradient,
+                                  r.mass_loss,
+                                  r.superficial,
+                                  r.permeability,
+                                  r.surface,
+                                  r.drag};
     writer_.append(system_.time_s(), row);
+  }
+
+  // The first observation of a test resumed inside it is the checkpoint's own row, already in
+  // the file; false for it.
+  bool new_test_row() {
+    if (resumed_row_pending_) {
+      resumed_row_pending_ = false;
+      return false;
+    }
+    test_started_ = true;
+    return true;
   }
 
   // A stage's checks are its rows. A check that ends a stage (but the last, whose commit
   // follows the analysis) commits with the next stage's start, so that a resumed run goes on
   // exactly as an uninterrupted one.
   void observe_stage(PreparationStage stage, const EquilibriumCheck& check) {
-    append(static_cast<int>(stage), check.stress_Pa, check.unbalanced_force_ratio, check.kinetic_energy_ratio, 0.0, 0.0);
+    Row row;
+    row.phase = static_cast<int>(stage);
+    row.ufr = check.unbalanced_force_ratio;
+    row.ke = check.kinetic_energy_ratio;
+    append(row);
     if (check.met()) {
       vtk_.add(system_);
       if (static_cast<int>(stage) < last_stage()) {
@@ -314,13 +385,12 @@ class DemRun {
                                                         : INFINITY;
     TriaxialState& peak = peak_;
     const TriaxialState last = run_triaxial_test(system_, settings, reference_, [&](const TriaxialState& s) {
-      if (resumed_row_pending_) {
-        resumed_row_pending_ = false;  // the checkpoint's own row is in the file already
-        return;
-      }
-      triaxial_started_ = true;
-      append(triaxial_phase, cuboid_stress_Pa(system_.walls()), unbalanced_force_ratio(system_), NAN, s.axial_strain,
-             s.volumetric_strain);
+      if (!new_test_row()) return;
+      Row row;
+      row.phase = test_phase;
+      row.axial = s.axial_strain;
+      row.volumetric = s.volumetric_strain;
+      append(row);
       if (s.deviatoric_stress_Pa > peak.deviatoric_stress_Pa) peak = s;
       if (s.axial_strain >= next_snapshot_strain_) {
         vtk_.add(system_);
@@ -339,13 +409,80 @@ class DemRun {
     writer_.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the end");
     write_analysis(writer_, "final_", system_);
     vtk_.add(system_);
-    phase_ = triaxial_phase + 1;
+    phase_ = done_phase;
     commit();
     char line[200];
     std::snprintf(line, sizeof line, "triaxial     peak q = %.2f kPa at eps_a = %.4f (q/p' = %.3f); end q/p' = %.3f, eps_v = %.4f\n",
                   peak.deviatoric_stress_Pa / 1e3, peak.axial_strain, peak.deviatoric_stress_Pa / peak.mean_stress_Pa,
                   last.deviatoric_stress_Pa / last.mean_stress_Pa, last.volumetric_strain);
     out_ << line;
+  }
+
+  void run_suffusion() {
+    const ErosionSettings settings = erosion_settings(scene_);
+    const double snapshot_time =
+        scene_.snapshots > 0 ? settings.duration_s / static_cast<double>(scene_.snapshots) : INFINITY;
+    const ErosionState last = run_seepage_erosion(system_, settings, erosion_reference_, [&](const ErosionState& e) {
+      if (!new_test_row()) return;
+      Row row;
+      row.phase = test_phase;
+      row.gradient = e.gradient;
+      row.mass_loss = e.mass_loss_ratio;
+      row.superficial = e.superficial_velocity_m_s;
+      row.permeability = e.permeability_m_s;
+      row.surface = e.surface_velocity_m_s;
+      row.drag = e.mean_fines_drag_N;
+      append(row);
+      if (e.time_s >= next_snapshot_strain_) {
+        vtk_.add(system_);
+        next_snapshot_strain_ = (std::floor(e.time_s / snapshot_time) + 1.0) * snapshot_time;
+      }
+      if (commit_due()) commit();
+      if (progress_style_ != ProgressStyle::quiet && report_due()) {
+        std::fprintf(stderr, "suffusion       t = %.4f s of %.4g: i = %.3f, mass loss %.4f, k = %.3g m/s\n", e.time_s,
+                     settings.duration_s, e.gradient, e.mass_loss_ratio, e.permeability_m_s);
+      }
+    });
+    const ErosionSeries series = erosion_series();
+    writer_.write_summary("final_mass_loss_ratio", last.mass_loss_ratio, "-", "eroded fines mass / initial fines mass");
+    writer_.write_summary("eroded_fines", last.eroded_fines, "-", "fine grains that passed the sieve");
+    writer_.write_summary("critical_time", critical_time_s(series), "s",
+                          "from when the fines' surface velocity stays positive and fines are lost (thesis §3.3.3)");
+    writer_.write_summary("critical_gradient", critical_gradient(series), "-", "i at the critical time");
+    writer_.write_summary("erosion_constant", erosion_constant_1_m(series), "1/m",
+                          "lambda_e by inverse analysis, thesis Eq 4.6 (f_c_inf: the final fines content)");
+    write_analysis(writer_, "final_", system_);
+    vtk_.add(system_);
+    phase_ = done_phase;
+    commit();
+    char line[200];
+    std::snprintf(line, sizeof line, "suffusion    final mass loss %.4f (%g fines); critical gradient %.3f at %.4g s\n",
+                  last.mass_loss_ratio, last.eroded_fines, critical_gradient(series), critical_time_s(series));
+    out_ << line;
+  }
+
+  // The suffusion test's rows of the series, with what Eq 4.6 needs.
+  ErosionSeries erosion_series() const {
+    ErosionSeries e;
+    const std::vector<double>& phase = writer_.values("phase");
+    const double f0 = erosion_reference_.fines_mass_kg / erosion_reference_.solids_mass_kg;
+    for (std::size_t k = 0; k < phase.size(); ++k) {
+      if (phase[k] != test_phase) continue;
+      const double loss = writer_.values("mass_loss_ratio")[k];
+      const double void_ratio = writer_.values("void_ratio")[k];
+      e.time_s.push_back(writer_.values("t")[k] - erosion_reference_.start_time_s);
+      e.gradient.push_back(writer_.values("hydraulic_gradient")[k]);
+      e.mass_loss_ratio.push_back(loss);
+      e.surface_velocity_m_s.push_back(writer_.values("surface_velocity")[k]);
+      e.superficial_velocity_m_s.push_back(writer_.values("superficial_velocity")[k]);
+      e.porosity.push_back(void_ratio / (1.0 + void_ratio));
+      // From m_e (one grain density): the solids left are 1 - f0 m_e of the initial ones, so
+      // f_c = f0 (1 - m_e) / (1 - f0 m_e), and the eroded fines' volume over the sample's
+      // (1 + e) (1 - f0 m_e) V_s0 is f0 m_e / ((1 + e)(1 - f0 m_e)).
+      e.fines_content.push_back(f0 * (1.0 - loss) / (1.0 - f0 * loss));
+      e.eroded_fines_volume_per_volume.push_back(f0 * loss / ((1.0 + void_ratio) * (1.0 - f0 * loss)));
+    }
+    return e;
   }
 
   bool report_due() {
@@ -367,7 +504,8 @@ class DemRun {
   TriaxialReference reference_;
   double next_snapshot_strain_ = 0.0;
   TriaxialState peak_;               // of the triaxial test so far
-  bool triaxial_started_ = false;    // its first row is written
+  ErosionReference erosion_reference_;
+  bool test_started_ = false;        // the test's first row is written
   bool resumed_row_pending_ = false; // resumed inside it: its first observation is the checkpoint's row
   std::chrono::steady_clock::time_point last_commit_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();

@@ -94,13 +94,40 @@ std::vector<KeySpec> dem_keys() {
       {"preparation.check_interval", K::integer, "-", 1.0, std::int64_t{500}, false, closed(1, 1e9), {},
        "steps between the checks of a stage's end (each check is one series row)"},
 
-      {"test.type", K::text, "-", 1.0, std::string("none"), false, {}, {"none", "drained_triaxial"},
-       "what follows the preparation: nothing, or a strain-controlled drained triaxial test"},
+      {"test.type", K::text, "-", 1.0, std::string("none"), false, {}, {"none", "drained_triaxial", "suffusion"},
+       "what follows the preparation: nothing, a strain-controlled drained triaxial test, or the "
+       "suffusion test (upward seepage, sieve on top; keys [erosion])"},
       {"test.axial_strain_rate", K::real, "1/s", 1.0, 0.5, false, left_open(0.0, 1e3), {},
        "engineering axial strain rate (quasi-static while rate x d x sqrt(density / p') << 1)"},
       {"test.final_axial_strain", K::real, "-", 1.0, 0.2, false, open(0.0, 0.9), {}, "the test ends at this axial strain"},
       {"test.servo_max_speed", K::real, "m/s", metre_per_second, 0.05, false, left_open(0.0, 100.0), {},
        "top speed of the lateral walls holding sigma_r"},
+
+      {"erosion.drag", K::text, "-", 1.0, std::string("gidaspow_lu"), false, {},
+       {"gidaspow_lu", "ergun", "wen_yu", "di_felice"}, "drag law (thesis Eqs 2.10-2.14; Di Felice 1994)"},
+      {"erosion.fluid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 998.0, false, closed(500.0, 2000.0), {},
+       "water density (thesis Table 3.2)"},
+      {"erosion.fluid_viscosity", K::real, "Pa s", 1.0, 1e-3, false, left_open(0.0, 1.0), {},
+       "dynamic viscosity (thesis Table 3.2)"},
+      {"erosion.schedule", K::text, "-", 1.0, std::string("cfd_dem_staged"), false, {}, {"cfd_dem_staged", "constant"},
+       "cfd_dem_staged: thesis Fig 3.5 (0.1 per stage up to 0.5, 0.15 up to 1.1, 0.3 up to 2, 0.5 up to 10); "
+       "constant: erosion.gradient"},
+      {"erosion.stage_duration", K::real, "s", second, 0.5, false, left_open(0.0, 100.0), {},
+       "length of a stage of cfd_dem_staged (thesis: 0.5 s; shorter compresses the schedule in time)"},
+      {"erosion.gradient", K::real, "-", 1.0, 1.0, false, closed(0.0, 100.0), {},
+       "hydraulic gradient of the constant schedule"},
+      {"erosion.duration", K::real, "s", second, 14.0, false, left_open(0.0, 1e3), {},
+       "simulated time of the test (thesis: 14 s)"},
+      {"erosion.fluid_cell", K::real, "mm", millimetre, 2.0, false, left_open(0.0, 100.0), {},
+       "target side of the fluid cells (thesis: 2 mm, the largest grain)"},
+      {"erosion.dem_steps_per_fluid_step", K::integer, "-", 1.0, std::int64_t{100}, false, closed(1, 1e6), {},
+       "DEM steps between seepage solutions (thesis Table 3.2: 2e-5 s / 2e-7 s)"},
+      {"erosion.sieve_opening", K::real, "mm", millimetre, 0.825, false, left_open(0.0, 100.0), {},
+       "side of the sieve's square openings (thesis: 2.5 x the largest fine, below the smallest coarse grain)"},
+      {"erosion.sieve_bar", K::real, "mm", millimetre, 0.33, false, left_open(0.0, 100.0), {},
+       "width of the sieve's bars between openings"},
+      {"erosion.surface_layer", K::real, "mm", millimetre, 2.0, false, left_open(0.0, 100.0), {},
+       "fines this far below the sieve make the surface velocity (thesis §3.3.3)"},
 
       {"output.interval", K::integer, "-", 1.0, std::int64_t{1000}, false, closed(1, 1e9), {},
        "steps between the triaxial test's series rows"},
@@ -139,12 +166,24 @@ void check_dem(const SceneTable& table, std::vector<Diagnostic>& out) {
                                  "key 'sample.fine_diameter_max' must be below sample.coarse_diameter_min: "
                                  "the fines must be smaller than the coarse grains"));
   }
-  if (table.text("test.type") == "none") {
+  if (table.text("test.type") != "drained_triaxial") {
     for (const char* key : {"test.axial_strain_rate", "test.final_axial_strain", "test.servo_max_speed"}) {
       if (table.given(key)) {
         out.push_back(table.diagnose(key, std::string("key '") + key +
                                               "' applies only when test.type = \"drained_triaxial\""));
       }
+    }
+  }
+  if (table.text("test.type") == "suffusion") {
+    if (table.real("erosion.sieve_opening") <= table.real("sample.fine_diameter_max")) {
+      out.push_back(table.diagnose("erosion.sieve_opening", "key 'erosion.sieve_opening' = " +
+                                                                format_number(table.real("erosion.sieve_opening") / millimetre) +
+                                                                " mm must exceed sample.fine_diameter_max, or no fine can pass"));
+    }
+    if (table.real("erosion.sieve_opening") >= table.real("sample.coarse_diameter_min")) {
+      out.push_back(table.diagnose("erosion.sieve_opening", "key 'erosion.sieve_opening' = " +
+                                                                format_number(table.real("erosion.sieve_opening") / millimetre) +
+                                                                " mm must be below sample.coarse_diameter_min, or coarse grains pass"));
     }
   }
 }
@@ -198,7 +237,22 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.kinetic_energy_ratio = t.real("preparation.kinetic_energy_ratio");
   s.stage_max_time_s = t.real("preparation.stage_max_time");
   s.check_interval = t.integer("preparation.check_interval");
-  s.triaxial = t.text("test.type") == "drained_triaxial";
+  const std::string& test = t.text("test.type");
+  s.test = test == "drained_triaxial" ? DemScene::Test::drained_triaxial
+           : test == "suffusion"      ? DemScene::Test::suffusion
+                                      : DemScene::Test::none;
+  s.drag_law = t.text("erosion.drag");
+  s.fluid_density_kg_m3 = t.real("erosion.fluid_density");
+  s.fluid_viscosity_Pa_s = t.real("erosion.fluid_viscosity");
+  s.schedule = t.text("erosion.schedule");
+  s.stage_duration_s = t.real("erosion.stage_duration");
+  s.constant_gradient = t.real("erosion.gradient");
+  s.erosion_duration_s = t.real("erosion.duration");
+  s.fluid_cell_m = t.real("erosion.fluid_cell");
+  s.dem_steps_per_fluid_step = t.integer("erosion.dem_steps_per_fluid_step");
+  s.sieve_opening_m = t.real("erosion.sieve_opening");
+  s.sieve_pitch_m = s.sieve_opening_m + t.real("erosion.sieve_bar");
+  s.surface_layer_m = t.real("erosion.surface_layer");
   s.axial_strain_rate_1_s = t.real("test.axial_strain_rate");
   s.final_axial_strain = t.real("test.final_axial_strain");
   s.triaxial_servo_max_speed_m_s = t.real("test.servo_max_speed");

@@ -231,6 +231,14 @@ void RunWriter::close() {
 
 std::uint64_t RunWriter::rows() const { return impl_->columns[0].size(); }
 
+const std::vector<double>& RunWriter::values(const std::string& name) const {
+  if (name == "t") return impl_->columns[0];
+  for (std::size_t k = 0; k < impl_->specs.size(); ++k) {
+    if (impl_->specs[k].name == name) return impl_->columns[k + 1];
+  }
+  throw std::invalid_argument("RunWriter: no series '" + name + "'");
+}
+
 const std::filesystem::path& RunWriter::path() const { return impl_->path; }
 
 struct RunReader::Impl {

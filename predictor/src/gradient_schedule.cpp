@@ -50,6 +50,13 @@ GradientSchedule GradientSchedule::chang_zhang(double stage_s, double ramp_s, do
   return from_stages(starts, levels, ramp_s);
 }
 
+GradientSchedule GradientSchedule::cfd_dem_staged(double stage_s) {
+  // The rates 0.1, 0.15, 0.3, 0.5 per stage from i = 0.1 at t = 0: i reaches 0.5 after 4
+  // stages, 1.1 after 8, 2.0 after 11 and 10 after 27.
+  return GradientSchedule({{0.0, 0.1}, {4.0 * stage_s, 0.5}, {8.0 * stage_s, 1.1}, {11.0 * stage_s, 2.0},
+                           {27.0 * stage_s, 10.0}});
+}
+
 GradientSchedule GradientSchedule::constant(double gradient) {
   return GradientSchedule({{0.0, gradient}});
 }

@@ -46,3 +46,20 @@ TEST(GradientSchedule, OverlappingStagesAreRejected) {
 
 }  // namespace
 }  // namespace suffusion
+
+namespace suffusion {
+namespace {
+
+// The times and gradients thesis §3.3.1 quotes for sample T4-D3-CP50-1 lie on the schedule.
+TEST(GradientSchedule, CfdDemStagedMatchesTheThesisTimes) {
+  const GradientSchedule s = GradientSchedule::cfd_dem_staged(0.5);
+  EXPECT_NEAR(s.at(0.0), 0.1, 1e-12);
+  EXPECT_NEAR(s.at(1.3), 0.36, 1e-12);
+  EXPECT_NEAR(s.at(5.2), 1.82, 1e-12);
+  EXPECT_NEAR(s.at(10.7), 7.2, 1e-12);
+  EXPECT_NEAR(s.at(20.0), 10.0, 1e-12);
+  EXPECT_NEAR(GradientSchedule::cfd_dem_staged(0.05).at(0.52), 1.82, 1e-12);  // scaled in time
+}
+
+}  // namespace
+}  // namespace suffusion

@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,9 @@ namespace suffusion::cfd {
 namespace {
 
 constexpr double pi = 3.141592653589793238462643383279502884;
+// A cell that holds no grain centre (a large pore) conducts this many times the best-conducting
+// cell with grains: it offers next to no resistance, and the system stays well conditioned.
+constexpr double empty_cell_conductance_factor = 100.0;
 
 // sum_i K_i of each cell's spheres at the cells' interstitial speeds.
 std::vector<double> exchange_sums(const FluidGrid& grid, const dem::Particles& p, const SeepageSettings& s,
@@ -48,13 +52,20 @@ SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particle
   double previous_flow = 0.0;
   for (int iteration = 1; iteration <= s.max_iterations; ++iteration) {
     const std::vector<double> sums = exchange_sums(grid, particles, s, field.fluid_fraction, drag_velocity);
-    std::vector<double> conductance(n);
+    std::vector<double> conductance(n, 0.0);
+    double largest = 0.0;
+    field.empty_cells = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!(sums[k] > 0.0)) {
-        throw std::invalid_argument("seepage: cell " + std::to_string(k) +
-                                    " holds no grain; the grid must cover the sample only");
+      if (sums[k] > 0.0) {
+        conductance[k] = field.fluid_fraction[k] * field.fluid_fraction[k] * volume / sums[k];
+        largest = std::max(largest, conductance[k]);
+      } else {
+        ++field.empty_cells;
       }
-      conductance[k] = field.fluid_fraction[k] * field.fluid_fraction[k] * volume / sums[k];
+    }
+    if (largest == 0.0) throw std::invalid_argument("seepage: no cell of the grid holds a grain");
+    for (double& c_k : conductance) {
+      if (c_k == 0.0) c_k = empty_cell_conductance_factor * largest;
     }
     // Face transmissibilities T = c_face A / h across axis `a`; a boundary face is half a cell away.
     auto face = [&](std::size_t one, std::size_t other, int a) {

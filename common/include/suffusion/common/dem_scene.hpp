@@ -48,12 +48,26 @@ struct DemScene {
   double stage_max_time_s = 0.0;
   std::int64_t check_interval = 0;       // steps
 
-  bool triaxial = false;                 // test.type = "drained_triaxial"
+  enum class Test { none, drained_triaxial, suffusion };
+  Test test = Test::none;
   double axial_strain_rate_1_s = 0.0;
   double final_axial_strain = 0.0;
   double triaxial_servo_max_speed_m_s = 0.0;
 
-  std::int64_t output_interval = 0;      // steps between series rows of the triaxial test
+  // The suffusion test (test.type = "suffusion").
+  std::string drag_law;                  // "gidaspow_lu", "ergun", "wen_yu", "di_felice"
+  double fluid_density_kg_m3 = 0.0, fluid_viscosity_Pa_s = 0.0;
+  std::string schedule;                  // "cfd_dem_staged" or "constant"
+  double stage_duration_s = 0.0;         // of cfd_dem_staged
+  double constant_gradient = 0.0;
+  double erosion_duration_s = 0.0;
+  double fluid_cell_m = 0.0;
+  std::int64_t dem_steps_per_fluid_step = 0;
+  double sieve_opening_m = 0.0, sieve_pitch_m = 0.0;
+  double surface_layer_m = 0.0;
+
+  std::int64_t output_interval = 0;      // steps between series rows of the triaxial test,
+                                         // fluid steps between those of the suffusion test
   std::int64_t snapshots = 0;            // ParaView snapshots of the triaxial test (besides
                                          // one at the end of each preparation stage)
   double checkpoint_interval_s = 0.0;    // wall-clock seconds between checkpoints

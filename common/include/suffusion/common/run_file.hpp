@@ -78,6 +78,8 @@ class RunWriter {
   void close();                        // final flush with complete = 1
 
   std::uint64_t rows() const;  // appended so far
+  // The values of series `name` ("t" for the times) appended so far; throws for an unknown name.
+  const std::vector<double>& values(const std::string& name) const;
   const std::optional<Checkpoint>& checkpoint() const;  // of the last commit (or resumed)
   const std::filesystem::path& path() const;
 

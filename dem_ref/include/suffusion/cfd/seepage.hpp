@@ -12,8 +12,9 @@
 //
 // Finite volumes on the grid's cells: face conductances are the harmonic means of the two
 // cells; the inlet and outlet are the bottom and top faces of the grid (flow along +z, thesis
-// §3.2.1: upward), at given pressures; the lateral faces are walls (no flux). Every cell must
-// hold grains (a cell of free fluid has no resistance in this model): the grid covers the sample.
+// §3.2.1: upward), at given pressures; the lateral faces are walls (no flux). The grid covers
+// the sample: a cell that holds no grain centre (a large pore) has no drag in this model and is
+// given 100 times the largest conductance of the others (counted in empty_cells).
 //
 // The force of the fluid on sphere i is its drag plus the pressure-gradient force
 // f_i = K_i w - V_i grad p (Eqs 2.6-2.7). Its reaction on the fluid is the drag's only; the
@@ -48,9 +49,10 @@ struct SeepageField {
   double inflow_m3_s = 0.0;                         // through the inlet
   int iterations = 0;
   std::size_t clamped_cells = 0;
+  std::size_t empty_cells = 0;
 };
 
-// Throws std::invalid_argument for a cell without grains, std::runtime_error when Picard does
+// Throws std::invalid_argument for a grid without grains, std::runtime_error when Picard does
 // not converge.
 SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particles, const SeepageSettings& settings);
 

@@ -28,6 +28,12 @@ class GradientSchedule {
   // stages as fit in [0, end_s].
   static GradientSchedule chang_zhang(double stage_s, double ramp_s, double end_s);
 
+  // The CFD-DEM schedule of thesis §3.2.2 (Fig 3.5): from i = 0.1 at t = 0 rising by 0.1 per
+  // `stage_s` (0.5 s there) up to 0.5, by 0.15 up to 1.1, by 0.3 up to 2.0 and by 0.5 up to 10,
+  // then held. Linear in between: the times the thesis quotes for sample T4 (i = 0.36 at 1.3 s,
+  // 1.82 at 5.2 s, 7.2 at 10.7 s) lie on these ramps, not on steps.
+  static GradientSchedule cfd_dem_staged(double stage_s);
+
   static GradientSchedule constant(double gradient);
 
   double at(double time_s) const;  // right limit at a jump

@@ -1,0 +1,130 @@
+#include "suffusion/dem/seepage_erosion.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "suffusion/dem/cuboid_sample.hpp"
+
+namespace suffusion::dem {
+
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+double fines_mass_kg(const Particles& p) {
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.grain[i] == Grain::fine) mass += p.mass_kg[i];
+  }
+  return mass;
+}
+
+double eroded_fines_mass_kg(const DemSystem& system, const ErosionReference& reference, std::size_t& count) {
+  double mass = 0.0;
+  count = 0;
+  const std::vector<PassedGrain>& passed = system.passed();
+  for (std::size_t k = reference.passed_before; k < passed.size(); ++k) {
+    if (passed[k].grain == static_cast<int>(Grain::fine)) {
+      mass += passed[k].mass_kg;
+      ++count;
+    }
+  }
+  return mass;
+}
+
+// The fluid's forces for the next fluid step; fills the flow measures of `state`.
+void apply_fluid_forces(DemSystem& system, const ErosionSettings& s, double gradient, ErosionState& state) {
+  const std::vector<PlaneWall>& walls = system.walls();
+  const Eigen::Vector3d lower = cuboid_lower_m(walls), size = cuboid_size_m(walls);
+  const cfd::FluidGrid grid = cfd::FluidGrid::covering(lower, lower + size, s.fluid_cell_m);
+  cfd::SeepageSettings seepage;
+  seepage.drag = s.drag;
+  seepage.fluid = s.fluid;
+  const double unit_weight = s.fluid.density_kg_m3 * s.gravity_m_s2;
+  seepage.inlet_pressure_Pa = gradient * unit_weight * size.z();  // excess pore pressure, outlet 0
+  Particles& p = system.particles();
+  const cfd::SeepageField field = cfd::solve_seepage(grid, p, seepage);
+  const std::vector<Eigen::Vector3d> forces = cfd::seepage_forces_N(grid, p, seepage, field);
+  double fines = 0.0, drag = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double volume = 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);
+    p.external_force_N[i] = forces[i] + Eigen::Vector3d(0.0, 0.0, unit_weight * volume);  // + buoyancy
+    if (p.grain[i] == Grain::fine) {
+      fines += 1.0;
+      drag += forces[i].norm();
+    }
+  }
+  const double area = size.x() * size.y();
+  state.gradient = gradient;
+  state.superficial_velocity_m_s = field.flow_rate_m3_s / area;
+  state.permeability_m_s = gradient > 0.0 ? state.superficial_velocity_m_s / gradient : NAN;
+  state.mean_fines_drag_N = fines > 0.0 ? drag / fines : 0.0;
+  state.clamped_cells = field.clamped_cells;
+  state.empty_cells = field.empty_cells;
+}
+
+void measure(const DemSystem& system, const ErosionSettings& s, const ErosionReference& reference,
+             ErosionState& state) {
+  const Particles& p = system.particles();
+  std::size_t count = 0;
+  state.time_s = system.time_s() - reference.start_time_s;
+  state.mass_loss_ratio = eroded_fines_mass_kg(system, reference, count) / reference.fines_mass_kg;
+  state.eroded_fines = static_cast<double>(count);
+  const double top = system.walls()[static_cast<std::size_t>(Face::z_upper)].point_m.z();
+  double near = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.grain[i] == Grain::fine && p.position_m[i].z() >= top - s.surface_layer_m) {
+      near += 1.0;
+      speed += p.velocity_m_s[i].z();
+    }
+  }
+  state.surface_velocity_m_s = near > 0.0 ? speed / near : 0.0;
+}
+
+}  // namespace
+
+ErosionReference erosion_reference(const DemSystem& system) {
+  double solids = 0.0;
+  for (const double m : system.particles().mass_kg) solids += m;
+  return {system.time_s(), fines_mass_kg(system.particles()), solids, system.passed().size()};
+}
+
+ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, const ErosionReference& reference,
+                                 const std::function<void(const ErosionState&)>& observe) {
+  if (!(s.duration_s > 0.0) || s.dem_steps_per_fluid_step < 1 || s.output_interval < 1 || !(s.fluid_cell_m > 0.0) ||
+      !(s.sieve_opening_m > 0.0 && s.sieve_pitch_m > s.sieve_opening_m)) {
+    throw std::invalid_argument(
+        "seepage erosion: need duration > 0, DEM steps per fluid step >= 1, output interval >= 1, fluid cell > 0 "
+        "and sieve pitch > opening > 0");
+  }
+  if (!(reference.fines_mass_kg > 0.0)) throw std::invalid_argument("seepage erosion: the sample holds no fines");
+  system.set_gravity({0.0, 0.0, -s.gravity_m_s2});
+  CuboidSample sample(system.walls());
+  sample.servo({s.radial_stress_Pa, s.radial_stress_Pa, s.axial_stress_Pa}, Eigen::Matrix<bool, 3, 1>::Constant(true),
+               s.servo_max_speed_m_s);
+  sample.update_servos(system.time_step_s());
+  sample.wall(Face::z_upper).sieve = SieveOpenings{s.sieve_opening_m, s.sieve_pitch_m};
+
+  ErosionState state;
+  const auto elapsed = [&] { return system.time_s() - reference.start_time_s; };
+  long fluid_steps = 0;
+  apply_fluid_forces(system, s, s.gradient.at(elapsed()), state);
+  measure(system, s, reference, state);
+  if (observe) observe(state);
+  while (elapsed() < s.duration_s) {
+    for (long k = 0; k < s.dem_steps_per_fluid_step; ++k) {
+      system.step();
+      sample.update_servos(system.time_step_s());
+    }
+    ++fluid_steps;
+    const bool output = fluid_steps % s.output_interval == 0 || elapsed() >= s.duration_s;
+    apply_fluid_forces(system, s, s.gradient.at(elapsed()), state);
+    if (output) {
+      measure(system, s, reference, state);
+      if (observe) observe(state);
+    }
+  }
+  return state;
+}
+
+}  // namespace suffusion::dem
