@@ -1,7 +1,8 @@
-// `suffusion dem` end to end on the small RVE scene (configs/scenes/dem/rve-small.toml): the
-// run file holds every phase, the analysis and a ParaView series; a run killed twice (in the
-// preparation and in the triaxial test) and resumed with --resume ends with a run file whose
-// series and summary are bit-identical to an uninterrupted run's.
+// `suffusion dem` end to end on the small RVE scenes (configs/scenes/dem/rve-small.toml,
+// configs/scenes/rve/suffusion-small.toml): the run file holds every phase, the analysis and a
+// ParaView series; a run killed twice (in the preparation and in the triaxial test) and resumed
+// with --resume ends with a run file whose series and summary are bit-identical to an
+// uninterrupted run's; the suffusion test erodes fines only and loses no grain.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -141,6 +142,43 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
   std::ostringstream text;
   text << pvd.rdbuf();
   EXPECT_NE(text.str().find("<DataSet timestep="), std::string::npos) << text.str();
+}
+
+// The small suffusion scene (configs/scenes/rve/suffusion-small.toml): only fines pass the
+// sieve and every grain is accounted for (remaining + eroded = prepared, exactly), the mass
+// loss never falls, erosion opens the sample (e rises), the walls hold the axial stress (5 %:
+// the upward seepage force loads the top wall and unloads the bottom one, and the servos of the
+// two settle apart), and the critical gradient of the thesis rule lies inside the schedule.
+TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
+  testing::TempDir dir;
+  const auto file = dir / "s.h5";
+  ASSERT_EQ(wait_for(start({"dem", "configs/scenes/rve/suffusion-small.toml", "--out", file.string()})), 0);
+  const RunReader run(file);
+  std::map<std::string, double> summary;
+  for (const SummaryValue& v : run.summary()) summary[v.name] = v.value;
+  EXPECT_GT(summary.at("eroded_fines"), 0.0);
+  EXPECT_EQ(summary.at("final_grains") + summary.at("eroded_fines"), summary.at("prepared_grains"));
+  const std::vector<double> phase = run.series("phase").values, loss = run.series("mass_loss_ratio").values,
+                            e = run.series("void_ratio").values, k = run.series("permeability").values,
+                            sz = run.series("stress_z").values;
+  std::size_t first = phase.size(), last = 0;
+  for (std::size_t r = 0; r < phase.size(); ++r) {
+    if (phase[r] != 4.0) continue;
+    first = std::min(first, r);
+    if (r > first) {
+      EXPECT_GE(loss[r], loss[r - 1]) << "row " << r;
+    }
+    EXPECT_NEAR(sz[r], 50e3, 0.05 * 50e3) << "row " << r;
+    last = r;
+  }
+  ASSERT_LT(first, last);
+  EXPECT_NEAR(summary.at("final_mass_loss_ratio"), loss[last], 1e-15);
+  EXPECT_GT(e[last], e[first]);
+  EXPECT_GT(k[last], 0.0);  // k = q / (A i) falls with i here: the Forchheimer drag grows with Re_p
+  const double critical = summary.at("critical_gradient");
+  EXPECT_GE(critical, 0.1);
+  EXPECT_LE(critical, 10.0);
+  EXPECT_GT(summary.at("erosion_constant"), 0.0);
 }
 
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
