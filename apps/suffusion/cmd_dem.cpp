@@ -23,7 +23,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   command->add_flag("--resume", options->resume,
                     "continue an interrupted run from the checkpoint in its run file");
   command->footer("Example: suffusion dem configs/scenes/dem/rve-small.toml\n"
-                  "         suffusion dem configs/scenes/dem/t1-d0-cp50.toml --resume");
+                  "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
   command->callback([options, &global, &exit_code] {
     if (!options->out.empty() && options->out.size() < 4) throw BadInput("dem: --out must end in .h5");
     if (!options->out.empty() && options->out.compare(options->out.size() - 3, 3, ".h5") != 0) {

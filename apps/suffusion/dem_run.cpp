@@ -280,7 +280,7 @@ class DemRun {
     peak_.deviatoric_stress_Pa = q.at(0);
     peak_.axial_strain = q.at(1);
     peak_.mean_stress_Pa = q.at(2);
-    next_snapshot_strain_ = q.at(3);
+    next_snapshot_at_ = q.at(3);
     const std::vector<double>& e = checkpoint.reals.at("run.erosion_reference");
     erosion_reference_ = {e.at(0), e.at(1), e.at(2), static_cast<std::size_t>(e.at(3))};
     test_started_ = checkpoint.integers.at("run.test_started").at(0) != 0;
@@ -295,7 +295,7 @@ class DemRun {
     c.reals["run.triaxial_reference"] = {reference_.initial_height_m, reference_.initial_volume_m3,
                                          reference_.start_time_s};
     c.reals["run.triaxial_peak"] = {peak_.deviatoric_stress_Pa, peak_.axial_strain, peak_.mean_stress_Pa,
-                                    next_snapshot_strain_};
+                                    next_snapshot_at_};
     c.reals["run.erosion_reference"] = {erosion_reference_.start_time_s, erosion_reference_.fines_mass_kg,
                                         erosion_reference_.solids_mass_kg,
                                         static_cast<double>(erosion_reference_.passed_before)};
@@ -392,9 +392,9 @@ class DemRun {
       row.volumetric = s.volumetric_strain;
       append(row);
       if (s.deviatoric_stress_Pa > peak.deviatoric_stress_Pa) peak = s;
-      if (s.axial_strain >= next_snapshot_strain_) {
+      if (s.axial_strain >= next_snapshot_at_) {
         vtk_.add(system_);
-        next_snapshot_strain_ = (std::floor(s.axial_strain / snapshot_strain) + 1.0) * snapshot_strain;
+        next_snapshot_at_ = (std::floor(s.axial_strain / snapshot_strain) + 1.0) * snapshot_strain;
       }
       if (commit_due()) commit();
       if (progress_style_ != ProgressStyle::quiet && report_due()) {
@@ -433,9 +433,9 @@ class DemRun {
       row.surface = e.surface_velocity_m_s;
       row.drag = e.mean_fines_drag_N;
       append(row);
-      if (e.time_s >= next_snapshot_strain_) {
+      if (e.time_s >= next_snapshot_at_) {
         vtk_.add(system_);
-        next_snapshot_strain_ = (std::floor(e.time_s / snapshot_time) + 1.0) * snapshot_time;
+        next_snapshot_at_ = (std::floor(e.time_s / snapshot_time) + 1.0) * snapshot_time;
       }
       if (commit_due()) commit();
       if (progress_style_ != ProgressStyle::quiet && report_due()) {
@@ -502,7 +502,7 @@ class DemRun {
   int phase_ = 0;                   // 0 not started, 1-3 preparation, 4 triaxial, 5 done
   double phase_start_s_ = 0.0;
   TriaxialReference reference_;
-  double next_snapshot_strain_ = 0.0;
+  double next_snapshot_at_ = 0.0;    // axial strain (triaxial) or test time (suffusion)
   TriaxialState peak_;               // of the triaxial test so far
   ErosionReference erosion_reference_;
   bool test_started_ = false;        // the test's first row is written

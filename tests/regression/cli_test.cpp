@@ -66,7 +66,7 @@ TEST(Cli, PredictDefaultSceneWritesItsRunFile) {
 TEST(Cli, EveryShippedSceneValidates) {
   const Result r = run("check configs/default.toml configs/scenes/element/gs-c-1.toml "
                        "configs/scenes/element/gs-c-5.toml configs/scenes/element/gs-c-6.toml "
-                       "configs/scenes/dem/rve-small.toml configs/scenes/dem/t1-d0-cp50.toml "
+                       "configs/scenes/dem/rve-small.toml configs/scenes/dem/t1-d0-cp50-full.toml "
                        "configs/scenes/rve/suffusion-small.toml");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("invalid"), std::string::npos) << r.output;

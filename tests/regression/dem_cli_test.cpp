@@ -93,7 +93,7 @@ TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
   ASSERT_TRUE(kill_when(first, resumed, [&](const Checkpoint& c) { return phase(c) >= 2; }));
   const pid_t second = start({"dem", scene, "--out", resumed, "--resume"});
   ASSERT_TRUE(kill_when(second, resumed, [&](const Checkpoint& c) {
-    return phase(c) == 4 && c.integers.at("run.triaxial_started").at(0) == 1;
+    return phase(c) == 4 && c.integers.at("run.test_started").at(0) == 1;
   }));
   ASSERT_EQ(wait_for(start({"dem", scene, "--out", resumed, "--resume"})), 0);
 

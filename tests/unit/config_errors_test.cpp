@@ -140,10 +140,10 @@ TEST(ConfigErrors, MissingRequiredKey) {
 
 TEST(ConfigErrors, MissingOrUnknownKind) {
   EXPECT_EQ(errors_of("name = \"x\"\n"),
-            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"element_params\"");
+            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"element_params\", \"dem\"");
   EXPECT_EQ(errors_of("kind = \"dam\"\nname = \"x\"\n"),
             "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\", "
-            "\"element_params\"");
+            "\"element_params\", \"dem\"");
 }
 
 TEST(ConfigErrors, ScheduleTimesMustIncrease) {
