@@ -49,6 +49,21 @@ const std::vector<SeriesSpec>& dem_series() {
       {"permeability", "m/s", "hydraulic conductivity k = q / (A i), thesis Eq 4.4 (suffusion test)"},
       {"surface_velocity", "m/s", "mean vertical velocity of the fines near the sieve (thesis §3.3.3)"},
       {"mean_fines_drag", "N", "mean fluid force (drag and pressure gradient) on a fine grain"},
+      // The microstructure during the test (NaN in the preparation rows).
+      {"coordination_cc", "-", "2 C_cc / N (thesis Fig 3.21)"},
+      {"coordination_cf", "-", "2 C_cf / N"},
+      {"coordination_ff", "-", "2 C_ff / N"},
+      {"contact_anisotropy_alpha", "-", "alpha_c of the contact normals (thesis Eq 3.3)"},
+      {"force_anisotropy_alpha", "-", "alpha_n of the normal forces (thesis Eq 3.3)"},
+      {"force_anisotropy_beta", "deg", "beta_n, 0 along z (thesis Eq 3.4)"},
+      {"mean_cf_force", "N", "mean normal force of the coarse-fine contacts (thesis Fig 3.15)"},
+      {"mean_ff_force", "N", "mean normal force of the fine-fine contacts"},
+      {"intergranular_void_ratio", "-", "e_c (thesis Eq 4.2)"},
+      {"interfine_void_ratio", "-", "e_f (thesis Eq 4.3)"},
+      {"layer_void_ratio_1", "-", "e of layer 1 of 4 along z, from the bottom (thesis Fig 3.10)"},
+      {"layer_void_ratio_2", "-", "e of layer 2"},
+      {"layer_void_ratio_3", "-", "e of layer 3"},
+      {"layer_void_ratio_4", "-", "e of layer 4, next to the sieve"},
   };
   return specs;
 }
@@ -151,6 +166,45 @@ double coordination(const DemSystem& system) {
   return 2.0 * static_cast<double>(system.contacts()) / static_cast<double>(system.particles().size());
 }
 
+// The layers of the sample between its walls: 4 along z (thesis Fig 3.10).
+std::vector<Layer> sample_layers(const DemSystem& system) {
+  LayerBox box;
+  box.lower_m = cuboid_lower_m(system.walls());
+  box.upper_m = box.lower_m + cuboid_size_m(system.walls());
+  return layer_void_ratios(system.particles(), box);
+}
+
+// The microstructure columns of a test row, in the order of dem_series().
+std::vector<double> microstructure(const DemSystem& system) {
+  const Particles& p = system.particles();
+  const ContactList contacts = system.contact_list();
+  const CoordinationNumber z = coordination_number(p, contacts.spheres, false);
+  const Fabric normals = contact_fabric(contacts.spheres);
+  const Fabric forces = normal_force_fabric(contacts.spheres);
+  double force[3] = {0.0, 0.0, 0.0}, count[3] = {0.0, 0.0, 0.0};
+  for (const SphereContact& c : contacts.spheres) {
+    const auto type = static_cast<std::size_t>(contact_type(p, c));
+    force[type] += c.normal_force_N;
+    count[type] += 1.0;
+  }
+  const auto mean = [&](std::size_t type) { return count[type] > 0.0 ? force[type] / count[type] : NAN; };
+  std::vector<double> columns{z.coarse_coarse, z.coarse_fine, z.fine_fine, normals.plane.alpha, forces.plane.alpha,
+                              forces.plane.beta_deg, mean(1), mean(2)};
+  const std::vector<Layer> layers = sample_layers(system);
+  double volume = 0.0, coarse = 0.0, fine = 0.0;
+  for (const Layer& layer : layers) {
+    volume += layer.volume_m3;
+    coarse += layer.solid_coarse_m3;
+    fine += layer.solid_fine_m3;
+  }
+  const VoidRatios whole = void_ratios(volume, coarse, fine);
+  columns.push_back(whole.e_c);
+  columns.push_back(whole.e_f);
+  for (const Layer& layer : layers) columns.push_back(layer.ratios.e);
+  return columns;
+}
+constexpr std::size_t microstructure_columns = 14;
+
 // The analysis of a state in /summary, each name prefixed (e.g. "prepared_").
 void write_analysis(RunWriter& writer, const std::string& prefix, const DemSystem& system) {
   const Particles& p = system.particles();
@@ -205,13 +259,17 @@ void write_analysis(RunWriter& writer, const std::string& prefix, const DemSyste
   put("strong_chains_cc", static_cast<double>(chains.coarse_coarse) / all, "-", "... of them c-c, share of all");
   put("strong_chains_cf", static_cast<double>(chains.coarse_fine) / all, "-", "... c-f");
   put("strong_chains_ff", static_cast<double>(chains.fine_fine) / all, "-", "... f-f");
-  LayerBox box;
-  box.lower_m = cuboid_lower_m(system.walls());
-  box.upper_m = box.lower_m + size;
-  const std::vector<Layer> layers = layer_void_ratios(p, box);
+  const std::vector<Layer> layers = sample_layers(system);
   for (std::size_t k = 0; k < layers.size(); ++k) {
     put("layer_void_ratio_" + std::to_string(k + 1), layers[k].ratios.e, "-",
         "e of layer " + std::to_string(k + 1) + " of 4 along z, from the bottom (thesis Fig 3.10)");
+    double fines = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double z_m = p.position_m[i].z();
+      if (p.grain[i] == Grain::fine && z_m >= layers[k].lower_m && z_m < layers[k].upper_m) fines += 1.0;
+    }
+    put("fines_in_layer_" + std::to_string(k + 1), fines, "-",
+        "fine grains with their centre in layer " + std::to_string(k + 1) + " along the flow axis");
   }
 }
 
@@ -330,7 +388,11 @@ class DemRun {
                                   r.permeability,
                                   r.surface,
                                   r.drag};
-    writer_.append(system_.time_s(), row);
+    std::vector<double> full = row;
+    const std::vector<double> micro =
+        r.phase == test_phase ? microstructure(system_) : std::vector<double>(microstructure_columns, NAN);
+    full.insert(full.end(), micro.begin(), micro.end());
+    writer_.append(system_.time_s(), full);
   }
 
   // The first observation of a test resumed inside it is the checkpoint's own row, already in
