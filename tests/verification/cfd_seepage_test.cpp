@@ -7,7 +7,8 @@
 // - seepage: through a uniform lattice the flow equals Ergun's equation (1e-8), through a
 //   random packing Ergun's equation at its mean porosity (5 %), inflow equals outflow (1e-10),
 //   and the fluid's force on the spheres equals the pressure drop times the area (1e-9).
-// - coupling: a sphere settling in still water reaches the terminal velocity of its drag law.
+// - coupling: a sphere settling in still water reaches the terminal velocity of its drag law;
+//   a bed lifts off at its buoyant weight and Ergun's minimum fluidisation velocity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -245,6 +246,97 @@ TEST(Coupling, SphereSettlesAtTheTerminalVelocityOfTheDragLaw) {
     std::printf("%s: terminal %.6g m/s, DEM %.6g m/s (%.2g)\n", drag_law_name(law), terminal, speed,
                 speed / terminal - 1.0);
   }
+}
+
+}  // namespace
+}  // namespace suffusion::cfd
+
+namespace suffusion::cfd {
+namespace {
+
+// Minimum fluidisation: a bed of 1 mm spheres settled under gravity between smooth walls, the
+// upward flow raised step by step (seepage every 50 DEM steps). The bed lifts off its floor
+// (the floor's load falls below 5 % of the bed's buoyant weight) when the pressure drop carries
+// that weight, Delta p A = (rho_s - rho_f) g V_s, and the superficial velocity then is Ergun's
+// U_mf at the bed's porosity: 150 (1 - e) mu U / (e^3 d^2) + 1.75 rho U^2 / (e^3 d) =
+// (rho_s - rho_f) g (10 %).
+TEST(Coupling, BedFluidisesAtErgunsMinimumFluidisationVelocity) {
+  const double d = 1e-3, rho_s = 2650.0, g = 9.81, side = 8e-3;
+  dem::Particles p;
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  while (p.size() < 600) {  // dilute random placement in a tall box, then settling
+    const Eigen::Vector3d x(0.5 * d + (side - d) * unit(random), 0.5 * d + (side - d) * unit(random),
+                            0.5 * d + 40e-3 * unit(random));
+    bool free = true;
+    for (std::size_t j = 0; j < p.size() && free; ++j) free = (x - p.position_m[j]).squaredNorm() >= d * d;
+    if (free) p.add(x, 0.5 * d, rho_s, dem::Grain::coarse);
+  }
+  std::vector<dem::PlaneWall> walls(5);
+  for (int a = 0; a < 2; ++a) {
+    walls[static_cast<std::size_t>(2 * a)].normal = Eigen::Vector3d::Unit(a);
+    walls[static_cast<std::size_t>(2 * a + 1)].normal = -Eigen::Vector3d::Unit(a);
+    walls[static_cast<std::size_t>(2 * a + 1)].point_m = side * Eigen::Vector3d::Unit(a);
+  }
+  walls[4].normal = Eigen::Vector3d::UnitZ();
+  dem::Material grain, smooth;
+  smooth.friction = 0.0;
+  smooth.rolling_friction = 0.0;
+  dem::DemSettings settings;
+  settings.time_step_s = 2e-6;
+  settings.gravity_m_s2 = {0.0, 0.0, -g};
+  dem::DemSystem system(p, walls, grain, smooth, settings);
+  system.run(150000);  // 0.3 s: settled
+  const auto bed_top = [&] {
+    double top = 0.0;
+    for (const Eigen::Vector3d& x : system.particles().position_m) top = std::max(top, x.z());
+    return top + 0.5 * d;
+  };
+  // The bed's height for its porosity: twice the centres' mean height (exact for a uniform bed;
+  // the highest sphere overstates it, the loose top layer being thinner than the rest).
+  double mean_z = 0.0;
+  for (const Eigen::Vector3d& x : system.particles().position_m) mean_z += x.z() / 600.0;
+  const double height = bed_top();
+  const double solids = 600.0 * pi / 6.0 * d * d * d;
+  const double porosity = 1.0 - solids / (side * side * 2.0 * mean_z);
+  // Ergun's U_mf at that porosity (the root of a quadratic).
+  const double a = 1.75 * water.density_kg_m3 / (porosity * porosity * porosity * d);
+  const double b = 150.0 * (1.0 - porosity) * water.viscosity_Pa_s / (porosity * porosity * porosity * d * d);
+  const double c = -(rho_s - water.density_kg_m3) * g;
+  const double ergun_mf = (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a);
+  const double weight_drop = (rho_s - water.density_kg_m3) * g * solids / (side * side);
+
+  // The grid spans the bed and 3 mm above it (empty cells conduct freely); the pressure drop
+  // rises by 2 % of the bed's buoyant weight every 1000 steps from 60 %, and the floor's load
+  // is the mean over each level's 20 fluid steps.
+  FluidGrid grid = FluidGrid::covering(Eigen::Vector3d::Zero(), Eigen::Vector3d(side, side, height + 3e-3), 2e-3);
+  SeepageSettings s;
+  s.drag = DragLaw::ergun;
+  double lift_drop = NAN, lift_velocity = NAN;
+  for (int k = 0; k < 40 && std::isnan(lift_drop); ++k) {
+    s.inlet_pressure_Pa = (0.6 + 0.02 * k) * weight_drop;
+    double floor_load = 0.0, velocity = 0.0;
+    for (int n = 0; n < 20; ++n) {
+      const SeepageField field = solve_seepage(grid, system.particles(), s);
+      const std::vector<Eigen::Vector3d> forces = seepage_forces_N(grid, system.particles(), s, field);
+      dem::Particles& q = system.particles();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        q.external_force_N[i] = forces[i] + Eigen::Vector3d(0.0, 0.0, water.density_kg_m3 * g * pi / 6.0 * d * d * d);
+      }
+      system.run(50);
+      floor_load += system.walls()[4].normal_force_N / (side * side) / 20.0;
+      velocity += field.flow_rate_m3_s / (side * side) / 20.0;
+    }
+    if (floor_load < 0.05 * weight_drop) {
+      lift_drop = s.inlet_pressure_Pa;
+      lift_velocity = velocity;
+    }
+  }
+  ASSERT_FALSE(std::isnan(lift_drop)) << "the bed never lifted";
+  EXPECT_NEAR(lift_drop / weight_drop, 1.0, 0.1);
+  EXPECT_NEAR(lift_velocity / ergun_mf, 1.0, 0.1);
+  std::printf("bed porosity %.3f, height %.2f mm: lifts at %.3f of its buoyant weight, U %.4g m/s vs Ergun U_mf %.4g\n",
+              porosity, 1e3 * height, lift_drop / weight_drop, lift_velocity, ergun_mf);
 }
 
 }  // namespace
