@@ -1,0 +1,129 @@
+// `suffusion report rve [--seeds N] [--out-dir DIR]`: the scaled suffusion scenes of thesis
+// Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds, in a Markdown table and a CSV
+// beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
+// prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6) and wall time.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "dem_run.hpp"
+#include "suffusion/common/run_file.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+struct ThesisValues {
+  const char* mass_loss;  // final mass loss, text of §3.3.1 ("-": only in Fig 3.9)
+  const char* critical;   // critical gradient, text of §3.3.3
+};
+
+const std::map<std::string, ThesisValues>& thesis_values() {
+  static const std::map<std::string, ThesisValues> values{
+      {"t1-d0-cp50", {"4.1 %", "0.45"}},  {"t2-d1-cp50-1", {"6.9 %", "0.62"}}, {"t4-d3-cp50-1", {"8.1 %", "0.38"}},
+      {"t11-d0-cp150", {"-", "0.70"}},    {"t12-d1-cp150-1", {"-", "-"}},
+  };
+  return values;
+}
+
+struct Outcome {
+  std::string scene;
+  std::int64_t seed = 0;
+  double grains = 0.0, void_ratio = 0.0, mass_loss = 0.0, critical = 0.0, lambda = 0.0, wall_s = 0.0;
+};
+
+Outcome run_one(const std::string& file, std::int64_t seed, const std::string& out_dir) {
+  DemScene scene = load_dem_scene(file);
+  scene.seed = seed;
+  DemRunOptions options;
+  options.run_file = out_dir + "/" + scene.name + "-seed" + std::to_string(seed) + ".h5";
+  options.progress = ProgressStyle::quiet;
+  const auto start = std::chrono::steady_clock::now();
+  std::ostream quiet(nullptr);
+  run_dem_scene(scene, options, quiet);
+  Outcome o{scene.name, seed};
+  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::map<std::string, double> s;
+  for (const SummaryValue& v : RunReader(options.run_file).summary()) s[v.name] = v.value;
+  o.grains = s.at("prepared_grains");
+  o.void_ratio = s.at("prepared_void_ratio");
+  o.mass_loss = s.at("final_mass_loss_ratio");
+  o.critical = s.at("critical_gradient");
+  o.lambda = s.at("erosion_constant");
+  return o;
+}
+
+void report_rve(int seeds, const std::string& out_dir) {
+  std::vector<std::string> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator("configs/scenes/rve")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("t", 0) == 0 && entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
+  }
+  std::sort(scenes.begin(), scenes.end());
+  if (scenes.empty()) throw BadInput("report rve: no scenes configs/scenes/rve/t*.toml (run from the repository root)");
+  const std::string runs = "runs/rve";
+  std::filesystem::create_directories(runs);
+  std::vector<Outcome> outcomes;
+  for (const std::string& file : scenes) {
+    for (int seed = 1; seed <= seeds; ++seed) {
+      outcomes.push_back(run_one(file, seed, runs));
+      const Outcome& o = outcomes.back();
+      std::cerr << "report rve: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
+                << o.critical << " (" << o.wall_s << " s)\n";
+    }
+  }
+  const std::string base = out_dir + "/rve-table3-1";
+  std::ofstream csv(base + ".csv");
+  csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s\n";
+  csv.precision(17);
+  for (const Outcome& o : outcomes) {
+    csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
+        << o.critical << ',' << o.lambda << ',' << o.wall_s << '\n';
+  }
+  std::ofstream md(base + ".md");
+  md << "| scene | seeds | grains | e prepared | final mass loss (thesis) | critical gradient (thesis) | lambda_e [1/m] | wall s per run |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  char line[400];
+  for (std::size_t k = 0; k < outcomes.size(); k += static_cast<std::size_t>(seeds)) {
+    double e = 0.0, loss = 0.0, critical = 0.0, lambda = 0.0, wall = 0.0, low = INFINITY, high = -INFINITY;
+    for (int s = 0; s < seeds; ++s) {
+      const Outcome& o = outcomes[k + static_cast<std::size_t>(s)];
+      e += o.void_ratio / seeds;
+      loss += o.mass_loss / seeds;
+      critical += o.critical / seeds;
+      lambda += o.lambda / seeds;
+      wall += o.wall_s / seeds;
+      low = std::min(low, o.mass_loss);
+      high = std::max(high, o.mass_loss);
+    }
+    const ThesisValues& t = thesis_values().at(outcomes[k].scene);
+    std::snprintf(line, sizeof line, "| %s | %d | %.0f | %.3f | %.1f %% (%.1f-%.1f) (%s) | %.2f (%s) | %.0f | %.0f |\n",
+                  outcomes[k].scene.c_str(), seeds, outcomes[k].grains, e, 100 * loss, 100 * low, 100 * high, t.mass_loss,
+                  critical, t.critical, lambda, wall);
+    md << line;
+  }
+  std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";
+}
+
+}  // namespace
+
+void add_report_rve(CLI::App& report, int& exit_code) {
+  auto* rve = report.add_subcommand(
+      "rve", "the scaled suffusion scenes of thesis Table 3.1 (configs/scenes/rve/t*.toml) against the thesis");
+  auto seeds = std::make_shared<int>(3);
+  auto out_dir = std::make_shared<std::string>("docs/figures");
+  rve->add_option("--seeds", *seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
+  rve->add_option("--out-dir", *out_dir, "where the table and CSV go (default: docs/figures; the run files go to runs/rve)");
+  rve->footer("Example: suffusion report rve --seeds 3");
+  rve->callback([seeds, out_dir, &exit_code] {
+    report_rve(*seeds, *out_dir);
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace suffusion::cli
