@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -64,10 +65,16 @@ TEST(Cli, PredictDefaultSceneWritesItsRunFile) {
 }
 
 TEST(Cli, EveryShippedSceneValidates) {
-  const Result r = run("check configs/default.toml configs/scenes/element/gs-c-1.toml "
-                       "configs/scenes/element/gs-c-5.toml configs/scenes/element/gs-c-6.toml "
-                       "configs/scenes/dem/rve-small.toml configs/scenes/dem/t1-d0-cp50-full.toml "
-                       "configs/scenes/rve/suffusion-small.toml");
+  std::string files = "configs/default.toml";
+  std::size_t count = 1;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator("configs/scenes")) {
+    if (entry.path().extension() == ".toml") {
+      files += " " + entry.path().string();
+      ++count;
+    }
+  }
+  EXPECT_GT(count, 20u);  // the element, dem and rve scenes
+  const Result r = run("check " + files);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("invalid"), std::string::npos) << r.output;
 }
