@@ -7,7 +7,9 @@ add_executable(suffusion
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/chart.cpp
+  suffusion/dem_analysis_output.cpp
   suffusion/dem_run.cpp
+  suffusion/dem_settings.cpp
   suffusion/cmd_predict.cpp
   suffusion/cmd_report.cpp
   suffusion/element_run.cpp
