@@ -30,7 +30,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       throw BadInput("dem: --out must end in .h5, got '" + options->out + "'");
     }
     const DemScene scene = load_dem_scene(options->scene_file);
-    std::cout << "scene        " << scene.name << " (" << options->scene_file << ")\n";
+    std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
     DemRunOptions run;
     run.run_file = options->out;
     run.resume = options->resume;

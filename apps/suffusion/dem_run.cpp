@@ -98,7 +98,7 @@ class DemRun {
     if (phase_ < test_phase) {
       std::vector<StageEnd> ends;
       if (phase_ == 0) {
-        out_ << "grains       " << system_.particles().size() << " dispersed\n";
+        out_ << "grains       " << system_.particles().size() << " dispersed" << std::endl;  // before hours of work
         phase_ = 1;
         phase_start_s_ = system_.time_s();
       }
@@ -112,7 +112,7 @@ class DemRun {
                     cuboid_void_ratio(system_), cuboid_stress_Pa(system_.walls()).x() / 1e3,
                     cuboid_stress_Pa(system_.walls()).y() / 1e3, cuboid_stress_Pa(system_.walls()).z() / 1e3,
                     system_.time_s());
-      out_ << line;
+      out_ << line << std::flush;
       phase_ = scene_.test == DemScene::Test::none ? done_phase : test_phase;
       phase_start_s_ = system_.time_s();
       reference_ = triaxial_reference(system_);
