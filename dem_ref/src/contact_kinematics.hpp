@@ -30,12 +30,13 @@ struct WallTouch {
   double arm_m;
 };
 
-// The contact of sphere i with the plane, or with the sieve's solid part nearest its centre;
-// none when they do not touch (or the centre is behind a plain wall).
+// The contact of sphere i with the plane, or with the solid part of a sieve or plate nearest
+// its centre; none when they do not touch (or the centre is behind an infinite plain wall).
 inline std::optional<WallTouch> wall_touch(const PlaneWall& wall, const Particles& p, std::size_t i) {
   const double height = wall.distance(p.position_m[i]);
-  if (height >= p.radius_m[i] || (!wall.sieve && height <= 0.0)) return std::nullopt;
-  if (!wall.sieve) {
+  const bool nearest_point = wall.touched_at_nearest_point();
+  if (height >= p.radius_m[i] || (!nearest_point && height <= 0.0)) return std::nullopt;
+  if (!nearest_point) {
     const double overlap = p.radius_m[i] - height;
     return WallTouch{wall.normal, overlap, p.radius_m[i] - overlap};
   }

@@ -381,7 +381,7 @@ EnergyBudget DemSystem::energy() const {
     }
     for (const PlaneWall& wall : walls_) {
       const double overlap = p.radius_m[i] - (p.position_m[i] - wall.nearest_solid_point(p.position_m[i])).norm();
-      if (overlap > 0.0 && (wall.sieve || wall.distance(p.position_m[i]) > 0.0)) {
+      if (overlap > 0.0 && (wall.touched_at_nearest_point() || wall.distance(p.position_m[i]) > 0.0)) {
         e.elastic_J += hertz_energy(wall_pair_, p.radius_m[i], overlap);
       }
     }

@@ -159,6 +159,8 @@ Checkpoint StateAccess::save(const DemSystem& s) {
   Reals& stiffness = r["walls.contact_stiffness_N_m"];
   Reals& servo = r["walls.servo"];  // target stress, area, gain, top speed; zeros without
   Reals& sieve = r["walls.sieve"];  // opening, pitch; zeros without
+  Reals& extent = r["walls.extent"];  // half sides of a finite plate; zeros without
+  Integers& has_extent = z["walls.has_extent"];
   Integers& has_servo = z["walls.has_servo"];
   Integers& has_sieve = z["walls.has_sieve"];
   for (const PlaneWall& w : s.walls_) {
@@ -176,6 +178,9 @@ Checkpoint StateAccess::save(const DemSystem& s) {
     sieve.insert(sieve.end(), {o.opening_m, o.pitch_m});
     has_servo.push_back(w.servo.has_value());
     has_sieve.push_back(w.sieve.has_value());
+    const PlateExtent x = w.extent.value_or(PlateExtent{});
+    extent.insert(extent.end(), {x.half_u_m, x.half_v_m});
+    has_extent.push_back(w.extent.has_value());
   }
   Reals& wall_history = r["walls.history"];  // [wall][sphere]
   wall_history.reserve(history_values * s.walls_.size() * p.size());
@@ -322,6 +327,8 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   const Reals& sieve = a.reals("walls.sieve", 2 * walls, "2 per wall");
   const Integers& has_servo = a.integers("walls.has_servo", walls, "1 per wall");
   const Integers& has_sieve = a.integers("walls.has_sieve", walls, "1 per wall");
+  const Reals& extent = a.reals("walls.extent", 2 * walls, "2 per wall");
+  const Integers& has_extent = a.integers("walls.has_extent", walls, "1 per wall");
   const Reals& wall_history =
       a.reals("walls.history", history_values * walls * n, "6 per wall and sphere");
   std::vector<std::vector<ContactHistory>> wall_histories(walls, std::vector<ContactHistory>(n));
@@ -339,6 +346,8 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
       wall.servo = StressServo{servo[4 * w], servo[4 * w + 1], servo[4 * w + 2], servo[4 * w + 3]};
     wall.sieve.reset();
     if (has_sieve[w]) wall.sieve = SieveOpenings{sieve[2 * w], sieve[2 * w + 1]};
+    wall.extent.reset();
+    if (has_extent[w]) wall.extent = PlateExtent{extent[2 * w], extent[2 * w + 1]};
     for (std::size_t i = 0; i < n; ++i) wall_histories[w][i] = history_at(wall_history, w * n + i);
   }
 

@@ -6,21 +6,16 @@
 
 namespace suffusion::dem {
 
-Eigen::Vector3d PlaneWall::nearest_solid_point(const Eigen::Vector3d& x) const {
-  const Eigen::Vector3d in_plane = x - distance(x) * normal;
-  if (!sieve) return in_plane;
-  Eigen::Index least = 0;
-  normal.cwiseAbs().minCoeff(&least);
-  const Eigen::Vector3d u = normal.cross(Eigen::Vector3d::Unit(least)).normalized();
-  const Eigen::Vector3d v = normal.cross(u);
-  const Eigen::Vector3d offset = in_plane - point_m;
-  const double pitch = sieve->pitch_m;
-  const double opening = sieve->opening_m;
+namespace {
+
+// The nearest point of the sieve's solid part to the in-plane offset (a, b) from its origin.
+Eigen::Vector2d nearest_to_sieve(const SieveOpenings& sieve, double a, double b) {
+  const double pitch = sieve.pitch_m;
+  const double opening = sieve.opening_m;
   // Coordinates within the lattice cell; the opening spans [0, opening) on both axes.
-  const double a = offset.dot(u), b = offset.dot(v);
   const double cell_a = std::floor(a / pitch) * pitch, cell_b = std::floor(b / pitch) * pitch;
   const double ua = a - cell_a, vb = b - cell_b;
-  if (ua >= opening || vb >= opening) return in_plane;  // over a bar
+  if (ua >= opening || vb >= opening) return {a, b};  // over a bar
   // Over an opening: the nearest point of its boundary.
   const double to_edge_a = std::min(ua, opening - ua), to_edge_b = std::min(vb, opening - vb);
   double na = ua, nb = vb;
@@ -29,7 +24,26 @@ Eigen::Vector3d PlaneWall::nearest_solid_point(const Eigen::Vector3d& x) const {
   } else {
     nb = vb < opening - vb ? 0.0 : opening;
   }
-  return point_m + (cell_a + na) * u + (cell_b + nb) * v;
+  return {cell_a + na, cell_b + nb};
+}
+
+}  // namespace
+
+Eigen::Vector3d PlaneWall::nearest_solid_point(const Eigen::Vector3d& x) const {
+  const Eigen::Vector3d in_plane = x - distance(x) * normal;
+  if (!touched_at_nearest_point()) return in_plane;
+  Eigen::Index least = 0;
+  normal.cwiseAbs().minCoeff(&least);
+  const Eigen::Vector3d u = normal.cross(Eigen::Vector3d::Unit(least)).normalized();
+  const Eigen::Vector3d v = normal.cross(u);
+  const Eigen::Vector3d offset = in_plane - point_m;
+  Eigen::Vector2d ab(offset.dot(u), offset.dot(v));
+  if (sieve) ab = nearest_to_sieve(*sieve, ab.x(), ab.y());
+  if (extent) {
+    ab.x() = std::clamp(ab.x(), -extent->half_u_m, extent->half_u_m);
+    ab.y() = std::clamp(ab.y(), -extent->half_v_m, extent->half_v_m);
+  }
+  return point_m + ab.x() * u + ab.y() * v;
 }
 
 }  // namespace suffusion::dem

@@ -361,6 +361,37 @@ TEST(DemVerification, SieveWallPassesFinesAndHoldsCoarse) {
   EXPECT_NEAR(coarse.walls()[0].normal_force_N / weight, 1.0, 0.01);
 }
 
+// A finite plate (a 4 x 4 mm square, normal +z) under gravity: a sphere dropped over it comes to
+// rest on it carrying its weight (1 %); one dropped beside it, more than its radius beyond the
+// edge, falls past; one over the edge by a quarter radius touches the edge, is pushed outward
+// and slides off. The nearest solid point is the projection clamped to the square.
+TEST(DemVerification, FinitePlateHoldsWhatLandsOnItAndNotWhatMissesIt) {
+  PlaneWall plate;
+  plate.extent = PlateExtent{2e-3, 2e-3};
+  EXPECT_LT((plate.nearest_solid_point({5e-3, -1e-3, 1e-3}) - Eigen::Vector3d(2e-3, -1e-3, 0.0)).norm(), 1e-15);
+  EXPECT_LT((plate.nearest_solid_point({5e-3, 7e-3, -1e-3}) - Eigen::Vector3d(2e-3, 2e-3, 0.0)).norm(), 1e-15);
+  Material m;
+  m.restitution = 0.3;
+  const auto drop = [&](double x) {
+    Particles p;
+    p.add({x, 0.0, 2.0 * radius}, radius, density, Grain::coarse);
+    DemSettings settings;
+    settings.time_step_s = 2e-6;
+    settings.gravity_m_s2 = {0.0, 0.0, -g};
+    DemSystem system(p, {plate}, m, m, settings);
+    system.run(50000);  // 0.1 s
+    return system;
+  };
+  const DemSystem on = drop(0.0);
+  EXPECT_NEAR(on.particles().position_m[0].z(), radius, 0.01 * radius);
+  EXPECT_NEAR(on.walls()[0].normal_force_N / (on.particles().mass_kg[0] * g), 1.0, 0.01);
+  const DemSystem beside = drop(2e-3 + 1.1 * radius);
+  EXPECT_LT(beside.particles().position_m[0].z(), -10.0 * radius);  // fell past: 0.5 g t^2 is 49 mm
+  const DemSystem edge = drop(2e-3 + 0.25 * radius);
+  EXPECT_LT(edge.particles().position_m[0].z(), -radius);   // slid off the edge
+  EXPECT_GT(edge.particles().position_m[0].x(), 2e-3 + radius);  // outward
+}
+
 // A servo-controlled lid compresses a loose cloud of spheres (no gravity) in a box to 10 kPa
 // (thesis §3.2.2): the lid's stress settles at the target (within 2 %) and the floor, across
 // the packing, carries the same force (within 2 %: the packing is in equilibrium).

@@ -32,12 +32,21 @@ struct SieveOpenings {
   double pitch_m = 0.0;
 };
 
+// A finite plate: the rectangle of half sides half_u, half_v along the wall's in-plane axes u, v
+// (those of SieveOpenings) centred on the wall's point. It is thin and two-sided: a sphere
+// touches it at the point of the rectangle nearest its centre, on its faces, edges or corners.
+struct PlateExtent {
+  double half_u_m = 0.0;
+  double half_v_m = 0.0;
+};
+
 struct PlaneWall {
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, into the domain
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   std::optional<StressServo> servo;
   std::optional<SieveOpenings> sieve;
+  std::optional<PlateExtent> extent;  // none: the infinite plane
   // Of the last force evaluation: the total force the spheres exert on the wall, and its
   // component against the normal (compression positive).
   Eigen::Vector3d force_on_wall_N = Eigen::Vector3d::Zero();
@@ -52,8 +61,12 @@ struct PlaneWall {
 
   // Signed distance of a point from the plane (positive on the domain side).
   double distance(const Eigen::Vector3d& x) const { return (x - point_m).dot(normal); }
-  // The point of the wall's solid part nearest to x (the plane, less the sieve's openings).
+  // The point of the wall's solid part nearest to x (the plane or plate, less the sieve's
+  // openings).
   Eigen::Vector3d nearest_solid_point(const Eigen::Vector3d& x) const;
+  // Touched at the nearest solid point from either side (sieves and plates), rather than along
+  // the normal from the domain side only (infinite plain walls).
+  bool touched_at_nearest_point() const { return sieve.has_value() || extent.has_value(); }
 };
 
 // A grain that passed a sieve wall.
