@@ -63,6 +63,7 @@ ErosionSettings erosion_settings(const DemScene& s) {
   e.duration_s = s.erosion_duration_s;
   e.gravity_m_s2 = s.gravity_m_s2;
   e.fluid_cell_m = s.fluid_cell_m;
+  e.void_fraction_smoothing = static_cast<int>(s.void_fraction_smoothing);
   e.dem_steps_per_fluid_step = s.dem_steps_per_fluid_step;
   e.sieve_opening_m = s.sieve_opening_m;
   e.sieve_pitch_m = s.sieve_pitch_m;

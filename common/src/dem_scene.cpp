@@ -120,6 +120,8 @@ std::vector<KeySpec> dem_keys() {
        "simulated time of the test (thesis: 14 s)"},
       {"erosion.fluid_cell", K::real, "mm", millimetre, 2.0, false, left_open(0.0, 100.0), {},
        "target side of the fluid cells (thesis: 2 mm, the largest grain)"},
+      {"erosion.void_fraction_smoothing", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 100), {},
+       "passes of the volume-conserving smoothing of the void fraction (0: none)"},
       {"erosion.dem_steps_per_fluid_step", K::integer, "-", 1.0, std::int64_t{100}, false, closed(1, 1e6), {},
        "DEM steps between seepage solutions (thesis Table 3.2: 2e-5 s / 2e-7 s)"},
       {"erosion.sieve_opening", K::real, "mm", millimetre, 0.825, false, left_open(0.0, 100.0), {},
@@ -249,6 +251,7 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.constant_gradient = t.real("erosion.gradient");
   s.erosion_duration_s = t.real("erosion.duration");
   s.fluid_cell_m = t.real("erosion.fluid_cell");
+  s.void_fraction_smoothing = t.integer("erosion.void_fraction_smoothing");
   s.dem_steps_per_fluid_step = t.integer("erosion.dem_steps_per_fluid_step");
   s.sieve_opening_m = t.real("erosion.sieve_opening");
   s.sieve_pitch_m = s.sieve_opening_m + t.real("erosion.sieve_bar");

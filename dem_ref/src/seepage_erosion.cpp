@@ -40,6 +40,7 @@ void apply_fluid_forces(DemSystem& system, const ErosionSettings& s, double grad
   cfd::SeepageSettings seepage;
   seepage.drag = s.drag;
   seepage.fluid = s.fluid;
+  seepage.smoothing_passes = s.void_fraction_smoothing;
   const double unit_weight = s.fluid.density_kg_m3 * s.gravity_m_s2;
   seepage.inlet_pressure_Pa = gradient * unit_weight * size.z();  // excess pore pressure, outlet 0
   Particles& p = system.particles();

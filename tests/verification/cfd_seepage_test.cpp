@@ -112,6 +112,31 @@ TEST(VoidFraction, ConservesSolidVolumeAndSharesSpheresAmongCells) {
   EXPECT_NEAR(e.outside_volume_m3, half, 4.0 / 64.0 * 2.0 * half);
 }
 
+// Smoothing exchanges a sixth of each face's difference per pass: a single full cell gives a
+// sixth to each of its 6 neighbours in one pass, and any number of passes keeps the total
+// (1e-12) and every cell non-negative.
+TEST(VoidFraction, SmoothingConservesTheSolidVolume) {
+  FluidGrid grid;
+  grid.cell_m.setConstant(2e-3);
+  grid.cells = {3, 3, 3};
+  dem::Particles p;
+  p.add({3e-3, 3e-3, 3e-3}, 0.5e-3, 2650.0, dem::Grain::coarse);  // inside the centre cell
+  const double sphere = 4.0 / 3.0 * pi * std::pow(0.5e-3, 3);
+  const VoidFraction once = void_fraction(grid, p, 0.2, 1);
+  EXPECT_NEAR(once.solid_volume_m3[grid.index(1, 1, 1)], 0.0, 1e-12 * sphere);
+  for (const auto& n : {Eigen::Vector3i(0, 1, 1), Eigen::Vector3i(2, 1, 1), Eigen::Vector3i(1, 0, 1),
+                        Eigen::Vector3i(1, 2, 1), Eigen::Vector3i(1, 1, 0), Eigen::Vector3i(1, 1, 2)}) {
+    EXPECT_NEAR(once.solid_volume_m3[grid.index(n.x(), n.y(), n.z())], sphere / 6.0, 1e-12 * sphere);
+  }
+  const VoidFraction many = void_fraction(grid, p, 0.2, 25);
+  double total = 0.0;
+  for (const double s : many.solid_volume_m3) {
+    EXPECT_GE(s, 0.0);
+    total += s;
+  }
+  EXPECT_NEAR(total, sphere, 1e-12 * sphere);
+}
+
 TEST(VoidFraction, ClampsOverfullCellsAndCountsThem) {
   FluidGrid grid;
   grid.cell_m.setConstant(1e-3);

@@ -56,7 +56,35 @@ const std::vector<Eigen::Vector3d>& unit_sphere_parts() {
   return parts;
 }
 
-VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particles, double min_fluid_fraction) {
+namespace {
+
+// One pass of the face exchange; the new values from the old ones only (order-independent).
+void smooth(const FluidGrid& grid, std::vector<double>& solid) {
+  const std::vector<double> old = solid;
+  const Eigen::Vector3i& c = grid.cells;
+  for (int k = 0; k < c.z(); ++k) {
+    for (int j = 0; j < c.y(); ++j) {
+      for (int i = 0; i < c.x(); ++i) {
+        const std::size_t me = grid.index(i, j, k);
+        const int ijk[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          if (ijk[a] + 1 >= c[a]) continue;  // each interior face once, from its lower cell
+          int n[3] = {i, j, k};
+          n[a] += 1;
+          const std::size_t other = grid.index(n[0], n[1], n[2]);
+          const double flow = (old[other] - old[me]) / 6.0;
+          solid[me] += flow;
+          solid[other] -= flow;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particles, double min_fluid_fraction,
+                           int smoothing_passes) {
   VoidFraction out;
   out.solid_volume_m3.assign(grid.size(), 0.0);
   const std::vector<Eigen::Vector3d>& parts = unit_sphere_parts();
@@ -72,6 +100,7 @@ VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particle
       }
     }
   }
+  for (int pass = 0; pass < smoothing_passes; ++pass) smooth(grid, out.solid_volume_m3);
   out.fluid_fraction.resize(grid.size());
   const double volume = grid.cell_volume_m3();
   for (std::size_t c = 0; c < grid.size(); ++c) {

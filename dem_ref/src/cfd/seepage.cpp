@@ -33,7 +33,7 @@ std::vector<double> exchange_sums(const FluidGrid& grid, const dem::Particles& p
 }  // namespace
 
 SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particles, const SeepageSettings& s) {
-  const VoidFraction voids = void_fraction(grid, particles, s.min_fluid_fraction);
+  const VoidFraction voids = void_fraction(grid, particles, s.min_fluid_fraction, s.smoothing_passes);
   SeepageField field;
   field.fluid_fraction = voids.fluid_fraction;
   field.clamped_cells = voids.clamped_cells;

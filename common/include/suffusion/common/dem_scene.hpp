@@ -62,6 +62,7 @@ struct DemScene {
   double constant_gradient = 0.0;
   double erosion_duration_s = 0.0;
   double fluid_cell_m = 0.0;
+  std::int64_t void_fraction_smoothing = 0;
   std::int64_t dem_steps_per_fluid_step = 0;
   double sieve_opening_m = 0.0, sieve_pitch_m = 0.0;
   double surface_layer_m = 0.0;

@@ -6,9 +6,12 @@
 // cut into equal-volume parts, 4 shells of equal volume with 16 points each on a Fibonacci
 // spiral, and each part's volume goes to the cell its point lies in. The solid volume on the
 // grid therefore equals the spheres' volume exactly (up to parts outside the grid, which are
-// reported), and a sphere cut by cell faces shares its volume among the cells it spans. The
-// fluid fraction is then clamped to [min_fluid_fraction, 1]: drag laws have no meaning
-// (and return NaN) outside it; the clamped cells are counted.
+// reported), and a sphere cut by cell faces shares its volume among the cells it spans.
+// Optional smoothing passes then exchange solid volume across every interior face, a sixth of
+// the difference of the two cells per pass: pairwise, so the total is kept to round-off, and
+// the grain-scale noise of cells barely larger than the coarse grains is evened out. The fluid
+// fraction is finally clamped to [min_fluid_fraction, 1]: drag laws have no meaning (and
+// return NaN) outside it; the clamped cells are counted.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +50,7 @@ struct VoidFraction {
 // The sample points of a unit sphere, each standing for 1/64 of its volume.
 const std::vector<Eigen::Vector3d>& unit_sphere_parts();
 
-VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particles, double min_fluid_fraction = 0.2);
+VoidFraction void_fraction(const FluidGrid& grid, const dem::Particles& particles, double min_fluid_fraction = 0.2,
+                           int smoothing_passes = 0);
 
 }  // namespace suffusion::cfd

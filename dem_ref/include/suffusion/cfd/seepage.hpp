@@ -36,6 +36,7 @@ struct SeepageSettings {
   double inlet_pressure_Pa = 0.0;    // bottom face (z = origin)
   double outlet_pressure_Pa = 0.0;   // top face
   double min_fluid_fraction = 0.2;
+  int smoothing_passes = 0;          // of the void fraction (fluid_grid.hpp)
   double tolerance = 1e-10;          // relative change of the outlet flux between Picard iterations
   int max_iterations = 200;
 };

@@ -27,6 +27,7 @@ struct ErosionSettings {
   double duration_s = 14.0;              // thesis §3.2.2
   double gravity_m_s2 = 9.81;            // along -z; sets rho_f g of the head and the buoyancy
   double fluid_cell_m = 2e-3;            // thesis: the largest grain
+  int void_fraction_smoothing = 0;       // passes (cfd/fluid_grid.hpp)
   long dem_steps_per_fluid_step = 100;   // thesis Table 3.2: 2e-5 s over 2e-7 s
   double sieve_opening_m = 0.825e-3;     // 2.5 x 0.33 mm
   double sieve_pitch_m = 1.155e-3;       // opening + bars of the largest fine's diameter
