@@ -96,13 +96,12 @@ class DemRun {
   void run() {
     const PreparationSettings preparation = preparation_settings(scene_);
     if (phase_ < test_phase) {
-      std::vector<StageEnd> ends;
       if (phase_ == 0) {
         out_ << "grains       " << system_.particles().size() << " dispersed" << std::endl;  // before hours of work
         phase_ = 1;
         phase_start_s_ = system_.time_s();
       }
-      ends = prepare_sample(
+      prepare_sample(
           system_, preparation, static_cast<PreparationStage>(phase_),
           [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
       write_analysis(writer_, "prepared_", system_);
@@ -252,7 +251,6 @@ class DemRun {
     const TriaxialSettings settings = triaxial_settings(scene_);
     const double snapshot_strain = scene_.snapshots > 0 ? settings.final_axial_strain / static_cast<double>(scene_.snapshots)
                                                         : INFINITY;
-    TriaxialState& peak = peak_;
     const TriaxialState last = run_triaxial_test(system_, settings, reference_, [&](const TriaxialState& s) {
       if (!new_test_row()) return;
       Row row;
@@ -260,7 +258,7 @@ class DemRun {
       row.axial = s.axial_strain;
       row.volumetric = s.volumetric_strain;
       append(row);
-      if (s.deviatoric_stress_Pa > peak.deviatoric_stress_Pa) peak = s;
+      if (s.deviatoric_stress_Pa > peak_.deviatoric_stress_Pa) peak_ = s;
       if (s.axial_strain >= next_snapshot_at_) {
         vtk_.add(system_);
         next_snapshot_at_ = (std::floor(s.axial_strain / snapshot_strain) + 1.0) * snapshot_strain;
@@ -271,9 +269,9 @@ class DemRun {
                      s.deviatoric_stress_Pa / 1e3, s.mean_stress_Pa / 1e3, s.volumetric_strain);
       }
     });
-    writer_.write_summary("peak_deviatoric_stress", peak.deviatoric_stress_Pa, "Pa", "largest q of the triaxial test");
-    writer_.write_summary("peak_axial_strain", peak.axial_strain, "-", "eps_a at the largest q");
-    writer_.write_summary("peak_stress_ratio", peak.deviatoric_stress_Pa / peak.mean_stress_Pa, "-", "q/p' at the largest q");
+    writer_.write_summary("peak_deviatoric_stress", peak_.deviatoric_stress_Pa, "Pa", "largest q of the triaxial test");
+    writer_.write_summary("peak_axial_strain", peak_.axial_strain, "-", "eps_a at the largest q");
+    writer_.write_summary("peak_stress_ratio", peak_.deviatoric_stress_Pa / peak_.mean_stress_Pa, "-", "q/p' at the largest q");
     writer_.write_summary("final_stress_ratio", last.deviatoric_stress_Pa / last.mean_stress_Pa, "-", "q/p' at the end");
     writer_.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the end");
     write_analysis(writer_, "final_", system_);
@@ -282,7 +280,7 @@ class DemRun {
     commit();
     char line[200];
     std::snprintf(line, sizeof line, "triaxial     peak q = %.2f kPa at eps_a = %.4f (q/p' = %.3f); end q/p' = %.3f, eps_v = %.4f\n",
-                  peak.deviatoric_stress_Pa / 1e3, peak.axial_strain, peak.deviatoric_stress_Pa / peak.mean_stress_Pa,
+                  peak_.deviatoric_stress_Pa / 1e3, peak_.axial_strain, peak_.deviatoric_stress_Pa / peak_.mean_stress_Pa,
                   last.deviatoric_stress_Pa / last.mean_stress_Pa, last.volumetric_strain);
     out_ << line;
   }
@@ -334,16 +332,22 @@ class DemRun {
   ErosionSeries erosion_series() const {
     ErosionSeries e;
     const std::vector<double>& phase = writer_.values("phase");
+    const std::vector<double>& time = writer_.values("t");
+    const std::vector<double>& losses = writer_.values("mass_loss_ratio");
+    const std::vector<double>& void_ratios = writer_.values("void_ratio");
+    const std::vector<double>& gradients = writer_.values("hydraulic_gradient");
+    const std::vector<double>& surface = writer_.values("surface_velocity");
+    const std::vector<double>& superficial = writer_.values("superficial_velocity");
     const double f0 = erosion_reference_.fines_mass_kg / erosion_reference_.solids_mass_kg;
     for (std::size_t k = 0; k < phase.size(); ++k) {
       if (phase[k] != test_phase) continue;
-      const double loss = writer_.values("mass_loss_ratio")[k];
-      const double void_ratio = writer_.values("void_ratio")[k];
-      e.time_s.push_back(writer_.values("t")[k] - erosion_reference_.start_time_s);
-      e.gradient.push_back(writer_.values("hydraulic_gradient")[k]);
+      const double loss = losses[k];
+      const double void_ratio = void_ratios[k];
+      e.time_s.push_back(time[k] - erosion_reference_.start_time_s);
+      e.gradient.push_back(gradients[k]);
       e.mass_loss_ratio.push_back(loss);
-      e.surface_velocity_m_s.push_back(writer_.values("surface_velocity")[k]);
-      e.superficial_velocity_m_s.push_back(writer_.values("superficial_velocity")[k]);
+      e.surface_velocity_m_s.push_back(surface[k]);
+      e.superficial_velocity_m_s.push_back(superficial[k]);
       e.porosity.push_back(void_ratio / (1.0 + void_ratio));
       // From m_e (one grain density): the solids left are 1 - f0 m_e of the initial ones, so
       // f_c = f0 (1 - m_e) / (1 - f0 m_e), and the eroded fines' volume over the sample's

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "suffusion/common/atomic_file.hpp"
 #include "checkpoint_io.hpp"
 #include "h5_util.hpp"
 #include "suffusion/git_describe.hpp"

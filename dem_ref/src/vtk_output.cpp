@@ -1,11 +1,8 @@
 #include "suffusion/dem/vtk_output.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -14,45 +11,21 @@
 #include <stdexcept>
 #include <utility>
 
+#include "suffusion/common/atomic_file.hpp"
+
 namespace suffusion::dem {
 
 namespace {
 
-// Writes `content` to a temporary beside `target`, flushes it to disk and renames it over
-// the target (atomic on POSIX file systems), then flushes the directory. (The same steps as
-// common's replace_atomically, which is private to that library.)
+// Writes `content` through common's replace_atomically: a killed run leaves the old file or
+// the new one, complete.
 void write_atomically(const std::filesystem::path& target, const std::string& content) {
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  const auto failed = [&](const std::string& what) {
-    return std::runtime_error("cannot write " + target.string() + ": " + what + " (" +
-                              std::strerror(errno) + ")");
-  };
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw failed("opening " + temporary.string());
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      throw failed("writing " + temporary.string());
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    throw failed("flushing " + temporary.string());
-  }
-  ::close(fd);
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) throw std::runtime_error("cannot replace " + target.string() + ": " + error.message());
-  const std::filesystem::path directory = target.has_parent_path() ? target.parent_path() : ".";
-  const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  replace_atomically(target, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  });
 }
 
 // The shortest text that reads back as exactly x.
@@ -173,12 +146,8 @@ void write_walls_vtp(const std::filesystem::path& file, const DemSystem& system,
   if (p.size() > 0) centroid /= static_cast<double>(p.size());
   std::vector<Eigen::Vector3d> corners;
   for (const PlaneWall& wall : walls) {
-    const Eigen::Vector3d& n = wall.normal;
-    Eigen::Index least = 0;
-    n.cwiseAbs().minCoeff(&least);
-    const Eigen::Vector3d u = n.cross(Eigen::Vector3d::Unit(least)).normalized();
-    const Eigen::Vector3d v = n.cross(u);
-    const Eigen::Vector3d c = centroid - wall.distance(centroid) * n;
+    const auto [u, v] = wall.in_plane_axes();
+    const Eigen::Vector3d c = centroid - wall.distance(centroid) * wall.normal;
     for (const auto& [a, b] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
       corners.push_back(c + half_side_m * (a * u + b * v));
     }

@@ -29,13 +29,17 @@ Eigen::Vector2d nearest_to_sieve(const SieveOpenings& sieve, double a, double b)
 
 }  // namespace
 
-Eigen::Vector3d PlaneWall::nearest_solid_point(const Eigen::Vector3d& x) const {
-  const Eigen::Vector3d in_plane = x - distance(x) * normal;
-  if (!touched_at_nearest_point()) return in_plane;
+std::pair<Eigen::Vector3d, Eigen::Vector3d> PlaneWall::in_plane_axes() const {
   Eigen::Index least = 0;
   normal.cwiseAbs().minCoeff(&least);
   const Eigen::Vector3d u = normal.cross(Eigen::Vector3d::Unit(least)).normalized();
-  const Eigen::Vector3d v = normal.cross(u);
+  return {u, normal.cross(u)};
+}
+
+Eigen::Vector3d PlaneWall::nearest_solid_point(const Eigen::Vector3d& x) const {
+  const Eigen::Vector3d in_plane = x - distance(x) * normal;
+  if (!touched_at_nearest_point()) return in_plane;
+  const auto [u, v] = in_plane_axes();
   const Eigen::Vector3d offset = in_plane - point_m;
   Eigen::Vector2d ab(offset.dot(u), offset.dot(v));
   if (sieve) ab = nearest_to_sieve(*sieve, ab.x(), ab.y());

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <optional>
+#include <utility>
 
 namespace suffusion::dem {
 
@@ -64,6 +65,9 @@ struct PlaneWall {
   // The point of the wall's solid part nearest to x (the plane or plate, less the sieve's
   // openings).
   Eigen::Vector3d nearest_solid_point(const Eigen::Vector3d& x) const;
+  // The in-plane axes u = normal x e (e the coordinate axis least aligned with the normal) and
+  // v = normal x u, on which sieves and plates are laid out.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> in_plane_axes() const;
   // Touched at the nearest solid point from either side (sieves and plates), rather than along
   // the normal from the domain side only (infinite plain walls).
   bool touched_at_nearest_point() const { return sieve.has_value() || extent.has_value(); }
