@@ -3,7 +3,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(suffusion_dem
   src/cfd/drag.cpp
+  src/cfd/flow_field.cpp
   src/cfd/fluid_grid.cpp
+  src/cfd/navier_stokes.cpp
   src/cfd/seepage.cpp
   src/analysis.cpp
   src/contact_list.cpp

@@ -44,8 +44,8 @@ void apply_fluid_forces(DemSystem& system, const ErosionSettings& s, double grad
   const double unit_weight = s.fluid.density_kg_m3 * s.gravity_m_s2;
   seepage.inlet_pressure_Pa = gradient * unit_weight * size.z();  // excess pore pressure, outlet 0
   Particles& p = system.particles();
-  const cfd::SeepageField field = cfd::solve_seepage(grid, p, seepage);
-  const std::vector<Eigen::Vector3d> forces = cfd::seepage_forces_N(grid, p, seepage, field);
+  const cfd::FlowField field = cfd::solve_seepage(grid, p, seepage);
+  const std::vector<Eigen::Vector3d> forces = cfd::fluid_forces_N(grid, p, seepage.drag, seepage.fluid, field);
   double fines = 0.0, drag = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double volume = 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);

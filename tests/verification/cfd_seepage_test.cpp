@@ -18,6 +18,7 @@
 #include "suffusion/cfd/fluid_grid.hpp"
 #include "suffusion/cfd/seepage.hpp"
 #include "suffusion/dem/system.hpp"
+#include "packings.hpp"
 
 namespace suffusion::cfd {
 namespace {
@@ -148,82 +149,44 @@ TEST(VoidFraction, ClampsOverfullCellsAndCountsThem) {
   EXPECT_EQ(v.fluid_fraction[0], 0.2);
 }
 
-// A simple cubic lattice of touching 1 mm spheres, 27 to a 3 mm cell: every cell alike, so
-// the flow is one-dimensional and Ergun's equation holds exactly.
-dem::Particles lattice(const Eigen::Vector3i& spheres, double d) {
-  dem::Particles p;
-  for (int k = 0; k < spheres.z(); ++k) {
-    for (int j = 0; j < spheres.y(); ++j) {
-      for (int i = 0; i < spheres.x(); ++i) p.add(d * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5), 0.5 * d, 2650.0, dem::Grain::coarse);
-    }
-  }
-  return p;
-}
-
 TEST(Seepage, UniformLatticeFollowsErgunExactly) {
   const double d = 1e-3;
   FluidGrid grid;
   grid.cell_m.setConstant(3e-3);
   grid.cells = {2, 2, 4};
-  const dem::Particles p = lattice({6, 6, 12}, d);
+  const dem::Particles p = test::lattice({6, 6, 12}, d);
   const double alpha = 1.0 - pi / 6.0;
   const double length = 12e-3, area = 36e-6;
   for (const double drop : {1.0, 100.0, 5000.0}) {  // Pa: from Darcy into the Forchheimer range
     SeepageSettings s;
     s.drag = DragLaw::ergun;
     s.inlet_pressure_Pa = drop;
-    const SeepageField f = solve_seepage(grid, p, s);
+    const FlowField f = solve_seepage(grid, p, s);
     EXPECT_NEAR(f.fluid_fraction[0], alpha, 1e-12);
     const double U = f.flow_rate_m3_s / area;
     EXPECT_NEAR(ergun_gradient(alpha, d, U), drop / length, 1e-8 * drop / length) << drop;
     EXPECT_NEAR(f.inflow_m3_s, f.flow_rate_m3_s, 1e-10 * f.flow_rate_m3_s);
     // The spheres carry the whole pressure drop: sum of drag and pressure-gradient forces.
     double lift = 0.0;
-    for (const Eigen::Vector3d& force : seepage_forces_N(grid, p, s, f)) lift += force.z();
+    for (const Eigen::Vector3d& force : fluid_forces_N(grid, p, s.drag, s.fluid, f)) lift += force.z();
     EXPECT_NEAR(lift, drop * area, 1e-9 * drop * area) << drop;
   }
 }
 
 TEST(Seepage, RandomPackingFollowsErgunAtItsMeanPorosity) {
-  // Random sequential addition of 1 mm spheres to a solid fraction of 0.30 in a 16 x 16 x 24 mm
-  // box of 4 mm cells (about 35 spheres to a cell); candidates are checked against the spheres
-  // in the 27 bins of side d around them.
   const double d = 1e-3, side = 16e-3, height = 24e-3;
-  std::mt19937_64 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   FluidGrid grid;
   grid.cell_m.setConstant(4e-3);
   grid.cells = {4, 4, 6};
-  const Eigen::Vector3i bins(16, 16, 24);
-  std::vector<std::vector<std::size_t>> bin(static_cast<std::size_t>(bins.prod()));
-  auto bin_of = [&](const Eigen::Vector3i& b) { return static_cast<std::size_t>(b.x() + bins.x() * (b.y() + bins.y() * b.z())); };
-  dem::Particles p;
-  const double target = 0.30 * side * side * height;
+  const dem::Particles p = test::random_packing({side, side, height}, d, 0.30, 11);
   double solids = 0.0;
-  while (solids < target) {
-    const Eigen::Vector3d x(0.5 * d + (side - d) * unit(random), 0.5 * d + (side - d) * unit(random),
-                            0.5 * d + (height - d) * unit(random));
-    const Eigen::Vector3i b = (x / d).array().floor().cast<int>();
-    bool free = true;
-    for (int dz = -1; dz <= 1 && free; ++dz) {
-      for (int dy = -1; dy <= 1 && free; ++dy) {
-        for (int dx = -1; dx <= 1 && free; ++dx) {
-          const Eigen::Vector3i c = b + Eigen::Vector3i(dx, dy, dz);
-          if ((c.array() < 0).any() || (c.array() >= bins.array()).any()) continue;
-          for (const std::size_t j : bin[bin_of(c)]) free = free && (x - p.position_m[j]).squaredNorm() >= d * d;
-        }
-      }
-    }
-    if (!free) continue;
-    bin[bin_of(b)].push_back(p.add(x, 0.5 * d, 2650.0, dem::Grain::coarse));
-    solids += pi / 6.0 * d * d * d;
-  }
+  for (const double r : p.radius_m) solids += 4.0 / 3.0 * pi * r * r * r;
   const double alpha = 1.0 - solids / (side * side * height);
   for (const double drop : {2.0, 200.0, 2000.0}) {
     SeepageSettings s;
     s.drag = DragLaw::ergun;
     s.inlet_pressure_Pa = drop;
-    const SeepageField f = solve_seepage(grid, p, s);
+    const FlowField f = solve_seepage(grid, p, s);
     const double U = f.flow_rate_m3_s / (side * side);
     const double re = water.density_kg_m3 * U * d / water.viscosity_Pa_s;
     EXPECT_NEAR(ergun_gradient(alpha, d, U) / (drop / height), 1.0, 0.05) << "drop " << drop << " Pa, Re " << re;
@@ -342,8 +305,8 @@ TEST(Coupling, BedFluidisesAtErgunsMinimumFluidisationVelocity) {
     s.inlet_pressure_Pa = (0.6 + 0.02 * k) * weight_drop;
     double floor_load = 0.0, velocity = 0.0;
     for (int n = 0; n < 20; ++n) {
-      const SeepageField field = solve_seepage(grid, system.particles(), s);
-      const std::vector<Eigen::Vector3d> forces = seepage_forces_N(grid, system.particles(), s, field);
+      const FlowField field = solve_seepage(grid, system.particles(), s);
+      const std::vector<Eigen::Vector3d> forces = fluid_forces_N(grid, system.particles(), s.drag, s.fluid, field);
       dem::Particles& q = system.particles();
       for (std::size_t i = 0; i < q.size(); ++i) {
         q.external_force_N[i] = forces[i] + Eigen::Vector3d(0.0, 0.0, water.density_kg_m3 * g * pi / 6.0 * d * d * d);

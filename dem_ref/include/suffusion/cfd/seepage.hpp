@@ -16,17 +16,14 @@
 // the sample: a cell that holds no grain centre (a large pore) has no drag in this model and is
 // given 100 times the largest conductance of the others (counted in empty_cells).
 //
-// The force of the fluid on sphere i is its drag plus the pressure-gradient force
-// f_i = K_i w - V_i grad p (Eqs 2.6-2.7). Its reaction on the fluid is the drag's only; the
-// -alpha_f grad p of the fluid and the -V_i grad p of the spheres together make the -grad p of the
-// mixture (CFD-DEM "model A").
+// The fluid's force on the grains and its reaction: flow_field.hpp.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
 #include "suffusion/cfd/drag.hpp"
-#include "suffusion/cfd/fluid_grid.hpp"
+#include "suffusion/cfd/flow_field.hpp"
 
 namespace suffusion::cfd {
 
@@ -41,25 +38,10 @@ struct SeepageSettings {
   int max_iterations = 200;
 };
 
-struct SeepageField {
-  std::vector<double> pressure_Pa;                  // per cell centre
-  std::vector<Eigen::Vector3d> velocity_m_s;        // superficial U per cell (mean of its face fluxes)
-  std::vector<Eigen::Vector3d> pressure_gradient_Pa_m;
-  std::vector<double> fluid_fraction;
-  double flow_rate_m3_s = 0.0;                      // through the outlet (= inlet)
-  double inflow_m3_s = 0.0;                         // through the inlet
-  int iterations = 0;
-  std::size_t clamped_cells = 0;
-  std::size_t empty_cells = 0;
-};
-
 // Throws std::invalid_argument for a grid without grains, std::runtime_error when Picard does
-// not converge.
-SeepageField solve_seepage(const FluidGrid& grid, const dem::Particles& particles, const SeepageSettings& settings);
-
-// The fluid's force on each sphere (drag + pressure gradient) in the field; spheres outside
-// the grid get none.
-std::vector<Eigen::Vector3d> seepage_forces_N(const FluidGrid& grid, const dem::Particles& particles,
-                                              const SeepageSettings& settings, const SeepageField& field);
+// not converge. The iterations start from `start`'s velocities when given (the last field of a
+// coupled run: the grains have hardly moved since, and two or three iterations do).
+FlowField solve_seepage(const FluidGrid& grid, const dem::Particles& particles, const SeepageSettings& settings,
+                        const FlowField* start = nullptr);
 
 }  // namespace suffusion::cfd
