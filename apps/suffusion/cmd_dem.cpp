@@ -1,4 +1,4 @@
-// `suffusion dem SCENE [--out FILE.h5] [--resume]`: prepares the DEM sample of a `dem` scene
+// `suffusion dem SCENE [--out FILE.h5] [--resume] [--fidelity F]`: prepares the DEM sample of a `dem` scene
 // and runs its test, writing the run file and ParaView snapshots.
 #include <iostream>
 
@@ -12,6 +12,7 @@ struct DemOptions {
   std::string scene_file;
   std::string out;
   bool resume = false;
+  std::int64_t fidelity = 0;  // 0: the scene's
 };
 }  // namespace
 
@@ -22,14 +23,23 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   command->add_option("-o,--out", options->out, "run file (.h5; default from the scene)");
   command->add_flag("--resume", options->resume,
                     "continue an interrupted run from the checkpoint in its run file");
+  command->add_option("--fidelity", options->fidelity,
+                      "run the scene with F times its coarse grains (overrides sample.fidelity)");
   command->footer("Example: suffusion dem configs/scenes/dem/rve-small.toml\n"
+                  "         suffusion dem configs/scenes/rve/t1-d0-cp50.toml --fidelity 4\n"
                   "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
   command->callback([options, &global, &exit_code] {
     if (!options->out.empty() && options->out.size() < 4) throw BadInput("dem: --out must end in .h5");
     if (!options->out.empty() && options->out.compare(options->out.size() - 3, 3, ".h5") != 0) {
       throw BadInput("dem: --out must end in .h5, got '" + options->out + "'");
     }
-    const DemScene scene = load_dem_scene(options->scene_file);
+    DemScene scene = load_dem_scene(options->scene_file);
+    if (options->fidelity != 0) {
+      if (options->fidelity < 1 || options->fidelity > 1000) {
+        throw BadInput("dem: --fidelity " + std::to_string(options->fidelity) + ": accepted 1 to 1000");
+      }
+      scene = at_fidelity(scene, options->fidelity);
+    }
     std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
     DemRunOptions run;
     run.run_file = options->out;

@@ -97,7 +97,8 @@ class DemRun {
     const PreparationSettings preparation = preparation_settings(scene_);
     if (phase_ < test_phase) {
       if (phase_ == 0) {
-        out_ << "grains       " << system_.particles().size() << " dispersed" << std::endl;  // before hours of work
+        out_ << "grains       " << system_.particles().size() << " dispersed (fidelity " << scene_.fidelity << ")"
+             << std::endl;  // before hours of work
         phase_ = 1;
         phase_start_s_ = system_.time_s();
       }
@@ -106,6 +107,8 @@ class DemRun {
           [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
       write_analysis(writer_, "prepared_", system_);
       writer_.write_summary("prepared_time", system_.time_s(), "s", "simulated time at the end of the preparation");
+      writer_.write_summary("fidelity", static_cast<double>(scene_.fidelity), "-",
+                            "the run's coarse grains over the scene's sample.coarse_grains");
       char line[200];
       std::snprintf(line, sizeof line, "prepared     e = %.4f, stresses (x, y, z) = (%.2f, %.2f, %.2f) kPa at t = %.4f s\n",
                     cuboid_void_ratio(system_), cuboid_stress_Pa(system_.walls()).x() / 1e3,

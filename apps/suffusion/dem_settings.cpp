@@ -56,6 +56,7 @@ TriaxialSettings triaxial_settings(const DemScene& s) {
 
 ErosionSettings erosion_settings(const DemScene& s) {
   ErosionSettings e;
+  e.fluid_model = s.fluid_model == "navier_stokes" ? FluidModel::navier_stokes : FluidModel::seepage;
   e.drag = drag_law(s.drag_law);
   e.fluid = {s.fluid_density_kg_m3, s.fluid_viscosity_Pa_s};
   e.gradient = s.schedule == "constant" ? GradientSchedule::constant(s.constant_gradient)

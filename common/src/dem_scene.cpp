@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "suffusion/common/format.hpp"
 #include "suffusion/predictor/conventions.hpp"
@@ -46,6 +48,9 @@ std::vector<KeySpec> dem_keys() {
       {"sample.coarse_grains", K::integer, "-", 1.0, std::int64_t{750}, false, closed(1, 1e7), {},
        "number of coarse grains; the fines follow from the fines content (750 coarse grains: about "
        "55,000 grains with the default grading, the thesis' sample)"},
+      {"sample.fidelity", K::integer, "-", 1.0, std::int64_t{1}, false, closed(1, 1000), {},
+       "multiplies sample.coarse_grains (and with them the fines): 1 = the scene as scaled; "
+       "`suffusion dem --fidelity F` overrides it"},
       {"sample.initial_solid_fraction", K::real, "-", 1.0, 0.17, false, left_open(0.0, 0.45), {},
        "solid fraction of the dispersal box (thesis: 15 x 15 x 80 mm, about 0.17)"},
       {"sample.initial_height_to_width", K::real, "-", 1.0, 80.0 / 15.0, false, closed(0.1, 100.0), {},
@@ -103,6 +108,9 @@ std::vector<KeySpec> dem_keys() {
       {"test.servo_max_speed", K::real, "m/s", metre_per_second, 0.05, false, left_open(0.0, 100.0), {},
        "top speed of the lateral walls holding sigma_r"},
 
+      {"erosion.fluid_model", K::text, "-", 1.0, std::string("seepage"), false, {}, {"seepage", "navier_stokes"},
+       "seepage: steady Darcy-Forchheimer flow each fluid step (Re_p << 1); navier_stokes: volume-averaged "
+       "Navier-Stokes with the fluid's inertia (docs/cfd.md)"},
       {"erosion.drag", K::text, "-", 1.0, std::string("gidaspow_lu"), false, {},
        {"gidaspow_lu", "ergun", "wen_yu", "di_felice"}, "drag law (thesis Eqs 2.10-2.14; Di Felice 1994)"},
       {"erosion.fluid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 998.0, false, closed(500.0, 2000.0), {},
@@ -203,6 +211,15 @@ const SceneSchema& dem_schema() {
 
 }  // namespace config
 
+DemScene at_fidelity(DemScene scene, std::int64_t fidelity) {
+  if (fidelity < 1 || fidelity > 1000) {
+    throw std::invalid_argument("fidelity " + std::to_string(fidelity) + ": accepted 1 to 1000");
+  }
+  scene.coarse_grains = scene.coarse_grains / scene.fidelity * fidelity;
+  scene.fidelity = fidelity;
+  return scene;
+}
+
 DemScene make_dem_scene(const config::SceneTable& t) {
   DemScene s;
   s.name = t.text("name");
@@ -215,7 +232,8 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.fine_diameter_max_m = t.real("sample.fine_diameter_max");
   s.fines_content = t.real("sample.fines_content");
   s.density_kg_m3 = t.real("sample.density");
-  s.coarse_grains = t.integer("sample.coarse_grains");
+  s.fidelity = t.integer("sample.fidelity");
+  s.coarse_grains = t.integer("sample.coarse_grains") * s.fidelity;
   s.initial_solid_fraction = t.real("sample.initial_solid_fraction");
   s.initial_height_to_width = t.real("sample.initial_height_to_width");
   s.young_modulus_Pa = t.real("material.young_modulus");
@@ -243,6 +261,7 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.test = test == "drained_triaxial" ? DemScene::Test::drained_triaxial
            : test == "suffusion"      ? DemScene::Test::suffusion
                                       : DemScene::Test::none;
+  s.fluid_model = t.text("erosion.fluid_model");
   s.drag_law = t.text("erosion.drag");
   s.fluid_density_kg_m3 = t.real("erosion.fluid_density");
   s.fluid_viscosity_Pa_s = t.real("erosion.fluid_viscosity");

@@ -1,8 +1,10 @@
 #include "suffusion/dem/seepage_erosion.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "suffusion/cfd/navier_stokes.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 
 namespace suffusion::dem {
@@ -32,37 +34,72 @@ double eroded_fines_mass_kg(const DemSystem& system, const ErosionReference& ref
   return mass;
 }
 
-// The fluid's forces for the next fluid step; fills the flow measures of `state`.
-void apply_fluid_forces(DemSystem& system, const ErosionSettings& s, double gradient, ErosionState& state) {
-  const std::vector<PlaneWall>& walls = system.walls();
-  const Eigen::Vector3d lower = cuboid_lower_m(walls), size = cuboid_size_m(walls);
-  const cfd::FluidGrid grid = cfd::FluidGrid::covering(lower, lower + size, s.fluid_cell_m);
-  cfd::SeepageSettings seepage;
-  seepage.drag = s.drag;
-  seepage.fluid = s.fluid;
-  seepage.smoothing_passes = s.void_fraction_smoothing;
-  const double unit_weight = s.fluid.density_kg_m3 * s.gravity_m_s2;
-  seepage.inlet_pressure_Pa = gradient * unit_weight * size.z();  // excess pore pressure, outlet 0
-  Particles& p = system.particles();
-  const cfd::FlowField field = cfd::solve_seepage(grid, p, seepage);
-  const std::vector<Eigen::Vector3d> forces = cfd::fluid_forces_N(grid, p, seepage.drag, seepage.fluid, field);
-  double fines = 0.0, drag = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double volume = 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);
-    p.external_force_N[i] = forces[i] + Eigen::Vector3d(0.0, 0.0, unit_weight * volume);  // + buoyancy
-    if (p.grain[i] == Grain::fine) {
-      fines += 1.0;
-      drag += forces[i].norm();
+// The fluid model of the test and its grid.
+class FluidCoupling {
+ public:
+  FluidCoupling(const DemSystem& system, const ErosionSettings& s) : settings_(s) {
+    const std::vector<PlaneWall>& walls = system.walls();
+    const Eigen::Vector3d lower = cuboid_lower_m(walls);
+    cells_ = cfd::FluidGrid::covering(lower, lower + cuboid_size_m(walls), s.fluid_cell_m).cells;
+    if (s.fluid_model == FluidModel::navier_stokes) {
+      cfd::NavierStokesSettings ns;
+      ns.drag = s.drag;
+      ns.fluid = s.fluid;
+      ns.smoothing_passes = s.void_fraction_smoothing;
+      navier_stokes_.emplace(grid(walls), ns);
     }
   }
-  const double area = size.x() * size.y();
-  state.gradient = gradient;
-  state.superficial_velocity_m_s = field.flow_rate_m3_s / area;
-  state.permeability_m_s = gradient > 0.0 ? state.superficial_velocity_m_s / gradient : NAN;
-  state.mean_fines_drag_N = fines > 0.0 ? drag / fines : 0.0;
-  state.clamped_cells = field.clamped_cells;
-  state.empty_cells = field.empty_cells;
-}
+
+  // The fluid's forces for the next fluid step (after `dt_s` of DEM steps); fills the flow
+  // measures of `state`.
+  void apply(DemSystem& system, double gradient, double dt_s, ErosionState& state) {
+    const ErosionSettings& s = settings_;
+    const cfd::FluidGrid fluid_grid = grid(system.walls());
+    const Eigen::Vector3d size = cuboid_size_m(system.walls());
+    const double unit_weight = s.fluid.density_kg_m3 * s.gravity_m_s2;
+    const double inlet_Pa = gradient * unit_weight * size.z();  // excess pore pressure, outlet 0
+    Particles& p = system.particles();
+    if (navier_stokes_) {
+      navier_stokes_->set_pressures(inlet_Pa, 0.0);
+      field_ = navier_stokes_->advance(fluid_grid, p, dt_s);
+    } else {
+      cfd::SeepageSettings seepage;
+      seepage.drag = s.drag;
+      seepage.fluid = s.fluid;
+      seepage.smoothing_passes = s.void_fraction_smoothing;
+      seepage.inlet_pressure_Pa = inlet_Pa;
+      field_ = cfd::solve_seepage(fluid_grid, p, seepage, field_.velocity_m_s.empty() ? nullptr : &field_);
+    }
+    const std::vector<Eigen::Vector3d> forces = cfd::fluid_forces_N(fluid_grid, p, s.drag, s.fluid, field_);
+    double fines = 0.0, drag = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double volume = 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);
+      p.external_force_N[i] = forces[i] + Eigen::Vector3d(0.0, 0.0, unit_weight * volume);  // + buoyancy
+      if (p.grain[i] == Grain::fine) {
+        fines += 1.0;
+        drag += forces[i].norm();
+      }
+    }
+    state.gradient = gradient;
+    state.superficial_velocity_m_s = field_.flow_rate_m3_s / (size.x() * size.y());
+    state.permeability_m_s = gradient > 0.0 ? state.superficial_velocity_m_s / gradient : NAN;
+    state.mean_fines_drag_N = fines > 0.0 ? drag / fines : 0.0;
+    state.clamped_cells = field_.clamped_cells;
+    state.empty_cells = field_.empty_cells;
+    state.fluid_iterations = field_.iterations;
+  }
+
+ private:
+  cfd::FluidGrid grid(const std::vector<PlaneWall>& walls) const {
+    const Eigen::Vector3d lower = cuboid_lower_m(walls);
+    return cfd::FluidGrid::covering(lower, lower + cuboid_size_m(walls), cells_);
+  }
+
+  ErosionSettings settings_;
+  Eigen::Vector3i cells_;
+  std::optional<cfd::NavierStokesFlow> navier_stokes_;
+  cfd::FlowField field_;
+};
 
 void measure(const DemSystem& system, const ErosionSettings& s, const ErosionReference& reference,
              ErosionState& state) {
@@ -109,7 +146,9 @@ ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, co
   ErosionState state;
   const auto elapsed = [&] { return system.time_s() - reference.start_time_s; };
   long fluid_steps = 0;
-  apply_fluid_forces(system, s, s.gradient.at(elapsed()), state);
+  const double fluid_step_s = static_cast<double>(s.dem_steps_per_fluid_step) * system.time_step_s();
+  FluidCoupling fluid(system, s);
+  fluid.apply(system, s.gradient.at(elapsed()), fluid_step_s, state);
   measure(system, s, reference, state);
   if (observe) observe(state);
   while (elapsed() < s.duration_s) {
@@ -119,7 +158,7 @@ ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, co
     }
     ++fluid_steps;
     const bool output = fluid_steps % s.output_interval == 0 || elapsed() >= s.duration_s;
-    apply_fluid_forces(system, s, s.gradient.at(elapsed()), state);
+    fluid.apply(system, s.gradient.at(elapsed()), fluid_step_s, state);
     if (output) {
       measure(system, s, reference, state);
       if (observe) observe(state);

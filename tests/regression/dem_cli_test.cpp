@@ -188,5 +188,11 @@ TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   EXPECT_EQ(wait_for(pid), 2);
 }
 
+TEST(DemCli, AFidelityOutsideItsRangeIsRefusedAsBadInput) {
+  for (const char* fidelity : {"0", "1001"}) {
+    EXPECT_EQ(wait_for(start({"dem", "configs/scenes/rve/suffusion-small.toml", "--fidelity", fidelity})), 2) << fidelity;
+  }
+}
+
 }  // namespace
 }  // namespace suffusion

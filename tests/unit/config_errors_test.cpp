@@ -6,6 +6,7 @@
 #include <string>
 
 #include "suffusion/common/config.hpp"
+#include "suffusion/common/dem_scene.hpp"
 #include "suffusion/common/element_scene.hpp"
 
 namespace suffusion::config {
@@ -32,6 +33,19 @@ std::vector<Diagnostic> diagnostics_of(const std::string& text) {
     return error.diagnostics();
   }
   return {};
+}
+
+TEST(ConfigErrors, TheFidelityMultipliesTheCoarseGrains) {
+  const std::string dem = "kind = \"dem\"\nname = \"d\"\n[sample]\ncoarse_grains = 40\n";
+  const DemScene scaled = make_dem_scene(parse_scene(dem, "d.toml"));
+  EXPECT_EQ(scaled.fidelity, 1);
+  EXPECT_EQ(scaled.coarse_grains, 40);
+  const DemScene doubled = make_dem_scene(parse_scene(dem + "fidelity = 2\n", "d.toml"));
+  EXPECT_EQ(doubled.coarse_grains, 80);
+  EXPECT_EQ(at_fidelity(doubled, 3).coarse_grains, 120);
+  EXPECT_EQ(at_fidelity(doubled, 3).fidelity, 3);
+  EXPECT_THROW(at_fidelity(scaled, 0), std::invalid_argument);
+  EXPECT_NE(errors_of(dem + "fidelity = 0\n").find("sample.fidelity"), std::string::npos);
 }
 
 TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {

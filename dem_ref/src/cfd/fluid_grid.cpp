@@ -12,13 +12,16 @@ constexpr int points_per_shell = 16;
 }  // namespace
 
 FluidGrid FluidGrid::covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, double target_cell_m) {
+  Eigen::Vector3i cells;
+  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(std::lround((upper_m[a] - lower_m[a]) / target_cell_m)));
+  return covering(lower_m, upper_m, cells);
+}
+
+FluidGrid FluidGrid::covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, const Eigen::Vector3i& cells) {
   FluidGrid grid;
   grid.origin_m = lower_m;
-  const Eigen::Vector3d size = upper_m - lower_m;
-  for (int a = 0; a < 3; ++a) {
-    grid.cells[a] = std::max(1, static_cast<int>(std::lround(size[a] / target_cell_m)));
-    grid.cell_m[a] = size[a] / grid.cells[a];
-  }
+  grid.cells = cells;
+  grid.cell_m = (upper_m - lower_m).cwiseQuotient(cells.cast<double>());
   return grid;
 }
 

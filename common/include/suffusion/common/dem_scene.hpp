@@ -24,7 +24,8 @@ struct DemScene {
   double fine_diameter_min_m = 0.0, fine_diameter_max_m = 0.0;
   double fines_content = 0.0;            // by mass
   double density_kg_m3 = 0.0;
-  std::int64_t coarse_grains = 0;
+  std::int64_t coarse_grains = 0;        // the key's value times the fidelity
+  std::int64_t fidelity = 1;             // sample.fidelity or --fidelity
   double initial_solid_fraction = 0.0;   // of the dispersal box
   double initial_height_to_width = 0.0;
 
@@ -55,6 +56,7 @@ struct DemScene {
   double triaxial_servo_max_speed_m_s = 0.0;
 
   // The suffusion test (test.type = "suffusion").
+  std::string fluid_model;               // "seepage", "navier_stokes"
   std::string drag_law;                  // "gidaspow_lu", "ergun", "wen_yu", "di_felice"
   double fluid_density_kg_m3 = 0.0, fluid_viscosity_Pa_s = 0.0;
   std::string schedule;                  // "cfd_dem_staged" or "constant"
@@ -81,5 +83,9 @@ const SceneSchema& dem_schema();
 }
 
 DemScene make_dem_scene(const config::SceneTable& table);
+
+// The scene with `fidelity` times the coarse grains of its sample.coarse_grains (1 to 1000;
+// std::invalid_argument otherwise).
+DemScene at_fidelity(DemScene scene, std::int64_t fidelity);
 
 }  // namespace suffusion

@@ -30,6 +30,8 @@ struct FluidGrid {
 
   // The grid of cells about `target_cell_m` on a side that fills the box [lower, upper].
   static FluidGrid covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, double target_cell_m);
+  // The grid of `cells` that fills the box [lower, upper].
+  static FluidGrid covering(const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m, const Eigen::Vector3i& cells);
 
   std::size_t size() const { return static_cast<std::size_t>(cells.prod()); }
   double cell_volume_m3() const { return cell_m.prod(); }

@@ -4,12 +4,17 @@
 // water flows upward through it (against gravity, as in the thesis) under a hydraulic-gradient
 // schedule i(t). Grains that come out through the sieve are eroded.
 //
-// Coupling: every `dem_steps_per_fluid_step` DEM steps the seepage model (cfd/seepage.hpp)
-// solves the flow through the current sample (a grid of cells of about `fluid_cell_m` fitted
-// between the walls), with the excess pore-pressure drop i rho_f g H over its height H; each
-// grain then carries, until the next fluid step, its drag, the pressure-gradient force of that
-// excess pressure and the buoyancy of the hydrostatic one (thesis Eqs 2.6-2.8). The fluid's
-// time scale is long against the DEM's: the thesis' fluid step is 100 of its DEM steps.
+// Coupling: every `dem_steps_per_fluid_step` DEM steps the fluid model solves the flow through
+// the current sample, on a grid of cells of about `fluid_cell_m` fitted between the walls (its
+// cell count fixed at the start, the cells following the servoed walls), with the excess
+// pore-pressure drop i rho_f g H over its height H; each grain then carries, until the next fluid
+// step, its drag, the pressure-gradient force of that excess pressure and the buoyancy of the
+// hydrostatic one (thesis Eqs 2.6-2.8). The models: the steady seepage flow of each fluid step
+// (cfd/seepage.hpp, Picard started from the last step's field), or the volume-averaged
+// Navier-Stokes flow advanced by one fluid step (cfd/navier_stokes.hpp, the walls' own slow
+// motion neglected). The fluid's time scale is long against the DEM's: the thesis' fluid step
+// is 100 of its DEM steps. A resumed run restarts a Navier-Stokes fluid at rest: it regains its
+// flow within the drag time rho_f alpha_f / beta, about a millisecond.
 #pragma once
 
 #include <functional>
@@ -20,7 +25,10 @@
 
 namespace suffusion::dem {
 
+enum class FluidModel { seepage, navier_stokes };
+
 struct ErosionSettings {
+  FluidModel fluid_model = FluidModel::seepage;
   cfd::DragLaw drag = cfd::DragLaw::gidaspow_lu;
   cfd::Fluid fluid;
   GradientSchedule gradient = GradientSchedule::cfd_dem_staged(0.5);
@@ -58,6 +66,7 @@ struct ErosionState {
   double mean_fines_drag_N = 0.0;        // mean |f_d + f_grad p| on the fines, buoyancy excluded
   std::size_t clamped_cells = 0;
   std::size_t empty_cells = 0;
+  int fluid_iterations = 0;              // of the last fluid step: Picard iterations or sub-steps
 };
 
 // Runs from the current state to duration_s (resumable at an observation: pass the
