@@ -292,6 +292,8 @@ class DemRun {
     const ErosionSettings settings = erosion_settings(scene_);
     const double snapshot_time =
         scene_.snapshots > 0 ? settings.duration_s / static_cast<double>(scene_.snapshots) : INFINITY;
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double simulated_start_s = system_.time_s();
     const ErosionState last = run_seepage_erosion(system_, settings, erosion_reference_, [&](const ErosionState& e) {
       if (!new_test_row()) return;
       Row row;
@@ -313,6 +315,11 @@ class DemRun {
                      settings.duration_s, e.gradient, e.mass_loss_ratio, e.permeability_m_s);
       }
     });
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    writer_.write_summary("erosion_wall_time_per_simulated_time", wall_s / (system_.time_s() - simulated_start_s), "s/s",
+                          "wall time of the erosion stage over its simulated time (this run's part if resumed)");
+    writer_.write_summary("erosion_fluid_wall_time_share", last.fluid_wall_s / wall_s, "-",
+                          "share of the erosion stage's wall time spent in the fluid model and its forces");
     const ErosionSeries series = erosion_series();
     writer_.write_summary("final_mass_loss_ratio", last.mass_loss_ratio, "-", "eroded fines mass / initial fines mass");
     writer_.write_summary("eroded_fines", last.eroded_fines, "-", "fine grains that passed the sieve");

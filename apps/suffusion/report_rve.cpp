@@ -35,13 +35,15 @@ struct Outcome {
   std::string scene;
   std::int64_t seed = 0;
   double grains = 0.0, void_ratio = 0.0, mass_loss = 0.0, critical = 0.0, lambda = 0.0, wall_s = 0.0;
+  double erosion_wall_per_simulated = 0.0;  // s/s
 };
 
-Outcome run_one(const std::string& file, std::int64_t seed, const std::string& out_dir) {
-  DemScene scene = load_dem_scene(file);
+Outcome run_one(const std::string& file, std::int64_t seed, std::int64_t fidelity, const std::string& out_dir) {
+  DemScene scene = at_fidelity(load_dem_scene(file), fidelity);
   scene.seed = seed;
   DemRunOptions options;
-  options.run_file = out_dir + "/" + scene.name + "-seed" + std::to_string(seed) + ".h5";
+  options.run_file =
+      out_dir + "/" + scene.name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(seed) + ".h5";
   options.progress = ProgressStyle::quiet;
   const auto start = std::chrono::steady_clock::now();
   std::ostream quiet(nullptr);
@@ -55,10 +57,11 @@ Outcome run_one(const std::string& file, std::int64_t seed, const std::string& o
   o.mass_loss = s.at("final_mass_loss_ratio");
   o.critical = s.at("critical_gradient");
   o.lambda = s.at("erosion_constant");
+  o.erosion_wall_per_simulated = s.at("erosion_wall_time_per_simulated_time");
   return o;
 }
 
-void report_rve(int seeds, const std::string& out_dir) {
+void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
   std::vector<std::string> scenes;
   for (const auto& entry : std::filesystem::directory_iterator("configs/scenes/rve")) {
     const std::string name = entry.path().filename().string();
@@ -71,26 +74,28 @@ void report_rve(int seeds, const std::string& out_dir) {
   std::vector<Outcome> outcomes;
   for (const std::string& file : scenes) {
     for (int seed = 1; seed <= seeds; ++seed) {
-      outcomes.push_back(run_one(file, seed, runs));
+      outcomes.push_back(run_one(file, seed, fidelity, runs));
       const Outcome& o = outcomes.back();
       std::cerr << "report rve: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
                 << o.critical << " (" << o.wall_s << " s)\n";
     }
   }
-  const std::string base = out_dir + "/rve-table3-1";
+  const std::string base = out_dir + "/rve-table3-1" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   std::ofstream csv(base + ".csv");
-  csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s\n";
+  csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s,"
+         "erosion_wall_s_per_simulated_s\n";
   csv.precision(17);
   for (const Outcome& o : outcomes) {
     csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
-        << o.critical << ',' << o.lambda << ',' << o.wall_s << '\n';
+        << o.critical << ',' << o.lambda << ',' << o.wall_s << ',' << o.erosion_wall_per_simulated << '\n';
   }
   std::ofstream md(base + ".md");
-  md << "| scene | seeds | grains | e prepared | final mass loss (thesis) | critical gradient (thesis) | lambda_e [1/m] | wall s per run |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+  md << "| scene | seeds | grains | e prepared | final mass loss (thesis) | critical gradient (thesis) | lambda_e [1/m] | "
+        "wall s per run | erosion: wall s per simulated s |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   char line[400];
   for (std::size_t k = 0; k < outcomes.size(); k += static_cast<std::size_t>(seeds)) {
-    double e = 0.0, loss = 0.0, critical = 0.0, lambda = 0.0, wall = 0.0, low = INFINITY, high = -INFINITY;
+    double e = 0.0, loss = 0.0, critical = 0.0, lambda = 0.0, wall = 0.0, rate = 0.0, low = INFINITY, high = -INFINITY;
     for (int s = 0; s < seeds; ++s) {
       const Outcome& o = outcomes[k + static_cast<std::size_t>(s)];
       e += o.void_ratio / seeds;
@@ -98,13 +103,14 @@ void report_rve(int seeds, const std::string& out_dir) {
       critical += o.critical / seeds;
       lambda += o.lambda / seeds;
       wall += o.wall_s / seeds;
+      rate += o.erosion_wall_per_simulated / seeds;
       low = std::min(low, o.mass_loss);
       high = std::max(high, o.mass_loss);
     }
     const ThesisValues& t = thesis_values().at(outcomes[k].scene);
-    std::snprintf(line, sizeof line, "| %s | %d | %.0f | %.3f | %.1f %% (%.1f-%.1f) (%s) | %.2f (%s) | %.0f | %.0f |\n",
+    std::snprintf(line, sizeof line, "| %s | %d | %.0f | %.3f | %.1f %% (%.1f-%.1f) (%s) | %.2f (%s) | %.0f | %.0f | %.0f |\n",
                   outcomes[k].scene.c_str(), seeds, outcomes[k].grains, e, 100 * loss, 100 * low, 100 * high, t.mass_loss,
-                  critical, t.critical, lambda, wall);
+                  critical, t.critical, lambda, wall, rate);
     md << line;
   }
   std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";
@@ -116,12 +122,16 @@ void add_report_rve(CLI::App& report, int& exit_code) {
   auto* rve = report.add_subcommand(
       "rve", "the scaled suffusion scenes of thesis Table 3.1 (configs/scenes/rve/t*.toml) against the thesis");
   auto seeds = std::make_shared<int>(3);
+  auto fidelity = std::make_shared<std::int64_t>(1);
   auto out_dir = std::make_shared<std::string>("docs/figures");
   rve->add_option("--seeds", *seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
+  rve->add_option("--fidelity", *fidelity, "run the scenes with F times their coarse grains (default 1)")
+      ->check(CLI::Range(1, 1000));
   rve->add_option("--out-dir", *out_dir, "where the table and CSV go (default: docs/figures; the run files go to runs/rve)");
-  rve->footer("Example: suffusion report rve --seeds 3");
-  rve->callback([seeds, out_dir, &exit_code] {
-    report_rve(*seeds, *out_dir);
+  rve->footer("Example: suffusion report rve --seeds 3\n"
+              "         suffusion report rve --seeds 2 --fidelity 4   (writes rve-table3-1-fidelity4.md)");
+  rve->callback([seeds, fidelity, out_dir, &exit_code] {
+    report_rve(*seeds, *fidelity, *out_dir);
     exit_code = exit_ok;
   });
 }

@@ -1,5 +1,6 @@
 #include "suffusion/dem/seepage_erosion.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -53,6 +54,7 @@ class FluidCoupling {
   // The fluid's forces for the next fluid step (after `dt_s` of DEM steps); fills the flow
   // measures of `state`.
   void apply(DemSystem& system, double gradient, double dt_s, ErosionState& state) {
+    const auto start = std::chrono::steady_clock::now();
     const ErosionSettings& s = settings_;
     const cfd::FluidGrid fluid_grid = grid(system.walls());
     const Eigen::Vector3d size = cuboid_size_m(system.walls());
@@ -68,6 +70,9 @@ class FluidCoupling {
       seepage.fluid = s.fluid;
       seepage.smoothing_passes = s.void_fraction_smoothing;
       seepage.inlet_pressure_Pa = inlet_Pa;
+      // The flux to 1e-6: far below the change of the fluid forces between two fluid steps, and
+      // 4 to 6 Picard iterations from the last step's field instead of 15 for 1e-10.
+      seepage.tolerance = 1e-6;
       field_ = cfd::solve_seepage(fluid_grid, p, seepage, field_.velocity_m_s.empty() ? nullptr : &field_);
     }
     const std::vector<Eigen::Vector3d> forces = cfd::fluid_forces_N(fluid_grid, p, s.drag, s.fluid, field_);
@@ -87,6 +92,7 @@ class FluidCoupling {
     state.clamped_cells = field_.clamped_cells;
     state.empty_cells = field_.empty_cells;
     state.fluid_iterations = field_.iterations;
+    state.fluid_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
  private:

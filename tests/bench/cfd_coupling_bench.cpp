@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
   // The baseline is the DEM alone under the same loads: the fluid forces computed once and
   // held (without them the fines fall through the pores instead of rising, and the list is
   // rebuilt far more often, which is not the coupling's cost).
+  // Of the last run, per fluid step: Picard iterations or sub-steps, and wall time.
+  double mean_iterations = 0.0, fluid_ms_per_call = 0.0, last_fluid_wall_s = 0.0;
   const auto seconds_per_step = [&](long fluid_every, FluidModel model) {
     DemSystem system = prepared;
     ErosionSettings e;
@@ -91,10 +93,17 @@ int main(int argc, char** argv) {
     e.sieve_opening_m = 0.5 * grading.fine_diameter_min_m;
     e.sieve_pitch_m = 2.0 * e.sieve_opening_m;
     e.dem_steps_per_fluid_step = fluid_every;
-    e.output_interval = 1000000;
+    e.output_interval = 1;
     e.duration_s = static_cast<double>(steps) * settings.time_step_s;
+    double iterations = 0.0, calls = 0.0;
     const auto start = now();
-    run_seepage_erosion(system, e, erosion_reference(system));
+    run_seepage_erosion(system, e, erosion_reference(system), [&](const ErosionState& state) {
+      iterations += state.fluid_iterations;
+      last_fluid_wall_s = state.fluid_wall_s;
+      calls += 1.0;
+    });
+    mean_iterations = iterations / calls;
+    fluid_ms_per_call = 1e3 * last_fluid_wall_s / calls;
     return since(start) / static_cast<double>(steps);
   };
   seconds_per_step(steps, FluidModel::seepage);  // warm-up: the first run pays for first touches of memory
@@ -102,8 +111,11 @@ int main(int argc, char** argv) {
   std::printf("DEM alone (fluid forces held): %.3g s per step\n", alone);
   for (const long every : {25L, 50L, 100L, 200L}) {
     const double seepage = seconds_per_step(every, FluidModel::seepage);
+    const double picard = mean_iterations, seepage_ms = fluid_ms_per_call;
     const double navier_stokes = seconds_per_step(every, FluidModel::navier_stokes);
-    std::printf("fluid every %3ld steps: seepage %.3g s per step (overhead %.1f %%), Navier-Stokes %.3g s (%.1f %%)\n",
-                every, seepage, 100.0 * (seepage / alone - 1.0), navier_stokes, 100.0 * (navier_stokes / alone - 1.0));
+    std::printf("fluid every %3ld steps: seepage %.3g s per step (overhead %.1f %%; %.3g ms and %.1f Picard iterations "
+                "per fluid step), Navier-Stokes %.3g s (%.1f %%; %.3g ms, %.1f sub-steps)\n",
+                every, seepage, 100.0 * (seepage / alone - 1.0), seepage_ms, picard, navier_stokes,
+                100.0 * (navier_stokes / alone - 1.0), fluid_ms_per_call, mean_iterations);
   }
 }

@@ -181,6 +181,28 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   EXPECT_GT(summary.at("erosion_constant"), 0.0);
 }
 
+// The same test with the Navier-Stokes fluid, shortened to 0.05 s of erosion: it runs, the fluid
+// flows upward through the sample, and every grain is accounted for.
+TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
+  testing::TempDir dir;
+  std::ofstream(dir / "ns.toml") << "kind = \"dem\"\nname = \"ns\"\n[sample]\ncoarse_grains = 40\n"
+                                    "fine_diameter_min = 0.60\nfine_diameter_max = 0.66\n[time]\nstep = 1e-6\n"
+                                    "[stress]\naxial = 50\nradial = 50\n[test]\ntype = \"suffusion\"\n[erosion]\n"
+                                    "fluid_model = \"navier_stokes\"\nstage_duration = 0.01\nduration = 0.05\n"
+                                    "sieve_opening = 1.65\nsieve_bar = 0.66\ndem_steps_per_fluid_step = 50\n"
+                                    "[output]\ninterval = 5\nsnapshots = 0\n";
+  const auto file = dir / "ns.h5";
+  ASSERT_EQ(wait_for(start({"dem", (dir / "ns.toml").string(), "--out", file.string()})), 0);
+  const RunReader run(file);
+  std::map<std::string, double> summary;
+  for (const SummaryValue& v : run.summary()) summary[v.name] = v.value;
+  EXPECT_EQ(summary.at("final_grains") + summary.at("eroded_fines"), summary.at("prepared_grains"));
+  const std::vector<double> phase = run.series("phase").values, q = run.series("superficial_velocity").values;
+  ASSERT_EQ(phase.back(), 4.0);
+  EXPECT_GT(q.back(), 0.0);
+  EXPECT_GT(summary.at("erosion_wall_time_per_simulated_time"), 0.0);
+}
+
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   testing::TempDir dir;
   std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";

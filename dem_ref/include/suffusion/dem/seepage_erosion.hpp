@@ -67,6 +67,7 @@ struct ErosionState {
   std::size_t clamped_cells = 0;
   std::size_t empty_cells = 0;
   int fluid_iterations = 0;              // of the last fluid step: Picard iterations or sub-steps
+  double fluid_wall_s = 0.0;             // wall time in the fluid model (and its forces) so far
 };
 
 // Runs from the current state to duration_s (resumable at an observation: pass the
