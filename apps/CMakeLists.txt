@@ -14,6 +14,8 @@ add_executable(suffusion
   suffusion/cmd_report.cpp
   suffusion/element_run.cpp
   suffusion/report_rve.cpp
+  suffusion/report_trends.cpp
+  suffusion/rve_runs.cpp
   suffusion/scene_summary.cpp
 )
 target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::predictor_cvode CLI11::CLI11)

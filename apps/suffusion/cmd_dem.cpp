@@ -1,5 +1,5 @@
-// `suffusion dem SCENE [--out FILE.h5] [--resume] [--fidelity F]`: prepares the DEM sample of a `dem` scene
-// and runs its test, writing the run file and ParaView snapshots.
+// `suffusion dem SCENE [--out FILE.h5] [--resume] [--fidelity F] [--seed N]`: prepares the DEM
+// sample of a `dem` scene and runs its test, writing the run file and ParaView snapshots.
 #include <iostream>
 
 #include "commands.hpp"
@@ -13,6 +13,7 @@ struct DemOptions {
   std::string out;
   bool resume = false;
   std::int64_t fidelity = 0;  // 0: the scene's
+  std::int64_t seed = -1;     // -1: the scene's
 };
 }  // namespace
 
@@ -25,6 +26,8 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
                     "continue an interrupted run from the checkpoint in its run file");
   command->add_option("--fidelity", options->fidelity,
                       "run the scene with F times its coarse grains (overrides sample.fidelity)");
+  command->add_option("--seed", options->seed, "the grain dispersal's seed (overrides the scene's seed)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{2147483647}));
   command->footer("Example: suffusion dem configs/scenes/dem/rve-small.toml\n"
                   "         suffusion dem configs/scenes/rve/t1-d0-cp50.toml --fidelity 4\n"
                   "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
@@ -40,6 +43,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       }
       scene = at_fidelity(scene, options->fidelity);
     }
+    if (options->seed >= 0) scene.seed = options->seed;
     std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
     DemRunOptions run;
     run.run_file = options->out;

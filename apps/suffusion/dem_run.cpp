@@ -109,6 +109,7 @@ class DemRun {
       writer_.write_summary("prepared_time", system_.time_s(), "s", "simulated time at the end of the preparation");
       writer_.write_summary("fidelity", static_cast<double>(scene_.fidelity), "-",
                             "the run's coarse grains over the scene's sample.coarse_grains");
+      writer_.write_summary("seed", static_cast<double>(scene_.seed), "-", "of the grain dispersal");
       char line[200];
       std::snprintf(line, sizeof line, "prepared     e = %.4f, stresses (x, y, z) = (%.2f, %.2f, %.2f) kPa at t = %.4f s\n",
                     cuboid_void_ratio(system_), cuboid_stress_Pa(system_.walls()).x() / 1e3,

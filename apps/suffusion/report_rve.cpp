@@ -1,9 +1,8 @@
-// `suffusion report rve [--seeds N] [--out-dir DIR]`: the scaled suffusion scenes of thesis
+// `suffusion report rve [--seeds N] [--fidelity F] [--out-dir DIR]`: the scaled suffusion scenes of thesis
 // Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds, in a Markdown table and a CSV
 // beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
 // prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6) and wall time.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,8 +10,7 @@
 #include <map>
 
 #include "commands.hpp"
-#include "dem_run.hpp"
-#include "suffusion/common/run_file.hpp"
+#include "rve_runs.hpp"
 
 namespace suffusion::cli {
 
@@ -31,36 +29,6 @@ const std::map<std::string, ThesisValues>& thesis_values() {
   return values;
 }
 
-struct Outcome {
-  std::string scene;
-  std::int64_t seed = 0;
-  double grains = 0.0, void_ratio = 0.0, mass_loss = 0.0, critical = 0.0, lambda = 0.0, wall_s = 0.0;
-  double erosion_wall_per_simulated = 0.0;  // s/s
-};
-
-Outcome run_one(const std::string& file, std::int64_t seed, std::int64_t fidelity, const std::string& out_dir) {
-  DemScene scene = at_fidelity(load_dem_scene(file), fidelity);
-  scene.seed = seed;
-  DemRunOptions options;
-  options.run_file =
-      out_dir + "/" + scene.name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(seed) + ".h5";
-  options.progress = ProgressStyle::quiet;
-  const auto start = std::chrono::steady_clock::now();
-  std::ostream quiet(nullptr);
-  run_dem_scene(scene, options, quiet);
-  Outcome o{scene.name, seed};
-  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::map<std::string, double> s;
-  for (const SummaryValue& v : RunReader(options.run_file).summary()) s[v.name] = v.value;
-  o.grains = s.at("prepared_grains");
-  o.void_ratio = s.at("prepared_void_ratio");
-  o.mass_loss = s.at("final_mass_loss_ratio");
-  o.critical = s.at("critical_gradient");
-  o.lambda = s.at("erosion_constant");
-  o.erosion_wall_per_simulated = s.at("erosion_wall_time_per_simulated_time");
-  return o;
-}
-
 void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
   std::vector<std::string> scenes;
   for (const auto& entry : std::filesystem::directory_iterator("configs/scenes/rve")) {
@@ -71,11 +39,11 @@ void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
   if (scenes.empty()) throw BadInput("report rve: no scenes configs/scenes/rve/t*.toml (run from the repository root)");
   const std::string runs = "runs/rve";
   std::filesystem::create_directories(runs);
-  std::vector<Outcome> outcomes;
+  std::vector<RveOutcome> outcomes;
   for (const std::string& file : scenes) {
     for (int seed = 1; seed <= seeds; ++seed) {
-      outcomes.push_back(run_one(file, seed, fidelity, runs));
-      const Outcome& o = outcomes.back();
+      outcomes.push_back(run_rve(file, seed, fidelity, runs));
+      const RveOutcome& o = outcomes.back();
       std::cerr << "report rve: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
                 << o.critical << " (" << o.wall_s << " s)\n";
     }
@@ -85,7 +53,7 @@ void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
   csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s,"
          "erosion_wall_s_per_simulated_s\n";
   csv.precision(17);
-  for (const Outcome& o : outcomes) {
+  for (const RveOutcome& o : outcomes) {
     csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
         << o.critical << ',' << o.lambda << ',' << o.wall_s << ',' << o.erosion_wall_per_simulated << '\n';
   }
@@ -95,22 +63,21 @@ void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
      << "|---|---|---|---|---|---|---|---|---|\n";
   char line[400];
   for (std::size_t k = 0; k < outcomes.size(); k += static_cast<std::size_t>(seeds)) {
-    double e = 0.0, loss = 0.0, critical = 0.0, lambda = 0.0, wall = 0.0, rate = 0.0, low = INFINITY, high = -INFINITY;
-    for (int s = 0; s < seeds; ++s) {
-      const Outcome& o = outcomes[k + static_cast<std::size_t>(s)];
-      e += o.void_ratio / seeds;
-      loss += o.mass_loss / seeds;
-      critical += o.critical / seeds;
-      lambda += o.lambda / seeds;
-      wall += o.wall_s / seeds;
-      rate += o.erosion_wall_per_simulated / seeds;
-      low = std::min(low, o.mass_loss);
-      high = std::max(high, o.mass_loss);
+    std::vector<double> e, loss, critical, lambda, wall, rate;
+    for (std::size_t r = k; r < k + static_cast<std::size_t>(seeds); ++r) {
+      e.push_back(outcomes[r].void_ratio);
+      loss.push_back(outcomes[r].mass_loss);
+      critical.push_back(outcomes[r].critical);
+      lambda.push_back(outcomes[r].lambda);
+      wall.push_back(outcomes[r].wall_s);
+      rate.push_back(outcomes[r].erosion_wall_per_simulated);
     }
+    const Spread m = spread(loss);
     const ThesisValues& t = thesis_values().at(outcomes[k].scene);
     std::snprintf(line, sizeof line, "| %s | %d | %.0f | %.3f | %.1f %% (%.1f-%.1f) (%s) | %.2f (%s) | %.0f | %.0f | %.0f |\n",
-                  outcomes[k].scene.c_str(), seeds, outcomes[k].grains, e, 100 * loss, 100 * low, 100 * high, t.mass_loss,
-                  critical, t.critical, lambda, wall, rate);
+                  outcomes[k].scene.c_str(), seeds, outcomes[k].grains, spread(e).mean, 100 * m.mean, 100 * m.low,
+                  100 * m.high, t.mass_loss, spread(critical).mean, t.critical, spread(lambda).mean, spread(wall).mean,
+                  spread(rate).mean);
     md << line;
   }
   std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";

@@ -203,6 +203,30 @@ TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
   EXPECT_GT(summary.at("erosion_wall_time_per_simulated_time"), 0.0);
 }
 
+// Thesis §6.2.2: mass loss rises with the hydraulic gradient. Table 6.2 cases 1 and 5 (i = 2 and
+// 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the same sample under both
+// gradients: on each of two samples the loss at i = 12 exceeds 1.2 times the loss at i = 2
+// (measured 2.1 and 1.5 times). The levelling-off, the stress and anisotropy trends are within
+// the seed scatter at this fidelity: `suffusion report trends` measures them over seeds.
+TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
+  testing::TempDir dir;
+  for (const char* seed : {"1", "2"}) {
+    const auto low = dir / ("i2-" + std::string(seed) + ".h5"), high = dir / ("i12-" + std::string(seed) + ".h5");
+    const pid_t a = start({"dem", "configs/scenes/rve/hk-table6-2-01.toml", "--seed", seed, "--out", low.string()});
+    const pid_t b = start({"dem", "configs/scenes/rve/hk-table6-2-05.toml", "--seed", seed, "--out", high.string()});
+    ASSERT_EQ(wait_for(a), 0);
+    ASSERT_EQ(wait_for(b), 0);
+    auto summary = [](const std::filesystem::path& file) {
+      std::map<std::string, double> values;
+      for (const SummaryValue& v : RunReader(file).summary()) values[v.name] = v.value;
+      return values;
+    };
+    const std::map<std::string, double> at_2 = summary(low), at_12 = summary(high);
+    EXPECT_EQ(at_2.at("prepared_void_ratio"), at_12.at("prepared_void_ratio")) << "the same sample, seed " << seed;
+    EXPECT_GT(at_12.at("final_mass_loss_ratio"), 1.2 * at_2.at("final_mass_loss_ratio")) << "seed " << seed;
+  }
+}
+
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   testing::TempDir dir;
   std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";

@@ -1,0 +1,186 @@
+// `suffusion report trends [--seeds N] [--fidelity F] [--out-dir DIR]`: the trends the CFD-DEM
+// reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled scenes, N seeds each:
+// 1. mass loss rises with the hydraulic gradient (Table 6.2 cases 1, 3, 5: i = 2, 4, 12 at
+//    p = 50 kPa, eta = 0) and levels off (its rise per unit gradient from 4 to 12 below that
+//    from 2 to 4); one seed prepares the same sample for the three, so these are paired;
+// 2. mass loss falls as the mean stress rises (cases 3, 7: p = 50, 150 kPa);
+// 3. anisotropic stress erodes more (cases 3, 11: eta = 0, 0.75; Table 3.1 T1 and T2: eta = 0, 0.43);
+// 4. the critical gradient rises with the confining stress (Table 3.1 T1, T11: 50, 150 kPa).
+// A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
+// the per-seed differences when paired, else the two means' errors combined); it is
+// contradicted when it exceeds it the other way, and unresolved otherwise.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "rve_runs.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+constexpr const char* scene_dir = "configs/scenes/rve/";
+
+struct Scene {
+  const char* file;
+  const char* what;  // its place in the design
+};
+
+const std::vector<Scene>& scenes() {
+  static const std::vector<Scene> list{
+      {"hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},  {"hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
+      {"hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"}, {"hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
+      {"hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"}, {"t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
+      {"t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},  {"t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
+  };
+  return list;
+}
+
+using Outcomes = std::map<std::string, std::vector<RveOutcome>>;  // by scene, one per seed
+
+std::vector<double> mass_loss(const Outcomes& o, const std::string& scene) {
+  std::vector<double> v;
+  for (const RveOutcome& r : o.at(scene)) v.push_back(r.mass_loss);
+  return v;
+}
+
+std::vector<double> critical_gradient(const Outcomes& o, const std::string& scene) {
+  std::vector<double> v;
+  for (const RveOutcome& r : o.at(scene)) v.push_back(r.critical);
+  return v;
+}
+
+struct Difference {
+  double value = 0.0, standard_error = 0.0;
+};
+
+// b - a of two independent sets.
+Difference unpaired(const std::vector<double>& a, const std::vector<double>& b) {
+  const Spread sa = spread(a), sb = spread(b);
+  return {sb.mean - sa.mean, std::hypot(sa.standard_error, sb.standard_error)};
+}
+
+// The mean of per-seed values.
+Difference paired(const std::vector<double>& per_seed) {
+  const Spread s = spread(per_seed);
+  return {s.mean, s.standard_error};
+}
+
+struct Trend {
+  const char* statement;  // as the thesis finds it, with the difference's sign it implies
+  const char* measure;
+  std::function<Difference(const Outcomes&)> difference;  // > 0 where the thesis' trend holds
+};
+
+const std::vector<Trend>& trends() {
+  static const std::vector<Trend> list{
+      {"mass loss rises with the gradient (i = 2 -> 12)", "m_e(i=12) - m_e(i=2), paired",
+       [](const Outcomes& o) {
+         const std::vector<double> low = mass_loss(o, "hk-table6-2-01"), high = mass_loss(o, "hk-table6-2-05");
+         std::vector<double> d;
+         for (std::size_t s = 0; s < low.size(); ++s) d.push_back(high[s] - low[s]);
+         return paired(d);
+       }},
+      {"and levels off (rise per unit i, 2 -> 4 above 4 -> 12)", "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired",
+       [](const Outcomes& o) {
+         const std::vector<double> i2 = mass_loss(o, "hk-table6-2-01"), i4 = mass_loss(o, "hk-table6-2-03"),
+                                   i12 = mass_loss(o, "hk-table6-2-05");
+         std::vector<double> d;
+         for (std::size_t s = 0; s < i2.size(); ++s) d.push_back((i4[s] - i2[s]) / 2.0 - (i12[s] - i4[s]) / 8.0);
+         return paired(d);
+       }},
+      {"mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa)",
+       [](const Outcomes& o) { return unpaired(mass_loss(o, "hk-table6-2-07"), mass_loss(o, "hk-table6-2-03")); }},
+      {"anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0)",
+       [](const Outcomes& o) { return unpaired(mass_loss(o, "hk-table6-2-03"), mass_loss(o, "hk-table6-2-11")); }},
+      {"anisotropic stress erodes more (Table 3.1 T1 -> T2, eta = 0 -> 0.43; thesis 4.1 % -> 6.9 %)",
+       "m_e(T2) - m_e(T1)",
+       [](const Outcomes& o) { return unpaired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t2-d1-cp50-1")); }},
+      {"the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)", "i_c(T11) - i_c(T1)",
+       [](const Outcomes& o) {
+         return unpaired(critical_gradient(o, "t1-d0-cp50"), critical_gradient(o, "t11-d0-cp150"));
+       }},
+  };
+  return list;
+}
+
+const char* verdict(const Difference& d) {
+  if (d.standard_error == 0.0) return "one seed: no verdict";
+  if (d.value > d.standard_error) return "holds";
+  if (d.value < -d.standard_error) return "contradicted";
+  return "unresolved";
+}
+
+void report_trends(int seeds, std::int64_t fidelity, const std::string& out_dir) {
+  const std::string runs = "runs/trends";
+  std::filesystem::create_directories(runs);
+  Outcomes outcomes;
+  for (const Scene& scene : scenes()) {
+    const std::string file = std::string(scene_dir) + scene.file + ".toml";
+    if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
+    for (int seed = 1; seed <= seeds; ++seed) {
+      outcomes[scene.file].push_back(run_rve(file, seed, fidelity, runs));
+      const RveOutcome& o = outcomes[scene.file].back();
+      std::cerr << "report trends: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
+                << o.critical << " (" << o.wall_s << " s)\n";
+    }
+  }
+  const std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
+  std::ofstream csv(base + ".csv");
+  csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,wall_s\n";
+  csv.precision(17);
+  std::ofstream md(base + ".md");
+  md << "Fidelity " << fidelity << ", seeds 1-" << seeds << ".\n\n"
+     << "| scene | design | grains | e prepared | final mass loss, mean (range) | critical gradient, mean (range) |\n"
+     << "|---|---|---|---|---|---|\n";
+  char line[512];
+  for (const Scene& scene : scenes()) {
+    std::vector<double> e;
+    for (const RveOutcome& o : outcomes.at(scene.file)) {
+      csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
+          << o.critical << ',' << o.wall_s << '\n';
+      e.push_back(o.void_ratio);
+    }
+    const Spread m = spread(mass_loss(outcomes, scene.file)), c = spread(critical_gradient(outcomes, scene.file));
+    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene.file,
+                  scene.what, outcomes.at(scene.file).front().grains, spread(e).mean, 100 * m.mean, 100 * m.low,
+                  100 * m.high, c.mean, c.low, c.high);
+    md << line;
+  }
+  md << "\n| trend (thesis) | measured | difference +- standard error | verdict |\n|---|---|---|---|\n";
+  for (const Trend& t : trends()) {
+    const Difference d = t.difference(outcomes);
+    std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s |\n", t.statement, t.measure, d.value, d.standard_error,
+                  verdict(d));
+    md << line;
+    std::cout << t.statement << ": " << d.value << " +- " << d.standard_error << ", " << verdict(d) << '\n';
+  }
+  std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";
+}
+
+}  // namespace
+
+void add_report_trends(CLI::App& report, int& exit_code) {
+  auto* command = report.add_subcommand(
+      "trends", "the trends of thesis §6.2.2 and §3.3.3 (gradient, mean stress, anisotropy) on the scaled scenes");
+  auto seeds = std::make_shared<int>(3);
+  auto fidelity = std::make_shared<std::int64_t>(1);
+  auto out_dir = std::make_shared<std::string>("docs/figures");
+  command->add_option("--seeds", *seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
+  command->add_option("--fidelity", *fidelity, "run the scenes with F times their coarse grains (default 1)")
+      ->check(CLI::Range(1, 1000));
+  command->add_option("--out-dir", *out_dir, "where the tables go (default: docs/figures; run files: runs/trends)");
+  command->footer("Example: suffusion report trends --seeds 3\n"
+                  "         suffusion report trends --seeds 2 --fidelity 2   (writes trends-fidelity2.md)");
+  command->callback([seeds, fidelity, out_dir, &exit_code] {
+    report_trends(*seeds, *fidelity, *out_dir);
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace suffusion::cli
