@@ -14,6 +14,7 @@ add_executable(suffusion
   suffusion/cmd_report.cpp
   suffusion/element_run.cpp
   suffusion/report_rve.cpp
+  suffusion/report_fidelity.cpp
   suffusion/report_trends.cpp
   suffusion/rve_runs.cpp
   suffusion/scene_summary.cpp

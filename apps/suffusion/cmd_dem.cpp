@@ -12,7 +12,7 @@ struct DemOptions {
   std::string scene_file;
   std::string out;
   bool resume = false;
-  std::int64_t fidelity = 0;  // 0: the scene's
+  std::int64_t fidelity = -1;  // -1: the scene's
   std::int64_t seed = -1;     // -1: the scene's
 };
 }  // namespace
@@ -37,7 +37,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       throw BadInput("dem: --out must end in .h5, got '" + options->out + "'");
     }
     DemScene scene = load_dem_scene(options->scene_file);
-    if (options->fidelity != 0) {
+    if (options->fidelity != -1) {
       if (options->fidelity < 1 || options->fidelity > 1000) {
         throw BadInput("dem: --fidelity " + std::to_string(options->fidelity) + ": accepted 1 to 1000");
       }

@@ -168,7 +168,7 @@ void report_thesis_laboratory(const std::string& out_dir) {
 }  // namespace
 
 void add_report(CLI::App& app, int& exit_code) {
-  auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis, rve, trends");
+  auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis, rve, trends, fidelity");
   auto* thesis = report->add_subcommand(
       "thesis",
       "the thesis' CFD-DEM cases (Table 6.2) and laboratory tests (GS-C-1, 5, 6) as element "
@@ -184,6 +184,7 @@ void add_report(CLI::App& app, int& exit_code) {
   report->require_subcommand(1);
   add_report_rve(*report, exit_code);
   add_report_trends(*report, exit_code);
+  add_report_fidelity(*report, exit_code);
   auto* integrators = report->add_subcommand(
       "integrators", "speed against accuracy of the element integrators (CSV + PNG)");
   auto options = std::make_shared<ReportOptions>();
