@@ -29,7 +29,10 @@ const std::map<std::string, ThesisValues>& thesis_values() {
   return values;
 }
 
-void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
+void report_rve(const EnsembleOptions& options) {
+  const int seeds = options.seeds;
+  const std::int64_t fidelity = options.fidelity;
+  const std::string& out_dir = options.out_dir;
   std::vector<std::string> scenes;
   for (const auto& entry : std::filesystem::directory_iterator("configs/scenes/rve")) {
     const std::string name = entry.path().filename().string();
@@ -88,17 +91,12 @@ void report_rve(int seeds, std::int64_t fidelity, const std::string& out_dir) {
 void add_report_rve(CLI::App& report, int& exit_code) {
   auto* rve = report.add_subcommand(
       "rve", "the scaled suffusion scenes of thesis Table 3.1 (configs/scenes/rve/t*.toml) against the thesis");
-  auto seeds = std::make_shared<int>(3);
-  auto fidelity = std::make_shared<std::int64_t>(1);
-  auto out_dir = std::make_shared<std::string>("docs/figures");
-  rve->add_option("--seeds", *seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
-  rve->add_option("--fidelity", *fidelity, "run the scenes with F times their coarse grains (default 1)")
-      ->check(CLI::Range(1, 1000));
-  rve->add_option("--out-dir", *out_dir, "where the table and CSV go (default: docs/figures; the run files go to runs/rve)");
+  auto options = std::make_shared<EnsembleOptions>();
+  add_ensemble_options(*rve, *options, "runs/rve");
   rve->footer("Example: suffusion report rve --seeds 3\n"
               "         suffusion report rve --seeds 2 --fidelity 4   (writes rve-table3-1-fidelity4.md)");
-  rve->callback([seeds, fidelity, out_dir, &exit_code] {
-    report_rve(*seeds, *fidelity, *out_dir);
+  rve->callback([options, &exit_code] {
+    report_rve(*options);
     exit_code = exit_ok;
   });
 }

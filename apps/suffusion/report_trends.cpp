@@ -116,7 +116,10 @@ const char* verdict(const Difference& d) {
   return "unresolved";
 }
 
-void report_trends(int seeds, std::int64_t fidelity, const std::string& out_dir) {
+void report_trends(const EnsembleOptions& options) {
+  const int seeds = options.seeds;
+  const std::int64_t fidelity = options.fidelity;
+  const std::string& out_dir = options.out_dir;
   const std::string runs = "runs/trends";
   std::filesystem::create_directories(runs);
   Outcomes outcomes;
@@ -168,17 +171,12 @@ void report_trends(int seeds, std::int64_t fidelity, const std::string& out_dir)
 void add_report_trends(CLI::App& report, int& exit_code) {
   auto* command = report.add_subcommand(
       "trends", "the trends of thesis §6.2.2 and §3.3.3 (gradient, mean stress, anisotropy) on the scaled scenes");
-  auto seeds = std::make_shared<int>(3);
-  auto fidelity = std::make_shared<std::int64_t>(1);
-  auto out_dir = std::make_shared<std::string>("docs/figures");
-  command->add_option("--seeds", *seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
-  command->add_option("--fidelity", *fidelity, "run the scenes with F times their coarse grains (default 1)")
-      ->check(CLI::Range(1, 1000));
-  command->add_option("--out-dir", *out_dir, "where the tables go (default: docs/figures; run files: runs/trends)");
+  auto options = std::make_shared<EnsembleOptions>();
+  add_ensemble_options(*command, *options, "runs/trends");
   command->footer("Example: suffusion report trends --seeds 3\n"
                   "         suffusion report trends --seeds 2 --fidelity 2   (writes trends-fidelity2.md)");
-  command->callback([seeds, fidelity, out_dir, &exit_code] {
-    report_trends(*seeds, *fidelity, *out_dir);
+  command->callback([options, &exit_code] {
+    report_trends(*options);
     exit_code = exit_ok;
   });
 }

@@ -49,4 +49,12 @@ Spread spread(const std::vector<double>& values) {
   return s;
 }
 
+void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir) {
+  command.add_option("--seeds", options.seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
+  command.add_option("--fidelity", options.fidelity, "run the scenes with F times their coarse grains (default 1)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000}));
+  command.add_option("--out-dir", options.out_dir,
+                     "where the table and CSV go (default: docs/figures; the run files go to " + run_dir + ")");
+}
+
 }  // namespace suffusion::cli

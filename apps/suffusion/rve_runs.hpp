@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 namespace suffusion::cli {
 
 struct RveOutcome {
@@ -23,5 +25,13 @@ struct Spread {
   double mean = 0.0, low = 0.0, high = 0.0, standard_error = 0.0;
 };
 Spread spread(const std::vector<double>& values);
+
+// The options of an ensemble report: seeds 1..N, the fidelity, where the tables go.
+struct EnsembleOptions {
+  int seeds = 3;
+  std::int64_t fidelity = 1;
+  std::string out_dir = "docs/figures";
+};
+void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir);
 
 }  // namespace suffusion::cli
