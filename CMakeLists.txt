@@ -24,6 +24,7 @@ endif()
 add_subdirectory(predictor)
 add_subdirectory(common)
 add_subdirectory(dem_ref)
+add_subdirectory(training)
 add_subdirectory(apps)
 
 if(SUFFUSION_BUILD_TESTS)

@@ -1,0 +1,108 @@
+// Calibration of the erosion law recovers known parameters (issue: synthetic recovery). Data:
+// the thesis Table 6.2 design (i, p, eta; v_f = k_0 i with k_0 = 2.1e-3 m/s) run through
+// predictor's law with the Table 6.3 parameters, mass losses every 0.25 s over 8.5 s, plus
+// Gaussian noise of 0.002 (0.2 % of the fines). Fitted back as the thesis does (Eq 6.2 to the
+// final losses, then Eq 6.1 to the curves) from a start far from the truth, for 4 noise seeds:
+// every parameter within 3 standard errors of its true value, and the share within 2 standard
+// errors printed (about 95 % expected; 33 of 36 measured). The joint fit of all nine to the
+// curves, from the staged result, brings the residual down to the noise (5 %).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "suffusion/predictor/thesis_cases.hpp"
+#include "suffusion/training/erosion_fit.hpp"
+
+namespace suffusion::training {
+namespace {
+
+std::vector<ErosionCase> synthetic_cases(const ThesisErosionParams& truth, double noise, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> gauss(0.0, noise);
+  std::vector<ErosionCase> cases;
+  for (const ThesisCase& t : thesis_table_6_2_cases) {
+    ErosionCase c;
+    c.name = "case " + std::to_string(t.number);
+    c.conditions = {2.1e-3 * t.gradient, t.mean_stress_Pa, t.stress_ratio, thesis_table_6_3_peak_stress_ratio};
+    for (double time = 0.25; time <= 8.5 + 1e-9; time += 0.25) c.time_s.push_back(time);
+    c.mass_loss = predicted_mass_loss(truth, c);
+    for (double& m : c.mass_loss) m += gauss(random);
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+double true_value(const ThesisErosionParams& truth, ErosionParameter p) {
+  const ThesisErosionParams& t = truth;
+  switch (p) {
+    case ErosionParameter::m0: return t.max_final_loss;
+    case ErosionParameter::L1: return t.stress_coefficient;
+    case ErosionParameter::L2: return t.stress_ratio_coefficient;
+    case ErosionParameter::c_e: return t.stress_ratio_exponent;
+    case ErosionParameter::s: return t.onset_steepness_s_m;
+    case ErosionParameter::v_fc: return t.critical_velocity_m_s;
+    case ErosionParameter::lambda_e: return t.rate_coefficient;
+    case ErosionParameter::a_e: return t.velocity_exponent;
+    case ErosionParameter::b_e: return t.stress_exponent;
+  }
+  return NAN;
+}
+
+TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
+  const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
+  ThesisErosionParams start = truth;  // p_ref held; every fitted value started far off
+  start.max_final_loss = 0.5;
+  start.stress_coefficient = 0.5;
+  start.stress_ratio_coefficient = 1.5;
+  start.stress_ratio_exponent = 2.0;
+  start.onset_steepness_s_m = 100.0;
+  start.critical_velocity_m_s = 0.02;
+  start.rate_coefficient = 10.0;
+  start.velocity_exponent = 1.5;
+  start.stress_exponent = -1.0;
+  int within_two = 0, count = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const std::vector<ErosionCase> cases = synthetic_cases(truth, 0.002, seed);
+    const ErosionFit finals = fit_erosion_law(cases, ErosionFitTarget::final_losses, start);
+    const ErosionFit curves = fit_erosion_law(cases, ErosionFitTarget::time_curves, finals.params);
+    for (const ErosionFit* fit : {&finals, &curves}) {
+      for (const FittedParameter& f : fit->fitted) {
+        const double t = true_value(truth, f.parameter);
+        const double z = (f.value - t) / f.standard_error;
+        std::printf("seed %u %-8s %12.5g +- %-10.3g (true %10.5g, z %+.2f)%s\n", seed, parameter_name(f.parameter), f.value,
+                    f.standard_error, t, z, f.at_bound ? " AT BOUND" : "");
+        EXPECT_LT(std::fabs(z), 3.0) << parameter_name(f.parameter) << ", seed " << seed;
+        EXPECT_FALSE(f.at_bound) << parameter_name(f.parameter);
+        within_two += std::fabs(z) < 2.0 ? 1 : 0;
+        ++count;
+      }
+    }
+    // The staged fit leaves the finals' noise in Eq 6.2; fitting all nine to the curves from it
+    // comes down to the noise itself.
+    const ErosionFit joint = fit_erosion_law(cases, ErosionFitTarget::joint, curves.params);
+    std::printf("seed %u: rms residual of the curves %.5f staged, %.5f joint (noise 0.002)\n", seed, curves.rms_residual,
+                joint.rms_residual);
+    EXPECT_LE(joint.rms_residual, curves.rms_residual * (1.0 + 1e-9));
+    EXPECT_LT(joint.rms_residual, 1.05 * 0.002);
+  }
+  std::printf("%d of %d estimates within 2 standard errors of the truth\n", within_two, count);
+}
+
+TEST(ErosionFit, RefusesDataItCannotFit) {
+  const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
+  EXPECT_THROW(fit_erosion_law({}, ErosionFitTarget::joint, truth), std::invalid_argument);
+  ErosionCase still{"still", {0.0, 50e3, 0.0, 0.85}, {1.0}, {0.0}};
+  EXPECT_THROW(fit_erosion_law({still}, ErosionFitTarget::time_curves, truth), std::invalid_argument);
+  ErosionCase broken{"broken", {0.01, 50e3, 0.0, 0.85}, {1.0, 2.0}, {0.1, NAN}};
+  EXPECT_THROW(fit_erosion_law({broken}, ErosionFitTarget::time_curves, truth), std::invalid_argument);
+  ErosionCase one{"one", {0.01, 50e3, 0.0, 0.85}, {1.0, 2.0}, {0.1, 0.12}};
+  EXPECT_THROW(fit_erosion_law({one}, ErosionFitTarget::final_losses, truth), std::invalid_argument);  // 1 datum, 6 parameters
+  ThesisErosionParams outside = truth;
+  outside.rate_coefficient = -1.0;
+  EXPECT_THROW(fit_erosion_law({one}, ErosionFitTarget::time_curves, outside), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace suffusion::training
