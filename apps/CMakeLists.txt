@@ -12,6 +12,7 @@ add_executable(suffusion
   suffusion/dem_settings.cpp
   suffusion/cmd_predict.cpp
   suffusion/cmd_report.cpp
+  suffusion/cmd_train.cpp
   suffusion/element_run.cpp
   suffusion/report_rve.cpp
   suffusion/report_fidelity.cpp
@@ -19,6 +20,7 @@ add_executable(suffusion
   suffusion/rve_runs.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::predictor_cvode CLI11::CLI11)
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::predictor_cvode suffusion::training
+                                        CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)
