@@ -12,8 +12,11 @@
 #include <cstdio>
 #include <random>
 
+#include "suffusion/common/run_file.hpp"
 #include "suffusion/predictor/thesis_cases.hpp"
 #include "suffusion/training/erosion_fit.hpp"
+#include "suffusion/training/run_cases.hpp"
+#include "temp_dir.hpp"
 
 namespace suffusion::training {
 namespace {
@@ -102,6 +105,46 @@ TEST(ErosionFit, RefusesDataItCannotFit) {
   ThesisErosionParams outside = truth;
   outside.rate_coefficient = -1.0;
   EXPECT_THROW(fit_erosion_law({one}, ErosionFitTarget::time_curves, outside), std::invalid_argument);
+}
+
+// A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 3),
+// then the test (phase 4) at a gradient; read back as a case.
+std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std::string& name,
+                                         const std::vector<double>& gradients) {
+  const auto file = dir / (name + ".h5");
+  RunInfo info;
+  info.solver = "dem_ref";
+  info.scene = name;
+  std::vector<SeriesSpec> series;
+  for (const char* s : {"phase", "mass_loss_ratio", "superficial_velocity", "hydraulic_gradient", "mean_stress",
+                        "deviatoric_stress"}) {
+    series.push_back({s, "-", s});
+  }
+  RunWriter writer(file, info, series);
+  writer.append(0.0, std::vector<double>{3.0, NAN, NAN, NAN, 50e3, 0.0});
+  for (std::size_t k = 0; k < gradients.size(); ++k) {
+    const double t = 0.1 + 0.01 * static_cast<double>(k);
+    writer.append(t, std::vector<double>{4.0, 0.01 * static_cast<double>(k), 0.004 + 0.001 * static_cast<double>(k % 2),
+                                         gradients[k], 60e3, 12e3});
+  }
+  writer.close();
+  return file;
+}
+
+TEST(ErosionFit, ReadsACaseFromASuffusionRunFile) {
+  testing::TempDir dir;
+  const ErosionCase c = erosion_case_from_run(suffusion_run_file(dir, "steady", {4.0, 4.0, 4.0, 4.0}), 0.85);
+  EXPECT_EQ(c.name, "steady");
+  ASSERT_EQ(c.time_s.size(), 4u);
+  EXPECT_NEAR(c.time_s[0], 0.0, 1e-15);  // from the test's start
+  EXPECT_NEAR(c.time_s[3], 0.03, 1e-15);
+  EXPECT_NEAR(c.mass_loss[3], 0.03, 1e-15);
+  EXPECT_NEAR(c.conditions.seepage_velocity_m_s, 0.0045, 1e-15);  // the mean
+  EXPECT_NEAR(c.conditions.mean_stress_Pa, 60e3, 1e-9);
+  EXPECT_NEAR(c.conditions.stress_ratio, 0.2, 1e-15);
+  EXPECT_THROW(erosion_case_from_run(suffusion_run_file(dir, "staged", {1.0, 1.1, 1.2, 1.3}), 0.85),
+               std::invalid_argument);
+  EXPECT_THROW(erosion_case_from_run(dir / "missing.h5", 0.85), std::invalid_argument);
 }
 
 }  // namespace
