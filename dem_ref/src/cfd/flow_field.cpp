@@ -44,34 +44,30 @@ PressureEquation pressure_equation(const FluidGrid& grid, const FaceValues& tran
   eq.rhs = Eigen::VectorXd::Zero(n);
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(7 * n));
-  for (int k = 0; k < c.z(); ++k) {
-    for (int j = 0; j < c.y(); ++j) {
-      for (int i = 0; i < c.x(); ++i) {
-        const auto row = static_cast<Eigen::Index>(grid.index(i, j, k));
-        if (!source_m3_s.empty()) eq.rhs[row] += source_m3_s[static_cast<std::size_t>(row)];
-        double diagonal = 0.0;
-        for (int a = 0; a < 3; ++a) {
-          const std::vector<double>& t = transmissibility[static_cast<std::size_t>(a)];
-          int lower[3] = {i, j, k}, upper[3] = {i, j, k};
-          upper[a] += 1;
-          for (int side = 0; side < 2; ++side) {
-            const int* f = side == 0 ? lower : upper;
-            const double tf = t[face_index(grid, a, f[0], f[1], f[2])];
-            if (tf == 0.0) continue;
-            diagonal += tf;
-            int beyond[3] = {i, j, k};
-            beyond[a] += side == 0 ? -1 : 1;
-            if (beyond[a] >= 0 && beyond[a] < c[a]) {
-              entries.emplace_back(row, static_cast<Eigen::Index>(grid.index(beyond[0], beyond[1], beyond[2])), -tf);
-            } else if (a == 2) {
-              eq.rhs[row] += tf * (side == 0 ? inlet_pressure_Pa : outlet_pressure_Pa);
-            }
-          }
+  for_each_cell(grid, [&](int i, int j, int k) {
+    const auto row = static_cast<Eigen::Index>(grid.index(i, j, k));
+    if (!source_m3_s.empty()) eq.rhs[row] += source_m3_s[static_cast<std::size_t>(row)];
+    double diagonal = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const std::vector<double>& t = transmissibility[static_cast<std::size_t>(a)];
+      int lower[3] = {i, j, k}, upper[3] = {i, j, k};
+      upper[a] += 1;
+      for (int side = 0; side < 2; ++side) {
+        const int* f = side == 0 ? lower : upper;
+        const double tf = t[face_index(grid, a, f[0], f[1], f[2])];
+        if (tf == 0.0) continue;
+        diagonal += tf;
+        int beyond[3] = {i, j, k};
+        beyond[a] += side == 0 ? -1 : 1;
+        if (beyond[a] >= 0 && beyond[a] < c[a]) {
+          entries.emplace_back(row, static_cast<Eigen::Index>(grid.index(beyond[0], beyond[1], beyond[2])), -tf);
+        } else if (a == 2) {
+          eq.rhs[row] += tf * (side == 0 ? inlet_pressure_Pa : outlet_pressure_Pa);
         }
-        entries.emplace_back(row, row, diagonal);
       }
     }
-  }
+    entries.emplace_back(row, row, diagonal);
+  });
   eq.matrix.resize(n, n);
   eq.matrix.setFromTriplets(entries.begin(), entries.end());
   return eq;
@@ -88,44 +84,40 @@ void fill_cell_fields(const FluidGrid& grid, const Eigen::VectorXd& pressure_Pa,
   field.pressure_gradient_Pa_m.assign(n, Eigen::Vector3d::Zero());
   field.flow_rate_m3_s = 0.0;
   field.inflow_m3_s = 0.0;
-  for (int k = 0; k < c.z(); ++k) {
-    for (int j = 0; j < c.y(); ++j) {
-      for (int i = 0; i < c.x(); ++i) {
-        const std::size_t me = grid.index(i, j, k);
-        const int ijk[3] = {i, j, k};
-        for (int a = 0; a < 3; ++a) {
-          int lo[3] = {i, j, k}, hi[3] = {i, j, k};
-          hi[a] += 1;
-          const std::vector<double>& q = face_flux_m3_s[static_cast<std::size_t>(a)];
-          const double q_lower = q[face_index(grid, a, lo[0], lo[1], lo[2])];
-          const double q_upper = q[face_index(grid, a, hi[0], hi[1], hi[2])];
-          field.velocity_m_s[me][a] = 0.5 * (q_lower + q_upper) / area[a];
-          // The gradient across the cell, from the pressures beyond its faces: a neighbour a cell
-          // away, a boundary pressure half a cell away, or (at a wall) the cell's own.
-          double p_below = pressure_Pa[static_cast<Eigen::Index>(me)], p_above = p_below;
-          double d_below = 0.0, d_above = 0.0;
-          lo[a] -= 1;
-          if (ijk[a] > 0) {
-            p_below = pressure_Pa[static_cast<Eigen::Index>(grid.index(lo[0], lo[1], lo[2]))];
-            d_below = h[a];
-          } else if (a == 2) {
-            p_below = inlet_pressure_Pa;
-            d_below = 0.5 * h[a];
-            field.inflow_m3_s += q_lower;
-          }
-          if (ijk[a] < c[a] - 1) {
-            p_above = pressure_Pa[static_cast<Eigen::Index>(grid.index(hi[0], hi[1], hi[2]))];
-            d_above = h[a];
-          } else if (a == 2) {
-            p_above = outlet_pressure_Pa;
-            d_above = 0.5 * h[a];
-            field.flow_rate_m3_s += q_upper;
-          }
-          field.pressure_gradient_Pa_m[me][a] = d_below + d_above > 0.0 ? (p_above - p_below) / (d_below + d_above) : 0.0;
-        }
+  for_each_cell(grid, [&](int i, int j, int k) {
+    const std::size_t me = grid.index(i, j, k);
+    const int ijk[3] = {i, j, k};
+    for (int a = 0; a < 3; ++a) {
+      int lo[3] = {i, j, k}, hi[3] = {i, j, k};
+      hi[a] += 1;
+      const std::vector<double>& q = face_flux_m3_s[static_cast<std::size_t>(a)];
+      const double q_lower = q[face_index(grid, a, lo[0], lo[1], lo[2])];
+      const double q_upper = q[face_index(grid, a, hi[0], hi[1], hi[2])];
+      field.velocity_m_s[me][a] = 0.5 * (q_lower + q_upper) / area[a];
+      // The gradient across the cell, from the pressures beyond its faces: a neighbour a cell
+      // away, a boundary pressure half a cell away, or (at a wall) the cell's own.
+      double p_below = pressure_Pa[static_cast<Eigen::Index>(me)], p_above = p_below;
+      double d_below = 0.0, d_above = 0.0;
+      lo[a] -= 1;
+      if (ijk[a] > 0) {
+        p_below = pressure_Pa[static_cast<Eigen::Index>(grid.index(lo[0], lo[1], lo[2]))];
+        d_below = h[a];
+      } else if (a == 2) {
+        p_below = inlet_pressure_Pa;
+        d_below = 0.5 * h[a];
+        field.inflow_m3_s += q_lower;
       }
+      if (ijk[a] < c[a] - 1) {
+        p_above = pressure_Pa[static_cast<Eigen::Index>(grid.index(hi[0], hi[1], hi[2]))];
+        d_above = h[a];
+      } else if (a == 2) {
+        p_above = outlet_pressure_Pa;
+        d_above = 0.5 * h[a];
+        field.flow_rate_m3_s += q_upper;
+      }
+      field.pressure_gradient_Pa_m[me][a] = d_below + d_above > 0.0 ? (p_above - p_below) / (d_below + d_above) : 0.0;
     }
-  }
+  });
 }
 
 std::vector<Eigen::Vector3d> fluid_forces_N(const FluidGrid& grid, const dem::Particles& p, DragLaw drag,

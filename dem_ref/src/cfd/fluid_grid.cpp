@@ -65,23 +65,19 @@ namespace {
 void smooth(const FluidGrid& grid, std::vector<double>& solid) {
   const std::vector<double> old = solid;
   const Eigen::Vector3i& c = grid.cells;
-  for (int k = 0; k < c.z(); ++k) {
-    for (int j = 0; j < c.y(); ++j) {
-      for (int i = 0; i < c.x(); ++i) {
-        const std::size_t me = grid.index(i, j, k);
-        const int ijk[3] = {i, j, k};
-        for (int a = 0; a < 3; ++a) {
-          if (ijk[a] + 1 >= c[a]) continue;  // each interior face once, from its lower cell
-          int n[3] = {i, j, k};
-          n[a] += 1;
-          const std::size_t other = grid.index(n[0], n[1], n[2]);
-          const double flow = (old[other] - old[me]) / 6.0;
-          solid[me] += flow;
-          solid[other] -= flow;
-        }
-      }
+  for_each_cell(grid, [&](int i, int j, int k) {
+    const std::size_t me = grid.index(i, j, k);
+    const int ijk[3] = {i, j, k};
+    for (int a = 0; a < 3; ++a) {
+      if (ijk[a] + 1 >= c[a]) continue;  // each interior face once, from its lower cell
+      int n[3] = {i, j, k};
+      n[a] += 1;
+      const std::size_t other = grid.index(n[0], n[1], n[2]);
+      const double flow = (old[other] - old[me]) / 6.0;
+      solid[me] += flow;
+      solid[other] -= flow;
     }
-  }
+  });
 }
 
 }  // namespace

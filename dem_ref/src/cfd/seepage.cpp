@@ -20,26 +20,22 @@ FaceValues transmissibilities(const FluidGrid& grid, const std::vector<double>& 
   const Eigen::Vector3i& c = grid.cells;
   const Eigen::Vector3d area = face_areas_m2(grid);
   FaceValues t = zero_faces(grid);
-  for (int k = 0; k < c.z(); ++k) {
-    for (int j = 0; j < c.y(); ++j) {
-      for (int i = 0; i < c.x(); ++i) {
-        const double mine = conductance[grid.index(i, j, k)];
-        for (int a = 0; a < 3; ++a) {
-          const double per_length = area[a] / grid.cell_m[a];
-          int lower[3] = {i, j, k};
-          lower[a] -= 1;
-          double& face = t[static_cast<std::size_t>(a)][face_index(grid, a, i, j, k)];
-          if (lower[a] >= 0) {
-            const double other = conductance[grid.index(lower[0], lower[1], lower[2])];
-            face = 2.0 * mine * other / (mine + other) * per_length;
-          } else if (a == 2) {
-            face = 2.0 * mine * per_length;
-          }
-          if (a == 2 && k == c.z() - 1) t[2][face_index(grid, 2, i, j, k + 1)] = 2.0 * mine * per_length;
-        }
+  for_each_cell(grid, [&](int i, int j, int k) {
+    const double mine = conductance[grid.index(i, j, k)];
+    for (int a = 0; a < 3; ++a) {
+      const double per_length = area[a] / grid.cell_m[a];
+      int lower[3] = {i, j, k};
+      lower[a] -= 1;
+      double& face = t[static_cast<std::size_t>(a)][face_index(grid, a, i, j, k)];
+      if (lower[a] >= 0) {
+        const double other = conductance[grid.index(lower[0], lower[1], lower[2])];
+        face = 2.0 * mine * other / (mine + other) * per_length;
+      } else if (a == 2) {
+        face = 2.0 * mine * per_length;
       }
+      if (a == 2 && k == c.z() - 1) t[2][face_index(grid, 2, i, j, k + 1)] = 2.0 * mine * per_length;
     }
-  }
+  });
   return t;
 }
 

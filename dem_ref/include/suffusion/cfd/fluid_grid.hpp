@@ -42,6 +42,16 @@ struct FluidGrid {
   Eigen::Vector3d centre(std::size_t cell) const;
 };
 
+// Calls visit(i, j, k) for every cell, x fastest (the cells' numbering).
+template <class Visit>
+void for_each_cell(const FluidGrid& grid, Visit&& visit) {
+  for (int k = 0; k < grid.cells.z(); ++k) {
+    for (int j = 0; j < grid.cells.y(); ++j) {
+      for (int i = 0; i < grid.cells.x(); ++i) visit(i, j, k);
+    }
+  }
+}
+
 struct VoidFraction {
   std::vector<double> fluid_fraction;   // per cell, clamped
   std::vector<double> solid_volume_m3;  // per cell, before clamping
