@@ -179,6 +179,22 @@ TEST(Cli, PredictRefusesFilesOfTheWrongKind) {
   EXPECT_NE(r.output.find("a 'element_params' file is needed here"), std::string::npos) << r.output;
 }
 
+// `train fit` takes dem_ref suffusion runs only, names the file it refuses, and writes nothing.
+TEST(Cli, TrainFitRefusesRunsItCannotFit) {
+  testing::TempDir dir;
+  const std::string predicted = (dir / "gs-c-5.h5").string();
+  ASSERT_EQ(run("predict configs/default.toml --quiet --out " + predicted).exit_code, 0);
+  Result r = run("train fit " + predicted + " -o " + (dir / "fit.toml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(predicted + " is a run file of predictor; the erosion fit needs dem_ref suffusion runs"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "fit.toml"));
+  r = run("train fit " + predicted + " -o " + (dir / "fit.txt").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--out must end in .toml"), std::string::npos) << r.output;
+  EXPECT_EQ(run("train fit " + (dir / "missing.h5").string() + " -o x.toml").exit_code, 2);
+}
+
 // configs/README.md carries the generated key tables; scripts/update-config-docs.sh rewrites them.
 TEST(Cli, ConfigReadmeMatchesTheSchema) {
   const std::string readme = read_file("configs/README.md");
