@@ -175,8 +175,10 @@ void add_train(CLI::App& app, int& exit_code) {
                 "write the parameter file even when a parameter ends at its bound (noted in the file)");
   fit->footer("Example: suffusion train fit runs/table6-2/*.h5 --hold-out hk-table6-2-02,hk-table6-2-06,hk-table6-2-09 "
               "-o configs/params/hk_cdg_dem_fidelity1.toml");
-  train->footer("Example: suffusion train fit runs/table6-2/*.h5 -o fitted.toml");
+  train->footer("Example: suffusion train sweep configs/sweeps/table6-2-fidelity1.toml\n"
+                "         suffusion train fit runs/sweeps/table6-2-fidelity1/*.h5 -o fitted.toml");
   fit->callback([o, &exit_code] { exit_code = train_fit(*o); });
+  add_train_sweep(*train, exit_code);
 }
 
 }  // namespace suffusion::cli

@@ -227,6 +227,41 @@ TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
   }
 }
 
+// `train sweep`: two short suffusion scenes run as two processes, catalogued with their
+// summaries; run again, the complete run files are kept and nothing reruns.
+TEST(DemCli, TrainSweepRunsCataloguesAndKeepsCompleteRuns) {
+  testing::TempDir dir;
+  for (const char* name : {"short-a", "short-b"}) {
+    std::ofstream(dir / (std::string(name) + ".toml"))
+        << "kind = \"dem\"\nname = \"" << name << "\"\n[sample]\ncoarse_grains = 40\n"
+        << "fine_diameter_min = 0.60\nfine_diameter_max = 0.66\n[time]\nstep = 1e-6\n[stress]\naxial = 50\nradial = 50\n"
+        << "[test]\ntype = \"suffusion\"\n[erosion]\nschedule = \"constant\"\ngradient = 4\nduration = 0.02\n"
+        << "sieve_opening = 1.65\nsieve_bar = 0.66\ndem_steps_per_fluid_step = 50\n[output]\ninterval = 5\nsnapshots = 0\n";
+  }
+  const auto out = dir / "runs";
+  std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"short\"\nscenes = \"" << (dir / "short-*.toml").string()
+                                    << "\"\nout_dir = \"" << out.string() << "\"\nprocesses = 2\n";
+  ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
+  std::ifstream catalogue(out / "short.csv");
+  std::string header, line;
+  std::getline(catalogue, header);
+  EXPECT_EQ(header.rfind("scene_file,seed,fidelity,run_file,status", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(catalogue, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",complete,0,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 2);
+  for (const char* run : {"short-a-fidelity1-seed1.h5", "short-b-fidelity1-seed1.h5"}) {
+    EXPECT_EQ(RunReader(out / run).integer_attribute("complete"), 1) << run;
+  }
+  const auto before = std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+  EXPECT_EQ(std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5"), before);
+}
+
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   testing::TempDir dir;
   std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";
