@@ -172,6 +172,24 @@ class DemRun {
     last_commit_ = std::chrono::steady_clock::now();
   }
 
+  // After a row of the test: a ParaView snapshot each `snapshot_step` of its progress (axial
+  // strain or test time), and a checkpoint when one is due.
+  void snapshot_and_commit(double progress, double snapshot_step) {
+    if (progress >= next_snapshot_at_) {
+      vtk_.add(system_);
+      next_snapshot_at_ = (std::floor(progress / snapshot_step) + 1.0) * snapshot_step;
+    }
+    if (commit_due()) commit();
+  }
+
+  // The end of the test: the analysis of the final sample, its snapshot, the last commit.
+  void finish_test() {
+    write_analysis(writer_, "final_", system_);
+    vtk_.add(system_);
+    phase_ = done_phase;
+    commit();
+  }
+
   bool commit_due() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_commit_).count() >=
            scene_.checkpoint_interval_s;
@@ -263,11 +281,7 @@ class DemRun {
       row.volumetric = s.volumetric_strain;
       append(row);
       if (s.deviatoric_stress_Pa > peak_.deviatoric_stress_Pa) peak_ = s;
-      if (s.axial_strain >= next_snapshot_at_) {
-        vtk_.add(system_);
-        next_snapshot_at_ = (std::floor(s.axial_strain / snapshot_strain) + 1.0) * snapshot_strain;
-      }
-      if (commit_due()) commit();
+      snapshot_and_commit(s.axial_strain, snapshot_strain);
       if (progress_style_ != ProgressStyle::quiet && report_due()) {
         std::fprintf(stderr, "triaxial        eps_a = %.4f, q = %.2f kPa, p' = %.2f kPa, eps_v = %.4f\n", s.axial_strain,
                      s.deviatoric_stress_Pa / 1e3, s.mean_stress_Pa / 1e3, s.volumetric_strain);
@@ -278,10 +292,7 @@ class DemRun {
     writer_.write_summary("peak_stress_ratio", peak_.deviatoric_stress_Pa / peak_.mean_stress_Pa, "-", "q/p' at the largest q");
     writer_.write_summary("final_stress_ratio", last.deviatoric_stress_Pa / last.mean_stress_Pa, "-", "q/p' at the end");
     writer_.write_summary("final_volumetric_strain", last.volumetric_strain, "-", "eps_v at the end");
-    write_analysis(writer_, "final_", system_);
-    vtk_.add(system_);
-    phase_ = done_phase;
-    commit();
+    finish_test();
     char line[200];
     std::snprintf(line, sizeof line, "triaxial     peak q = %.2f kPa at eps_a = %.4f (q/p' = %.3f); end q/p' = %.3f, eps_v = %.4f\n",
                   peak_.deviatoric_stress_Pa / 1e3, peak_.axial_strain, peak_.deviatoric_stress_Pa / peak_.mean_stress_Pa,
@@ -306,11 +317,7 @@ class DemRun {
       row.surface = e.surface_velocity_m_s;
       row.drag = e.mean_fines_drag_N;
       append(row);
-      if (e.time_s >= next_snapshot_at_) {
-        vtk_.add(system_);
-        next_snapshot_at_ = (std::floor(e.time_s / snapshot_time) + 1.0) * snapshot_time;
-      }
-      if (commit_due()) commit();
+      snapshot_and_commit(e.time_s, snapshot_time);
       if (progress_style_ != ProgressStyle::quiet && report_due()) {
         std::fprintf(stderr, "suffusion       t = %.4f s of %.4g: i = %.3f, mass loss %.4f, k = %.3g m/s\n", e.time_s,
                      settings.duration_s, e.gradient, e.mass_loss_ratio, e.permeability_m_s);
@@ -329,10 +336,7 @@ class DemRun {
     writer_.write_summary("critical_gradient", critical_gradient(series), "-", "i at the critical time");
     writer_.write_summary("erosion_constant", erosion_constant_1_m(series), "1/m",
                           "lambda_e by inverse analysis, thesis Eq 4.6 (f_c_inf: the final fines content)");
-    write_analysis(writer_, "final_", system_);
-    vtk_.add(system_);
-    phase_ = done_phase;
-    commit();
+    finish_test();
     char line[200];
     std::snprintf(line, sizeof line, "suffusion    final mass loss %.4f (%g fines); critical gradient %.3f at %.4g s\n",
                   last.mass_loss_ratio, last.eroded_fines, critical_gradient(series), critical_time_s(series));

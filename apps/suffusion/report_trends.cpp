@@ -43,16 +43,17 @@ const std::vector<Scene>& scenes() {
 
 using Outcomes = std::map<std::string, std::vector<RveOutcome>>;  // by scene, one per seed
 
-std::vector<double> mass_loss(const Outcomes& o, const std::string& scene) {
+// One measure of a scene's runs, by seed.
+std::vector<double> per_seed(const Outcomes& o, const std::string& scene, double RveOutcome::*measure) {
   std::vector<double> v;
-  for (const RveOutcome& r : o.at(scene)) v.push_back(r.mass_loss);
+  for (const RveOutcome& r : o.at(scene)) v.push_back(r.*measure);
   return v;
 }
-
+std::vector<double> mass_loss(const Outcomes& o, const std::string& scene) {
+  return per_seed(o, scene, &RveOutcome::mass_loss);
+}
 std::vector<double> critical_gradient(const Outcomes& o, const std::string& scene) {
-  std::vector<double> v;
-  for (const RveOutcome& r : o.at(scene)) v.push_back(r.critical);
-  return v;
+  return per_seed(o, scene, &RveOutcome::critical);
 }
 
 struct Difference {
@@ -66,8 +67,8 @@ Difference unpaired(const std::vector<double>& a, const std::vector<double>& b) 
 }
 
 // The mean of per-seed values.
-Difference paired(const std::vector<double>& per_seed) {
-  const Spread s = spread(per_seed);
+Difference paired(const std::vector<double>& differences) {
+  const Spread s = spread(differences);
   return {s.mean, s.standard_error};
 }
 
@@ -143,15 +144,14 @@ void report_trends(const EnsembleOptions& options) {
      << "|---|---|---|---|---|---|\n";
   char line[512];
   for (const Scene& scene : scenes()) {
-    std::vector<double> e;
     for (const RveOutcome& o : outcomes.at(scene.file)) {
       csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
           << o.critical << ',' << o.wall_s << '\n';
-      e.push_back(o.void_ratio);
     }
+    const double e = spread(per_seed(outcomes, scene.file, &RveOutcome::void_ratio)).mean;
     const Spread m = spread(mass_loss(outcomes, scene.file)), c = spread(critical_gradient(outcomes, scene.file));
     std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene.file,
-                  scene.what, outcomes.at(scene.file).front().grains, spread(e).mean, 100 * m.mean, 100 * m.low,
+                  scene.what, outcomes.at(scene.file).front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
     md << line;
   }

@@ -38,6 +38,16 @@ std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& di
   return file;
 }
 
+// A short suffusion test on the small RVE of suffusion-small.toml (40 coarse grains, fines of
+// 0.60-0.66 mm, 50 kPa), its [erosion] table completed by `erosion` (schedule, duration, model).
+void write_short_suffusion_scene(const std::filesystem::path& file, const std::string& name, const std::string& erosion) {
+  std::ofstream(file) << "kind = \"dem\"\nname = \"" << name << "\"\n[sample]\ncoarse_grains = 40\n"
+                      << "fine_diameter_min = 0.60\nfine_diameter_max = 0.66\n[time]\nstep = 1e-6\n"
+                      << "[stress]\naxial = 50\nradial = 50\n[test]\ntype = \"suffusion\"\n[erosion]\n" << erosion
+                      << "sieve_opening = 1.65\nsieve_bar = 0.66\ndem_steps_per_fluid_step = 50\n"
+                      << "[output]\ninterval = 5\nsnapshots = 0\n";
+}
+
 pid_t start(const std::vector<std::string>& arguments) {
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -185,12 +195,7 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
 // flows upward through the sample, and every grain is accounted for.
 TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
   testing::TempDir dir;
-  std::ofstream(dir / "ns.toml") << "kind = \"dem\"\nname = \"ns\"\n[sample]\ncoarse_grains = 40\n"
-                                    "fine_diameter_min = 0.60\nfine_diameter_max = 0.66\n[time]\nstep = 1e-6\n"
-                                    "[stress]\naxial = 50\nradial = 50\n[test]\ntype = \"suffusion\"\n[erosion]\n"
-                                    "fluid_model = \"navier_stokes\"\nstage_duration = 0.01\nduration = 0.05\n"
-                                    "sieve_opening = 1.65\nsieve_bar = 0.66\ndem_steps_per_fluid_step = 50\n"
-                                    "[output]\ninterval = 5\nsnapshots = 0\n";
+  write_short_suffusion_scene(dir / "ns.toml", "ns", "fluid_model = \"navier_stokes\"\nstage_duration = 0.01\nduration = 0.05\n");
   const auto file = dir / "ns.h5";
   ASSERT_EQ(wait_for(start({"dem", (dir / "ns.toml").string(), "--out", file.string()})), 0);
   const RunReader run(file);
@@ -232,11 +237,8 @@ TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
 TEST(DemCli, TrainSweepRunsCataloguesAndKeepsCompleteRuns) {
   testing::TempDir dir;
   for (const char* name : {"short-a", "short-b"}) {
-    std::ofstream(dir / (std::string(name) + ".toml"))
-        << "kind = \"dem\"\nname = \"" << name << "\"\n[sample]\ncoarse_grains = 40\n"
-        << "fine_diameter_min = 0.60\nfine_diameter_max = 0.66\n[time]\nstep = 1e-6\n[stress]\naxial = 50\nradial = 50\n"
-        << "[test]\ntype = \"suffusion\"\n[erosion]\nschedule = \"constant\"\ngradient = 4\nduration = 0.02\n"
-        << "sieve_opening = 1.65\nsieve_bar = 0.66\ndem_steps_per_fluid_step = 50\n[output]\ninterval = 5\nsnapshots = 0\n";
+    write_short_suffusion_scene(dir / (std::string(name) + ".toml"), name,
+                                "schedule = \"constant\"\ngradient = 4\nduration = 0.02\n");
   }
   const auto out = dir / "runs";
   std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"short\"\nscenes = \"" << (dir / "short-*.toml").string()

@@ -37,22 +37,6 @@ std::vector<ErosionCase> synthetic_cases(const ThesisErosionParams& truth, doubl
   return cases;
 }
 
-double true_value(const ThesisErosionParams& truth, ErosionParameter p) {
-  const ThesisErosionParams& t = truth;
-  switch (p) {
-    case ErosionParameter::m0: return t.max_final_loss;
-    case ErosionParameter::L1: return t.stress_coefficient;
-    case ErosionParameter::L2: return t.stress_ratio_coefficient;
-    case ErosionParameter::c_e: return t.stress_ratio_exponent;
-    case ErosionParameter::s: return t.onset_steepness_s_m;
-    case ErosionParameter::v_fc: return t.critical_velocity_m_s;
-    case ErosionParameter::lambda_e: return t.rate_coefficient;
-    case ErosionParameter::a_e: return t.velocity_exponent;
-    case ErosionParameter::b_e: return t.stress_exponent;
-  }
-  return NAN;
-}
-
 TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
   const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
   ThesisErosionParams start = truth;  // p_ref held; every fitted value started far off
@@ -72,7 +56,7 @@ TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
     const ErosionFit curves = fit_erosion_law(cases, ErosionFitTarget::time_curves, finals.params);
     for (const ErosionFit* fit : {&finals, &curves}) {
       for (const FittedParameter& f : fit->fitted) {
-        const double t = true_value(truth, f.parameter);
+        const double t = parameter_value(truth, f.parameter);
         const double z = (f.value - t) / f.standard_error;
         std::printf("seed %u %-8s %12.5g +- %-10.3g (true %10.5g, z %+.2f)%s\n", seed, parameter_name(f.parameter), f.value,
                     f.standard_error, t, z, f.at_bound ? " AT BOUND" : "");

@@ -22,10 +22,6 @@ double& field(ThesisErosionParams& p, ErosionParameter which) {
   throw std::logic_error("erosion fit: unknown parameter");
 }
 
-double field(const ThesisErosionParams& p, ErosionParameter which) {
-  return field(const_cast<ThesisErosionParams&>(p), which);
-}
-
 // Search bounds from physics, in the parameter's units, and whether it is fitted by its log.
 struct Range {
   double lower, upper;
@@ -85,6 +81,10 @@ void check_cases(const std::vector<ErosionCase>& cases) {
 
 }  // namespace
 
+double parameter_value(const ThesisErosionParams& params, ErosionParameter which) {
+  return field(const_cast<ThesisErosionParams&>(params), which);  // reads only
+}
+
 const char* parameter_name(ErosionParameter p) {
   static const char* names[] = {"m0", "L1", "L2", "c_e", "s", "v_fc", "lambda_e", "a_e", "b_e"};
   return names[static_cast<int>(p)];
@@ -110,7 +110,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   std::vector<double> x0;
   for (const ErosionParameter p : fitted) {
     const Range r = range(p);
-    const double value = field(start, p);
+    const double value = parameter_value(start, p);
     if (!(value >= r.lower && value <= r.upper)) {
       throw std::invalid_argument(std::string("erosion fit: the start of ") + parameter_name(p) + " = " +
                                   std::to_string(value) + " lies outside its bounds [" + std::to_string(r.lower) + ", " +
@@ -141,14 +141,14 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
         if (jacobian != nullptr) {
           const double decay = std::exp(-k * t);
           for (std::size_t i = 0; i < n; ++i) {
-            const double rate_derivative = field(d.parameters, fitted[i]);
+            const double rate_derivative = parameter_value(d.parameters, fitted[i]);
             double dm;
             if (final_loss) {
               dm = sets_final_loss(fitted[i]) ? rate_derivative / k : 0.0;
             } else {
               dm = sets_final_loss(fitted[i]) ? rate_derivative * (1.0 - decay) / k : rate_derivative * t * decay;
             }
-            (*jacobian)[row * n + i] = range(fitted[i]).logarithmic ? dm * field(p, fitted[i]) : dm;
+            (*jacobian)[row * n + i] = range(fitted[i]).logarithmic ? dm * parameter_value(p, fitted[i]) : dm;
           }
         }
         ++row;
@@ -169,7 +169,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   fit.rms_residual = std::sqrt(solution.sum_of_squares / static_cast<double>(problem.residual_count));
   for (std::size_t i = 0; i < n; ++i) {
     const Range r = range(fitted[i]);
-    const double value = field(fit.params, fitted[i]);
+    const double value = parameter_value(fit.params, fitted[i]);
     fit.fitted.push_back({fitted[i], value, r.logarithmic ? value * solution.standard_error[i] : solution.standard_error[i],
                           r.lower, r.upper, solution.at_bound[i]});
   }

@@ -22,18 +22,10 @@ bool solved(const FluidGrid& grid, const FaceAt& f) {
 
 template <class Visit>
 void for_each_solved_face(const FluidGrid& grid, Visit visit) {
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Vector3i extent = grid.cells;
-    extent[a] += 1;
-    for (int k = 0; k < extent.z(); ++k) {
-      for (int j = 0; j < extent.y(); ++j) {
-        for (int i = 0; i < extent.x(); ++i) {
-          const FaceAt f{a, {i, j, k}};
-          if (solved(grid, f)) visit(f, face_index(grid, a, i, j, k));
-        }
-      }
-    }
-  }
+  for_each_face(grid, [&](int a, int i, int j, int k, std::size_t index) {
+    const FaceAt f{a, {i, j, k}};
+    if (solved(grid, f)) visit(f, index);
+  });
 }
 
 // The velocity normal to the faces of f's axis, one face along axis b from f, with the ghost

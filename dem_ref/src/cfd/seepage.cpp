@@ -44,25 +44,16 @@ FaceValues face_fluxes(const FluidGrid& grid, const FaceValues& t, const Eigen::
                        double outlet_Pa) {
   const Eigen::Vector3i& c = grid.cells;
   FaceValues q = zero_faces(grid);
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Vector3i extent = c;
-    extent[a] += 1;
-    for (int k = 0; k < extent.z(); ++k) {
-      for (int j = 0; j < extent.y(); ++j) {
-        for (int i = 0; i < extent.x(); ++i) {
-          const std::size_t f = face_index(grid, a, i, j, k);
-          const double tf = t[static_cast<std::size_t>(a)][f];
-          if (tf == 0.0) continue;
-          int lower[3] = {i, j, k};
-          lower[a] -= 1;
-          const int ijk[3] = {i, j, k};
-          const double p_lower = lower[a] >= 0 ? p[static_cast<Eigen::Index>(grid.index(lower[0], lower[1], lower[2]))] : inlet_Pa;
-          const double p_upper = ijk[a] < c[a] ? p[static_cast<Eigen::Index>(grid.index(i, j, k))] : outlet_Pa;
-          q[static_cast<std::size_t>(a)][f] = tf * (p_lower - p_upper);
-        }
-      }
-    }
-  }
+  for_each_face(grid, [&](int a, int i, int j, int k, std::size_t f) {
+    const double tf = t[static_cast<std::size_t>(a)][f];
+    if (tf == 0.0) return;
+    int lower[3] = {i, j, k};
+    lower[a] -= 1;
+    const int ijk[3] = {i, j, k};
+    const double p_lower = lower[a] >= 0 ? p[static_cast<Eigen::Index>(grid.index(lower[0], lower[1], lower[2]))] : inlet_Pa;
+    const double p_upper = ijk[a] < c[a] ? p[static_cast<Eigen::Index>(grid.index(i, j, k))] : outlet_Pa;
+    q[static_cast<std::size_t>(a)][f] = tf * (p_lower - p_upper);
+  });
   return q;
 }
 

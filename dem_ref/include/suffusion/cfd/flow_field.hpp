@@ -43,6 +43,20 @@ using FaceValues = std::array<std::vector<double>, 3>;
 std::size_t face_count(const FluidGrid& grid, int axis);
 std::size_t face_index(const FluidGrid& grid, int axis, int i, int j, int k);
 FaceValues zero_faces(const FluidGrid& grid);
+// Calls visit(axis, i, j, k, index) for every face of every axis, in the faces' numbering.
+template <class Visit>
+void for_each_face(const FluidGrid& grid, Visit&& visit) {
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Vector3i extent = grid.cells;
+    extent[a] += 1;
+    for (int k = 0; k < extent.z(); ++k) {
+      for (int j = 0; j < extent.y(); ++j) {
+        for (int i = 0; i < extent.x(); ++i) visit(a, i, j, k, face_index(grid, a, i, j, k));
+      }
+    }
+  }
+}
+
 // Face areas normal to x, y, z.
 Eigen::Vector3d face_areas_m2(const FluidGrid& grid);
 
