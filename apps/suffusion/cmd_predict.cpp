@@ -60,7 +60,7 @@ void add_predict(CLI::App& app, int& exit_code) {
                       "rosenbrock (ROS2, 1-min steps) or cvode (BDF, rtol 1e-8)")
       ->transform(CLI::CheckedTransformer(integrators, CLI::ignore_case));
   command->add_option("-p,--params", options->params,
-                      "parameter file (configs/params/*.toml; default: thesis Table 6.4, built in)");
+                      "parameter file (configs/params/*.toml; default: the scene's `parameters`, else thesis Table 6.4, built in)");
   command->add_option("--plot", options->plot,
                       "PNG chart of mass loss, axial strain and gradient against time (gnuplot)");
   command->add_option("-o,--out", options->out,
@@ -77,7 +77,7 @@ void add_predict(CLI::App& app, int& exit_code) {
       throw BadInput("predict: --plot must end in .png, got '" + options->plot + "'");
     }
     const ElementScene scene = load_element_scene(options->scene_file);
-    const ElementParamsFile set = load_params(options->params);
+    const ElementParamsFile set = load_params(options->params, scene);
     print_summary(scene, options->scene_file, std::cout);
     std::cout << "parameters   " << set.name << '\n';
     const ElementModel model(element_params(scene, set));

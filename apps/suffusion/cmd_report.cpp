@@ -195,7 +195,7 @@ void add_report(CLI::App& app, int& exit_code) {
   report->footer("Example: suffusion report integrators");
   integrators->callback([options, &exit_code] {
     const ElementScene scene = load_element_scene(options->scene_file);
-    const ElementModel model(element_params(scene, load_params(options->params)));
+    const ElementModel model(element_params(scene, load_params(options->params, scene)));
     const OutputRequest output{scene.end_time_s, report_interval_s};
     const ElementSeries reference = integrate_cvode(model, scene.gradient, output, 1e-12, 1e-16);
 

@@ -67,7 +67,8 @@ config::SceneTable load_kind(const std::string& file, const std::string& kind) {
   return table;
 }
 
-ElementParamsFile load_params(const std::string& file) {
+ElementParamsFile load_params(const std::string& option_file, const ElementScene& scene) {
+  const std::string& file = option_file.empty() ? scene.parameters_file : option_file;
   if (file.empty()) {
     return {"hk_cdg_thesis_table6_4 (built in)", "thesis Table 6.4", thesis_table_6_4_laboratory(),
             thesis_table_6_4_critical_state()};

@@ -16,9 +16,10 @@ enum class Integrator { rk4, exponential, rosenbrock, cvode };
 
 const char* integrator_name(Integrator integrator);
 
-// The parameter set of a --params file, or the built-in thesis Table 6.4 set when `file` is
-// empty. Throws BadInput for a file of another kind; ConfigError for an invalid one.
-ElementParamsFile load_params(const std::string& file);
+// The parameter set of a run: `option_file` (a --params option) when given, else the scene's
+// `parameters` file, else thesis Table 6.4 (built in). Throws BadInput for a file of another
+// kind; ConfigError for an invalid one.
+ElementParamsFile load_params(const std::string& option_file, const ElementScene& scene);
 
 // The predictor's parameters for `scene`: the set's erosion law and critical-state model with
 // the scene's sample, stresses and permeability.

@@ -132,8 +132,10 @@ int train_sweep(const std::string& file, std::int64_t processes_option) {
   const std::int64_t processes = processes_option > 0 ? processes_option : sweep.processes;
   fs::create_directories(sweep.out_dir);
   std::vector<SweepCase> cases;
-  for (const std::string& scene : matching_files(sweep.scenes)) {
-    for (std::int64_t seed = 1; seed <= sweep.seeds; ++seed) {
+  // Seed outermost: a sweep stopped early leaves whole seeds of the design.
+  const std::vector<std::string> scenes = matching_files(sweep.scenes);
+  for (std::int64_t seed = 1; seed <= sweep.seeds; ++seed) {
+    for (const std::string& scene : scenes) {
       SweepCase c;
       c.scene_file = scene;
       c.seed = seed;

@@ -29,6 +29,9 @@ std::vector<KeySpec> element_keys() {
       {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
       {"seed", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 2147483647.0), {},
        "random seed (the element model is deterministic; kept for provenance)"},
+      {"parameters", K::text, "-", 1.0, std::string(), false, {}, {},
+       "parameter file (kind = \"element_params\", e.g. configs/params/*.toml, relative to the "
+       "working folder); empty: thesis Table 6.4, built in; `predict --params` overrides it"},
 
       {"sample.fines_content", K::real, "-", 1.0, 0.35, false, open(0.0, 1.0), {},
        "initial fines content f_c0: mass of fines / mass of solids (thesis Table 6.4: 0.35)"},
@@ -254,6 +257,7 @@ ElementScene make_element_scene(const config::SceneTable& table) {
                                                    scene.end_time_s);
   }
   scene.scene_toml = table.text();
+  scene.parameters_file = table.text("parameters");
   scene.run_file = table.text("output.file").empty() ? "runs/" + scene.name + ".h5"
                                                      : table.text("output.file");
   return scene;

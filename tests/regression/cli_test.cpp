@@ -179,6 +179,27 @@ TEST(Cli, PredictRefusesFilesOfTheWrongKind) {
   EXPECT_NE(r.output.find("a 'element_params' file is needed here"), std::string::npos) << r.output;
 }
 
+// A scene's `parameters` file is the set `predict` uses; --params overrides it.
+TEST(Cli, PredictUsesTheParameterFileTheSceneNames) {
+  testing::TempDir dir;
+  std::string scene = read_file("configs/default.toml");
+  const std::string kind = "kind = \"element\"\n";
+  scene.insert(scene.find(kind) + kind.size(), "parameters = \"configs/params/hk_cdg_thesis_table6_3.toml\"\n");
+  const std::filesystem::path file = dir / "named.toml";
+  std::ofstream(file) << scene;
+  const auto final_loss = [](const std::string& run_file) { return RunReader(run_file).series("mass_loss_ratio").values.back(); };
+  Result r = run("predict " + file.string() + " --out " + (dir / "named.h5").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("parameters   hk_cdg_thesis_table6_3"), std::string::npos) << r.output;
+  r = run("predict " + file.string() + " --params configs/params/hk_cdg_thesis_table6_4.toml --out " +
+          (dir / "option.h5").string());
+  EXPECT_NE(r.output.find("parameters   hk_cdg_thesis_table6_4"), std::string::npos) << r.output;
+  ASSERT_EQ(run("predict configs/default.toml --quiet --out " + (dir / "built-in.h5").string()).exit_code, 0);
+  // The option's file is the built-in set; the scene's is another law (Table 6.3's CFD-DEM fit).
+  EXPECT_EQ(final_loss((dir / "option.h5").string()), final_loss((dir / "built-in.h5").string()));
+  EXPECT_NE(final_loss((dir / "named.h5").string()), final_loss((dir / "built-in.h5").string()));
+}
+
 // `train fit` takes dem_ref suffusion runs only, names the file it refuses, and writes nothing.
 TEST(Cli, TrainFitRefusesRunsItCannotFit) {
   testing::TempDir dir;

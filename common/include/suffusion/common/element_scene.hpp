@@ -19,6 +19,7 @@ struct ElementScene {
   std::string name;
   std::string description;
   std::int64_t seed = 0;
+  std::string parameters_file;          // element_params file; empty: thesis Table 6.4
 
   double fines_content0 = 0.0;          // f_c0, mass of fines / mass of solids [-]
   double void_ratio0 = 0.0;             // e_0 [-]
