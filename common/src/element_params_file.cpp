@@ -26,6 +26,12 @@ KeySpec required_real(const char* path, const char* unit, Range range, const cha
   return {path, ValueKind::real, unit, 1.0, {}, true, range, {}, doc};
 }
 
+// [standard error, 2.5 %, 97.5 %] of a fitted erosion parameter, in that key's units.
+KeySpec uncertainty(const std::string& parameter) {
+  return {"uncertainty." + parameter, ValueKind::real_list, "as erosion." + parameter, 1.0, {}, false, any(), {},
+          "of a fitted erosion." + parameter + ": [standard error, bootstrap 2.5 %, 97.5 % percentiles]"};
+}
+
 std::vector<KeySpec> keys() {
   using K = ValueKind;
   const CriticalStateParams t = thesis_table_6_4_critical_state();
@@ -51,6 +57,25 @@ std::vector<KeySpec> keys() {
       required_real("erosion.onset_steepness", "[velocity]^-1", positive(),
                     "s > 0 of 1 + exp(-s (v_f - v_fc)), Eq 6.2 (m_inf rises with v_f)"),
       required_real("erosion.v_fc", "[velocity]", non_negative(), "critical seepage velocity, Eq 6.2"),
+      {"fit.method", K::text, "-", 1.0, std::string(), false, {}, {"staged", "joint"},
+       "a fitted set: staged (Eq 6.2 to the final losses, then Eq 6.1; thesis §6.2.3) or joint"},
+      {"fit.created_utc", K::text, "-", 1.0, std::string(), false, {}, {}, "when the fit ran (ISO 8601, UTC)"},
+      {"fit.git_describe", K::text, "-", 1.0, std::string(), false, {}, {}, "the source that fitted it"},
+      {"fit.cases_fitted", K::integer, "-", 1.0, std::int64_t{0}, false, {0.0, infinity, true, true}, {},
+       "run files fitted"},
+      {"fit.cases_held_out", K::integer, "-", 1.0, std::int64_t{0}, false, {0.0, infinity, true, true}, {},
+       "run files held out and scored after the fit"},
+      real("fit.rms_fitted", "[mass_loss]", 1.0, 0.0, non_negative(), "rms error of the fitted runs' mass-loss curves"),
+      {"fit.rms_held_out", K::real, "[mass_loss]", 1.0, {}, false, non_negative(), {},
+       "rms error of the held-out runs' mass-loss curves"},
+      {"fit.rms_cross_validation", K::real, "[mass_loss]", 1.0, {}, false, non_negative(), {},
+       "rms error of each scene when the fit leaves it out (leave-one-scene-out), pooled"},
+      {"fit.r2_fitted", K::real, "-", 1.0, {}, false, any(), {}, "R^2 of the fitted runs' mass-loss curves"},
+      {"fit.r2_held_out", K::real, "-", 1.0, {}, false, any(), {}, "R^2 of the held-out runs' mass-loss curves"},
+      {"fit.bootstrap_resamples", K::integer, "-", 1.0, std::int64_t{0}, false, {0.0, infinity, true, true}, {},
+       "bootstrap resamples over scenes behind the [uncertainty] intervals"},
+      uncertainty("lambda_e"), uncertainty("a_e"), uncertainty("b_e"), uncertainty("m_0"), uncertainty("L_1"),
+      uncertainty("L_2"), uncertainty("c_e"), uncertainty("onset_steepness"), uncertainty("v_fc"),
       real("critical_state.K_0", "MPa", 1e6, t.bulk_modulus_ref_Pa / 1e6, positive(), "bulk modulus reference, Eq 6.32"),
       real("critical_state.G_0", "MPa", 1e6, t.shear_modulus_ref_Pa / 1e6, positive(), "shear modulus reference, Eq 6.31"),
       real("critical_state.n", "-", 1.0, t.elastic_exponent, non_negative(), "elastic exponent, Eqs 6.31-6.32"),

@@ -262,6 +262,12 @@ TEST(DemCli, TrainSweepRunsCataloguesAndKeepsCompleteRuns) {
   ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
   EXPECT_EQ(std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5"), before);
+  // The catalogue feeds the fit; two runs at one condition do not determine the law's nine
+  // parameters, so the fit reports it and writes no parameter file.
+  EXPECT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--method", "joint", "--bootstrap", "0",
+                            "--no-cross-validation", "-o", (dir / "fit.toml").string()})),
+            1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "fit.toml"));
 }
 
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {

@@ -10,48 +10,23 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
+#include <fstream>
 
 #include "suffusion/common/run_file.hpp"
-#include "suffusion/predictor/thesis_cases.hpp"
 #include "suffusion/training/erosion_fit.hpp"
 #include "suffusion/training/run_cases.hpp"
+#include "synthetic_erosion.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion::training {
 namespace {
 
-std::vector<ErosionCase> synthetic_cases(const ThesisErosionParams& truth, double noise, unsigned seed) {
-  std::mt19937_64 random(seed);
-  std::normal_distribution<double> gauss(0.0, noise);
-  std::vector<ErosionCase> cases;
-  for (const ThesisCase& t : thesis_table_6_2_cases) {
-    ErosionCase c;
-    c.name = "case " + std::to_string(t.number);
-    c.conditions = {2.1e-3 * t.gradient, t.mean_stress_Pa, t.stress_ratio, thesis_table_6_3_peak_stress_ratio};
-    for (double time = 0.25; time <= 8.5 + 1e-9; time += 0.25) c.time_s.push_back(time);
-    c.mass_loss = predicted_mass_loss(truth, c);
-    for (double& m : c.mass_loss) m += gauss(random);
-    cases.push_back(c);
-  }
-  return cases;
-}
-
 TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
   const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
-  ThesisErosionParams start = truth;  // p_ref held; every fitted value started far off
-  start.max_final_loss = 0.5;
-  start.stress_coefficient = 0.5;
-  start.stress_ratio_coefficient = 1.5;
-  start.stress_ratio_exponent = 2.0;
-  start.onset_steepness_s_m = 100.0;
-  start.critical_velocity_m_s = 0.02;
-  start.rate_coefficient = 10.0;
-  start.velocity_exponent = 1.5;
-  start.stress_exponent = -1.0;
+  const ThesisErosionParams start = testing::far_start(truth);
   int within_two = 0, count = 0;
   for (unsigned seed = 1; seed <= 4; ++seed) {
-    const std::vector<ErosionCase> cases = synthetic_cases(truth, 0.002, seed);
+    const std::vector<ErosionCase> cases = testing::synthetic_erosion_cases(truth, 0.002, seed);
     const ErosionFit finals = fit_erosion_law(cases, ErosionFitTarget::final_losses, start);
     const ErosionFit curves = fit_erosion_law(cases, ErosionFitTarget::time_curves, finals.params);
     for (const ErosionFit* fit : {&finals, &curves}) {
@@ -94,10 +69,11 @@ TEST(ErosionFit, RefusesDataItCannotFit) {
 // A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 3),
 // then the test (phase 4) at a gradient; read back as a case.
 std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std::string& name,
-                                         const std::vector<double>& gradients) {
+                                         const std::vector<double>& gradients, double fidelity = 1.0) {
   const auto file = dir / (name + ".h5");
   RunInfo info;
   info.solver = "dem_ref";
+  info.solver_version = "test";
   info.scene = name;
   std::vector<SeriesSpec> series;
   for (const char* s : {"phase", "mass_loss_ratio", "superficial_velocity", "hydraulic_gradient", "mean_stress",
@@ -111,6 +87,7 @@ std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std:
     writer.append(t, std::vector<double>{4.0, 0.01 * static_cast<double>(k), 0.004 + 0.001 * static_cast<double>(k % 2),
                                          gradients[k], 60e3, 12e3});
   }
+  writer.write_summary("fidelity", fidelity, "-", "sample fidelity");
   writer.close();
   return file;
 }
@@ -129,6 +106,40 @@ TEST(ErosionFit, ReadsACaseFromASuffusionRunFile) {
   EXPECT_THROW(erosion_case_from_run(suffusion_run_file(dir, "staged", {1.0, 1.1, 1.2, 1.3}), 0.85),
                std::invalid_argument);
   EXPECT_THROW(erosion_case_from_run(dir / "missing.h5", 0.85), std::invalid_argument);
+}
+
+// Runs that cannot be fitted together are refused with both files named; a catalogue gives its
+// complete runs.
+TEST(ErosionFit, RefusesMixedRunsAndReadsCatalogues) {
+  testing::TempDir dir;
+  const auto a = suffusion_run_file(dir, "a", {4.0, 4.0, 4.0}), b = suffusion_run_file(dir, "b", {2.0, 2.0, 2.0}),
+             fine = suffusion_run_file(dir, "fine", {2.0, 2.0, 2.0}, 4.0);
+  std::vector<RunCase> runs{run_case_from_file(a, 0.85), run_case_from_file(b, 0.85)};
+  EXPECT_EQ(runs[0].fidelity, 1);
+  EXPECT_NO_THROW(check_runs_fit_together(runs));
+  runs.push_back(run_case_from_file(fine, 0.85));
+  try {
+    check_runs_fit_together(runs);
+    ADD_FAILURE() << "runs of fidelities 1 and 4 fitted together";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("runs of different fidelities cannot be fitted together"), std::string::npos) << message;
+    EXPECT_NE(message.find(fine.string() + " has 4"), std::string::npos) << message;
+  }
+  EXPECT_THROW(check_runs_fit_together({}), std::invalid_argument);
+
+  std::ofstream(dir / "sweep.csv") << "scene_file,seed,fidelity,run_file,status,exit_code\n"
+                                   << "a.toml,1,1," << a.string() << ",complete,0\n"
+                                   << "b.toml,1,1," << b.string() << ",failed,1\n"
+                                   << "c.toml,1,1,c.h5,pending,-1\n";
+  const std::vector<std::filesystem::path> files = catalogue_run_files(dir / "sweep.csv");
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0], a);
+  std::ofstream(dir / "none.csv") << "scene_file,seed,fidelity,run_file,status\nb.toml,1,1,b.h5,failed\n";
+  EXPECT_THROW(catalogue_run_files(dir / "none.csv"), std::invalid_argument);   // nothing complete
+  std::ofstream(dir / "other.csv") << "t [s],mass_loss_ratio [-]\n0,0\n";
+  EXPECT_THROW(catalogue_run_files(dir / "other.csv"), std::invalid_argument);  // not a catalogue
+  EXPECT_THROW(catalogue_run_files(dir / "missing.csv"), std::invalid_argument);
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ double parameter_value(const ThesisErosionParams& params, ErosionParameter which
 }
 
 const char* parameter_name(ErosionParameter p) {
-  static const char* names[] = {"m0", "L1", "L2", "c_e", "s", "v_fc", "lambda_e", "a_e", "b_e"};
+  static const char* names[] = {"m_0", "L_1", "L_2", "c_e", "onset_steepness", "v_fc", "lambda_e", "a_e", "b_e"};
   return names[static_cast<int>(p)];
 }
 

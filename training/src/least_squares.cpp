@@ -77,7 +77,7 @@ LeastSquaresResult solve_least_squares(const LeastSquaresProblem& p, const std::
     throw std::invalid_argument("least squares: the residuals are not finite at the start");
   }
   nlopt_srand(s.seed);
-  minimise(NLOPT_GN_CRS2_LM, p, o, x, s.global_evaluations, 0.0);
+  if (s.global_evaluations > 0) minimise(NLOPT_GN_CRS2_LM, p, o, x, s.global_evaluations, 0.0);
   minimise(NLOPT_LD_SLSQP, p, o, x, s.local_evaluations, s.relative_tolerance);
 
   LeastSquaresResult result;

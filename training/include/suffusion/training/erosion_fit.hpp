@@ -28,7 +28,7 @@ struct ErosionCase {
 
 enum class ErosionParameter { m0, L1, L2, c_e, s, v_fc, lambda_e, a_e, b_e };
 double parameter_value(const ThesisErosionParams& params, ErosionParameter p);  // in SI
-const char* parameter_name(ErosionParameter p);
+const char* parameter_name(ErosionParameter p);  // the key of parameter files' [erosion] table
 const char* parameter_unit(ErosionParameter p);
 
 struct FittedParameter {

@@ -23,7 +23,7 @@ struct LeastSquaresProblem {
 
 struct LeastSquaresSettings {
   unsigned seed = 1;              // of the global search: the fit is reproducible
-  int global_evaluations = 4000;
+  int global_evaluations = 4000;     // 0: the local method only, from the start
   int local_evaluations = 4000;
   double relative_tolerance = 1e-12;  // of the objective, local stage
 };

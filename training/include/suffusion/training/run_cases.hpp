@@ -5,7 +5,9 @@
 // a constant gradient (the Table 6.2 scenes) are accepted.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "suffusion/training/erosion_fit.hpp"
@@ -15,5 +17,26 @@ namespace suffusion::training {
 // Throws std::invalid_argument naming the file: not a dem_ref run file, no suffusion test, a
 // gradient that changes, fewer than 3 rows.
 ErosionCase erosion_case_from_run(const std::filesystem::path& run_file, double peak_stress_ratio);
+
+// A case with where it came from: what a parameter file records and a catalogue is checked by.
+struct RunCase {
+  ErosionCase erosion;
+  std::filesystem::path file;
+  std::int64_t schema_version = 0;
+  std::string solver_version;
+  std::int64_t fidelity = 0;  // the run's sample fidelity (dem --fidelity)
+  std::int64_t seed = 0;
+  double wall_s = 0.0;        // the run's own wall time
+};
+RunCase run_case_from_file(const std::filesystem::path& run_file, double peak_stress_ratio);
+
+// Throws std::invalid_argument when the runs cannot be fitted together: none, incomplete ones,
+// or runs of different schema versions, solver versions or fidelities (each named).
+void check_runs_fit_together(const std::vector<RunCase>& runs);
+
+// The run files of a catalogue written by `suffusion train sweep` (CSV): its complete rows, in
+// order. Throws std::invalid_argument for a file that is not such a catalogue or has no complete
+// run.
+std::vector<std::filesystem::path> catalogue_run_files(const std::filesystem::path& catalogue);
 
 }  // namespace suffusion::training

@@ -1,0 +1,271 @@
+// `suffusion train fit CATALOGUE.csv|RUN.h5... --out PARAMS.toml [--hold-out SCENE,...]
+// [--method staged|joint] [--bootstrap N] [--no-cross-validation] [--peak-stress-ratio M_p]
+// [--seed N] [--accept-bounds]`: fits the thesis erosion law (Eqs 6.1-6.2) to constant-gradient
+// suffusion runs of dem_ref (training/erosion_calibration.hpp), given as sweep catalogues
+// (their complete runs) or run files. Reports each parameter with its standard error and
+// bootstrap interval, the error of every fitted and held-out run, and the leave-one-scene-out
+// error; writes a parameter file (kind = "element_params", SI units) that `suffusion predict`
+// reads. A fit with a parameter at its bound, or without a finite standard error, is reported
+// and nothing is written (exit 1) unless --accept-bounds says to, and then the file says so.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "commands.hpp"
+#include "suffusion/common/atomic_file.hpp"
+#include "suffusion/git_describe.hpp"
+#include "suffusion/training/erosion_calibration.hpp"
+#include "suffusion/training/run_cases.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct TrainFitOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  std::vector<std::string> hold_out;
+  std::string method = "staged";
+  int bootstrap = 200;
+  bool cross_validation = true;
+  double peak_stress_ratio = 0.85;  // HK-CDG's DEM peak stress ratio (thesis §6.2.3)
+  unsigned seed = 1;
+  bool accept_bounds = false;
+};
+
+// What the fit found, for the parameter file.
+struct FitRecord {
+  training::ErosionCalibration calibration;
+  training::Bootstrap bootstrap;
+  training::CaseError fitted, held_out{NAN, NAN}, cross_validation{NAN, NAN};
+  std::size_t cases_fitted = 0, cases_held_out = 0;
+  std::string fitted_to;
+};
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// FNV-1a over the file's bytes: names the exact run files a parameter set came from.
+std::uint64_t file_checksum(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t hash = 1469598103934665603ull;
+  char byte = 0;
+  while (in.get(byte)) hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ull;
+  return hash;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// The run files the inputs name: a catalogue's complete runs (found as written, or beside the
+// catalogue), or the run files themselves.
+std::vector<fs::path> run_files(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> files;
+  for (const std::string& input : inputs) {
+    if (fs::path(input).extension() != ".csv") {
+      files.emplace_back(input);
+      continue;
+    }
+    for (const fs::path& file : training::catalogue_run_files(input)) {
+      const fs::path beside = fs::path(input).parent_path() / file.filename();
+      files.push_back(fs::exists(file) || !fs::exists(beside) ? file : beside);
+    }
+  }
+  return files;
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+void write_params(const TrainFitOptions& o, const FitRecord& r) {
+  const ThesisErosionParams& p = r.calibration.params;
+  std::string notes;
+  for (const training::FittedParameter& f : r.calibration.fitted) {
+    if (f.at_bound) notes += std::string(notes.empty() ? "" : "; ") + training::parameter_name(f.parameter) + " at its bound, not determined by the data";
+  }
+  char peak[64];
+  std::snprintf(peak, sizeof peak, "%suse with M_p = %g", notes.empty() ? "" : "; ", o.peak_stress_ratio);
+  notes += peak;
+  std::string text = "# Erosion law fitted by `suffusion train fit`; keys and units: configs/README.md.\n"
+                     "kind = \"element_params\"\nname = \"" + fs::path(o.out).stem().string() +
+                     "\"\ndescription = \"Erosion law fitted to dem_ref suffusion runs\"\n\n[provenance]\n"
+                     "source = \"suffusion train fit, " + o.method + " (thesis §6.2.3), " + SUFFUSION_GIT_DESCRIBE +
+                     "\"\nfitted_to = \"" + r.fitted_to + "\"\nnotes = \"" + notes + "\"\n\n"
+                     "[units]\ntime = \"s\"\nvelocity = \"m/s\"\nmass_loss = \"fraction\"\n\n[erosion]\n";
+  for (const training::ErosionParameter parameter :
+       {training::ErosionParameter::lambda_e, training::ErosionParameter::a_e, training::ErosionParameter::b_e}) {
+    text += std::string(training::parameter_name(parameter)) + " = " + number(training::parameter_value(p, parameter)) + "\n";
+  }
+  text += "p_ref = " + number(p.reference_stress_Pa / 1e3) + "  # kPa\n";
+  for (const training::ErosionParameter parameter :
+       {training::ErosionParameter::m0, training::ErosionParameter::L1, training::ErosionParameter::L2,
+        training::ErosionParameter::c_e, training::ErosionParameter::s, training::ErosionParameter::v_fc}) {
+    text += std::string(training::parameter_name(parameter)) + " = " + number(training::parameter_value(p, parameter)) + "\n";
+  }
+  text += "\n[fit]\nmethod = \"" + o.method + "\"\ncreated_utc = \"" + utc_now() + "\"\ngit_describe = \"" +
+          SUFFUSION_GIT_DESCRIBE + "\"\ncases_fitted = " + std::to_string(r.cases_fitted) +
+          "\ncases_held_out = " + std::to_string(r.cases_held_out) + "\nrms_fitted = " + number(r.fitted.rms) + "\n";
+  const auto optional = [&](const char* key, double value) {
+    if (std::isfinite(value)) text += std::string(key) + " = " + number(value) + "\n";
+  };
+  optional("r2_fitted", r.fitted.r_squared);
+  optional("rms_held_out", r.held_out.rms);
+  optional("r2_held_out", r.held_out.r_squared);
+  optional("rms_cross_validation", r.cross_validation.rms);
+  text += "bootstrap_resamples = " + std::to_string(r.bootstrap.resamples) + "\n\n[uncertainty]\n";
+  for (std::size_t i = 0; i < r.calibration.fitted.size(); ++i) {
+    const training::FittedParameter& f = r.calibration.fitted[i];
+    const double lower = i < r.bootstrap.intervals.size() ? r.bootstrap.intervals[i].lower : NAN;
+    const double upper = i < r.bootstrap.intervals.size() ? r.bootstrap.intervals[i].upper : NAN;
+    if (std::isfinite(f.standard_error) && std::isfinite(lower) && std::isfinite(upper)) {
+      text += std::string(training::parameter_name(f.parameter)) + " = [" + number(f.standard_error) + ", " +
+              number(lower) + ", " + number(upper) + "]\n";
+    }
+  }
+  replace_atomically(o.out, [&](const fs::path& temporary) {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("train fit: cannot write " + temporary.string());
+  });
+}
+
+int train_fit(const TrainFitOptions& o) {
+  if (o.method != "staged" && o.method != "joint") throw BadInput("train fit: --method must be staged or joint");
+  if (o.out.size() < 5 || o.out.compare(o.out.size() - 5, 5, ".toml") != 0) throw BadInput("train fit: --out must end in .toml");
+  const training::ErosionFitMethod method =
+      o.method == "staged" ? training::ErosionFitMethod::staged : training::ErosionFitMethod::joint;
+  std::vector<training::ErosionCase> fit_cases, held_cases;
+  const std::set<std::string> held(o.hold_out.begin(), o.hold_out.end());
+  std::set<std::string> held_found;
+  FitRecord record;
+  try {
+    std::vector<training::RunCase> runs;
+    for (const fs::path& file : run_files(o.inputs)) runs.push_back(training::run_case_from_file(file, o.peak_stress_ratio));
+    training::check_runs_fit_together(runs);
+    for (const training::RunCase& run : runs) {
+      const bool out = held.count(run.erosion.name) != 0;
+      (out ? held_cases : fit_cases).push_back(run.erosion);
+      if (out) {
+        held_found.insert(run.erosion.name);
+        continue;
+      }
+      char entry[400];
+      std::snprintf(entry, sizeof entry, "%s%s (%016llx)", record.fitted_to.empty() ? "" : ", ",
+                    run.file.filename().string().c_str(), static_cast<unsigned long long>(file_checksum(run.file)));
+      record.fitted_to += entry;
+    }
+    std::printf("%zu runs of fidelity %lld: %zu fitted, %zu held out\n", runs.size(),
+                static_cast<long long>(runs.front().fidelity), fit_cases.size(), held_cases.size());
+  } catch (const std::invalid_argument& error) {
+    throw BadInput(error.what());
+  }
+  for (const std::string& scene : held) {
+    if (held_found.count(scene) == 0) throw BadInput("train fit: --hold-out " + scene + " names none of the runs' scenes");
+  }
+  training::LeastSquaresSettings settings;
+  settings.seed = o.seed;
+  const ThesisErosionParams start = thesis_table_6_3_cfd_dem();  // p_ref held at 50 kPa
+  std::vector<training::HeldOutScene> cross;
+  Clock::time_point clock = Clock::now();
+  try {
+    record.calibration = training::calibrate_erosion_law(fit_cases, method, start, settings);
+    const double fit_s = seconds_since(clock);
+    clock = Clock::now();
+    if (o.bootstrap > 0) {
+      record.bootstrap = training::bootstrap_erosion_law(fit_cases, method, record.calibration, o.bootstrap, o.seed, settings);
+    }
+    const double bootstrap_s = seconds_since(clock);
+    clock = Clock::now();
+    if (o.cross_validation) cross = training::leave_one_scene_out(fit_cases, method, start, settings);
+    std::printf("fit %.2f s, bootstrap (%d resamples, %d refused) %.2f s, leave-one-scene-out %.2f s\n", fit_s,
+                record.bootstrap.resamples, record.bootstrap.failed, bootstrap_s, seconds_since(clock));
+  } catch (const std::invalid_argument& error) {
+    throw BadInput(error.what());
+  }
+  const training::ErosionCalibration& fit = record.calibration;
+  bool usable = true;
+  std::printf("%-16s %12s %10s %25s  %s\n", "parameter", "value", "s.e.", "bootstrap 95 %", "unit");
+  for (std::size_t i = 0; i < fit.fitted.size(); ++i) {
+    const training::FittedParameter& f = fit.fitted[i];
+    char interval[64] = "-";
+    if (i < record.bootstrap.intervals.size()) {
+      std::snprintf(interval, sizeof interval, "[%.4g, %.4g]", record.bootstrap.intervals[i].lower,
+                    record.bootstrap.intervals[i].upper);
+    }
+    std::printf("%-16s %12.5g %10.3g %25s  %s%s\n", training::parameter_name(f.parameter), f.value, f.standard_error,
+                interval, training::parameter_unit(f.parameter), f.at_bound ? "  AT ITS BOUND" : "");
+    usable = usable && !f.at_bound && std::isfinite(f.standard_error);
+  }
+  record.cases_fitted = fit_cases.size();
+  record.cases_held_out = held_cases.size();
+  record.fitted = training::pooled_error(fit.params, fit_cases);
+  if (!held_cases.empty()) record.held_out = training::pooled_error(fit.params, held_cases);
+  std::printf("rms error of the mass-loss curves: fitted %.4f (R^2 %.3f)", record.fitted.rms, record.fitted.r_squared);
+  if (!held_cases.empty()) std::printf(", held out %.4f (R^2 %.3f)", record.held_out.rms, record.held_out.r_squared);
+  std::printf("\n");
+  for (const auto* list : {&fit_cases, &held_cases}) {
+    for (const training::ErosionCase& c : *list) {
+      const training::CaseError e = training::case_error(fit.params, c);
+      std::printf("  %-8s %-22s rms %.4f  R^2 %6.3f\n", list == &fit_cases ? "fitted" : "held out", c.name.c_str(), e.rms,
+                  e.r_squared);
+    }
+  }
+  if (!cross.empty()) {
+    double sum_sq = 0.0;
+    std::printf("leave one scene out:\n");
+    for (const training::HeldOutScene& s : cross) {
+      std::printf("  %-22s rms %.4f  R^2 %6.3f\n", s.scene.c_str(), s.error.rms, s.error.r_squared);
+      sum_sq += s.error.rms * s.error.rms;
+    }
+    record.cross_validation.rms = std::sqrt(sum_sq / static_cast<double>(cross.size()));
+    std::printf("  pooled rms %.4f\n", record.cross_validation.rms);
+  }
+  if (!usable && !o.accept_bounds) {
+    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
+                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
+    return exit_run_failed;
+  }
+  write_params(o, record);
+  std::cout << "wrote " << o.out << '\n';
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_train_fit(CLI::App& train, int& exit_code) {
+  auto* fit = train.add_subcommand("fit", "fit the erosion law (thesis Eqs 6.1-6.2) to constant-gradient suffusion runs");
+  auto o = std::make_shared<TrainFitOptions>();
+  fit->add_option("runs", o->inputs, "sweep catalogues (.csv, their complete runs) or dem_ref suffusion run files (.h5)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit->add_option("-o,--out", o->out, "parameter file to write (.toml)")->required();
+  fit->add_option("--hold-out", o->hold_out, "scenes left out of the fit and scored after it")->delimiter(',');
+  fit->add_option("--method", o->method, "staged (Eq 6.2 to final losses, then Eq 6.1; the thesis') or joint");
+  fit->add_option("--bootstrap", o->bootstrap, "resamples over scenes for the intervals (default 200; 0: none)")
+      ->check(CLI::Range(0, 100000));
+  fit->add_flag("!--no-cross-validation", o->cross_validation, "skip the leave-one-scene-out error");
+  fit->add_option("--peak-stress-ratio", o->peak_stress_ratio, "M_p of Eq 6.2 (default 0.85, HK-CDG)")
+      ->check(CLI::Range(0.01, 10.0));
+  fit->add_option("--seed", o->seed, "of the global search and the bootstrap (default 1)");
+  fit->add_flag("--accept-bounds", o->accept_bounds,
+                "write the parameter file even when a parameter ends at its bound (noted in the file)");
+  fit->footer("Example: suffusion train fit runs/sweeps/table6-2-fidelity4/table6-2-fidelity4.csv "
+              "--hold-out hk-table6-2-02,hk-table6-2-06,hk-table6-2-09 -o configs/params/hk_cdg_dem_fidelity4.toml");
+  fit->callback([o, &exit_code] { exit_code = train_fit(*o); });
+}
+
+}  // namespace suffusion::cli
