@@ -14,6 +14,7 @@ add_executable(suffusion
   suffusion/cmd_report.cpp
   suffusion/cmd_train.cpp
   suffusion/train_fit.cpp
+  suffusion/train_report.cpp
   suffusion/train_sweep.cpp
   suffusion/element_run.cpp
   suffusion/report_rve.cpp

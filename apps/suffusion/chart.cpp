@@ -41,7 +41,10 @@ void draw_png(const Chart& chart, const std::string& png_path) {
     if (chart.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
     gp << "plot ";
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
-      const char* style = chart.series[k].x.size() > 30 ? "lines" : "linespoints";  // dense: no marks
+      const bool dense = chart.series[k].x.size() > 30;
+      const char* style = chart.series[k].points ? (dense ? "points pt 7 ps 0.5" : "points pt 7 ps 1.5")
+                          : dense                    ? "lines"  // dense: no marks
+                                                          : "linespoints";
       gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with " << style
          << " lw 2 title " << quoted(chart.series[k].title);
     }

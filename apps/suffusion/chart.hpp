@@ -12,6 +12,7 @@ struct ChartSeries {
   std::string title;
   std::vector<double> x;
   std::vector<double> y;
+  bool points = false;  // marks only (a scatter); else lines, with marks when sparse
 };
 
 struct Chart {

@@ -68,23 +68,6 @@ std::string utc_now() {
   return text;
 }
 
-// The run files the inputs name: a catalogue's complete runs (found as written, or beside the
-// catalogue), or the run files themselves.
-std::vector<fs::path> run_files(const std::vector<std::string>& inputs) {
-  std::vector<fs::path> files;
-  for (const std::string& input : inputs) {
-    if (fs::path(input).extension() != ".csv") {
-      files.emplace_back(input);
-      continue;
-    }
-    for (const fs::path& file : training::catalogue_run_files(input)) {
-      const fs::path beside = fs::path(input).parent_path() / file.filename();
-      files.push_back(fs::exists(file) || !fs::exists(beside) ? file : beside);
-    }
-  }
-  return files;
-}
-
 std::string number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", x);
@@ -97,9 +80,6 @@ void write_params(const TrainFitOptions& o, const FitRecord& r) {
   for (const training::FittedParameter& f : r.calibration.fitted) {
     if (f.at_bound) notes += std::string(notes.empty() ? "" : "; ") + training::parameter_name(f.parameter) + " at its bound, not determined by the data";
   }
-  char peak[64];
-  std::snprintf(peak, sizeof peak, "%suse with M_p = %g", notes.empty() ? "" : "; ", o.peak_stress_ratio);
-  notes += peak;
   std::string text = "# Erosion law fitted by `suffusion train fit`; keys and units: configs/README.md.\n"
                      "kind = \"element_params\"\nname = \"" + fs::path(o.out).stem().string() +
                      "\"\ndescription = \"Erosion law fitted to dem_ref suffusion runs\"\n\n[provenance]\n"
@@ -126,6 +106,7 @@ void write_params(const TrainFitOptions& o, const FitRecord& r) {
   optional("rms_held_out", r.held_out.rms);
   optional("r2_held_out", r.held_out.r_squared);
   optional("rms_cross_validation", r.cross_validation.rms);
+  text += "peak_stress_ratio = " + number(o.peak_stress_ratio) + "\n";
   text += "bootstrap_resamples = " + std::to_string(r.bootstrap.resamples) + "\n\n[uncertainty]\n";
   for (std::size_t i = 0; i < r.calibration.fitted.size(); ++i) {
     const training::FittedParameter& f = r.calibration.fitted[i];
@@ -153,9 +134,7 @@ int train_fit(const TrainFitOptions& o) {
   std::set<std::string> held_found;
   FitRecord record;
   try {
-    std::vector<training::RunCase> runs;
-    for (const fs::path& file : run_files(o.inputs)) runs.push_back(training::run_case_from_file(file, o.peak_stress_ratio));
-    training::check_runs_fit_together(runs);
+    const std::vector<training::RunCase> runs = training::runs_of(o.inputs, o.peak_stress_ratio);
     for (const training::RunCase& run : runs) {
       const bool out = held.count(run.erosion.name) != 0;
       (out ? held_cases : fit_cases).push_back(run.erosion);

@@ -72,6 +72,8 @@ std::vector<KeySpec> keys() {
        "rms error of each scene when the fit leaves it out (leave-one-scene-out), pooled"},
       {"fit.r2_fitted", K::real, "-", 1.0, {}, false, any(), {}, "R^2 of the fitted runs' mass-loss curves"},
       {"fit.r2_held_out", K::real, "-", 1.0, {}, false, any(), {}, "R^2 of the held-out runs' mass-loss curves"},
+      {"fit.peak_stress_ratio", K::real, "-", 1.0, {}, false, positive(), {},
+       "M_p of Eq 6.2 the set was fitted with (the soil's peak stress ratio); use it with the same"},
       {"fit.bootstrap_resamples", K::integer, "-", 1.0, std::int64_t{0}, false, {0.0, infinity, true, true}, {},
        "bootstrap resamples over scenes behind the [uncertainty] intervals"},
       uncertainty("lambda_e"), uncertainty("a_e"), uncertainty("b_e"), uncertainty("m_0"), uncertainty("L_1"),

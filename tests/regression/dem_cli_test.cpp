@@ -233,8 +233,9 @@ TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
 }
 
 // `train sweep`: two short suffusion scenes run as two processes, catalogued with their
-// summaries; run again, the complete run files are kept and nothing reruns.
-TEST(DemCli, TrainSweepRunsCataloguesAndKeepsCompleteRuns) {
+// summaries; run again, the complete run files are kept and nothing reruns. The catalogue then
+// feeds `train fit` and `train report`.
+TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   testing::TempDir dir;
   for (const char* name : {"short-a", "short-b"}) {
     write_short_suffusion_scene(dir / (std::string(name) + ".toml"), name,
@@ -268,6 +269,29 @@ TEST(DemCli, TrainSweepRunsCataloguesAndKeepsCompleteRuns) {
                             "--no-cross-validation", "-o", (dir / "fit.toml").string()})),
             1);
   EXPECT_FALSE(std::filesystem::exists(dir / "fit.toml"));
+  // Told to accept it, the fit writes the set with the undetermined parameters named, and the
+  // report scores it on the run held out.
+  ASSERT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--method", "joint", "--bootstrap", "0",
+                            "--no-cross-validation", "--hold-out", "short-b", "--accept-bounds", "-o",
+                            (dir / "fit.toml").string()})),
+            0);
+  std::ifstream params(dir / "fit.toml");
+  const std::string text((std::istreambuf_iterator<char>(params)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("at its bound, not determined by the data"), std::string::npos) << text;
+  EXPECT_NE(text.find("cases_held_out = 1"), std::string::npos) << text;
+  const auto report = dir / "report";
+  ASSERT_EQ(wait_for(start({"train", "report", (dir / "fit.toml").string(), (out / "short.csv").string(), "--out-dir",
+                            report.string()})),
+            0);
+  for (const char* file : {"report.md", "curves.csv", "curves-short-a.png", "curves-short-b.png", "speed_accuracy.csv",
+                           "speed_accuracy.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(report / file)) << file;
+  }
+  std::ifstream chart(report / "speed_accuracy.csv");
+  std::string header_line, row;
+  std::getline(chart, header_line);
+  std::getline(chart, row);
+  EXPECT_EQ(row.rfind("predictor, fitted law,short-b,1,", 0), 0u) << row;
 }
 
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {

@@ -137,4 +137,21 @@ std::vector<std::filesystem::path> catalogue_run_files(const std::filesystem::pa
   return files;
 }
 
+std::vector<RunCase> runs_of(const std::vector<std::string>& inputs, double peak_stress_ratio) {
+  std::vector<RunCase> runs;
+  for (const std::string& input : inputs) {
+    if (std::filesystem::path(input).extension() != ".csv") {
+      runs.push_back(run_case_from_file(input, peak_stress_ratio));
+      continue;
+    }
+    for (const std::filesystem::path& file : catalogue_run_files(input)) {
+      const std::filesystem::path beside = std::filesystem::path(input).parent_path() / file.filename();
+      const bool moved = !std::filesystem::exists(file) && std::filesystem::exists(beside);
+      runs.push_back(run_case_from_file(moved ? beside : file, peak_stress_ratio));
+    }
+  }
+  check_runs_fit_together(runs);
+  return runs;
+}
+
 }  // namespace suffusion::training

@@ -39,4 +39,9 @@ void check_runs_fit_together(const std::vector<RunCase>& runs);
 // run.
 std::vector<std::filesystem::path> catalogue_run_files(const std::filesystem::path& catalogue);
 
+// The runs that `inputs` name, checked to fit together: a catalogue's (.csv) complete runs,
+// found as the catalogue writes them or else beside it, or run files themselves. Throws
+// std::invalid_argument as the functions above do.
+std::vector<RunCase> runs_of(const std::vector<std::string>& inputs, double peak_stress_ratio);
+
 }  // namespace suffusion::training
