@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SUFFUSION_WERROR "Treat compiler warnings as errors" OFF)
 option(SUFFUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUFFUSION_BUILD_TESTS "Build the test suite" ON)
+option(SUFFUSION_WITH_MPI "Spread train sweep over MPI ranks when MPI is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)

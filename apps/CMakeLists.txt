@@ -15,6 +15,7 @@ add_executable(suffusion
   suffusion/cmd_train.cpp
   suffusion/train_fit.cpp
   suffusion/train_report.cpp
+  suffusion/sweep_cases.cpp
   suffusion/train_sweep.cpp
   suffusion/element_run.cpp
   suffusion/report_rve.cpp
@@ -27,3 +28,9 @@ target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusi
                                         CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)
+if(MPI_C_FOUND)
+  target_sources(suffusion PRIVATE suffusion/sweep_mpi.cpp)
+  target_link_libraries(suffusion PRIVATE MPI::MPI_C)
+  # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.
+  target_compile_definitions(suffusion PRIVATE SUFFUSION_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()

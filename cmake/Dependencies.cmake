@@ -17,6 +17,15 @@ if(HDF5_IS_PARALLEL)
                       "build (Debian: libhdf5-dev, /usr/lib/<arch>/hdf5/serial).")
 endif()
 
+# MPI is optional: with it, `mpirun -np N suffusion train sweep` spreads a sweep's cases over
+# ranks. Debian's libopenmpi-dev comes with libsundials-dev.
+if(SUFFUSION_WITH_MPI)
+  find_package(MPI COMPONENTS C)                      # MPI::MPI_C
+  if(NOT MPI_C_FOUND)
+    message(STATUS "suffusion: no MPI found; train sweep runs as a process pool only")
+  endif()
+endif()
+
 if(SUFFUSION_BUILD_TESTS)
   find_package(GTest REQUIRED)                        # GTest::gtest_main
   find_package(benchmark REQUIRED)                    # benchmark::benchmark

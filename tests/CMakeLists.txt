@@ -99,6 +99,9 @@ target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusi
 add_dependencies(cli_test suffusion)
 suffusion_test(dem_cli_test regression regression/dem_cli_test.cpp)
 target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(dem_cli_test suffusion)
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.

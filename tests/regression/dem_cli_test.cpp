@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -252,7 +253,7 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   int rows = 0;
   while (std::getline(catalogue, line)) {
     ++rows;
-    EXPECT_NE(line.find(",complete,0,"), std::string::npos) << line;
+    EXPECT_NE(line.find(",complete,pool,0,"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 2);
   for (const char* run : {"short-a-fidelity1-seed1.h5", "short-b-fidelity1-seed1.h5"}) {
@@ -292,6 +293,84 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   std::getline(chart, header_line);
   std::getline(chart, row);
   EXPECT_EQ(row.rfind("predictor, fitted law,short-b,1,", 0), 0u) << row;
+}
+
+// Live (not zombie) processes whose command line names `text`.
+int live_processes_naming(const std::string& text) {
+  int found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream cmdline(entry.path() / "cmdline"), stat(entry.path() / "stat");
+    std::string arguments((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+    std::string fields;
+    std::getline(stat, fields);
+    const std::size_t state = fields.rfind(')');
+    const bool zombie = state != std::string::npos && state + 2 < fields.size() && fields[state + 2] == 'Z';
+    if (!zombie && arguments.find(text) != std::string::npos) ++found;
+  }
+  return found;
+}
+
+// A sweep killed outright takes its run with it (no orphan goes on writing the run file), and
+// the next sweep resumes that run to completion.
+TEST(DemCli, AKilledSweepLeavesNoRunBehindAndResumes) {
+  testing::TempDir dir;
+  const std::string scene = scene_with_frequent_checkpoints(dir).string();
+  const auto out = dir / "runs";
+  std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"killed\"\nscenes = \"" << scene << "\"\nout_dir = \""
+                                    << out.string() << "\"\nprocesses = 1\n";
+  const auto run_file = out / "rve-fidelity1-seed1.h5";
+  const pid_t sweep = start({"train", "sweep", (dir / "sweep.toml").string()});
+  ASSERT_TRUE(kill_when(sweep, run_file, [](const Checkpoint&) { return true; }));
+  bool gone = false;
+  for (int wait = 0; wait < 100 && !gone; ++wait) {
+    gone = live_processes_naming(run_file.string()) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_TRUE(gone) << "the run outlived its sweep";
+  EXPECT_FALSE(RunReader(run_file).complete());
+  ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
+  EXPECT_TRUE(RunReader(run_file).complete());
+  std::ifstream log(run_file.string() + ".log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("resum"), std::string::npos) << text;
+}
+
+// `mpirun -np 2 suffusion train sweep`: the cases spread over the two ranks, each run complete,
+// the catalogue written once by rank 0 with the rank of every case.
+TEST(DemCli, TrainSweepSpreadsCasesOverMpiRanks) {
+#ifndef SUFFUSION_MPIEXEC
+  GTEST_SKIP() << "built without MPI";
+#else
+  testing::TempDir dir;
+  for (const char* name : {"short-a", "short-b"}) {
+    write_short_suffusion_scene(dir / (std::string(name) + ".toml"), name,
+                                "schedule = \"constant\"\ngradient = 4\nduration = 0.02\n");
+  }
+  const auto out = dir / "runs";
+  std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"short\"\nscenes = \"" << (dir / "short-*.toml").string()
+                                    << "\"\nout_dir = \"" << out.string() << "\"\n";
+  // Open MPI refuses root unless told; MPICH ignores these.
+  const std::string command = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                              SUFFUSION_MPIEXEC + " -np 2 " + SUFFUSION_CLI + " train sweep " +
+                              (dir / "sweep.toml").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << std::ifstream(dir / "mpi.log").rdbuf();
+  std::ifstream catalogue(out / "short.csv");
+  std::string header, line;
+  std::getline(catalogue, header);
+  std::map<std::string, int> ranks;
+  while (std::getline(catalogue, line)) {
+    EXPECT_NE(line.find(",complete,rank "), std::string::npos) << line;
+    const std::size_t at = line.find("rank ");
+    if (at != std::string::npos) ++ranks[line.substr(at, 11)];
+  }
+  EXPECT_EQ(ranks["rank 0 of 2"], 1);
+  EXPECT_EQ(ranks["rank 1 of 2"], 1);
+  for (const char* run : {"short-a-fidelity1-seed1.h5", "short-b-fidelity1-seed1.h5"}) {
+    EXPECT_EQ(RunReader(out / run).integer_attribute("complete"), 1) << run;
+  }
+#endif
 }
 
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {

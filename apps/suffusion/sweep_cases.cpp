@@ -1,0 +1,156 @@
+#include "sweep_cases.hpp"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "suffusion/common/atomic_file.hpp"
+#include "suffusion/common/run_file.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The files `pattern` names: its file name may hold one '*'.
+std::vector<std::string> matching_files(const std::string& pattern) {
+  const fs::path path(pattern);
+  const std::string name = path.filename().string();
+  const std::size_t star = name.find('*');
+  if (star == std::string::npos) {
+    if (!fs::exists(path)) throw BadInput("train sweep: no scene file " + pattern);
+    return {pattern};
+  }
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir)) throw BadInput("train sweep: no folder " + dir.string() + " for scenes = " + pattern);
+  const std::string prefix = name.substr(0, star), suffix = name.substr(star + 1);
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    const std::string n = entry.path().filename().string();
+    if (entry.is_regular_file() && n.size() >= prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
+        n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      files.push_back(entry.path().string());
+    }
+  }
+  if (files.empty()) throw BadInput("train sweep: no file matches scenes = " + pattern);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool complete(const fs::path& run_file) {
+  if (!fs::exists(run_file)) return false;
+  try {
+    return RunReader(run_file).integer_attribute("complete") == 1;
+  } catch (const std::exception&) {
+    return false;  // damaged: rerun
+  }
+}
+
+void read_summary(SweepCase& c) {
+  for (const SummaryValue& v : RunReader(c.run_file).summary()) {
+    if (v.name == "final_mass_loss_ratio") c.mass_loss = v.value;
+    if (v.name == "critical_gradient") c.critical = v.value;
+  }
+}
+
+}  // namespace
+
+std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
+  const std::vector<std::string> scenes = matching_files(sweep.scenes);
+  std::vector<SweepCase> cases;
+  for (std::int64_t seed = 1; seed <= sweep.seeds; ++seed) {
+    for (const std::string& scene : scenes) {
+      SweepCase c;
+      c.scene_file = scene;
+      c.seed = seed;
+      c.run_file = fs::path(sweep.out_dir) / (fs::path(scene).stem().string() + "-fidelity" +
+                                              std::to_string(sweep.fidelity) + "-seed" + std::to_string(seed) + ".h5");
+      if (complete(c.run_file)) {
+        c.status = "complete";
+        c.exit_code = 0;
+        read_summary(c);
+      }
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+// Starts `suffusion -q dem` on the case, its output in RUN.log; resumes a partial run file.
+pid_t launch(const SweepCase& c, std::int64_t fidelity) {
+  bool resume = false;
+  if (fs::exists(c.run_file)) {
+    try {
+      resume = RunReader(c.run_file).checkpoint().has_value();
+    } catch (const std::exception&) {
+      resume = false;
+    }
+    if (!resume) fs::remove(c.run_file);
+  }
+  std::vector<std::string> args{"suffusion", "-q", "dem", c.scene_file, "--fidelity", std::to_string(fidelity),
+                                "--seed", std::to_string(c.seed), "--out", c.run_file.string()};
+  if (resume) args.push_back("--resume");
+  const std::string log = c.run_file.string() + ".log";
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    // The run ends with the sweep that started it (killed or interrupted), so that no orphan
+    // goes on writing a run file that a resumed sweep starts again.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(128 + SIGTERM);
+    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (out >= 0) {
+      ::dup2(out, 1);
+      ::dup2(out, 2);
+    }
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv("/proc/self/exe", argv.data());
+    ::_exit(127);
+  }
+  if (pid < 0) throw std::runtime_error("train sweep: cannot start a process");
+  return pid;
+}
+
+void finish(SweepCase& c, int wait_status, double wall_s) {
+  c.wall_s = wall_s;
+  c.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  if (c.exit_code == 0 && complete(c.run_file)) {
+    c.status = "complete";
+    read_summary(c);
+    return;
+  }
+  c.status = "failed";
+  std::cerr << "train sweep: " << c.scene_file << " seed " << c.seed << " failed (exit " << c.exit_code << "), see "
+            << c.run_file.string() << ".log\n";
+}
+
+fs::path catalogue_path(const SweepFile& sweep) { return fs::path(sweep.out_dir) / (sweep.name + ".csv"); }
+
+void write_catalogue(const SweepFile& sweep, const std::vector<SweepCase>& cases) {
+  const fs::path file = catalogue_path(sweep);
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "scene_file,seed,fidelity,run_file,status,worker,exit_code,wall_s,final_mass_loss_ratio,critical_gradient\n";
+  for (const SweepCase& c : cases) {
+    csv << c.scene_file << ',' << c.seed << ',' << sweep.fidelity << ',' << c.run_file.string() << ',' << c.status << ','
+        << c.worker << ',' << c.exit_code << ',' << c.wall_s << ',' << c.mass_loss << ',' << c.critical << '\n';
+  }
+  replace_atomically(file, [&](const fs::path& temporary) {
+    std::ofstream out(temporary);
+    out << csv.str();
+    if (!out.flush()) throw std::runtime_error("train sweep: cannot write " + temporary.string());
+  });
+}
+
+}  // namespace suffusion::cli

@@ -1,0 +1,45 @@
+// The cases of a sweep (common/sweep_file.hpp) and what runs one: each case is a
+// `suffusion -q dem` process on one scene and seed, its output in RUN.log, resuming a partial run
+// file from its checkpoint; the catalogue OUT_DIR/NAME.csv lists every case with its inputs,
+// status, worker, wall time and summary. Shared by the process pool and the MPI ranks.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "suffusion/common/sweep_file.hpp"
+
+namespace suffusion::cli {
+
+struct SweepCase {
+  std::string scene_file;
+  std::int64_t seed = 1;
+  std::filesystem::path run_file;
+  std::string status = "pending";  // pending, running, complete, failed
+  std::string worker = "kept";     // what ran it: "pool", "rank R of N"; "kept": complete before
+  int exit_code = -1;
+  double wall_s = 0.0;
+  double mass_loss = std::numeric_limits<double>::quiet_NaN(), critical = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Every scene the sweep's pattern names, for every seed (seed outermost: a sweep stopped early
+// leaves whole seeds of the design); complete run files are marked complete with their summary.
+// Throws BadInput when the pattern names no scene.
+std::vector<SweepCase> sweep_cases(const SweepFile& sweep);
+
+// Starts the case's process; the caller waits for it and hands its exit status to finish().
+// The process gets SIGTERM when its caller dies.
+pid_t launch(const SweepCase& c, std::int64_t fidelity);
+// Marks the case complete (exit 0 and a complete run file, summary read) or failed (named on
+// stderr with its log).
+void finish(SweepCase& c, int wait_status, double wall_s);
+
+std::filesystem::path catalogue_path(const SweepFile& sweep);
+void write_catalogue(const SweepFile& sweep, const std::vector<SweepCase>& cases);
+
+}  // namespace suffusion::cli
