@@ -114,6 +114,11 @@ add_executable(predictor_bench bench/predictor_bench.cpp)
 target_link_libraries(predictor_bench PRIVATE suffusion::predictor benchmark::benchmark)
 suffusion_warnings(predictor_bench)
 
+add_executable(erosion_fit_bench bench/erosion_fit_bench.cpp)
+target_link_libraries(erosion_fit_bench PRIVATE suffusion::training benchmark::benchmark)
+target_include_directories(erosion_fit_bench PRIVATE support)
+suffusion_warnings(erosion_fit_bench)
+
 add_executable(cfd_coupling_bench bench/cfd_coupling_bench.cpp)
 target_link_libraries(cfd_coupling_bench PRIVATE suffusion::dem)
 suffusion_warnings(cfd_coupling_bench)
