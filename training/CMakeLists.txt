@@ -1,5 +1,6 @@
 # training: calibration of the laws in predictor/ to reference runs.
 add_library(suffusion_training
+  src/critical_state_fit.cpp
   src/erosion_calibration.cpp
   src/erosion_fit.cpp
   src/least_squares.cpp

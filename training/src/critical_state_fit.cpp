@@ -1,0 +1,213 @@
+#include "suffusion/training/critical_state_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "suffusion/common/run_file.hpp"
+#include "suffusion/predictor/drained_triaxial.hpp"
+
+namespace suffusion::training {
+
+namespace {
+
+constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
+constexpr double volumetric_weight = 10.0;  // 1 % of eps_v weighs as 0.1 of q / p'_0
+constexpr int driver_steps = 400;  // RK2 increments of the driver (200 diverge from some starts)
+constexpr double test_phase = 4.0;  // the run file's phase of the test (dem_run)
+
+constexpr CriticalStateParameter all[] = {CriticalStateParameter::phi_c, CriticalStateParameter::e_hc_cr0,
+                                          CriticalStateParameter::lambda, CriticalStateParameter::G_0,
+                                          CriticalStateParameter::n_p, CriticalStateParameter::n_d,
+                                          CriticalStateParameter::A_d};
+
+// The parameter in SI, and its search bounds in file units.
+double& field(CriticalStateParams& p, CriticalStateParameter which) {
+  switch (which) {
+    case CriticalStateParameter::phi_c: return p.critical_friction_angle;
+    case CriticalStateParameter::e_hc_cr0: return p.coarse_critical_void_ratio;
+    case CriticalStateParameter::lambda: return p.csl_slope;
+    case CriticalStateParameter::G_0: return p.shear_modulus_ref_Pa;
+    case CriticalStateParameter::n_p: return p.peak_interlocking;
+    case CriticalStateParameter::n_d: return p.dilatancy_interlocking;
+    case CriticalStateParameter::A_d: return p.dilatancy_magnitude;
+  }
+  throw std::logic_error("critical-state fit: unknown parameter");
+}
+double file_unit(CriticalStateParameter which) {
+  return which == CriticalStateParameter::phi_c ? degree : which == CriticalStateParameter::G_0 ? 1e6 : 1.0;
+}
+struct Bounds {
+  double lower, upper;
+};
+Bounds bounds(CriticalStateParameter which) {
+  switch (which) {
+    case CriticalStateParameter::phi_c: return {10.0, 50.0};     // deg
+    case CriticalStateParameter::e_hc_cr0: return {0.3, 2.0};
+    case CriticalStateParameter::lambda: return {0.0, 0.5};
+    case CriticalStateParameter::G_0: return {0.1, 1000.0};      // MPa
+    case CriticalStateParameter::n_p: return {0.0, 5.0};
+    case CriticalStateParameter::n_d: return {0.0, 10.0};
+    case CriticalStateParameter::A_d: return {0.0, 5.0};
+  }
+  throw std::logic_error("critical-state fit: unknown parameter");
+}
+
+void check_cases(const std::vector<TriaxialCase>& cases) {
+  if (cases.empty()) throw std::invalid_argument("critical-state fit: no cases");
+  for (const TriaxialCase& c : cases) {
+    const std::size_t n = c.axial_strain.size();
+    if (n < 5 || c.deviatoric_stress_Pa.size() != n || c.volumetric_strain.size() != n) {
+      throw std::invalid_argument("critical-state fit: case '" + c.name + "' needs at least 5 points of eps_a, q and eps_v");
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      if (!(c.axial_strain[k] > c.axial_strain[k - 1]) || !std::isfinite(c.deviatoric_stress_Pa[k]) ||
+          !std::isfinite(c.volumetric_strain[k])) {
+        throw std::invalid_argument("critical-state fit: case '" + c.name + "' point " + std::to_string(k) +
+                                    ": strains must increase and values be finite");
+      }
+    }
+    if (const ParameterCheck problem = check(c.initial)) {
+      char message[200];
+      format_problem(*problem, message, sizeof message);
+      throw std::invalid_argument("critical-state fit: case '" + c.name + "' initial state: " + message);
+    }
+  }
+}
+
+}  // namespace
+
+const char* parameter_name(CriticalStateParameter p) {
+  static const char* names[] = {"phi_c", "e_hc_cr0", "lambda", "G_0", "n_p", "n_d", "A_d"};
+  return names[static_cast<int>(p)];
+}
+
+const char* parameter_unit(CriticalStateParameter p) {
+  return p == CriticalStateParameter::phi_c ? "deg" : p == CriticalStateParameter::G_0 ? "MPa" : "-";
+}
+
+double parameter_value(const CriticalStateParams& params, CriticalStateParameter p) {
+  return field(const_cast<CriticalStateParams&>(params), p) / file_unit(p);  // reads only
+}
+
+TriaxialPrediction predict_triaxial(const CriticalStateParams& params, const TriaxialCase& c) {
+  const std::vector<TriaxialPoint> path = drained_triaxial(params, c.initial, c.axial_strain.back(), driver_steps);
+  TriaxialPrediction out;
+  const double h = c.axial_strain.back() / driver_steps;
+  for (const double strain : c.axial_strain) {
+    const double position = std::clamp(strain / h, 0.0, static_cast<double>(driver_steps));
+    const auto k = std::min(static_cast<std::size_t>(position), static_cast<std::size_t>(driver_steps - 1));
+    const double w = position - static_cast<double>(k);
+    out.deviatoric_stress_Pa.push_back((1 - w) * path[k].deviatoric_stress_Pa + w * path[k + 1].deviatoric_stress_Pa);
+    out.volumetric_strain.push_back((1 - w) * path[k].volumetric_strain + w * path[k + 1].volumetric_strain);
+  }
+  return out;
+}
+
+CriticalStateFit fit_critical_state(const std::vector<TriaxialCase>& cases, const CriticalStateParams& start,
+                                    const LeastSquaresSettings& settings) {
+  check_cases(cases);
+  const std::size_t n = std::size(all);
+  const double bulk_to_shear = start.bulk_modulus_ref_Pa / start.shear_modulus_ref_Pa;
+  LeastSquaresProblem problem;
+  std::vector<double> x0;
+  for (const CriticalStateParameter p : all) {
+    const Bounds b = bounds(p);
+    problem.lower.push_back(b.lower);
+    problem.upper.push_back(b.upper);
+    x0.push_back(std::clamp(parameter_value(start, p), b.lower, b.upper));
+  }
+  for (const TriaxialCase& c : cases) problem.residual_count += 2 * c.axial_strain.size();
+  const auto params_at = [&](const std::vector<double>& x) {
+    CriticalStateParams p = start;
+    for (std::size_t i = 0; i < n; ++i) field(p, all[i]) = x[i] * file_unit(all[i]);
+    p.bulk_modulus_ref_Pa = bulk_to_shear * p.shear_modulus_ref_Pa;
+    return p;
+  };
+  const auto residuals = [&](const std::vector<double>& x, std::vector<double>& r) {
+    const CriticalStateParams p = params_at(x);
+    std::size_t row = 0;
+    for (const TriaxialCase& c : cases) {
+      const TriaxialPrediction m = predict_triaxial(p, c);
+      for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
+        r[row++] = (m.deviatoric_stress_Pa[k] - c.deviatoric_stress_Pa[k]) / c.initial.mean_stress_Pa;
+        r[row++] = volumetric_weight * (m.volumetric_strain[k] - c.volumetric_strain[k]);
+      }
+    }
+  };
+  problem.evaluate = [&](const std::vector<double>& x, std::vector<double>& r, std::vector<double>* jacobian) {
+    residuals(x, r);
+    if (jacobian == nullptr) return;
+    std::vector<double> up(r.size()), down(r.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const double step = 1e-6 * (problem.upper[i] - problem.lower[i]);
+      std::vector<double> xu = x, xd = x;
+      xu[i] = std::min(x[i] + step, problem.upper[i]);
+      xd[i] = std::max(x[i] - step, problem.lower[i]);
+      residuals(xu, up);
+      residuals(xd, down);
+      for (std::size_t j = 0; j < r.size(); ++j) (*jacobian)[j * n + i] = (up[j] - down[j]) / (xu[i] - xd[i]);
+    }
+  };
+  const LeastSquaresResult solution = solve_least_squares(problem, x0, settings);
+  CriticalStateFit fit;
+  fit.params = params_at(solution.x);
+  for (std::size_t i = 0; i < n; ++i) {
+    fit.fitted.push_back({all[i], solution.x[i], solution.standard_error[i], problem.lower[i], problem.upper[i],
+                          solution.at_bound[i]});
+  }
+  std::vector<double> r(problem.residual_count);
+  residuals(solution.x, r);
+  double q_sum = 0.0, v_sum = 0.0;
+  for (std::size_t j = 0; j < r.size(); j += 2) {
+    q_sum += r[j] * r[j];
+    v_sum += r[j + 1] * r[j + 1] / (volumetric_weight * volumetric_weight);
+  }
+  const double points = static_cast<double>(r.size() / 2);
+  fit.rms_stress_ratio = std::sqrt(q_sum / points);
+  fit.rms_volumetric_strain = std::sqrt(v_sum / points);
+  return fit;
+}
+
+TriaxialCase triaxial_case_from_run(const std::filesystem::path& file) {
+  std::unique_ptr<RunReader> run;
+  try {
+    run = std::make_unique<RunReader>(file);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument("train: " + file.string() + ": " + error.what());
+  }
+  if (run->text_attribute("solver") != "dem_ref") {
+    throw std::invalid_argument("train: " + file.string() + " is a run file of " + run->text_attribute("solver") +
+                                "; the critical-state fit needs dem_ref drained triaxial runs");
+  }
+  const std::vector<double> phase = run->series("phase").values, axial = run->series("axial_strain").values,
+                            volumetric = run->series("volumetric_strain").values, e = run->series("void_ratio").values,
+                            p = run->series("mean_stress").values, q = run->series("deviatoric_stress").values;
+  TriaxialCase c;
+  c.name = run->text_attribute("scene");
+  c.initial.fines_content = NAN;
+  for (const SummaryValue& v : run->summary()) {
+    if (v.name == "prepared_fines_content") c.initial.fines_content = v.value;
+  }
+  for (std::size_t r = 0; r < phase.size(); ++r) {
+    if (phase[r] != test_phase || std::isnan(axial[r])) continue;
+    if (c.axial_strain.empty()) {
+      c.initial.void_ratio = e[r];
+      c.initial.mean_stress_Pa = p[r];
+    }
+    if (!c.axial_strain.empty() && !(axial[r] > c.axial_strain.back())) continue;
+    c.axial_strain.push_back(axial[r]);
+    c.deviatoric_stress_Pa.push_back(q[r]);
+    c.volumetric_strain.push_back(volumetric[r]);
+  }
+  if (c.axial_strain.size() < 5) {
+    throw std::invalid_argument("train: " + file.string() + " holds no drained triaxial test (fewer than 5 rows)");
+  }
+  if (!std::isfinite(c.initial.fines_content)) {
+    throw std::invalid_argument("train: " + file.string() + " has no prepared_fines_content in its summary");
+  }
+  return c;
+}
+
+}  // namespace suffusion::training
