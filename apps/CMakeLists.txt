@@ -13,7 +13,9 @@ add_executable(suffusion
   suffusion/cmd_predict.cpp
   suffusion/cmd_report.cpp
   suffusion/cmd_train.cpp
+  suffusion/params_text.cpp
   suffusion/train_fit.cpp
+  suffusion/train_fit_critical_state.cpp
   suffusion/train_report.cpp
   suffusion/sweep_cases.cpp
   suffusion/train_sweep.cpp

@@ -10,14 +10,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
 #include "commands.hpp"
-#include "suffusion/common/atomic_file.hpp"
+#include "params_text.hpp"
+#include "train_fit_critical_state.hpp"
 #include "suffusion/git_describe.hpp"
 #include "suffusion/training/erosion_calibration.hpp"
 #include "suffusion/training/run_cases.hpp"
@@ -52,28 +51,6 @@ struct FitRecord {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// FNV-1a over the file's bytes: names the exact run files a parameter set came from.
-std::uint64_t file_checksum(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::uint64_t hash = 1469598103934665603ull;
-  char byte = 0;
-  while (in.get(byte)) hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ull;
-  return hash;
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
-
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
 void write_params(const TrainFitOptions& o, const FitRecord& r) {
   const ThesisErosionParams& p = r.calibration.params;
   std::string notes;
@@ -84,44 +61,30 @@ void write_params(const TrainFitOptions& o, const FitRecord& r) {
                      "kind = \"element_params\"\nname = \"" + fs::path(o.out).stem().string() +
                      "\"\ndescription = \"Erosion law fitted to dem_ref suffusion runs\"\n\n[provenance]\n"
                      "source = \"suffusion train fit, " + o.method + " (thesis §6.2.3), " + SUFFUSION_GIT_DESCRIBE +
-                     "\"\nfitted_to = \"" + r.fitted_to + "\"\nnotes = \"" + notes + "\"\n\n"
-                     "[units]\ntime = \"s\"\nvelocity = \"m/s\"\nmass_loss = \"fraction\"\n\n[erosion]\n";
-  for (const training::ErosionParameter parameter :
-       {training::ErosionParameter::lambda_e, training::ErosionParameter::a_e, training::ErosionParameter::b_e}) {
-    text += std::string(training::parameter_name(parameter)) + " = " + number(training::parameter_value(p, parameter)) + "\n";
-  }
-  text += "p_ref = " + number(p.reference_stress_Pa / 1e3) + "  # kPa\n";
-  for (const training::ErosionParameter parameter :
-       {training::ErosionParameter::m0, training::ErosionParameter::L1, training::ErosionParameter::L2,
-        training::ErosionParameter::c_e, training::ErosionParameter::s, training::ErosionParameter::v_fc}) {
-    text += std::string(training::parameter_name(parameter)) + " = " + number(training::parameter_value(p, parameter)) + "\n";
-  }
+                     "\"\nfitted_to = \"" + r.fitted_to + "\"\nnotes = \"" + notes + "\"\n\n" +
+                     erosion_tables(p);
   text += "\n[fit]\nmethod = \"" + o.method + "\"\ncreated_utc = \"" + utc_now() + "\"\ngit_describe = \"" +
           SUFFUSION_GIT_DESCRIBE + "\"\ncases_fitted = " + std::to_string(r.cases_fitted) +
-          "\ncases_held_out = " + std::to_string(r.cases_held_out) + "\nrms_fitted = " + number(r.fitted.rms) + "\n";
+          "\ncases_held_out = " + std::to_string(r.cases_held_out) + "\nrms_fitted = " + toml_number(r.fitted.rms) + "\n";
   const auto optional = [&](const char* key, double value) {
-    if (std::isfinite(value)) text += std::string(key) + " = " + number(value) + "\n";
+    if (std::isfinite(value)) text += std::string(key) + " = " + toml_number(value) + "\n";
   };
   optional("r2_fitted", r.fitted.r_squared);
   optional("rms_held_out", r.held_out.rms);
   optional("r2_held_out", r.held_out.r_squared);
   optional("rms_cross_validation", r.cross_validation.rms);
-  text += "peak_stress_ratio = " + number(o.peak_stress_ratio) + "\n";
+  text += "peak_stress_ratio = " + toml_number(o.peak_stress_ratio) + "\n";
   text += "bootstrap_resamples = " + std::to_string(r.bootstrap.resamples) + "\n\n[uncertainty]\n";
   for (std::size_t i = 0; i < r.calibration.fitted.size(); ++i) {
     const training::FittedParameter& f = r.calibration.fitted[i];
     const double lower = i < r.bootstrap.intervals.size() ? r.bootstrap.intervals[i].lower : NAN;
     const double upper = i < r.bootstrap.intervals.size() ? r.bootstrap.intervals[i].upper : NAN;
     if (std::isfinite(f.standard_error) && std::isfinite(lower) && std::isfinite(upper)) {
-      text += std::string(training::parameter_name(f.parameter)) + " = [" + number(f.standard_error) + ", " +
-              number(lower) + ", " + number(upper) + "]\n";
+      text += std::string(training::parameter_name(f.parameter)) + " = [" + toml_number(f.standard_error) + ", " +
+              toml_number(lower) + ", " + toml_number(upper) + "]\n";
     }
   }
-  replace_atomically(o.out, [&](const fs::path& temporary) {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("train fit: cannot write " + temporary.string());
-  });
+  write_params_file(o.out, text);
 }
 
 int train_fit(const TrainFitOptions& o) {
@@ -226,10 +189,18 @@ int train_fit(const TrainFitOptions& o) {
 }  // namespace
 
 void add_train_fit(CLI::App& train, int& exit_code) {
-  auto* fit = train.add_subcommand("fit", "fit the erosion law (thesis Eqs 6.1-6.2) to constant-gradient suffusion runs");
+  auto* fit = train.add_subcommand("fit", "fit the erosion law (thesis Eqs 6.1-6.2) to constant-gradient suffusion runs, "
+                                          "or the critical-state model (Eqs 6.31-6.40) to drained triaxial runs");
   auto o = std::make_shared<TrainFitOptions>();
-  fit->add_option("runs", o->inputs, "sweep catalogues (.csv, their complete runs) or dem_ref suffusion run files (.h5)")
+  auto model = std::make_shared<std::string>("erosion-law");
+  auto base = std::make_shared<std::string>();
+  fit->add_option("runs", o->inputs, "sweep catalogues (.csv, their complete runs) or dem_ref run files (.h5)")
       ->required()
+      ->check(CLI::ExistingFile);
+  fit->add_option("--model", *model, "erosion-law (suffusion runs; default) or critical-state (drained triaxial runs)")
+      ->check(CLI::IsMember({"erosion-law", "critical-state"}));
+  fit->add_option("--base", *base,
+                  "critical-state: the parameter file whose erosion law the written set keeps (default thesis Table 6.4)")
       ->check(CLI::ExistingFile);
   fit->add_option("-o,--out", o->out, "parameter file to write (.toml)")->required();
   fit->add_option("--hold-out", o->hold_out, "scenes left out of the fit and scored after it")->delimiter(',');
@@ -243,8 +214,17 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   fit->add_flag("--accept-bounds", o->accept_bounds,
                 "write the parameter file even when a parameter ends at its bound (noted in the file)");
   fit->footer("Example: suffusion train fit runs/sweeps/table6-2-fidelity4/table6-2-fidelity4.csv "
-              "--hold-out hk-table6-2-02,hk-table6-2-06,hk-table6-2-09 -o configs/params/hk_cdg_dem_fidelity4.toml");
-  fit->callback([o, &exit_code] { exit_code = train_fit(*o); });
+              "--hold-out hk-table6-2-02,hk-table6-2-06,hk-table6-2-09 -o configs/params/hk_cdg_dem_fidelity4.toml\n"
+              "         suffusion train fit --model critical-state runs/triaxial/*.h5 --base "
+              "configs/params/hk_cdg_dem_fidelity4.toml -o fitted.toml");
+  fit->callback([o, model, base, &exit_code] {
+    if (*model == "erosion-law") {
+      if (!base->empty()) throw BadInput("train fit: --base is for --model critical-state");
+      exit_code = train_fit(*o);
+      return;
+    }
+    exit_code = train_fit_critical_state({o->inputs, o->out, *base, o->hold_out, o->seed, o->accept_bounds});
+  });
 }
 
 }  // namespace suffusion::cli

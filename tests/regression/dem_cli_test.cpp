@@ -295,6 +295,25 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   EXPECT_EQ(row.rfind("predictor, fitted law,short-b,1,", 0), 0u) << row;
 }
 
+// `train fit --model critical-state` on a drained triaxial run writes a set that `predict`
+// uses (on GS-C-1, q = 0: one small run leaves phi_c low, and GS-C-5's q/p' = 1.2 would lie
+// above its peak ratio, which predict refuses); a suffusion run is refused and nothing written.
+TEST(DemCli, CriticalStateFitOfATriaxialRunMakesAParameterSet) {
+  testing::TempDir dir;
+  const std::string triaxial = (dir / "rve.h5").string(), params = (dir / "cs.toml").string();
+  ASSERT_EQ(wait_for(start({"dem", "configs/scenes/dem/rve-small.toml", "--out", triaxial})), 0);
+  ASSERT_EQ(wait_for(start({"train", "fit", "--model", "critical-state", triaxial, "--accept-bounds", "-o", params})), 0);
+  EXPECT_EQ(wait_for(start({"check", params})), 0);
+  EXPECT_EQ(wait_for(start({"predict", "configs/scenes/element/gs-c-1.toml", "--quiet", "--params", params, "--out",
+                            (dir / "p.h5").string()})),
+            0);
+  write_short_suffusion_scene(dir / "short.toml", "short", "schedule = \"constant\"\ngradient = 4\nduration = 0.02\n");
+  const std::string suffusion = (dir / "short.h5").string();
+  ASSERT_EQ(wait_for(start({"dem", (dir / "short.toml").string(), "--out", suffusion})), 0);
+  EXPECT_EQ(wait_for(start({"train", "fit", "--model", "critical-state", suffusion, "-o", (dir / "no.toml").string()})), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "no.toml"));
+}
+
 // Live (not zombie) processes whose command line names `text`.
 int live_processes_naming(const std::string& text) {
   int found = 0;

@@ -1,0 +1,68 @@
+#include "params_text.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+#include "suffusion/common/atomic_file.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
+}
+
+std::string toml_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string erosion_tables(const ThesisErosionParams& p) {
+  return "[units]\ntime = \"s\"\nvelocity = \"m/s\"\nmass_loss = \"fraction\"\n\n[erosion]\nlambda_e = " +
+         toml_number(p.rate_coefficient) + "\na_e = " + toml_number(p.velocity_exponent) + "\nb_e = " +
+         toml_number(p.stress_exponent) + "\np_ref = " + toml_number(p.reference_stress_Pa / 1e3) + "  # kPa\nm_0 = " +
+         toml_number(p.max_final_loss) + "\nL_1 = " + toml_number(p.stress_coefficient) + "\nL_2 = " +
+         toml_number(p.stress_ratio_coefficient) + "\nc_e = " + toml_number(p.stress_ratio_exponent) +
+         "\nonset_steepness = " + toml_number(p.onset_steepness_s_m) + "  # s/m\nv_fc = " +
+         toml_number(p.critical_velocity_m_s) + "  # m/s\n";
+}
+
+std::string critical_state_table(const CriticalStateParams& s) {
+  return "[critical_state]\nK_0 = " + toml_number(s.bulk_modulus_ref_Pa / 1e6) + "  # MPa\nG_0 = " +
+         toml_number(s.shear_modulus_ref_Pa / 1e6) + "  # MPa\nn = " + toml_number(s.elastic_exponent) + "\nn_p = " +
+         toml_number(s.peak_interlocking) + "\nn_d = " + toml_number(s.dilatancy_interlocking) + "\nA_d = " +
+         toml_number(s.dilatancy_magnitude) + "\nd = " + toml_number(s.dilatancy_rate) + "\nphi_c = " +
+         toml_number(s.critical_friction_angle / degree) + "  # deg\ne_hc_cr0 = " +
+         toml_number(s.coarse_critical_void_ratio) + "\ne_hf_cr0 = " + toml_number(s.fine_critical_void_ratio) +
+         "\nlambda = " + toml_number(s.csl_slope) + "\nxi = " + toml_number(s.csl_exponent) + "\na = " +
+         toml_number(s.fines_filling) + "\nm = " + toml_number(s.size_ratio_exponent) + "\nzeta = " +
+         toml_number(s.transition_sharpness) + "\nf_th = " + toml_number(s.threshold_fines_content) + "\nR_d = " +
+         toml_number(s.size_ratio) + "\n";
+}
+
+std::uint64_t file_checksum(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t hash = 1469598103934665603ull;
+  char byte = 0;
+  while (in.get(byte)) hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ull;
+  return hash;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+void write_params_file(const std::filesystem::path& file, const std::string& text) {
+  replace_atomically(file, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("train fit: cannot write " + temporary.string());
+  });
+}
+
+}  // namespace suffusion::cli

@@ -1,0 +1,117 @@
+#include "train_fit_critical_state.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "commands.hpp"
+#include "element_run.hpp"
+#include "params_text.hpp"
+#include "suffusion/git_describe.hpp"
+#include "suffusion/training/critical_state_fit.hpp"
+#include "suffusion/training/run_cases.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+void print_errors(const char* role, const CriticalStateParams& params, const training::TriaxialCase& c) {
+  const training::TriaxialPrediction m = training::predict_triaxial(params, c);
+  double q = 0.0, v = 0.0;
+  for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
+    q += std::pow((m.deviatoric_stress_Pa[k] - c.deviatoric_stress_Pa[k]) / c.initial.mean_stress_Pa, 2);
+    v += std::pow(m.volumetric_strain[k] - c.volumetric_strain[k], 2);
+  }
+  const double n = static_cast<double>(c.axial_strain.size());
+  std::printf("  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
+              c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, std::sqrt(q / n), std::sqrt(v / n));
+}
+
+}  // namespace
+
+int train_fit_critical_state(const CriticalStateFitOptions& o) {
+  if (o.out.size() < 5 || o.out.compare(o.out.size() - 5, 5, ".toml") != 0) throw BadInput("train fit: --out must end in .toml");
+  const ElementParamsFile base = load_params(o.base, ElementScene{});
+  const std::set<std::string> held(o.hold_out.begin(), o.hold_out.end());
+  std::vector<training::TriaxialCase> fit_cases, held_cases;
+  std::string fitted_to;
+  std::vector<std::filesystem::path> files;
+  try {
+    for (const std::string& input : o.runs) {
+      if (std::filesystem::path(input).extension() != ".csv") {
+        files.emplace_back(input);
+        continue;
+      }
+      for (const std::filesystem::path& file : training::catalogue_run_files(input)) files.push_back(file);
+    }
+  } catch (const std::invalid_argument& error) {
+    throw BadInput(error.what());
+  }
+  for (const std::filesystem::path& file : files) {
+    training::TriaxialCase c;
+    try {
+      c = training::triaxial_case_from_run(file);
+    } catch (const std::invalid_argument& error) {
+      throw BadInput(error.what());
+    }
+    const bool out = held.count(c.name) != 0;
+    (out ? held_cases : fit_cases).push_back(c);
+    if (!out) {
+      char entry[400];
+      std::snprintf(entry, sizeof entry, "%s%s (%016llx)", fitted_to.empty() ? "" : ", ",
+                    file.filename().string().c_str(),
+                    static_cast<unsigned long long>(file_checksum(file)));
+      fitted_to += entry;
+    }
+  }
+  training::LeastSquaresSettings settings;
+  settings.seed = o.seed;
+  const auto start = std::chrono::steady_clock::now();
+  training::CriticalStateFit fit;
+  try {
+    fit = training::fit_critical_state(fit_cases, base.soil, settings);
+  } catch (const std::invalid_argument& error) {
+    throw BadInput(error.what());
+  }
+  std::printf("%zu triaxial runs fitted, %zu held out (fit %.1f s)\n", fit_cases.size(), held_cases.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  bool usable = true;
+  std::string notes = "standard errors:";
+  for (const training::FittedCriticalStateParameter& f : fit.fitted) {
+    std::printf("%-9s %12.5g +- %-10.3g %-4s bounds [%g, %g]%s\n", training::parameter_name(f.parameter), f.value,
+                f.standard_error, training::parameter_unit(f.parameter), f.lower, f.upper, f.at_bound ? "  AT ITS BOUND" : "");
+    usable = usable && !f.at_bound && std::isfinite(f.standard_error);
+    char entry[120];
+    std::snprintf(entry, sizeof entry, " %s %.3g %s%s;", training::parameter_name(f.parameter), f.standard_error,
+                  training::parameter_unit(f.parameter), f.at_bound ? " (at its bound, not determined by the data)" : "");
+    notes += entry;
+  }
+  std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
+  for (const training::TriaxialCase& c : fit_cases) print_errors("fitted", fit.params, c);
+  for (const training::TriaxialCase& c : held_cases) print_errors("held out", fit.params, c);
+  if (!usable && !o.accept_bounds) {
+    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
+                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
+    return exit_run_failed;
+  }
+  char metrics[160];
+  std::snprintf(metrics, sizeof metrics, " rms of the fitted curves q/p'0 %.4f, eps_v %.5f", fit.rms_stress_ratio,
+                fit.rms_volumetric_strain);
+  notes += metrics;
+  const std::string text =
+      "# Critical-state model fitted by `suffusion train fit --model critical-state` (" + utc_now() +
+      "); keys and units: configs/README.md.\nkind = \"element_params\"\nname = \"" +
+      std::filesystem::path(o.out).stem().string() +
+      "\"\ndescription = \"Critical-state model fitted to dem_ref drained triaxial runs; erosion law of " + base.name +
+      "\"\n\n[provenance]\nsource = \"suffusion train fit --model critical-state, " + SUFFUSION_GIT_DESCRIBE +
+      "; erosion law: " + base.source + "\"\nfitted_to = \"" + fitted_to + "\"\nnotes = \"" + notes + "\"\n\n" +
+      erosion_tables(base.erosion) + "\n" + critical_state_table(fit.params);
+  write_params_file(o.out, text);
+  std::cout << "wrote " << o.out << '\n';
+  return exit_ok;
+}
+
+}  // namespace suffusion::cli
