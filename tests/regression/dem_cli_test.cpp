@@ -233,11 +233,9 @@ TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
   }
 }
 
-// `train sweep`: two short suffusion scenes run as two processes, catalogued with their
-// summaries; run again, the complete run files are kept and nothing reruns. The catalogue then
-// feeds `train fit` and `train report`.
-TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
-  testing::TempDir dir;
+// DIR/sweep.toml over two short suffusion scenes (short-a, short-b) at i = 4, two processes;
+// returns its out_dir.
+std::filesystem::path write_two_scene_sweep(const testing::TempDir& dir) {
   for (const char* name : {"short-a", "short-b"}) {
     write_short_suffusion_scene(dir / (std::string(name) + ".toml"), name,
                                 "schedule = \"constant\"\ngradient = 4\nduration = 0.02\n");
@@ -245,6 +243,15 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   const auto out = dir / "runs";
   std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"short\"\nscenes = \"" << (dir / "short-*.toml").string()
                                     << "\"\nout_dir = \"" << out.string() << "\"\nprocesses = 2\n";
+  return out;
+}
+
+// `train sweep`: two short suffusion scenes run as two processes, catalogued with their
+// summaries; run again, the complete run files are kept and nothing reruns. The catalogue then
+// feeds `train fit` and `train report`.
+TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
+  testing::TempDir dir;
+  const auto out = write_two_scene_sweep(dir);
   ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
   std::ifstream catalogue(out / "short.csv");
   std::string header, line;
@@ -363,13 +370,7 @@ TEST(DemCli, TrainSweepSpreadsCasesOverMpiRanks) {
   GTEST_SKIP() << "built without MPI";
 #else
   testing::TempDir dir;
-  for (const char* name : {"short-a", "short-b"}) {
-    write_short_suffusion_scene(dir / (std::string(name) + ".toml"), name,
-                                "schedule = \"constant\"\ngradient = 4\nduration = 0.02\n");
-  }
-  const auto out = dir / "runs";
-  std::ofstream(dir / "sweep.toml") << "kind = \"sweep\"\nname = \"short\"\nscenes = \"" << (dir / "short-*.toml").string()
-                                    << "\"\nout_dir = \"" << out.string() << "\"\n";
+  const auto out = write_two_scene_sweep(dir);
   // Open MPI refuses root unless told; MPICH ignores these.
   const std::string command = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
                               SUFFUSION_MPIEXEC + " -np 2 " + SUFFUSION_CLI + " train sweep " +
