@@ -96,8 +96,9 @@ int train_fit(const TrainFitOptions& o) {
   const std::set<std::string> held(o.hold_out.begin(), o.hold_out.end());
   std::set<std::string> held_found;
   FitRecord record;
+  std::vector<training::RunCase> runs;
   try {
-    const std::vector<training::RunCase> runs = training::runs_of(o.inputs, o.peak_stress_ratio);
+    runs = training::runs_of(o.inputs, o.peak_stress_ratio);
     for (const training::RunCase& run : runs) {
       const bool out = held.count(run.erosion.name) != 0;
       (out ? held_cases : fit_cases).push_back(run.erosion);
@@ -159,12 +160,10 @@ int train_fit(const TrainFitOptions& o) {
   std::printf("rms error of the mass-loss curves: fitted %.4f (R^2 %.3f)", record.fitted.rms, record.fitted.r_squared);
   if (!held_cases.empty()) std::printf(", held out %.4f (R^2 %.3f)", record.held_out.rms, record.held_out.r_squared);
   std::printf("\n");
-  for (const auto* list : {&fit_cases, &held_cases}) {
-    for (const training::ErosionCase& c : *list) {
-      const training::CaseError e = training::case_error(fit.params, c);
-      std::printf("  %-8s %-22s rms %.4f  R^2 %6.3f\n", list == &fit_cases ? "fitted" : "held out", c.name.c_str(), e.rms,
-                  e.r_squared);
-    }
+  for (const training::RunCase& run : runs) {
+    const training::CaseError e = training::case_error(fit.params, run.erosion);
+    std::printf("  %-8s %-36s rms %.4f  R^2 %6.3f\n", held.count(run.erosion.name) != 0 ? "held out" : "fitted",
+                run.file.filename().string().c_str(), e.rms, e.r_squared);
   }
   if (!cross.empty()) {
     double sum_sq = 0.0;
