@@ -66,6 +66,18 @@ TEST(ErosionFit, RefusesDataItCannotFit) {
   EXPECT_THROW(fit_erosion_law({one}, ErosionFitTarget::time_curves, outside), std::invalid_argument);
 }
 
+// A local search cut off by its evaluation limit is reported as not converged (train fit then
+// writes nothing); with the default limits the recovery fit converges.
+TEST(ErosionFit, ReportsAFitThatDidNotConverge) {
+  const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
+  const std::vector<ErosionCase> cases = testing::synthetic_erosion_cases(truth, 0.002, 1);
+  LeastSquaresSettings cut_off;
+  cut_off.global_evaluations = 0;
+  cut_off.local_evaluations = 3;
+  EXPECT_FALSE(fit_erosion_law(cases, ErosionFitTarget::final_losses, testing::far_start(truth), cut_off).converged);
+  EXPECT_TRUE(fit_erosion_law(cases, ErosionFitTarget::final_losses, testing::far_start(truth)).converged);
+}
+
 // A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 3),
 // then the test (phase 4) at a gradient; read back as a case.
 std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std::string& name,

@@ -153,6 +153,7 @@ CriticalStateFit fit_critical_state(const std::vector<TriaxialCase>& cases, cons
   const LeastSquaresResult solution = solve_least_squares(problem, x0, settings);
   CriticalStateFit fit;
   fit.params = params_at(solution.x);
+  fit.converged = solution.converged;
   for (std::size_t i = 0; i < n; ++i) {
     fit.fitted.push_back({all[i], solution.x[i], solution.standard_error[i], problem.lower[i], problem.upper[i],
                           solution.at_bound[i]});

@@ -42,11 +42,13 @@ ErosionCalibration calibrate_erosion_law(const std::vector<ErosionCase>& cases, 
     calibration.fitted = finals.fitted;
     calibration.fitted.insert(calibration.fitted.end(), curves.fitted.begin(), curves.fitted.end());
     calibration.rms_residual = curves.rms_residual;
+    calibration.converged = finals.converged && curves.converged;
   } else {
     const ErosionFit joint = fit_erosion_law(cases, ErosionFitTarget::joint, start, settings);
     calibration.params = joint.params;
     calibration.fitted = joint.fitted;
     calibration.rms_residual = joint.rms_residual;
+    calibration.converged = joint.converged;
   }
   return calibration;
 }

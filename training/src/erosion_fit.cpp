@@ -166,6 +166,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   fit.params = params_at(solution.x);
   fit.residuals = problem.residual_count;
   fit.evaluations = solution.evaluations;
+  fit.converged = solution.converged;
   fit.rms_residual = std::sqrt(solution.sum_of_squares / static_cast<double>(problem.residual_count));
   for (std::size_t i = 0; i < n; ++i) {
     const Range r = range(fitted[i]);

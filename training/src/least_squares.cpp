@@ -36,8 +36,9 @@ double objective(unsigned n, const double* x, double* gradient, void* data) {
   return 0.5 * sum;
 }
 
-void minimise(nlopt_algorithm algorithm, const LeastSquaresProblem& p, Objective& o, std::vector<double>& x,
-              int evaluations, double tolerance) {
+// Returns NLopt's result; throws when it failed outright.
+nlopt_result minimise(nlopt_algorithm algorithm, const LeastSquaresProblem& p, Objective& o, std::vector<double>& x,
+                      int evaluations, double tolerance) {
   const auto n = static_cast<unsigned>(x.size());
   nlopt_opt opt = nlopt_create(algorithm, n);
   nlopt_set_lower_bounds(opt, p.lower.data());
@@ -52,6 +53,7 @@ void minimise(nlopt_algorithm algorithm, const LeastSquaresProblem& p, Objective
     throw std::runtime_error(std::string("least squares: ") + nlopt_algorithm_name(algorithm) + " failed (NLopt code " +
                              std::to_string(static_cast<int>(result)) + ")");
   }
+  return result;
 }
 
 }  // namespace
@@ -78,9 +80,10 @@ LeastSquaresResult solve_least_squares(const LeastSquaresProblem& p, const std::
   }
   nlopt_srand(s.seed);
   if (s.global_evaluations > 0) minimise(NLOPT_GN_CRS2_LM, p, o, x, s.global_evaluations, 0.0);
-  minimise(NLOPT_LD_SLSQP, p, o, x, s.local_evaluations, s.relative_tolerance);
+  const nlopt_result local = minimise(NLOPT_LD_SLSQP, p, o, x, s.local_evaluations, s.relative_tolerance);
 
   LeastSquaresResult result;
+  result.converged = local != NLOPT_MAXEVAL_REACHED && local != NLOPT_MAXTIME_REACHED;
   result.x = x;
   result.evaluations = o.evaluations;
   p.evaluate(x, o.residuals, &o.jacobian);

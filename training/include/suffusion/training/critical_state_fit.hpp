@@ -50,6 +50,7 @@ struct CriticalStateFit {
   std::vector<FittedCriticalStateParameter> fitted;
   double rms_stress_ratio = 0.0;        // of (q_model - q_run) / p'_0
   double rms_volumetric_strain = 0.0;   // of eps_v,model - eps_v,run
+  bool converged = true;                // the local method met its tolerance
 };
 
 // The model's q and eps_v at the case's strains.

@@ -21,6 +21,7 @@ struct ErosionCalibration {
   ThesisErosionParams params;
   std::vector<FittedParameter> fitted;  // Eq 6.2's then Eq 6.1's parameters
   double rms_residual = 0.0;            // of the mass-loss curves fitted
+  bool converged = true;                // every stage's local method met its tolerance
 };
 
 ErosionCalibration calibrate_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitMethod method,

@@ -45,6 +45,7 @@ struct ErosionFit {
   double rms_residual = 0.0;         // of the data fitted (mass-loss fraction)
   std::size_t residuals = 0;
   int evaluations = 0;
+  bool converged = true;             // the local method met its tolerance
 };
 
 enum class ErosionFitTarget { final_losses, time_curves, joint };

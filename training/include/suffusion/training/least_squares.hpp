@@ -34,6 +34,7 @@ struct LeastSquaresResult {
   std::vector<bool> at_bound;          // within 1e-9 of the box (relative to its width)
   double sum_of_squares = 0.0;
   int evaluations = 0;
+  bool converged = true;  // false: the local method stopped at its evaluation limit
 };
 
 // Throws std::invalid_argument for inconsistent bounds or a start outside them, fewer residuals
