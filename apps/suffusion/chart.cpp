@@ -36,7 +36,7 @@ void draw_png(const Chart& chart, const std::string& png_path) {
        << "set title " << quoted(chart.title) << '\n'
        << "set xlabel " << quoted(chart.x_label) << '\n'
        << "set ylabel " << quoted(chart.y_label) << '\n'
-       << "set grid\nset key top right\n";
+       << "set grid\nset key " << chart.key_position << '\n';
     if (chart.log_x) gp << "set logscale x\nset format x '10^{%L}'\n";
     if (chart.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
     gp << "plot ";
@@ -46,7 +46,7 @@ void draw_png(const Chart& chart, const std::string& png_path) {
                           : dense                    ? "lines"  // dense: no marks
                                                           : "linespoints";
       gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with " << style
-         << " lw 2 title " << quoted(chart.series[k].title);
+         << " lw 2 title " << quoted(chart.series[k].title) << " noenhanced";  // titles as written
     }
     gp << '\n';
   }

@@ -22,6 +22,7 @@ struct Chart {
   bool log_x = false;
   bool log_y = false;
   std::vector<ChartSeries> series;
+  std::string key_position = "top right";  // gnuplot's: where the legend goes
 };
 
 // Writes PNG_PATH from `chart`; throws std::runtime_error naming the command when gnuplot is

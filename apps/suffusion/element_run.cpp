@@ -161,11 +161,11 @@ void print_prediction(const ElementScene& scene, const ElementSeries& series, st
   const ElementResponse& last = series.rows.back();
   const double onset = event_time(series, "onset");
   char line[256];
-  std::snprintf(line, sizeof line, "prediction   final mass loss %.1f %% of the fines at %.0f min\n",
+  std::snprintf(line, sizeof line, "prediction   final mass loss %.1f %% of the fines at %.4g min\n",
                 100.0 * last.mass_loss, series.time_s.back() / minute);
   out << line;
   if (!std::isnan(onset)) {
-    std::snprintf(line, sizeof line, "             onset (%g %% eroded) at %.1f min, i = %.2f\n",
+    std::snprintf(line, sizeof line, "             onset (%g %% eroded) at %.4g min, i = %.2f\n",
                   100 * scene.onset_mass_loss, onset / minute, scene.gradient.at(onset));
   } else {
     std::snprintf(line, sizeof line, "             no onset: less than %g %% of the fines eroded\n",
@@ -174,7 +174,7 @@ void print_prediction(const ElementScene& scene, const ElementSeries& series, st
   out << line;
   for (const ElementEvent& e : series.events) {
     if (std::string(e.name) == "onset") continue;
-    std::snprintf(line, sizeof line, "             %s reached at %.1f min\n", e.name, e.time_s / minute);
+    std::snprintf(line, sizeof line, "             %s reached at %.4g min\n", e.name, e.time_s / minute);
     out << line;
   }
   std::snprintf(line, sizeof line,
@@ -182,7 +182,7 @@ void print_prediction(const ElementScene& scene, const ElementSeries& series, st
                 peak_permeability(series), 100.0 * last.axial_strain, 100.0 * last.volumetric_strain);
   out << line;
   if (!series.completed) {
-    std::snprintf(line, sizeof line, "             %s at %.1f min\n", series.stop_reason.c_str(),
+    std::snprintf(line, sizeof line, "             %s at %.4g min\n", series.stop_reason.c_str(),
                   series.stop_time_s / minute);
     out << line;
   }

@@ -48,7 +48,7 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
   }
   out << '\n';
   const auto rows = static_cast<long long>(std::floor(scene.end_time_s / scene.output_interval_s)) + 1;
-  out << "output       " << format_fixed(scene.end_time_s / minute, 1) << " min, every "
+  out << "output       " << format_number(scene.end_time_s / minute) << " min, every "
       << format_number(scene.output_interval_s / minute) << " min (" << rows << " rows) -> "
       << scene.run_file << '\n';
 }

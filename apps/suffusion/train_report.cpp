@@ -143,7 +143,7 @@ int train_report(const TrainReportOptions& o) {
   const auto scenes = by_scene(runs);
   for (const auto& [scene, list] : scenes) {
     Chart chart{scene + ": mass loss, reference runs and the fitted law", "time from the test's start [s]",
-                "mass loss [fraction of the fines]", false, false, {}};
+                "mass loss [fraction of the fines]", false, false, {}, "bottom right"};
     for (const RunCase* r : list) {
       const bool fitted = was_fitted(*r);
       (fitted ? fitted_cases : held_cases).push_back(r->erosion);
