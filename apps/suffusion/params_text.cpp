@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 #include "suffusion/common/atomic_file.hpp"
@@ -55,6 +56,20 @@ std::string utc_now() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return text;
+}
+
+bool may_write_fit(bool converged, bool determined, bool accept_bounds) {
+  if (!converged) {
+    std::cerr << "suffusion: train fit: the local search stopped at its evaluation limit without meeting its "
+                 "tolerance: the fit did not converge; nothing written\n";
+    return false;
+  }
+  if (!determined && !accept_bounds) {
+    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
+                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
+    return false;
+  }
+  return true;
 }
 
 void write_params_file(const std::filesystem::path& file, const std::string& text) {

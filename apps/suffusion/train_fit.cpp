@@ -175,16 +175,7 @@ int train_fit(const TrainFitOptions& o) {
     record.cross_validation.rms = std::sqrt(sum_sq / static_cast<double>(cross.size()));
     std::printf("  pooled rms %.4f\n", record.cross_validation.rms);
   }
-  if (!fit.converged) {
-    std::cerr << "suffusion: train fit: the local search stopped at its evaluation limit without meeting its "
-                 "tolerance: the fit did not converge; nothing written\n";
-    return exit_run_failed;
-  }
-  if (!usable && !o.accept_bounds) {
-    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
-                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
-    return exit_run_failed;
-  }
+  if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
   write_params(o, record);
   std::cout << "wrote " << o.out << '\n';
   return exit_ok;

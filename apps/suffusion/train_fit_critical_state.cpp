@@ -92,16 +92,7 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
   std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
   for (const training::TriaxialCase& c : fit_cases) print_errors("fitted", fit.params, c);
   for (const training::TriaxialCase& c : held_cases) print_errors("held out", fit.params, c);
-  if (!fit.converged) {
-    std::cerr << "suffusion: train fit: the local search stopped at its evaluation limit without meeting its "
-                 "tolerance: the fit did not converge; nothing written\n";
-    return exit_run_failed;
-  }
-  if (!usable && !o.accept_bounds) {
-    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
-                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
-    return exit_run_failed;
-  }
+  if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
   char metrics[160];
   std::snprintf(metrics, sizeof metrics, " rms of the fitted curves q/p'0 %.4f, eps_v %.5f", fit.rms_stress_ratio,
                 fit.rms_volumetric_strain);
