@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "params_text.hpp"
+#include "suffusion/common/progress.hpp"
 #include "train_fit_critical_state.hpp"
 #include "suffusion/git_describe.hpp"
 #include "suffusion/training/erosion_calibration.hpp"
@@ -128,12 +129,24 @@ int train_fit(const TrainFitOptions& o) {
     record.calibration = training::calibrate_erosion_law(fit_cases, method, start, settings);
     const double fit_s = seconds_since(clock);
     clock = Clock::now();
+    const ProgressStyle style = progress_style_for_stderr(false);
     if (o.bootstrap > 0) {
-      record.bootstrap = training::bootstrap_erosion_law(fit_cases, method, record.calibration, o.bootstrap, o.seed, settings);
+      Progress progress("train fit: bootstrap", o.bootstrap, "resamples", style, std::cerr);
+      record.bootstrap = training::bootstrap_erosion_law(fit_cases, method, record.calibration, o.bootstrap, o.seed,
+                                                         settings, [&](std::size_t done, std::size_t) { progress.update(static_cast<double>(done)); });
+      progress.finish();
     }
     const double bootstrap_s = seconds_since(clock);
     clock = Clock::now();
-    if (o.cross_validation) cross = training::leave_one_scene_out(fit_cases, method, start, settings);
+    if (o.cross_validation) {
+      std::set<std::string> scenes;
+      for (const training::ErosionCase& c : fit_cases) scenes.insert(c.name);
+      Progress progress("train fit: leave one scene out", static_cast<double>(scenes.size()), "folds", style, std::cerr);
+      cross = training::leave_one_scene_out(fit_cases, method, start, settings, [&](std::size_t done, std::size_t) {
+        progress.update(static_cast<double>(done));
+      });
+      progress.finish();
+    }
     std::printf("fit %.2f s, bootstrap (%d resamples, %d refused) %.2f s, leave-one-scene-out %.2f s\n", fit_s,
                 record.bootstrap.resamples, record.bootstrap.failed, bootstrap_s, seconds_since(clock));
   } catch (const std::invalid_argument& error) {

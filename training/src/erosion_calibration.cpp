@@ -75,7 +75,7 @@ CaseError case_error(const ThesisErosionParams& params, const ErosionCase& c) { 
 
 Bootstrap bootstrap_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitMethod method,
                                 const ErosionCalibration& full, int resamples, unsigned seed,
-                                const LeastSquaresSettings& settings) {
+                                const LeastSquaresSettings& settings, const CalibrationProgress& progress) {
   const std::vector<std::vector<ErosionCase>> scenes = by_scene(cases);
   if (scenes.size() < 2) throw std::invalid_argument("bootstrap: needs at least 2 scenes, got " + std::to_string(scenes.size()));
   if (resamples < 20) throw std::invalid_argument("bootstrap: needs at least 20 resamples, got " + std::to_string(resamples));
@@ -98,6 +98,7 @@ Bootstrap bootstrap_erosion_law(const std::vector<ErosionCase>& cases, ErosionFi
     } catch (const std::exception&) {
       ++result.failed;  // e.g. fewer distinct final losses than Eq 6.2 has parameters
     }
+    if (progress) progress(static_cast<std::size_t>(b + 1), static_cast<std::size_t>(resamples));
   }
   for (std::size_t i = 0; i < full.fitted.size(); ++i) {
     const bool any = !values[i].empty();
@@ -108,7 +109,8 @@ Bootstrap bootstrap_erosion_law(const std::vector<ErosionCase>& cases, ErosionFi
 }
 
 std::vector<HeldOutScene> leave_one_scene_out(const std::vector<ErosionCase>& cases, ErosionFitMethod method,
-                                              const ThesisErosionParams& start, const LeastSquaresSettings& settings) {
+                                              const ThesisErosionParams& start, const LeastSquaresSettings& settings,
+                                              const CalibrationProgress& progress) {
   const std::vector<std::vector<ErosionCase>> scenes = by_scene(cases);
   if (scenes.size() < 3) {
     throw std::invalid_argument("cross-validation: needs at least 3 scenes, got " + std::to_string(scenes.size()));
@@ -121,6 +123,7 @@ std::vector<HeldOutScene> leave_one_scene_out(const std::vector<ErosionCase>& ca
     }
     const ErosionCalibration fit = calibrate_erosion_law(rest, method, start, settings);
     result.push_back({scenes[out].front().name, pooled_error(fit.params, scenes[out])});
+    if (progress) progress(out + 1, scenes.size());
   }
   return result;
 }

@@ -8,6 +8,8 @@
 //    scored on the scene left out.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,10 +48,13 @@ struct Bootstrap {
   int resamples = 0;                         // refitted
   int failed = 0;                            // resamples the fit refused (too few distinct data)
 };
+// Told after each refit (resample or fold) how many of how many are done.
+using CalibrationProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 // Throws std::invalid_argument for fewer than 2 scenes or resamples < 20.
 Bootstrap bootstrap_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitMethod method,
                                 const ErosionCalibration& full, int resamples, unsigned seed,
-                                const LeastSquaresSettings& settings = {});
+                                const LeastSquaresSettings& settings = {}, const CalibrationProgress& progress = {});
 
 struct HeldOutScene {
   std::string scene;
@@ -57,6 +62,7 @@ struct HeldOutScene {
 };
 // Throws std::invalid_argument for fewer than 3 scenes.
 std::vector<HeldOutScene> leave_one_scene_out(const std::vector<ErosionCase>& cases, ErosionFitMethod method,
-                                              const ThesisErosionParams& start, const LeastSquaresSettings& settings = {});
+                                              const ThesisErosionParams& start, const LeastSquaresSettings& settings = {},
+                                              const CalibrationProgress& progress = {});
 
 }  // namespace suffusion::training
