@@ -56,7 +56,9 @@ bool complete(const fs::path& run_file) {
 }
 
 void read_summary(SweepCase& c) {
-  for (const SummaryValue& v : RunReader(c.run_file).summary()) {
+  const RunReader run(c.run_file);
+  c.wall_s = run.real_attribute("wall_seconds");  // the run's own, resumed parts included
+  for (const SummaryValue& v : run.summary()) {
     if (v.name == "final_mass_loss_ratio") c.mass_loss = v.value;
     if (v.name == "critical_gradient") c.critical = v.value;
   }

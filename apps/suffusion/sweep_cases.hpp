@@ -23,7 +23,7 @@ struct SweepCase {
   std::string status = "pending";  // pending, running, complete, failed
   std::string worker = "kept";     // what ran it: "pool", "rank R of N"; "kept": complete before
   int exit_code = -1;
-  double wall_s = 0.0;
+  double wall_s = 0.0;             // complete: the run file's own (resumed parts included)
   double mass_loss = std::numeric_limits<double>::quiet_NaN(), critical = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -170,10 +170,10 @@ int train_report(const TrainReportOptions& o) {
   for (const auto& [scene, list] : scenes) {
     if (was_fitted(*list.front())) continue;
     const RunCase& reference = *list.front();
-    points.push_back({"predictor, fitted law", scene, reference.seed, predictor_wall_s(set.erosion, reference.erosion),
+    points.push_back({"predictor (fitted law)", scene, reference.seed, predictor_wall_s(set.erosion, reference.erosion),
                       training::case_error(set.erosion, reference.erosion).rms});
     for (std::size_t k = 1; k < list.size(); ++k) {
-      points.push_back({"dem_ref fidelity " + std::to_string(list[k]->fidelity) + ", other seeds", scene, list[k]->seed,
+      points.push_back({"dem_ref fidelity " + std::to_string(list[k]->fidelity) + " (other seeds)", scene, list[k]->seed,
                         list[k]->wall_s, curve_difference(list[k]->erosion, reference.erosion)});
     }
     const auto other = other_scenes.find(scene);

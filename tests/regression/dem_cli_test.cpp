@@ -299,7 +299,7 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   std::string header_line, row;
   std::getline(chart, header_line);
   std::getline(chart, row);
-  EXPECT_EQ(row.rfind("predictor, fitted law,short-b,1,", 0), 0u) << row;
+  EXPECT_EQ(row.rfind("predictor (fitted law),short-b,1,", 0), 0u) << row;
 }
 
 // `train fit --model critical-state` on a drained triaxial run writes a set that `predict`
