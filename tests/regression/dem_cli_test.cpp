@@ -277,6 +277,9 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
                             "--no-cross-validation", "-o", (dir / "fit.toml").string()})),
             1);
   EXPECT_FALSE(std::filesystem::exists(dir / "fit.toml"));
+  EXPECT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--hold-out", "no-such-scene", "-o",
+                            (dir / "fit.toml").string()})),
+            2);
   // Told to accept it, the fit writes the set with the undetermined parameters named, and the
   // report scores it on the run held out.
   ASSERT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--method", "joint", "--bootstrap", "0",

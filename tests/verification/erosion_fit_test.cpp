@@ -81,7 +81,8 @@ TEST(ErosionFit, ReportsAFitThatDidNotConverge) {
 // A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 3),
 // then the test (phase 4) at a gradient; read back as a case.
 std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std::string& name,
-                                         const std::vector<double>& gradients, double fidelity = 1.0) {
+                                         const std::vector<double>& gradients, double fidelity = 1.0,
+                                         bool complete = true) {
   const auto file = dir / (name + ".h5");
   RunInfo info;
   info.solver = "dem_ref";
@@ -100,7 +101,11 @@ std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std:
                                          gradients[k], 60e3, 12e3});
   }
   writer.write_summary("fidelity", fidelity, "-", "sample fidelity");
-  writer.close();
+  if (complete) {
+    writer.close();
+  } else {
+    writer.flush();  // as a killed run leaves it: complete = 0
+  }
   return file;
 }
 
@@ -139,6 +144,10 @@ TEST(ErosionFit, RefusesMixedRunsAndReadsCatalogues) {
     EXPECT_NE(message.find(fine.string() + " has 4"), std::string::npos) << message;
   }
   EXPECT_THROW(check_runs_fit_together({}), std::invalid_argument);
+  // An interrupted run, and a run whose test has no gradient (a triaxial test), are refused.
+  EXPECT_THROW(run_case_from_file(suffusion_run_file(dir, "killed", {4.0, 4.0, 4.0}, 1.0, false), 0.85),
+               std::invalid_argument);
+  EXPECT_THROW(run_case_from_file(suffusion_run_file(dir, "triaxial", {NAN, NAN, NAN, NAN}), 0.85), std::invalid_argument);
 
   std::ofstream(dir / "sweep.csv") << "scene_file,seed,fidelity,run_file,status,exit_code\n"
                                    << "a.toml,1,1," << a.string() << ",complete,0\n"
