@@ -1,5 +1,6 @@
 #include "params_text.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -11,8 +12,19 @@
 namespace suffusion::cli {
 
 namespace {
+
 constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
+
+// FNV-1a over the file's bytes.
+std::uint64_t file_checksum(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t hash = 1469598103934665603ull;
+  char byte = 0;
+  while (in.get(byte)) hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ull;
+  return hash;
 }
+
+}  // namespace
 
 std::string toml_number(double x) {
   char text[32];
@@ -43,12 +55,14 @@ std::string critical_state_table(const CriticalStateParams& s) {
          toml_number(s.size_ratio) + "\n";
 }
 
-std::uint64_t file_checksum(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::uint64_t hash = 1469598103934665603ull;
-  char byte = 0;
-  while (in.get(byte)) hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ull;
-  return hash;
+std::string files_with_checksums(const std::vector<std::filesystem::path>& files) {
+  std::string text;
+  for (const std::filesystem::path& file : files) {
+    char entry[64];
+    std::snprintf(entry, sizeof entry, " (%016llx)", static_cast<unsigned long long>(file_checksum(file)));
+    text += (text.empty() ? "" : ", ") + file.filename().string() + entry;
+  }
+  return text;
 }
 
 std::string utc_now() {

@@ -3,9 +3,9 @@
 // checksum and clock that provenance records.
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "suffusion/predictor/critical_state.hpp"
 #include "suffusion/predictor/erosion_thesis.hpp"
@@ -15,8 +15,8 @@ namespace suffusion::cli {
 std::string toml_number(double x);
 std::string erosion_tables(const ThesisErosionParams& params);          // [units] and [erosion]
 std::string critical_state_table(const CriticalStateParams& params);    // [critical_state]
-// FNV-1a over the file's bytes: names the exact run files a parameter set came from.
-std::uint64_t file_checksum(const std::filesystem::path& file);
+// "NAME (CHECKSUM), ...": the run files a set was fitted to, each named by its FNV-1a checksum.
+std::string files_with_checksums(const std::vector<std::filesystem::path>& files);
 std::string utc_now();  // ISO 8601
 // Whether a fit may be written: not when it did not converge, nor when a parameter is at its
 // bound or without a finite standard error (`determined` false) unless `accept_bounds`; says

@@ -17,6 +17,8 @@ namespace {
 // time, final mass loss, critical gradient.
 constexpr int fields = 5;
 
+std::string worker_name(int rank, int ranks) { return "rank " + std::to_string(rank) + " of " + std::to_string(ranks); }
+
 }  // namespace
 
 int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bool& root) {
@@ -25,7 +27,7 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   root = rank == 0;
-  const std::string worker = "rank " + std::to_string(rank) + " of " + std::to_string(ranks);
+  const std::string worker = worker_name(rank, ranks);
   std::vector<std::size_t> mine;
   std::size_t pending = 0;
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -71,7 +73,7 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
         if (o[0] == 0.0) continue;  // not this rank's case
         SweepCase& c = cases[k];
         c.status = o[0] == 1.0 ? "complete" : "failed";
-        c.worker = "rank " + std::to_string(r) + " of " + std::to_string(ranks);
+        c.worker = worker_name(r, ranks);
         c.exit_code = static_cast<int>(o[1]);
         c.wall_s = o[2];
         c.mass_loss = o[3];

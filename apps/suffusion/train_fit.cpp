@@ -17,10 +17,10 @@
 #include "commands.hpp"
 #include "params_text.hpp"
 #include "suffusion/common/progress.hpp"
-#include "train_fit_critical_state.hpp"
 #include "suffusion/git_describe.hpp"
 #include "suffusion/training/erosion_calibration.hpp"
 #include "suffusion/training/run_cases.hpp"
+#include "train_fit_critical_state.hpp"
 
 namespace suffusion::cli {
 
@@ -100,18 +100,17 @@ int train_fit(const TrainFitOptions& o) {
   std::vector<training::RunCase> runs;
   try {
     runs = training::runs_of(o.inputs, o.peak_stress_ratio);
+    std::vector<fs::path> fitted_files;
     for (const training::RunCase& run : runs) {
       const bool out = held.count(run.erosion.name) != 0;
       (out ? held_cases : fit_cases).push_back(run.erosion);
       if (out) {
         held_found.insert(run.erosion.name);
-        continue;
+      } else {
+        fitted_files.push_back(run.file);
       }
-      char entry[400];
-      std::snprintf(entry, sizeof entry, "%s%s (%016llx)", record.fitted_to.empty() ? "" : ", ",
-                    run.file.filename().string().c_str(), static_cast<unsigned long long>(file_checksum(run.file)));
-      record.fitted_to += entry;
     }
+    record.fitted_to = files_with_checksums(fitted_files);
     std::printf("%zu runs of fidelity %lld: %zu fitted, %zu held out\n", runs.size(),
                 static_cast<long long>(runs.front().fidelity), fit_cases.size(), held_cases.size());
   } catch (const std::invalid_argument& error) {

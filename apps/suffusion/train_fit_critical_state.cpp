@@ -37,16 +37,9 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
   const ElementParamsFile base = load_params(o.base, ElementScene{});
   const std::set<std::string> held(o.hold_out.begin(), o.hold_out.end());
   std::vector<training::TriaxialCase> fit_cases, held_cases;
-  std::string fitted_to;
-  std::vector<std::filesystem::path> files;
+  std::vector<std::filesystem::path> files, fitted_files;
   try {
-    for (const std::string& input : o.runs) {
-      if (std::filesystem::path(input).extension() != ".csv") {
-        files.emplace_back(input);
-        continue;
-      }
-      for (const std::filesystem::path& file : training::catalogue_run_files(input)) files.push_back(file);
-    }
+    files = training::run_files_of(o.runs);
   } catch (const std::invalid_argument& error) {
     throw BadInput(error.what());
   }
@@ -59,14 +52,9 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
     }
     const bool out = held.count(c.name) != 0;
     (out ? held_cases : fit_cases).push_back(c);
-    if (!out) {
-      char entry[400];
-      std::snprintf(entry, sizeof entry, "%s%s (%016llx)", fitted_to.empty() ? "" : ", ",
-                    file.filename().string().c_str(),
-                    static_cast<unsigned long long>(file_checksum(file)));
-      fitted_to += entry;
-    }
+    if (!out) fitted_files.push_back(file);
   }
+  const std::string fitted_to = files_with_checksums(fitted_files);
   training::LeastSquaresSettings settings;
   settings.seed = o.seed;
   const auto start = std::chrono::steady_clock::now();

@@ -5,8 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "suffusion/common/run_file.hpp"
 #include "suffusion/predictor/drained_triaxial.hpp"
+#include "suffusion/training/run_cases.hpp"
 
 namespace suffusion::training {
 
@@ -15,7 +15,6 @@ namespace {
 constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
 constexpr double volumetric_weight = 10.0;  // 1 % of eps_v weighs as 0.1 of q / p'_0
 constexpr int driver_steps = 400;  // RK2 increments of the driver (200 diverge from some starts)
-constexpr double test_phase = 4.0;  // the run file's phase of the test (dem_run)
 
 constexpr CriticalStateParameter all[] = {CriticalStateParameter::phi_c, CriticalStateParameter::e_hc_cr0,
                                           CriticalStateParameter::lambda, CriticalStateParameter::G_0,
@@ -172,27 +171,15 @@ CriticalStateFit fit_critical_state(const std::vector<TriaxialCase>& cases, cons
 }
 
 TriaxialCase triaxial_case_from_run(const std::filesystem::path& file) {
-  std::unique_ptr<RunReader> run;
-  try {
-    run = std::make_unique<RunReader>(file);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument("train: " + file.string() + ": " + error.what());
-  }
-  if (run->text_attribute("solver") != "dem_ref") {
-    throw std::invalid_argument("train: " + file.string() + " is a run file of " + run->text_attribute("solver") +
-                                "; the critical-state fit needs dem_ref drained triaxial runs");
-  }
+  const std::unique_ptr<RunReader> run = open_dem_run(file, "the critical-state fit needs dem_ref drained triaxial runs");
   const std::vector<double> phase = run->series("phase").values, axial = run->series("axial_strain").values,
                             volumetric = run->series("volumetric_strain").values, e = run->series("void_ratio").values,
                             p = run->series("mean_stress").values, q = run->series("deviatoric_stress").values;
   TriaxialCase c;
   c.name = run->text_attribute("scene");
-  c.initial.fines_content = NAN;
-  for (const SummaryValue& v : run->summary()) {
-    if (v.name == "prepared_fines_content") c.initial.fines_content = v.value;
-  }
+  c.initial.fines_content = summary_value(*run, "prepared_fines_content");
   for (std::size_t r = 0; r < phase.size(); ++r) {
-    if (phase[r] != test_phase || std::isnan(axial[r])) continue;
+    if (phase[r] != dem_test_phase || std::isnan(axial[r])) continue;
     if (c.axial_strain.empty()) {
       c.initial.void_ratio = e[r];
       c.initial.mean_stress_Pa = p[r];

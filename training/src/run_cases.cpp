@@ -7,28 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "suffusion/common/run_file.hpp"
 
 namespace suffusion::training {
 
 namespace {
 
-constexpr double test_phase = 4.0;  // the run file's phase of the test (dem_run)
-
-std::unique_ptr<RunReader> open_run(const std::filesystem::path& file) {
-  try {
-    return std::make_unique<RunReader>(file);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument("train: " + file.string() + ": " + error.what());
-  }
-}
+constexpr const char* erosion_runs_needed = "the erosion fit needs dem_ref suffusion runs";
 
 ErosionCase erosion_case(const RunReader& run, double peak_stress_ratio) {
   const std::string name = run.path().string();
-  if (run.text_attribute("solver") != "dem_ref") {
-    throw std::invalid_argument("train: " + name + " is a run file of " + run.text_attribute("solver") +
-                                "; the erosion fit needs dem_ref suffusion runs");
-  }
   const std::vector<double> phase = run.series("phase").values, time = run.series("t").values;
   const std::vector<double> loss = run.series("mass_loss_ratio").values,
                             velocity = run.series("superficial_velocity").values,
@@ -38,7 +25,7 @@ ErosionCase erosion_case(const RunReader& run, double peak_stress_ratio) {
   c.name = run.text_attribute("scene");
   double v_sum = 0.0, p_sum = 0.0, q_sum = 0.0, lowest = INFINITY, highest = -INFINITY, start = NAN;
   for (std::size_t r = 0; r < phase.size(); ++r) {
-    if (phase[r] != test_phase || std::isnan(gradient[r])) continue;
+    if (phase[r] != dem_test_phase || std::isnan(gradient[r])) continue;
     if (std::isnan(start)) start = time[r];
     c.time_s.push_back(time[r] - start);
     c.mass_loss.push_back(loss[r]);
@@ -61,13 +48,6 @@ ErosionCase erosion_case(const RunReader& run, double peak_stress_ratio) {
   return c;
 }
 
-double summary_value(const RunReader& run, const std::string& name) {
-  for (const SummaryValue& v : run.summary()) {
-    if (v.name == name) return v.value;
-  }
-  return NAN;
-}
-
 std::vector<std::string> csv_fields(const std::string& line) {
   std::vector<std::string> fields;
   std::stringstream in(line);
@@ -77,12 +57,33 @@ std::vector<std::string> csv_fields(const std::string& line) {
 
 }  // namespace
 
+std::unique_ptr<RunReader> open_dem_run(const std::filesystem::path& file, const std::string& needed) {
+  std::unique_ptr<RunReader> run;
+  try {
+    run = std::make_unique<RunReader>(file);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument("train: " + file.string() + ": " + error.what());
+  }
+  if (run->text_attribute("solver") != "dem_ref") {
+    throw std::invalid_argument("train: " + file.string() + " is a run file of " + run->text_attribute("solver") + "; " +
+                                needed);
+  }
+  return run;
+}
+
+double summary_value(const RunReader& run, const std::string& name) {
+  for (const SummaryValue& v : run.summary()) {
+    if (v.name == name) return v.value;
+  }
+  return NAN;
+}
+
 ErosionCase erosion_case_from_run(const std::filesystem::path& file, double peak_stress_ratio) {
-  return erosion_case(*open_run(file), peak_stress_ratio);
+  return erosion_case(*open_dem_run(file, erosion_runs_needed), peak_stress_ratio);
 }
 
 RunCase run_case_from_file(const std::filesystem::path& file, double peak_stress_ratio) {
-  const std::unique_ptr<RunReader> run = open_run(file);
+  const std::unique_ptr<RunReader> run = open_dem_run(file, erosion_runs_needed);
   RunCase r;
   r.erosion = erosion_case(*run, peak_stress_ratio);
   r.file = file;
@@ -137,19 +138,25 @@ std::vector<std::filesystem::path> catalogue_run_files(const std::filesystem::pa
   return files;
 }
 
-std::vector<RunCase> runs_of(const std::vector<std::string>& inputs, double peak_stress_ratio) {
-  std::vector<RunCase> runs;
+std::vector<std::filesystem::path> run_files_of(const std::vector<std::string>& inputs) {
+  std::vector<std::filesystem::path> files;
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).extension() != ".csv") {
-      runs.push_back(run_case_from_file(input, peak_stress_ratio));
+      files.emplace_back(input);
       continue;
     }
     for (const std::filesystem::path& file : catalogue_run_files(input)) {
       const std::filesystem::path beside = std::filesystem::path(input).parent_path() / file.filename();
       const bool moved = !std::filesystem::exists(file) && std::filesystem::exists(beside);
-      runs.push_back(run_case_from_file(moved ? beside : file, peak_stress_ratio));
+      files.push_back(moved ? beside : file);
     }
   }
+  return files;
+}
+
+std::vector<RunCase> runs_of(const std::vector<std::string>& inputs, double peak_stress_ratio) {
+  std::vector<RunCase> runs;
+  for (const std::filesystem::path& file : run_files_of(inputs)) runs.push_back(run_case_from_file(file, peak_stress_ratio));
   check_runs_fit_together(runs);
   return runs;
 }

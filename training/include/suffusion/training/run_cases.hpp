@@ -7,12 +7,23 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "suffusion/common/run_file.hpp"
 #include "suffusion/training/erosion_fit.hpp"
 
 namespace suffusion::training {
+
+inline constexpr double dem_test_phase = 4.0;  // a dem_ref run file's phase of the test
+
+// Opens a run file written by dem_ref. Throws std::invalid_argument naming the file when it
+// cannot be read, or when another solver wrote it: "...; " + `needed` (what the caller fits,
+// e.g. "the erosion fit needs dem_ref suffusion runs").
+std::unique_ptr<RunReader> open_dem_run(const std::filesystem::path& run_file, const std::string& needed);
+// The run's summary value `name`; NaN when it has none.
+double summary_value(const RunReader& run, const std::string& name);
 
 // Throws std::invalid_argument naming the file: not a dem_ref run file, no suffusion test, a
 // gradient that changes, fewer than 3 rows.
@@ -39,8 +50,11 @@ void check_runs_fit_together(const std::vector<RunCase>& runs);
 // run.
 std::vector<std::filesystem::path> catalogue_run_files(const std::filesystem::path& catalogue);
 
-// The runs that `inputs` name, checked to fit together: a catalogue's (.csv) complete runs,
-// found as the catalogue writes them or else beside it, or run files themselves. Throws
+// The run files that `inputs` name: a catalogue's (.csv) complete runs, found as the catalogue
+// writes them or else beside it, or run files themselves. Throws as catalogue_run_files does.
+std::vector<std::filesystem::path> run_files_of(const std::vector<std::string>& inputs);
+
+// The erosion cases of run_files_of(inputs), checked to fit together. Throws
 // std::invalid_argument as the functions above do.
 std::vector<RunCase> runs_of(const std::vector<std::string>& inputs, double peak_stress_ratio);
 
