@@ -105,11 +105,14 @@ class DemRun {
       prepare_sample(
           system_, preparation, static_cast<PreparationStage>(phase_),
           [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
+      system_.set_sphere_friction(scene_.friction);  // the test's
       write_analysis(writer_, "prepared_", system_);
       writer_.write_summary("prepared_time", system_.time_s(), "s", "simulated time at the end of the preparation");
       writer_.write_summary("fidelity", static_cast<double>(scene_.fidelity), "-",
                             "the run's coarse grains over the scene's sample.coarse_grains");
       writer_.write_summary("seed", static_cast<double>(scene_.seed), "-", "of the grain dispersal");
+      writer_.write_summary("preparation_friction", scene_.preparation_friction, "-",
+                            "grain-grain friction of the preparation stages (the test's: material.friction)");
       char line[200];
       std::snprintf(line, sizeof line, "prepared     e = %.4f, stresses (x, y, z) = (%.2f, %.2f, %.2f) kPa at t = %.4f s\n",
                     cuboid_void_ratio(system_), cuboid_stress_Pa(system_.walls()).x() / 1e3,
@@ -139,8 +142,10 @@ class DemRun {
   }
 
   void resume_from(const Checkpoint& checkpoint) {
-    restore(system_, checkpoint);
     phase_ = static_cast<int>(checkpoint.integers.at("run.phase").at(0));
+    // The friction of the checkpoint's phase, so that restore() checks it against the scene.
+    system_.set_sphere_friction(phase_ < test_phase ? scene_.preparation_friction : scene_.friction);
+    restore(system_, checkpoint);
     phase_start_s_ = checkpoint.reals.at("run.phase_start_s").at(0);
     const std::vector<double>& r = checkpoint.reals.at("run.triaxial_reference");
     reference_ = {r.at(0), r.at(1), r.at(2)};

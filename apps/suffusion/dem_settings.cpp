@@ -36,6 +36,7 @@ PreparationSettings preparation_settings(const DemScene& s) {
   p.gravity_m_s2 = s.gravity_m_s2;
   p.gravity_balance_min_time_s = s.gravity_balance_min_time_s;
   p.servo_max_speed_m_s = s.servo_max_speed_m_s;
+  p.grain_friction = s.preparation_friction;
   p.criteria.stress_tolerance = s.stress_tolerance;
   p.criteria.unbalanced_force_ratio = s.unbalanced_force_ratio;
   p.criteria.kinetic_energy_ratio = s.kinetic_energy_ratio;

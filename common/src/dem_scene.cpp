@@ -81,6 +81,9 @@ std::vector<KeySpec> dem_keys() {
 
       {"preparation.precompression_stress", K::real, "kPa", kilopascal, 10.0, false, left_open(0.0, 1e5), {},
        "axial stress of the first compression, lateral walls still (thesis §3.2.2: 10 kPa)"},
+      {"preparation.friction", K::real, "-", 1.0, {}, false, closed(0.0, 10.0), {},
+       "grain-grain friction coefficient during the preparation stages (default: material.friction); "
+       "a lower one packs the sample denser, the test then runs at material.friction"},
       {"preparation.servo_max_speed", K::real, "m/s", metre_per_second, 0.5, false, left_open(0.0, 100.0), {},
        "top speed of a servoed wall during preparation"},
       {"preparation.gravity", K::real, "m/s^2", 1.0, 9.81, false, closed(0.0, 1000.0), {},
@@ -249,6 +252,8 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.axial_stress_Pa = t.real("stress.axial");
   s.radial_stress_Pa = t.real("stress.radial");
   s.precompression_stress_Pa = t.real("preparation.precompression_stress");
+  s.preparation_friction =
+      t.given("preparation.friction") ? t.real("preparation.friction") : s.friction;
   s.servo_max_speed_m_s = t.real("preparation.servo_max_speed");
   s.gravity_m_s2 = t.real("preparation.gravity");
   s.gravity_balance_min_time_s = t.real("preparation.gravity_balance_min_time");

@@ -51,6 +51,7 @@ std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSetting
   const auto last = settings.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance : PreparationStage::consolidation;
   for (int k = static_cast<int>(first); k <= static_cast<int>(last); ++k) {
     const auto stage = static_cast<PreparationStage>(k);
+    if (settings.grain_friction) system.set_sphere_friction(*settings.grain_friction);
     system.set_gravity(stage == PreparationStage::gravity_balance ? Eigen::Vector3d(0.0, 0.0, -settings.gravity_m_s2)
                                                                   : Eigen::Vector3d::Zero());
     EquilibriumCriteria criteria = settings.criteria;

@@ -26,7 +26,8 @@
 namespace suffusion {
 namespace {
 
-// The shipped scene with checkpoints every 0.2 s of wall-clock time.
+// The shipped scene with checkpoints every 0.2 s of wall-clock time, prepared with a lower
+// grain friction than its test's (a resumed preparation must take the stages' friction).
 std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& dir) {
   std::ifstream in("configs/scenes/dem/rve-small.toml");
   std::ostringstream text;
@@ -34,6 +35,7 @@ std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& di
   std::string scene = text.str();
   const std::string output = "[output]\n";
   scene.insert(scene.find(output) + output.size(), "checkpoint_interval = 0.2\n");
+  scene += "\n[preparation]\nfriction = 0.2\n";
   const auto file = dir / "rve.toml";
   std::ofstream(file) << scene;
   return file;

@@ -7,6 +7,7 @@
 //   rest (unbalanced-force ratio <= 0.01, kinetic / elastic energy <= 1e-3), checked on the
 //   final state independently of the stage loop;
 // - a stage that cannot converge stops with a message naming it;
+// - frictionless grains during the preparation pack a clearly denser sample;
 // - triaxial: the lateral stress held within 5 % of sigma_r, the drained path
 //   p' = sigma_r + q / 3 (exact from the wall stresses, to 1e-9), the void ratio consistent with
 //   the volumetric strain e = (1 + e0)(1 - eps_v) - 1 (to 1e-9), and q rising from zero.
@@ -152,6 +153,20 @@ TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
   // Loaded from sigma_a = 75 kPa: q starts near 25 kPa and the sample stiffens against it.
   EXPECT_NEAR(path.front().deviatoric_stress_Pa, 25e3, 1.5e3);
   EXPECT_GT(path.back().deviatoric_stress_Pa, path.front().deviatoric_stress_Pa + 10e3);
+}
+
+// Frictionless grains during the preparation pack toward random close packing, grains at
+// the test's friction stay near random loose packing: for spheres these differ by about 0.2 in
+// void ratio (0.56 against 0.8 for one size), so the dense sample must be clearly denser.
+TEST_F(PreparedSample, AFrictionlessPreparationPacksADenserSample) {
+  DemSystem system = dispersed_system();
+  PreparationSettings settings = preparation();
+  settings.grain_friction = 0.0;
+  const std::vector<StageEnd> ends = prepare_sample(system, settings);
+  for (const StageEnd& end : ends) EXPECT_TRUE(end.check.met()) << stage_name(end.stage);
+  EXPECT_EQ(system.sphere_friction(), 0.0);           // the stages' friction until the caller's test
+  EXPECT_EQ(system_->sphere_friction(), Material{}.friction);  // none given: the system's own
+  EXPECT_LT(cuboid_void_ratio(system), cuboid_void_ratio(*system_) - 0.05);
 }
 
 TEST(SamplePreparation, AStageThatCannotConvergeStopsWithItsName) {

@@ -40,6 +40,7 @@ struct DemScene {
   double radial_stress_Pa = 0.0;         // sigma_r (x, y)
 
   double precompression_stress_Pa = 0.0;
+  double preparation_friction = 0.0;     // grain-grain, during the preparation stages
   double servo_max_speed_m_s = 0.0;
   double gravity_m_s2 = 0.0;
   double gravity_balance_min_time_s = 0.0;

@@ -6,11 +6,14 @@
 //      sigma_a) of thesis Table 3.1;
 //   3. gravity balance: gravity on along -z, the servos holding the targets (skipped when
 //      gravity is 0).
+// A lower grain friction during the stages than in the test packs a denser sample (the
+// common DEM way to set the density of a sample: Thornton 2000, Salot et al. 2009).
 // Each stage ends at equilibrium (equilibrium.hpp); one that does not reach it within its
 // maximum time stops the preparation with std::runtime_error naming what was not met.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,9 @@ struct PreparationSettings {
   // the coarse pores) bear on no criterion until gravity has settled them onto others.
   double gravity_balance_min_time_s = 0.01;
   double servo_max_speed_m_s = 0.5;
+  // Grain-grain friction of every stage (none: the system's as it stands). Lower than the
+  // test's, it packs the sample denser; the caller sets the test's friction afterwards.
+  std::optional<double> grain_friction;
   EquilibriumCriteria criteria;
 };
 

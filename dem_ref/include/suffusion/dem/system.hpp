@@ -75,6 +75,10 @@ class DemSystem {
   // Gravity is set per stage (sample preparation runs without it, thesis §3.2.2).
   void set_gravity(const Eigen::Vector3d& gravity_m_s2) { settings_.gravity_m_s2 = gravity_m_s2; }
   const Eigen::Vector3d& gravity() const { return settings_.gravity_m_s2; }
+  // Grain-grain friction is set per stage too: a preparation may pack with a lower one than
+  // the test's (a denser sample); the checkpoint records the friction in force.
+  void set_sphere_friction(double friction) { sphere_pair_.friction = friction; }
+  double sphere_friction() const { return sphere_pair_.friction; }
   EnergyBudget energy() const;
   // Every touching sphere-sphere pair and sphere-wall contact of the current state, with the
   // forces of the contact law on the current positions and velocities, evaluated as the force
