@@ -25,6 +25,7 @@ endif()
 add_subdirectory(predictor)
 add_subdirectory(common)
 add_subdirectory(dem_ref)
+add_subdirectory(fem_ref)
 add_subdirectory(training)
 add_subdirectory(apps)
 

@@ -127,3 +127,8 @@ suffusion_warnings(cfd_coupling_bench)
 add_executable(dem_bench bench/dem_bench.cpp)
 target_link_libraries(dem_bench PRIVATE suffusion::dem)
 suffusion_warnings(dem_bench)
+
+suffusion_test(fem_element_test unit unit/fem_element_test.cpp)
+target_link_libraries(fem_element_test PRIVATE suffusion::fem)
+suffusion_test(fem_consolidation_test verification verification/fem_consolidation_test.cpp)
+target_link_libraries(fem_consolidation_test PRIVATE suffusion::fem)

@@ -1,0 +1,15 @@
+# fem_ref: the FEM reference solver (thesis Ch. 7): plane-strain mixed elements, Biot
+# consolidation with the erosion fields to come, sparse direct solves.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(suffusion_fem
+  src/dof_map.cpp
+  src/mesh.cpp
+  src/poroelastic_element.cpp
+  src/poroelastic_model.cpp
+  src/shape_functions.cpp
+)
+add_library(suffusion::fem ALIAS suffusion_fem)
+target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+suffusion_warnings(suffusion_fem)

@@ -1,0 +1,47 @@
+// Degrees of freedom of the mixed element and the equations they map to. Every node carries
+// the displacement (x, y); corner nodes also carry the pore pressure (thesis Eq 7.18).
+// Constraints act on this numbering: a fixed dof keeps its prescribed value and has no
+// equation; tied dofs (a rigid plate's vertical displacement) share one equation, so they
+// move together and the plate's resultant force is what balances there.
+#pragma once
+
+#include <vector>
+
+#include "suffusion/fem/mesh.hpp"
+
+namespace suffusion::fem {
+
+class DofMap {
+ public:
+  explicit DofMap(const Mesh& mesh);
+
+  int displacement(int node, int component) const { return 2 * node + component; }
+  int pressure(int node) const;  // throws for a mid-side node
+  int size() const { return size_; }
+  int nodes() const { return nodes_; }
+
+  void fix(int dof, double value);
+  void tie(const std::vector<int>& dofs);  // dofs not fixed; each in one tie at most
+  bool fixed(int dof) const { return fixed_[static_cast<std::size_t>(dof)]; }
+  double fixed_value(int dof) const { return value_[static_cast<std::size_t>(dof)]; }
+  const std::vector<int>& fixed_dofs() const { return fixed_list_; }
+
+  // The equation of each dof, -1 for a fixed one (numbered on first use after a change).
+  int equation(int dof) const;
+  int equations() const;
+
+ private:
+  void number() const;
+  int nodes_;
+  int size_;
+  std::vector<int> pressure_of_node_;  // -1 for mid-side nodes
+  std::vector<bool> fixed_;
+  std::vector<double> value_;
+  std::vector<int> fixed_list_;
+  std::vector<int> tie_of_;            // tie index or -1
+  int ties_ = 0;
+  mutable std::vector<int> equation_;
+  mutable int equations_ = -1;
+};
+
+}  // namespace suffusion::fem

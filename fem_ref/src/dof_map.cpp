@@ -1,0 +1,75 @@
+#include "suffusion/fem/dof_map.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace suffusion::fem {
+
+DofMap::DofMap(const Mesh& mesh) : nodes_(static_cast<int>(mesh.node_count())) {
+  const std::vector<bool> corner = mesh.corner_nodes();
+  int next = 2 * nodes_;
+  pressure_of_node_.assign(mesh.node_count(), -1);
+  for (std::size_t n = 0; n < corner.size(); ++n) {
+    if (corner[n]) pressure_of_node_[n] = next++;
+  }
+  size_ = next;
+  fixed_.assign(static_cast<std::size_t>(size_), false);
+  value_.assign(static_cast<std::size_t>(size_), 0.0);
+  tie_of_.assign(static_cast<std::size_t>(size_), -1);
+}
+
+int DofMap::pressure(int node) const {
+  const int dof = pressure_of_node_.at(static_cast<std::size_t>(node));
+  if (dof < 0) throw std::invalid_argument("node " + std::to_string(node) + " is a mid-side node: it carries no pressure");
+  return dof;
+}
+
+void DofMap::fix(int dof, double value) {
+  const auto k = static_cast<std::size_t>(dof);
+  if (tie_of_.at(k) >= 0) throw std::invalid_argument("dof " + std::to_string(dof) + " is tied: it cannot be fixed");
+  if (!fixed_[k]) fixed_list_.push_back(dof);
+  fixed_[k] = true;
+  value_[k] = value;
+  equations_ = -1;
+}
+
+void DofMap::tie(const std::vector<int>& dofs) {
+  for (const int dof : dofs) {
+    const auto k = static_cast<std::size_t>(dof);
+    if (fixed_.at(k)) throw std::invalid_argument("dof " + std::to_string(dof) + " is fixed: it cannot be tied");
+    if (tie_of_[k] >= 0) throw std::invalid_argument("dof " + std::to_string(dof) + " is tied already");
+    tie_of_[k] = ties_;
+  }
+  ++ties_;
+  equations_ = -1;
+}
+
+void DofMap::number() const {
+  equation_.assign(static_cast<std::size_t>(size_), -1);
+  std::vector<int> of_tie(static_cast<std::size_t>(ties_), -1);
+  int next = 0;
+  for (std::size_t k = 0; k < equation_.size(); ++k) {
+    if (fixed_[k]) continue;
+    const int tie = tie_of_[k];
+    if (tie < 0) {
+      equation_[k] = next++;
+    } else {
+      int& shared = of_tie[static_cast<std::size_t>(tie)];
+      if (shared < 0) shared = next++;
+      equation_[k] = shared;
+    }
+  }
+  equations_ = next;
+}
+
+int DofMap::equation(int dof) const {
+  if (equations_ < 0) number();
+  return equation_[static_cast<std::size_t>(dof)];
+}
+
+int DofMap::equations() const {
+  if (equations_ < 0) number();
+  return equations_;
+}
+
+}  // namespace suffusion::fem

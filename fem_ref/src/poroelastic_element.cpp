@@ -1,0 +1,104 @@
+#include "suffusion/fem/poroelastic_element.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+#include "suffusion/fem/shape_functions.hpp"
+
+namespace suffusion::fem {
+
+namespace {
+
+using StrainMatrix = Eigen::Matrix<double, 3, element_displacement_dofs>;
+
+// At a reference point: the physical gradients of both function sets and det J.
+struct PointGeometry {
+  Eigen::Matrix<double, 2, 8> displacement_gradients;  // d N_u / d(x, y)
+  Eigen::Matrix<double, 2, 4> pressure_gradients;      // d N_p / d(x, y)
+  double det_J;
+};
+
+PointGeometry point_geometry(const ElementCoordinates& x_m, const Eigen::Vector2d& xi) {
+  const Gradients8 dN_dxi = serendipity8_gradients(xi);
+  const Eigen::Matrix2d J = dN_dxi * x_m.transpose();  // J(i, j) = d x_j / d xi_i
+  const double det = J.determinant();
+  if (!(det > 0.0)) throw std::runtime_error("poroelastic element: Jacobian determinant <= 0 (inverted element)");
+  const Eigen::Matrix2d J_inv = J.inverse();
+  return {J_inv * dN_dxi, J_inv * bilinear4_gradients(xi), det};
+}
+
+StrainMatrix strain_matrix(const Eigen::Matrix<double, 2, 8>& dN) {
+  StrainMatrix B = StrainMatrix::Zero();
+  for (int a = 0; a < 8; ++a) {
+    B(0, 2 * a) = dN(0, a);
+    B(1, 2 * a + 1) = dN(1, a);
+    B(2, 2 * a) = dN(1, a);
+    B(2, 2 * a + 1) = dN(0, a);
+  }
+  return B;
+}
+
+const Eigen::Vector3d m_voigt(1.0, 1.0, 0.0);
+
+}  // namespace
+
+double PoroelasticMaterial::constrained_modulus_Pa() const {
+  return 2.0 * shear_modulus_Pa() * (1.0 - poisson_ratio) / (1.0 - 2.0 * poisson_ratio);
+}
+
+Eigen::Matrix3d PoroelasticMaterial::plane_strain_stiffness_Pa() const {
+  const double nu = poisson_ratio;
+  const double c = young_modulus_Pa / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  Eigen::Matrix3d D;
+  D << c * (1.0 - nu), c * nu, 0.0,
+       c * nu, c * (1.0 - nu), 0.0,
+       0.0, 0.0, c * (1.0 - 2.0 * nu) / 2.0;
+  return D;
+}
+
+ElementSystem poroelastic_element(const ElementCoordinates& x_m, const PoroelasticMaterial& material,
+                                  const ElementVector& now, const ElementVector& old, double dt_s) {
+  const Eigen::Matrix3d D = material.plane_strain_stiffness_Pa();
+  const double alpha = material.biot_coefficient, S = material.storage_1_Pa;
+  const double mobility = material.mobility_m2_Pa_s();
+  Eigen::Matrix<double, 16, 16> K_uu = Eigen::Matrix<double, 16, 16>::Zero();
+  Eigen::Matrix<double, 16, 4> Q = Eigen::Matrix<double, 16, 4>::Zero();  // int B^T m N_p
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero(), H = Eigen::Matrix4d::Zero();
+  for (const QuadraturePoint& q : gauss_square(3)) {
+    const PointGeometry g = point_geometry(x_m, q.xi);
+    const double w = q.weight * g.det_J;
+    const StrainMatrix B = strain_matrix(g.displacement_gradients);
+    const Vector4 Np = bilinear4(q.xi);
+    K_uu.noalias() += w * B.transpose() * D * B;
+    Q.noalias() += w * (B.transpose() * m_voigt) * Np.transpose();
+    M.noalias() += w * Np * Np.transpose();
+    H.noalias() += w * g.pressure_gradients.transpose() * g.pressure_gradients;
+  }
+  ElementSystem out;
+  out.jacobian.setZero();
+  out.jacobian.topLeftCorner<16, 16>() = K_uu;
+  out.jacobian.topRightCorner<16, 4>() = -alpha * Q;
+  out.jacobian.bottomLeftCorner<4, 16>() = alpha * Q.transpose();
+  out.jacobian.bottomRightCorner<4, 4>() = S * M + dt_s * mobility * H;
+  const auto u = now.head<16>(), u_old = old.head<16>();
+  const auto p = now.tail<4>(), p_old = old.tail<4>();
+  out.residual.head<16>() = K_uu * u - alpha * Q * p;
+  out.residual.tail<4>() = alpha * Q.transpose() * (u - u_old) + S * M * (p - p_old) + dt_s * mobility * H * p;
+  const Eigen::Matrix<double, 16, 4> Q_abs = alpha * Q.cwiseAbs();
+  out.magnitude.head<16>() = K_uu.cwiseAbs() * u.cwiseAbs() + Q_abs * p.cwiseAbs();
+  out.magnitude.tail<4>() = Q_abs.transpose() * (u - u_old).cwiseAbs() + S * M * (p - p_old).cwiseAbs() +
+                            dt_s * mobility * H.cwiseAbs() * p.cwiseAbs();
+  return out;
+}
+
+PointStress element_stress(const ElementCoordinates& x_m, const PoroelasticMaterial& material,
+                           const ElementVector& now, const Eigen::Vector2d& xi) {
+  const PointGeometry g = point_geometry(x_m, xi);
+  PointStress s;
+  s.effective_Pa = material.plane_strain_stiffness_Pa() * (strain_matrix(g.displacement_gradients) * now.head<16>());
+  s.pore_pressure_Pa = bilinear4(xi).dot(now.tail<4>());
+  s.total_Pa = s.effective_Pa - material.biot_coefficient * s.pore_pressure_Pa * m_voigt;
+  return s;
+}
+
+}  // namespace suffusion::fem

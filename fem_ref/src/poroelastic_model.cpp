@@ -1,0 +1,203 @@
+#include "suffusion/fem/poroelastic_model.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <vector>
+
+#include "suffusion/fem/shape_functions.hpp"
+
+namespace suffusion::fem {
+
+PoroelasticModel::PoroelasticModel(Mesh mesh, const PoroelasticMaterial& material, int threads)
+    : mesh_(std::move(mesh)), material_(material), dofs_(mesh_), threads_(threads) {
+  check_mesh(mesh_);
+  if (threads_ < 1) throw std::invalid_argument("poroelastic model: threads must be >= 1");
+  if (!(material_.young_modulus_Pa > 0.0) || !(material_.poisson_ratio > -1.0 && material_.poisson_ratio < 0.5) ||
+      !(material_.hydraulic_conductivity_m_s >= 0.0) || !(material_.storage_1_Pa >= 0.0)) {
+    throw std::invalid_argument(
+        "poroelastic model: accepted E > 0, -1 < nu < 0.5, hydraulic conductivity >= 0, storage >= 0");
+  }
+  element_dofs_.resize(mesh_.element_count());
+  for (std::size_t e = 0; e < mesh_.element_count(); ++e) {
+    const auto& element = mesh_.elements[e];
+    auto& d = element_dofs_[e];
+    for (std::size_t a = 0; a < 8; ++a) {
+      d[2 * a] = dofs_.displacement(element[a], 0);
+      d[2 * a + 1] = dofs_.displacement(element[a], 1);
+    }
+    for (std::size_t a = 0; a < 4; ++a) d[16 + a] = dofs_.pressure(element[a]);
+  }
+  now_ = Eigen::VectorXd::Zero(dofs_.size());
+  old_ = now_;
+  external_ = now_;
+}
+
+void PoroelasticModel::prescribe(int dof, double value) {
+  dofs_.fix(dof, value);
+  now_[dof] = value;
+  old_[dof] = value;
+  pattern_analysed_ = false;
+}
+
+void PoroelasticModel::fix_displacement(const std::string& node_group, int component, double value_m) {
+  for (const int n : mesh_.node_group(node_group)) prescribe(dofs_.displacement(n, component), value_m);
+}
+
+void PoroelasticModel::fix_pressure(const std::string& node_group, double value_Pa) {
+  const std::vector<bool> corner = mesh_.corner_nodes();
+  for (const int n : mesh_.node_group(node_group)) {
+    if (corner[static_cast<std::size_t>(n)]) prescribe(dofs_.pressure(n), value_Pa);
+  }
+}
+
+void PoroelasticModel::tie_displacement(const std::string& node_group, int component) {
+  std::vector<int> tied;
+  for (const int n : mesh_.node_group(node_group)) tied.push_back(dofs_.displacement(n, component));
+  dofs_.tie(tied);
+  pattern_analysed_ = false;
+}
+
+void PoroelasticModel::add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa) {
+  // Consistent nodal forces of a uniform traction on the quadratic edge (corner, mid, corner).
+  for (const Edge& edge : mesh_.edge_group(edge_group)) {
+    const std::array<int, 3> nodes = mesh_.edge_nodes(edge);
+    std::array<Eigen::Vector2d, 3> x;
+    for (std::size_t k = 0; k < 3; ++k) x[k] = mesh_.nodes_m[static_cast<std::size_t>(nodes[k])];
+    for (const auto& [s, w] : gauss_line(3)) {
+      const Eigen::Vector3d N(0.5 * s * (s - 1.0), 1.0 - s * s, 0.5 * s * (s + 1.0));
+      const Eigen::Vector2d dx_ds = (s - 0.5) * x[0] - 2.0 * s * x[1] + (s + 0.5) * x[2];
+      const double length = dx_ds.norm();
+      for (std::size_t k = 0; k < 3; ++k) {
+        for (int c = 0; c < 2; ++c) external_[dofs_.displacement(nodes[k], c)] += w * length * N[static_cast<Eigen::Index>(k)] * traction_Pa[c];
+      }
+    }
+  }
+}
+
+void PoroelasticModel::add_nodal_force(int dof, double force_N_m) { external_[dof] += force_N_m; }
+
+ElementVector PoroelasticModel::gather(const Eigen::VectorXd& values, int element) const {
+  ElementVector v;
+  const auto& d = element_dofs_[static_cast<std::size_t>(element)];
+  for (int k = 0; k < element_dofs; ++k) v[k] = values[d[static_cast<std::size_t>(k)]];
+  return v;
+}
+
+ElementCoordinates PoroelasticModel::coordinates(int element) const {
+  ElementCoordinates x;
+  const auto& nodes = mesh_.elements[static_cast<std::size_t>(element)];
+  for (std::size_t a = 0; a < 8; ++a) x.col(static_cast<Eigen::Index>(a)) = mesh_.nodes_m[static_cast<std::size_t>(nodes[a])];
+  return x;
+}
+
+// Elements are evaluated in parallel; each thread sums its own residual and collects its
+// triplets, merged afterwards.
+void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude) {
+  const int equations = dofs_.equations();
+  const int elements = static_cast<int>(mesh_.element_count());
+  const auto parts = static_cast<std::size_t>(threads_);
+  std::vector<Eigen::VectorXd> residual_part(parts, Eigen::VectorXd::Zero(equations));
+  std::vector<Eigen::VectorXd> magnitude_part(parts, Eigen::VectorXd::Zero(equations));
+  std::vector<std::vector<Eigen::Triplet<double>>> triplets(parts);
+#pragma omp parallel num_threads(threads_)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    triplets[t].reserve(static_cast<std::size_t>(elements / threads_ + 1) * element_dofs * element_dofs);
+#pragma omp for schedule(static)
+    for (int e = 0; e < elements; ++e) {
+      const ElementSystem local = poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s);
+      const auto& d = element_dofs_[static_cast<std::size_t>(e)];
+      for (int i = 0; i < element_dofs; ++i) {
+        const int row = dofs_.equation(d[static_cast<std::size_t>(i)]);
+        if (row < 0) continue;
+        residual_part[t][row] += local.residual[i];
+        magnitude_part[t][row] += local.magnitude[i];
+        for (int j = 0; j < element_dofs; ++j) {
+          const int column = dofs_.equation(d[static_cast<std::size_t>(j)]);
+          if (column >= 0 && local.jacobian(i, j) != 0.0) triplets[t].emplace_back(row, column, local.jacobian(i, j));
+        }
+      }
+    }
+  }
+  residual = Eigen::VectorXd::Zero(equations);
+  magnitude = Eigen::VectorXd::Zero(equations);
+  for (std::size_t t = 0; t < parts; ++t) {
+    residual += residual_part[t];
+    magnitude += magnitude_part[t];
+  }
+  for (int k = 0; k < dofs_.size(); ++k) {
+    const int row = dofs_.equation(k);
+    if (row < 0) continue;
+    residual[row] -= external_[k];
+    magnitude[row] += std::abs(external_[k]);
+  }
+  std::size_t count = 0;
+  for (const auto& part : triplets) count += part.size();
+  std::vector<Eigen::Triplet<double>> all;
+  all.reserve(count);
+  for (auto& part : triplets) all.insert(all.end(), part.begin(), part.end());
+  jacobian_.resize(equations, equations);
+  jacobian_.setFromTriplets(all.begin(), all.end());
+}
+
+StepReport PoroelasticModel::measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const {
+  double largest[2] = {0.0, 0.0}, scale[2] = {0.0, 0.0};
+  for (int k = 0; k < dofs_.size(); ++k) {
+    const int row = dofs_.equation(k);
+    if (row < 0) continue;
+    const int field = k < 2 * dofs_.nodes() ? 0 : 1;
+    largest[field] = std::max(largest[field], std::abs(residual[row]));
+    scale[field] = std::max(scale[field], magnitude[row]);
+  }
+  StepReport r;
+  r.displacement_residual = scale[0] > 0.0 ? largest[0] / scale[0] : 0.0;
+  r.pressure_residual = scale[1] > 0.0 ? largest[1] / scale[1] : 0.0;
+  return r;
+}
+
+StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
+  if (!(dt_s >= 0.0)) throw std::invalid_argument("poroelastic step: dt must be >= 0 s");
+  dofs_.equations();  // number the equations before the parallel assembly reads them
+  const Eigen::VectorXd start = now_;
+  Eigen::VectorXd residual, magnitude;
+  for (int iteration = 0;; ++iteration) {
+    assemble(dt_s, residual, magnitude);
+    StepReport report = measure(residual, magnitude);
+    report.iterations = iteration;
+    if (std::max(report.displacement_residual, report.pressure_residual) <= newton.relative_tolerance) {
+      old_ = now_;
+      time_s_ += dt_s;
+      return report;
+    }
+    if (iteration == newton.max_iterations) {
+      now_ = start;
+      throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) + " s, dt = " + std::to_string(dt_s) +
+                             " s: after " + std::to_string(iteration) + " Newton iterations the residual is " +
+                             std::to_string(report.displacement_residual) + " (displacement) and " +
+                             std::to_string(report.pressure_residual) + " (pressure) of its scale; accepted: <= " +
+                             std::to_string(newton.relative_tolerance));
+    }
+    if (!pattern_analysed_) {
+      solver_.analyzePattern(jacobian_);
+      pattern_analysed_ = true;
+    }
+    solver_.factorize(jacobian_);
+    if (solver_.info() != Eigen::Success) {
+      now_ = start;
+      throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +
+                             " s: the Jacobian is singular (a body free to move?)");
+    }
+    const Eigen::VectorXd correction = solver_.solve(-residual);
+    for (int k = 0; k < dofs_.size(); ++k) {
+      const int row = dofs_.equation(k);
+      if (row >= 0) now_[k] += correction[row];
+    }
+  }
+}
+
+PointStress PoroelasticModel::centre_stress(int element) const {
+  return element_stress(coordinates(element), material_, gather(now_, element), Eigen::Vector2d::Zero());
+}
+
+}  // namespace suffusion::fem

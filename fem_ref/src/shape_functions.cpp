@@ -1,0 +1,83 @@
+#include "suffusion/fem/shape_functions.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace suffusion::fem {
+
+const std::array<Eigen::Vector2d, 8>& reference_nodes() {
+  static const std::array<Eigen::Vector2d, 8> nodes{
+      Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1),
+      Eigen::Vector2d(0, -1),  Eigen::Vector2d(1, 0),  Eigen::Vector2d(0, 1), Eigen::Vector2d(-1, 0)};
+  return nodes;
+}
+
+Vector8 serendipity8(const Eigen::Vector2d& xi) {
+  const double r = xi.x(), s = xi.y();
+  Vector8 n;
+  for (int a = 0; a < 4; ++a) {
+    const double ra = reference_nodes()[a].x(), sa = reference_nodes()[a].y();
+    n[a] = 0.25 * (1 + ra * r) * (1 + sa * s) * (ra * r + sa * s - 1);
+  }
+  n[4] = 0.5 * (1 - r * r) * (1 - s);
+  n[5] = 0.5 * (1 + r) * (1 - s * s);
+  n[6] = 0.5 * (1 - r * r) * (1 + s);
+  n[7] = 0.5 * (1 - r) * (1 - s * s);
+  return n;
+}
+
+Gradients8 serendipity8_gradients(const Eigen::Vector2d& xi) {
+  const double r = xi.x(), s = xi.y();
+  Gradients8 g;
+  for (int a = 0; a < 4; ++a) {
+    const double ra = reference_nodes()[a].x(), sa = reference_nodes()[a].y();
+    g(0, a) = 0.25 * ra * (1 + sa * s) * (2 * ra * r + sa * s);
+    g(1, a) = 0.25 * sa * (1 + ra * r) * (ra * r + 2 * sa * s);
+  }
+  g(0, 4) = -r * (1 - s);
+  g(1, 4) = -0.5 * (1 - r * r);
+  g(0, 5) = 0.5 * (1 - s * s);
+  g(1, 5) = -(1 + r) * s;
+  g(0, 6) = -r * (1 + s);
+  g(1, 6) = 0.5 * (1 - r * r);
+  g(0, 7) = -0.5 * (1 - s * s);
+  g(1, 7) = -(1 - r) * s;
+  return g;
+}
+
+Vector4 bilinear4(const Eigen::Vector2d& xi) {
+  Vector4 n;
+  for (int a = 0; a < 4; ++a) {
+    n[a] = 0.25 * (1 + reference_nodes()[a].x() * xi.x()) * (1 + reference_nodes()[a].y() * xi.y());
+  }
+  return n;
+}
+
+Gradients4 bilinear4_gradients(const Eigen::Vector2d& xi) {
+  Gradients4 g;
+  for (int a = 0; a < 4; ++a) {
+    const double ra = reference_nodes()[a].x(), sa = reference_nodes()[a].y();
+    g(0, a) = 0.25 * ra * (1 + sa * xi.y());
+    g(1, a) = 0.25 * sa * (1 + ra * xi.x());
+  }
+  return g;
+}
+
+std::vector<std::pair<double, double>> gauss_line(int n) {
+  switch (n) {
+    case 1: return {{0.0, 2.0}};
+    case 2: return {{-1.0 / std::sqrt(3.0), 1.0}, {1.0 / std::sqrt(3.0), 1.0}};
+    case 3: return {{-std::sqrt(0.6), 5.0 / 9.0}, {0.0, 8.0 / 9.0}, {std::sqrt(0.6), 5.0 / 9.0}};
+    default: throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
+  }
+}
+
+std::vector<QuadraturePoint> gauss_square(int n) {
+  std::vector<QuadraturePoint> points;
+  for (const auto& [x, wx] : gauss_line(n)) {
+    for (const auto& [y, wy] : gauss_line(n)) points.push_back({Eigen::Vector2d(x, y), wx * wy});
+  }
+  return points;
+}
+
+}  // namespace suffusion::fem

@@ -1,0 +1,198 @@
+// Biot consolidation with the mixed Q8/Q4 element against the classical solutions:
+// - Terzaghi 1-D consolidation (a column under a sudden load, drained at the top): pore
+//   pressure within 1 % of the load and settlement within 1 % of its final value at
+//   T_v = 0.05 ... 1 (Terzaghi 1943; the series of Verruijt, Theory and Problems of Poroelasticity
+//   2016, §2.3);
+// - Mandel's problem (a strip squeezed between smooth rigid plates, drained at its sides):
+//   the centre pressure, with its Mandel-Cryer rise above the undrained value, and the pressure
+//   across the strip within 2 % of the initial pressure (Mandel 1953; Cheng & Detournay 1988,
+//   Abousleiman et al. 1996 for the series).
+// Incompressible constituents (alpha = 1, S = 0), so nu_u = 1/2 and B = 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "suffusion/fem/poroelastic_model.hpp"
+
+namespace suffusion::fem {
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+// Terzaghi: excess pore pressure over the load at depth z below the drained top of a layer of
+// height H, and the degree of consolidation, at the time factor T = c_v t / H^2.
+double terzaghi_pressure_ratio(double z_over_H, double T) {
+  double sum = 0.0;
+  for (int m = 0; m < 200; ++m) {
+    const double M = pi * (2 * m + 1) / 2.0;
+    sum += 2.0 / M * std::sin(M * z_over_H) * std::exp(-M * M * T);
+  }
+  return sum;
+}
+
+double terzaghi_consolidation_degree(double T) {
+  double sum = 0.0;
+  for (int m = 0; m < 200; ++m) {
+    const double M = pi * (2 * m + 1) / 2.0;
+    sum += 2.0 / (M * M) * std::exp(-M * M * T);
+  }
+  return 1.0 - sum;
+}
+
+// Backward-Euler steps growing geometrically from dt_first, each check time reached exactly;
+// `check` runs at each of them with its index.
+template <class Step, class Check>
+void march(double dt_first, double growth, const std::vector<double>& check_times, Step step, Check check) {
+  double t = 0.0, dt = dt_first;
+  for (std::size_t next = 0; next < check_times.size(); dt *= growth) {
+    const double remaining = check_times[next] - t;
+    const bool lands = dt >= remaining * (1 - 1e-12);
+    step(lands ? remaining : dt);
+    t = lands ? check_times[next] : t + dt;
+    if (lands) check(next++);
+  }
+}
+
+TEST(FemConsolidation, TerzaghiPorePressureAndSettlementWithinOnePercent) {
+  const double H = 10.0, load = 100e3;
+  PoroelasticMaterial material;
+  material.young_modulus_Pa = 20e6;
+  material.poisson_ratio = 0.25;
+  material.hydraulic_conductivity_m_s = 1e-7;
+  const double cv = material.mobility_m2_Pa_s() * material.constrained_modulus_Pa();
+  RectangleMeshSpec spec;
+  spec.width_m = 1.0;
+  spec.height_m = H;
+  spec.nx = 1;
+  spec.ny = 40;
+  spec.y_ratio = 0.95;  // finer toward the drained top, where the early gradients are
+  PoroelasticModel model(rectangle_mesh(spec), material);
+  model.fix_displacement("left", 0);
+  model.fix_displacement("right", 0);
+  model.fix_displacement("bottom", 0);
+  model.fix_displacement("bottom", 1);
+  model.add_traction("top", {0.0, -load});
+  model.step(0.0);  // undrained: the load goes to the water
+  model.fix_pressure("top");
+  const int top = model.mesh().node_group("top").front();
+  const std::vector<int>& axis = model.mesh().node_group("left");
+  for (const int n : axis) {
+    if (n == top) continue;
+    if (model.mesh().corner_nodes()[static_cast<std::size_t>(n)]) {
+      EXPECT_NEAR(model.pressure_Pa(n), load, 1e-6 * load);
+    }
+  }
+  const double final_settlement = load * H / material.constrained_modulus_Pa();
+  const std::vector<double> T_checks{0.05, 0.1, 0.2, 0.5, 1.0};
+  std::vector<double> times;
+  for (const double T : T_checks) times.push_back(T * H * H / cv);
+  int checked = 0;
+  march(1e-4 * H * H / cv, 1.05, times, [&](double dt) { model.step(dt); }, [&](std::size_t k) {
+    const double T = T_checks[k];
+    double worst = 0.0;
+    for (const int n : axis) {
+      if (!model.mesh().corner_nodes()[static_cast<std::size_t>(n)]) continue;
+      const double z = H - model.mesh().nodes_m[static_cast<std::size_t>(n)].y();
+      worst = std::max(worst, std::abs(model.pressure_Pa(n) / load - terzaghi_pressure_ratio(z / H, T)));
+    }
+    EXPECT_LE(worst, 0.01) << "T_v = " << T;
+    const double settlement = -model.displacement_m(top, 1);
+    const double degree_error = settlement / final_settlement - terzaghi_consolidation_degree(T);
+    EXPECT_LE(std::abs(degree_error), 0.01) << "T_v = " << T;
+    std::printf("Terzaghi T_v = %.2f: pressure error <= %.4f of the load, settlement %+.4f of the final\n", T, worst,
+                degree_error);
+    ++checked;
+  });
+  EXPECT_EQ(checked, 5);
+}
+
+// Mandel: the roots of tan(a) = C a, C = (1 - nu) / (nu_u - nu), one in each
+// (n pi, n pi + pi/2), by bisection.
+std::vector<double> mandel_roots(double C, int count) {
+  std::vector<double> roots;
+  for (int n = 0; n < count; ++n) {
+    double lo = n * pi + 1e-12, hi = n * pi + pi / 2 - 1e-12;
+    const auto f = [C](double a) { return std::sin(a) - C * a * std::cos(a); };
+    const double f_lo = f(lo);
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      if ((f(mid) < 0) == (f_lo < 0)) lo = mid; else hi = mid;
+    }
+    roots.push_back(0.5 * (lo + hi));
+  }
+  return roots;
+}
+
+// Pore pressure over p_0 at x / a across the strip at the time factor T = c t / a^2.
+double mandel_pressure_ratio(const std::vector<double>& roots, double x_over_a, double T) {
+  double sum = 0.0;
+  for (const double a : roots) {
+    sum += std::sin(a) / (a - std::sin(a) * std::cos(a)) * (std::cos(a * x_over_a) - std::cos(a)) * std::exp(-a * a * T);
+  }
+  return 2.0 * sum;
+}
+
+TEST(FemConsolidation, MandelCryerRiseAndPressureWithinTwoPercent) {
+  const double a = 1.0, b = 1.0, force = 1e4;  // half-width, half-height [m]; force on the half plate [N/m]
+  PoroelasticMaterial material;
+  material.young_modulus_Pa = 1e7;
+  material.poisson_ratio = 0.2;
+  material.hydraulic_conductivity_m_s = 1e-6;
+  const double c = material.mobility_m2_Pa_s() * material.constrained_modulus_Pa();
+  const double nu = material.poisson_ratio, nu_u = 0.5;
+  const double p0 = force / (2.0 * a);  // B (1 + nu_u) F / (3 a) with B = 1
+  const std::vector<double> roots = mandel_roots((1 - nu) / (nu_u - nu), 400);
+  ASSERT_NEAR(mandel_pressure_ratio(roots, 0.0, 1e-7), 1.0, 1e-3);  // the series starts at p_0
+
+  RectangleMeshSpec spec;
+  spec.width_m = a;
+  spec.height_m = b;
+  spec.nx = 24;
+  spec.ny = 4;
+  spec.x_ratio = 0.93;  // finer toward the drained side x = a
+  PoroelasticModel model(rectangle_mesh(spec), material);
+  model.fix_displacement("left", 0);    // symmetry x = 0
+  model.fix_displacement("bottom", 1);  // symmetry y = 0
+  model.tie_displacement("top", 1);     // the smooth rigid plate
+  const std::vector<int>& top = model.mesh().node_group("top");
+  model.add_nodal_force(model.dofs().displacement(top.front(), 1), -force);
+  model.step(0.0);
+  model.fix_pressure("right");          // drained side, from t = 0+
+  const std::vector<int>& bottom = model.mesh().node_group("bottom");
+  const auto centre = bottom.front();
+  EXPECT_NEAR(model.pressure_Pa(centre), p0, 0.01 * p0);
+
+  const std::vector<double> T_checks{0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0};
+  std::vector<double> times;
+  for (const double T : T_checks) times.push_back(T * a * a / c);
+  double highest = 0.0;
+  int checked = 0;
+  const auto step = [&](double dt) {
+    model.step(dt);
+    highest = std::max(highest, model.pressure_Pa(centre));
+  };
+  march(1e-5 * a * a / c, 1.04, times, step, [&](std::size_t k) {
+    double worst = 0.0;
+    for (const int n : bottom) {
+      if (!model.mesh().corner_nodes()[static_cast<std::size_t>(n)]) continue;
+      const double x = model.mesh().nodes_m[static_cast<std::size_t>(n)].x();
+      worst = std::max(worst, std::abs(model.pressure_Pa(n) / p0 - mandel_pressure_ratio(roots, x / a, T_checks[k])));
+    }
+    EXPECT_LE(worst, 0.02) << "T = " << T_checks[k];
+    std::printf("Mandel T = %.2f: pressure error <= %.4f of p_0\n", T_checks[k], worst);
+    ++checked;
+  });
+  EXPECT_EQ(checked, 7);
+  // Mandel-Cryer: the centre pressure rises above p_0 before it falls (analytically to about
+  // 1.1 p_0 for nu = 0.2), because the drained sides soften and the load moves to the core.
+  double analytic_highest = 0.0;
+  for (double T = 1e-4; T < 0.5; T *= 1.02) analytic_highest = std::max(analytic_highest, mandel_pressure_ratio(roots, 0.0, T));
+  EXPECT_GT(analytic_highest, 1.05);
+  EXPECT_NEAR(highest / p0, analytic_highest, 0.02);
+  std::printf("Mandel-Cryer: highest centre pressure %.4f p_0 (series %.4f)\n", highest / p0, analytic_highest);
+}
+
+}  // namespace
+}  // namespace suffusion::fem
