@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +32,7 @@ PoroelasticModel::PoroelasticModel(Mesh mesh, const PoroelasticMaterial& materia
   now_ = Eigen::VectorXd::Zero(dofs_.size());
   old_ = now_;
   external_ = now_;
+  source_ = now_;
 }
 
 void PoroelasticModel::prescribe(int dof, double value) {
@@ -76,6 +78,35 @@ void PoroelasticModel::add_traction(const std::string& edge_group, const Eigen::
 }
 
 void PoroelasticModel::add_nodal_force(int dof, double force_N_m) { external_[dof] += force_N_m; }
+
+// Both integrated as int N^T f dA over every element with the element's 3 x 3 rule.
+void PoroelasticModel::add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3) {
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const ElementCoordinates x = coordinates(e);
+    const auto& d = element_dofs_[static_cast<std::size_t>(e)];
+    for (const QuadraturePoint& q : gauss_square(3)) {
+      const Vector8 N = serendipity8(q.xi);
+      const double w = q.weight * (serendipity8_gradients(q.xi) * x.transpose()).determinant();
+      const Eigen::Vector2d f = force_N_m3(x * N);
+      for (std::size_t a = 0; a < 8; ++a) {
+        for (std::size_t c = 0; c < 2; ++c) external_[d[2 * a + c]] += w * N[static_cast<Eigen::Index>(a)] * f[static_cast<Eigen::Index>(c)];
+      }
+    }
+  }
+}
+
+void PoroelasticModel::add_fluid_source(const std::function<double(const Eigen::Vector2d&)>& source_1_s) {
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const ElementCoordinates x = coordinates(e);
+    const auto& d = element_dofs_[static_cast<std::size_t>(e)];
+    for (const QuadraturePoint& q : gauss_square(3)) {
+      const double w = q.weight * (serendipity8_gradients(q.xi) * x.transpose()).determinant();
+      const double s = source_1_s(x * serendipity8(q.xi));
+      const Vector4 Np = bilinear4(q.xi);
+      for (std::size_t a = 0; a < 4; ++a) source_[d[16 + a]] += w * Np[static_cast<Eigen::Index>(a)] * s;
+    }
+  }
+}
 
 ElementVector PoroelasticModel::gather(const Eigen::VectorXd& values, int element) const {
   ElementVector v;
@@ -129,8 +160,10 @@ void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::V
   for (int k = 0; k < dofs_.size(); ++k) {
     const int row = dofs_.equation(k);
     if (row < 0) continue;
-    residual[row] -= external_[k];
-    magnitude[row] += std::abs(external_[k]);
+    // Pressure rows are volumes per step: a source adds dt times its rate.
+    const double load = external_[k] + dt_s * source_[k];
+    residual[row] -= load;
+    magnitude[row] += std::abs(load);
   }
   std::size_t count = 0;
   for (const auto& part : triplets) count += part.size();

@@ -6,15 +6,20 @@
 // - Mandel's problem (a strip squeezed between smooth rigid plates, drained at its sides):
 //   the centre pressure, with its Mandel-Cryer rise above the undrained value, and the pressure
 //   across the strip within 2 % of the initial pressure (Mandel 1953; Cheng & Detournay 1988,
-//   Abousleiman et al. 1996 for the series).
+//   Abousleiman et al. 1996 for the series);
+// - manufactured solutions of one backward-Euler step on the unit square (body force and
+//   fluid source from the chosen fields): errors fall at the orders the shape functions allow,
+//   measured between 8 x 8 and 16 x 16 elements and accepted within 0.2 (0.1 for order 1) of them.
 // Incompressible constituents (alpha = 1, S = 0), so nu_u = 1/2 and B = 1.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <Eigen/LU>
 #include <vector>
 
 #include "suffusion/fem/poroelastic_model.hpp"
+#include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
 namespace {
@@ -192,6 +197,137 @@ TEST(FemConsolidation, MandelCryerRiseAndPressureWithinTwoPercent) {
   EXPECT_GT(analytic_highest, 1.05);
   EXPECT_NEAR(highest / p0, analytic_highest, 0.02);
   std::printf("Mandel-Cryer: highest centre pressure %.4f p_0 (series %.4f)\n", highest / p0, analytic_highest);
+}
+
+// The manufactured fields (U in m, P in Pa) and their gradients.
+struct Manufactured {
+  double U = 1e-3, P = 1e4;
+  Eigen::Vector2d u(const Eigen::Vector2d& x) const {
+    return U * Eigen::Vector2d(std::sin(pi * x.x()) * std::sin(pi * x.y()), std::cos(pi * x.x()) * std::sin(pi * x.y()));
+  }
+  Eigen::Matrix2d grad_u(const Eigen::Vector2d& x) const {  // (i, j) = d u_i / d x_j
+    const double sx = std::sin(pi * x.x()), cx = std::cos(pi * x.x()), sy = std::sin(pi * x.y()), cy = std::cos(pi * x.y());
+    Eigen::Matrix2d g;
+    g << pi * cx * sy, pi * sx * cy, -pi * sx * sy, pi * cx * cy;
+    return U * g;
+  }
+  double p(const Eigen::Vector2d& x) const { return P * std::cos(pi * x.x()) * std::cos(pi * x.y()); }
+  Eigen::Vector2d grad_p(const Eigen::Vector2d& x) const {
+    return -P * pi * Eigen::Vector2d(std::sin(pi * x.x()) * std::cos(pi * x.y()), std::cos(pi * x.x()) * std::sin(pi * x.y()));
+  }
+};
+
+struct FieldErrors {
+  double u_L2, u_H1, p_L2, p_H1;  // norms of the error over U, or over P
+};
+
+// One backward-Euler step from rest on an n x n mesh of the unit square, the body force and
+// fluid source computed from the manufactured fields, their boundary values prescribed.
+FieldErrors manufactured_errors(const Manufactured& exact, int n) {
+  PoroelasticMaterial material;
+  material.storage_1_Pa = 1e-9;
+  const double dt = 100.0;
+  const Eigen::Matrix3d D = material.plane_strain_stiffness_Pa();
+  const auto total_stress = [&](const Eigen::Vector2d& x) {
+    const Eigen::Matrix2d g = exact.grad_u(x);
+    const Eigen::Vector3d s = D * Eigen::Vector3d(g(0, 0), g(1, 1), g(0, 1) + g(1, 0));
+    return Eigen::Vector3d(s[0] - exact.p(x), s[1] - exact.p(x), s[2]);
+  };
+  // b = -div sigma by central differences of the exact stress (error ~1e-8 of b, far below
+  // the discretisation errors measured).
+  const auto body_force = [&](const Eigen::Vector2d& x) -> Eigen::Vector2d {
+    const double h = 1e-4;
+    const Eigen::Vector2d dx(h, 0.0), dy(0.0, h);
+    const Eigen::Vector3d ds_dx = (total_stress(x + dx) - total_stress(x - dx)) / (2 * h);
+    const Eigen::Vector3d ds_dy = (total_stress(x + dy) - total_stress(x - dy)) / (2 * h);
+    return -Eigen::Vector2d(ds_dx[0] + ds_dy[2], ds_dx[2] + ds_dy[1]);
+  };
+  // (alpha div u + S p) / dt - k/gamma_w laplacian p, from u = p = 0 at the step's start.
+  const auto source = [&](const Eigen::Vector2d& x) {
+    return (exact.grad_u(x).trace() + material.storage_1_Pa * exact.p(x)) / dt +
+           material.mobility_m2_Pa_s() * 2.0 * pi * pi * exact.p(x);
+  };
+  RectangleMeshSpec spec;
+  spec.nx = spec.ny = n;
+  PoroelasticModel model(rectangle_mesh(spec), material);
+  const Mesh& mesh = model.mesh();
+  const std::vector<bool> corner = mesh.corner_nodes();
+  for (const std::string side : {"left", "right", "bottom", "top"}) {
+    for (const int node : mesh.node_group(side)) {
+      const Eigen::Vector2d x = mesh.nodes_m[static_cast<std::size_t>(node)];
+      for (int c = 0; c < 2; ++c) {
+        const int dof = model.dofs().displacement(node, c);
+        if (!model.dofs().fixed(dof)) model.prescribe(dof, exact.u(x)[c]);
+      }
+      if (corner[static_cast<std::size_t>(node)] && !model.dofs().fixed(model.dofs().pressure(node))) {
+        model.prescribe(model.dofs().pressure(node), exact.p(x));
+      }
+    }
+  }
+  model.add_body_force(body_force);
+  model.add_fluid_source(source);
+  model.step(dt);
+  FieldErrors sq{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    const auto& element = mesh.elements[e];
+    ElementCoordinates x;
+    Eigen::Matrix<double, 2, 8> u;
+    Vector4 p;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x.col(static_cast<Eigen::Index>(a)) = mesh.nodes_m[static_cast<std::size_t>(element[a])];
+      u.col(static_cast<Eigen::Index>(a)) << model.displacement_m(element[a], 0), model.displacement_m(element[a], 1);
+      if (a < 4) p[static_cast<Eigen::Index>(a)] = model.pressure_Pa(element[a]);
+    }
+    for (const QuadraturePoint& q : gauss_square(3)) {
+      const Eigen::Vector2d at = x * serendipity8(q.xi);
+      const Eigen::Matrix2d J = serendipity8_gradients(q.xi) * x.transpose();
+      const double w = q.weight * J.determinant();
+      const Eigen::Matrix2d J_inv = J.inverse();
+      const Eigen::Matrix2d grad_u = u * (J_inv * serendipity8_gradients(q.xi)).transpose();
+      const Eigen::Vector2d grad_p = (J_inv * bilinear4_gradients(q.xi)) * p;
+      sq.u_L2 += w * (u * serendipity8(q.xi) - exact.u(at)).squaredNorm();
+      sq.u_H1 += w * (grad_u - exact.grad_u(at)).squaredNorm();
+      sq.p_L2 += w * std::pow(bilinear4(q.xi).dot(p) - exact.p(at), 2);
+      sq.p_H1 += w * (grad_p - exact.grad_p(at)).squaredNorm();
+    }
+  }
+  const double P = exact.P > 0.0 ? exact.P : 1.0;
+  return {std::sqrt(sq.u_L2) / exact.U, std::sqrt(sq.u_H1) / exact.U, std::sqrt(sq.p_L2) / P, std::sqrt(sq.p_H1) / P};
+}
+
+// Observed orders between the two finest of the 4, 8, 16 meshes.
+FieldErrors observed_rates(const Manufactured& exact, const char* label) {
+  std::vector<FieldErrors> e;
+  for (const int n : {4, 8, 16}) {
+    e.push_back(manufactured_errors(exact, n));
+    std::printf("%s, %2d x %2d: errors u L2 %.3e, H1 %.3e (of U); p L2 %.3e, H1 %.3e (of P)\n", label, n, n,
+                e.back().u_L2, e.back().u_H1, e.back().p_L2, e.back().p_H1);
+  }
+  const auto rate = [&](double FieldErrors::*f) { return std::log2(e[1].*f / e[2].*f); };
+  const FieldErrors r{rate(&FieldErrors::u_L2), rate(&FieldErrors::u_H1), rate(&FieldErrors::p_L2), rate(&FieldErrors::p_H1)};
+  std::printf("%s rates: u L2 %.2f, H1 %.2f; p L2 %.2f, H1 %.2f\n", label, r.u_L2, r.u_H1, r.p_L2, r.p_H1);
+  return r;
+}
+
+// Without pressure the displacement reaches the serendipity element's own orders: 3 in L2,
+// 2 in H1.
+TEST(FemConsolidation, ManufacturedElasticFieldConvergesAtOrdersThreeAndTwo) {
+  Manufactured exact;
+  exact.P = 0.0;
+  const FieldErrors r = observed_rates(exact, "elastic");
+  EXPECT_GT(r.u_L2, 2.8);
+  EXPECT_GT(r.u_H1, 1.8);
+}
+
+// Coupled, the Darcy term weighs the pressure in H1, where bilinear functions converge at
+// order 1; that caps the displacement's L2 order at 2 (the duality argument gives h times the
+// H1 errors of both fields). Expected: u 2 (L2) and 2 (H1), p 2 (L2) and 1 (H1).
+TEST(FemConsolidation, ManufacturedCoupledFieldsConvergeAtTheMixedOrders) {
+  const FieldErrors r = observed_rates(Manufactured{}, "coupled");
+  EXPECT_GT(r.u_L2, 1.8);
+  EXPECT_GT(r.u_H1, 1.8);
+  EXPECT_GT(r.p_L2, 1.8);
+  EXPECT_GT(r.p_H1, 0.9);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,10 @@ class PoroelasticModel {
   // Loads: added to the external forces, held from the next step on.
   void add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa);  // per unit area
   void add_nodal_force(int dof, double force_N_m);  // per unit thickness
+  // A body force [N/m^3] and a fluid source [m^3 of water per m^3 and s] over the whole mesh,
+  // integrated with the element's Gauss rule (gravity; manufactured solutions).
+  void add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3);
+  void add_fluid_source(const std::function<double(const Eigen::Vector2d&)>& source_1_s);
 
   StepReport step(double dt_s, const NewtonSettings& newton = {});
 
@@ -81,6 +86,7 @@ class PoroelasticModel {
   int threads_;
   std::vector<std::array<int, element_dofs>> element_dofs_;
   Eigen::VectorXd now_, old_, external_;
+  Eigen::VectorXd source_;  // fluid sources [m^2/s per unit thickness]; their step volume is dt times this
   Eigen::SparseMatrix<double> jacobian_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver_;
   bool pattern_analysed_ = false;
