@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config git  # build tools
   libeigen3-dev                         # dense/sparse linear algebra
+  libsuitesparse-dev                    # UMFPACK, compared with SparseLU in fem_newton_bench
   libsundials-dev                       # CVODE/KINSOL/IDA (pulls an MPI/PETSc tree)
   libnlopt-cxx-dev                      # calibration
   libhdf5-dev                           # run files (serial build)

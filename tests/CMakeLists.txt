@@ -132,3 +132,11 @@ suffusion_test(fem_element_test unit unit/fem_element_test.cpp)
 target_link_libraries(fem_element_test PRIVATE suffusion::fem)
 suffusion_test(fem_consolidation_test verification verification/fem_consolidation_test.cpp)
 target_link_libraries(fem_consolidation_test PRIVATE suffusion::fem)
+
+add_executable(fem_newton_bench bench/fem_newton_bench.cpp)
+# UMFPACK (SuiteSparse) is only compared here.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+target_include_directories(fem_newton_bench SYSTEM PRIVATE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(fem_newton_bench PRIVATE suffusion::fem benchmark::benchmark ${UMFPACK_LIBRARY})
+suffusion_warnings(fem_newton_bench)

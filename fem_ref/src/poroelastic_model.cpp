@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <Eigen/LU>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -146,7 +147,9 @@ void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::V
         magnitude_part[t][row] += local.magnitude[i];
         for (int j = 0; j < element_dofs; ++j) {
           const int column = dofs_.equation(d[static_cast<std::size_t>(j)]);
-          if (column >= 0 && local.jacobian(i, j) != 0.0) triplets[t].emplace_back(row, column, local.jacobian(i, j));
+          if (column >= 0 && local.jacobian(i, j) != 0.0) {
+            triplets[t].emplace_back(row, column, local.jacobian(i, j) * equation_scale_[row] * equation_scale_[column]);
+          }
         }
       }
     }
@@ -191,13 +194,23 @@ StepReport PoroelasticModel::measure(const Eigen::VectorXd& residual, const Eige
 
 StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
   if (!(dt_s >= 0.0)) throw std::invalid_argument("poroelastic step: dt must be >= 0 s");
-  dofs_.equations();  // number the equations before the parallel assembly reads them
+  // Number the equations before the parallel assembly reads them.
+  equation_scale_ = Eigen::VectorXd::Ones(dofs_.equations());
+  for (int k = 2 * dofs_.nodes(); k < dofs_.size(); ++k) {
+    if (dofs_.equation(k) >= 0) equation_scale_[dofs_.equation(k)] = material_.constrained_modulus_Pa();
+  }
   const Eigen::VectorXd start = now_;
   Eigen::VectorXd residual, magnitude;
+  using clock = std::chrono::steady_clock;
+  double assembly_s = 0.0, solve_s = 0.0;
   for (int iteration = 0;; ++iteration) {
+    const auto assembly_start = clock::now();
     assemble(dt_s, residual, magnitude);
+    assembly_s += std::chrono::duration<double>(clock::now() - assembly_start).count();
     StepReport report = measure(residual, magnitude);
     report.iterations = iteration;
+    report.assembly_s = assembly_s;
+    report.solve_s = solve_s;
     if (std::max(report.displacement_residual, report.pressure_residual) <= newton.relative_tolerance) {
       old_ = now_;
       time_s_ += dt_s;
@@ -211,6 +224,7 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
                              std::to_string(report.pressure_residual) + " (pressure) of its scale; accepted: <= " +
                              std::to_string(newton.relative_tolerance));
     }
+    const auto solve_start = clock::now();
     if (!pattern_analysed_) {
       solver_.analyzePattern(jacobian_);
       pattern_analysed_ = true;
@@ -221,7 +235,9 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
       throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +
                              " s: the Jacobian is singular (a body free to move?)");
     }
-    const Eigen::VectorXd correction = solver_.solve(-residual);
+    const Eigen::VectorXd rhs = -residual.cwiseProduct(equation_scale_);
+    const Eigen::VectorXd correction = solver_.solve(rhs).cwiseProduct(equation_scale_);
+    solve_s += std::chrono::duration<double>(clock::now() - solve_start).count();
     for (int k = 0; k < dofs_.size(); ++k) {
       const int row = dofs_.equation(k);
       if (row >= 0) now_[k] += correction[row];

@@ -1,0 +1,90 @@
+// Seconds per Newton iteration of the plane-strain Biot problem against its unknowns, split
+// into assembly and linear solve, with the two sparse direct solvers we could use: Eigen's
+// SparseLU (the default) and UMFPACK through Eigen's SuiteSparse support. The problem: a
+// square of n x n Q8/Q4 elements, a uniform load on the top, drained top, fixed bottom,
+// rollers on the sides, one consolidation step of 1 day.
+//
+//   build/release/tests/fem_newton_bench [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
+
+#include "suffusion/fem/poroelastic_model.hpp"
+
+namespace {
+
+using namespace suffusion::fem;
+
+Mesh square(int n) {
+  RectangleMeshSpec spec;
+  spec.width_m = spec.height_m = 20.0;
+  spec.nx = spec.ny = n;
+  return rectangle_mesh(spec);
+}
+
+// Loaded undrained, then drained at the top.
+void set_up(PoroelasticModel& model) {
+  model.fix_displacement("left", 0);
+  model.fix_displacement("right", 0);
+  model.fix_displacement("bottom", 0);
+  model.fix_displacement("bottom", 1);
+  model.add_traction("top", {0.0, -50e3});
+  model.step(0.0);
+  model.fix_pressure("top");
+}
+
+void set_counters(benchmark::State& state, const PoroelasticModel& model) {
+  state.counters["unknowns"] = static_cast<double>(model.dofs().equations());
+  state.counters["nonzeros"] = static_cast<double>(model.jacobian().nonZeros());
+}
+
+// A whole step (one assembly, one factorisation and solve, one checking assembly) with the
+// model's own solver, and the split.
+void BM_NewtonStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  PoroelasticModel model(square(n), PoroelasticMaterial{}, static_cast<int>(state.range(1)));
+  set_up(model);
+  double assembly = 0.0, solve = 0.0;
+  for (auto _ : state) {
+    const StepReport r = model.step(86400.0);
+    assembly += r.assembly_s;
+    solve += r.solve_s;
+  }
+  set_counters(state, model);
+  state.counters["assembly_s"] = assembly / static_cast<double>(state.iterations());
+  state.counters["solve_s"] = solve / static_cast<double>(state.iterations());
+}
+
+template <class Solver>
+void factorise_and_solve(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  PoroelasticModel model(square(n), PoroelasticMaterial{});
+  set_up(model);
+  model.step(86400.0);
+  const Eigen::SparseMatrix<double>& A = model.jacobian();
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+  Solver solver;
+  solver.analyzePattern(A);
+  for (auto _ : state) {
+    solver.factorize(A);
+    Eigen::VectorXd x = solver.solve(b);
+    benchmark::DoNotOptimize(x.data());
+  }
+  set_counters(state, model);
+}
+
+void BM_SparseLU_COLAMD(benchmark::State& state) { factorise_and_solve<Eigen::SparseLU<Eigen::SparseMatrix<double>>>(state); }
+void BM_SparseLU_AMD(benchmark::State& state) {
+  factorise_and_solve<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::AMDOrdering<int>>>(state);
+}
+void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>(state); }
+
+}  // namespace
+
+// n = 32, 100, 320: about 1.0e4, 1.0e5, 1.0e6 unknowns.
+BENCHMARK(BM_NewtonStep)->Args({32, 1})->Args({32, 2})->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UmfPack)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
