@@ -18,16 +18,38 @@ namespace suffusion::cli {
 
 namespace {
 
-void print_errors(const char* role, const CriticalStateParams& params, const training::TriaxialCase& c) {
+// Squared errors of a case's curves summed, and their count: q over p'0, and eps_v.
+struct CurveErrors {
+  double stress_ratio = 0.0, volumetric_strain = 0.0;
+  std::size_t points = 0;
+  double rms_stress_ratio() const { return std::sqrt(stress_ratio / static_cast<double>(points)); }
+  double rms_volumetric_strain() const { return std::sqrt(volumetric_strain / static_cast<double>(points)); }
+};
+
+CurveErrors curve_errors(const CriticalStateParams& params, const training::TriaxialCase& c) {
   const training::TriaxialPrediction m = training::predict_triaxial(params, c);
-  double q = 0.0, v = 0.0;
+  CurveErrors e;
   for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
-    q += std::pow((m.deviatoric_stress_Pa[k] - c.deviatoric_stress_Pa[k]) / c.initial.mean_stress_Pa, 2);
-    v += std::pow(m.volumetric_strain[k] - c.volumetric_strain[k], 2);
+    e.stress_ratio += std::pow((m.deviatoric_stress_Pa[k] - c.deviatoric_stress_Pa[k]) / c.initial.mean_stress_Pa, 2);
+    e.volumetric_strain += std::pow(m.volumetric_strain[k] - c.volumetric_strain[k], 2);
   }
-  const double n = static_cast<double>(c.axial_strain.size());
-  std::printf("  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
-              c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, std::sqrt(q / n), std::sqrt(v / n));
+  e.points = c.axial_strain.size();
+  return e;
+}
+
+// Prints each case's errors; returns them pooled.
+CurveErrors print_errors(const char* role, const CriticalStateParams& params,
+                         const std::vector<training::TriaxialCase>& cases) {
+  CurveErrors pooled;
+  for (const training::TriaxialCase& c : cases) {
+    const CurveErrors e = curve_errors(params, c);
+    std::printf("  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
+                c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, e.rms_stress_ratio(), e.rms_volumetric_strain());
+    pooled.stress_ratio += e.stress_ratio;
+    pooled.volumetric_strain += e.volumetric_strain;
+    pooled.points += e.points;
+  }
+  return pooled;
 }
 
 }  // namespace
@@ -78,13 +100,18 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
     notes += entry;
   }
   std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
-  for (const training::TriaxialCase& c : fit_cases) print_errors("fitted", fit.params, c);
-  for (const training::TriaxialCase& c : held_cases) print_errors("held out", fit.params, c);
+  print_errors("fitted", fit.params, fit_cases);
+  const CurveErrors held_out = print_errors("held out", fit.params, held_cases);
   if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
-  char metrics[160];
-  std::snprintf(metrics, sizeof metrics, " rms of the fitted curves q/p'0 %.4f, eps_v %.5f", fit.rms_stress_ratio,
-                fit.rms_volumetric_strain);
+  char metrics[200];
+  std::snprintf(metrics, sizeof metrics, " rms of the %zu fitted runs' curves q/p'0 %.4f, eps_v %.5f", fit_cases.size(),
+                fit.rms_stress_ratio, fit.rms_volumetric_strain);
   notes += metrics;
+  if (held_out.points > 0) {
+    std::snprintf(metrics, sizeof metrics, "; of the %zu held out: q/p'0 %.4f, eps_v %.5f", held_cases.size(),
+                  held_out.rms_stress_ratio(), held_out.rms_volumetric_strain());
+    notes += metrics;
+  }
   const std::string text =
       "# Critical-state model fitted by `suffusion train fit --model critical-state` (" + utc_now() +
       "); keys and units: configs/README.md.\nkind = \"element_params\"\nname = \"" +
