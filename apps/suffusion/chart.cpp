@@ -33,7 +33,7 @@ void draw_png(const Chart& chart, const std::string& png_path) {
     std::ofstream gp(script_path);
     gp << "set terminal png size 900,600 font ',11'\n"
        << "set output " << quoted(png_path) << '\n'
-       << "set title " << quoted(chart.title) << '\n'
+       << "set title " << quoted(chart.title) << " noenhanced\n"
        << "set xlabel " << quoted(chart.x_label) << '\n'
        << "set ylabel " << quoted(chart.y_label) << '\n'
        << "set grid\nset key " << chart.key_position << '\n';
@@ -45,8 +45,9 @@ void draw_png(const Chart& chart, const std::string& png_path) {
       const char* style = chart.series[k].points ? (dense ? "points pt 7 ps 0.5" : "points pt 7 ps 1.5")
                           : dense                    ? "lines"  // dense: no marks
                                                           : "linespoints";
-      gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with " << style
-         << " lw 2 title " << quoted(chart.series[k].title) << " noenhanced";  // titles as written
+      gp << (k ? ", " : "") << quoted(data_path) << " index " << k << " with " << style;
+      if (chart.series[k].colour > 0) gp << " lt " << chart.series[k].colour;
+      gp << " lw 2 title " << quoted(chart.series[k].title) << " noenhanced";  // titles as written
     }
     gp << '\n';
   }

@@ -13,6 +13,7 @@ struct ChartSeries {
   std::vector<double> x;
   std::vector<double> y;
   bool points = false;  // marks only (a scatter); else lines, with marks when sparse
+  int colour = 0;       // gnuplot line type: series with the same one share a colour; 0: the next
 };
 
 struct Chart {

@@ -201,6 +201,7 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   auto o = std::make_shared<TrainFitOptions>();
   auto model = std::make_shared<std::string>("erosion-law");
   auto base = std::make_shared<std::string>();
+  auto curves = std::make_shared<std::string>();
   fit->add_option("runs", o->inputs, "sweep catalogues (.csv, their complete runs) or dem_ref run files (.h5)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -209,6 +210,9 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   fit->add_option("--base", *base,
                   "critical-state: the parameter file whose erosion law the written set keeps (default thesis Table 6.4)")
       ->check(CLI::ExistingFile);
+  fit->add_option("--curves", *curves,
+                  "critical-state: folder for the runs' and the fitted model's curves (triaxial-curves.csv; "
+                  "triaxial-stress-PkPa.png and triaxial-volume-PkPa.png per confining stress P)");
   fit->add_option("-o,--out", o->out, "parameter file to write (.toml)")->required();
   fit->add_option("--hold-out", o->hold_out, "scenes left out of the fit and scored after it")->delimiter(',');
   fit->add_option("--method", o->method, "staged (Eq 6.2 to final losses, then Eq 6.1; the thesis') or joint");
@@ -223,14 +227,15 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   fit->footer("Example: suffusion train fit runs/sweeps/table6-2-fidelity4/table6-2-fidelity4.csv "
               "--hold-out hk-table6-2-02,hk-table6-2-06,hk-table6-2-09 -o configs/params/hk_cdg_dem_fidelity4.toml\n"
               "         suffusion train fit --model critical-state runs/triaxial/*.h5 --base "
-              "configs/params/hk_cdg_dem_fidelity4.toml -o fitted.toml");
-  fit->callback([o, model, base, &exit_code] {
+              "configs/params/hk_cdg_dem_fidelity4.toml -o fitted.toml --curves docs/figures/fitted");
+  fit->callback([o, model, base, curves, &exit_code] {
     if (*model == "erosion-law") {
       if (!base->empty()) throw BadInput("train fit: --base is for --model critical-state");
+      if (!curves->empty()) throw BadInput("train fit: --curves is for --model critical-state");
       exit_code = train_fit(*o);
       return;
     }
-    exit_code = train_fit_critical_state({o->inputs, o->out, *base, o->hold_out, o->seed, o->accept_bounds});
+    exit_code = train_fit_critical_state({o->inputs, o->out, *base, *curves, o->hold_out, o->seed, o->accept_bounds});
   });
 }
 

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 
+#include "chart.hpp"
 #include "commands.hpp"
 #include "element_run.hpp"
 #include "params_text.hpp"
@@ -50,6 +53,56 @@ CurveErrors print_errors(const char* role, const CriticalStateParams& params,
     pooled.points += e.points;
   }
   return pooled;
+}
+
+// The runs' curves and the fitted model's, as CSV and, per confining stress, a chart of q/p'0
+// and one of eps_v against eps_a (a run's marks and its model line share a colour).
+void write_curves(const std::string& dir, const CriticalStateParams& params,
+                  const std::vector<training::TriaxialCase>& fitted, const std::vector<training::TriaxialCase>& held) {
+  std::filesystem::create_directories(dir);
+  std::ofstream csv(std::filesystem::path(dir) / "triaxial-curves.csv");
+  csv << "run,role,mean_stress_kPa,axial_strain,q_over_p0_dem,q_over_p0_model,volumetric_strain_dem,"
+         "volumetric_strain_model\n";
+  std::map<long, std::pair<Chart, Chart>> charts;  // by p'0 in kPa
+  for (const auto* group : {&fitted, &held}) {
+    for (const training::TriaxialCase& c : *group) {
+      const long kPa = std::lround(c.initial.mean_stress_Pa / 1e3);
+      auto& [stress, volume] = charts[kPa];
+      if (stress.series.empty()) {
+        stress.title = volume.title = "drained triaxial at p'0 = " + std::to_string(kPa) +
+                                      " kPa: dem_ref (marks) and the fitted model (lines)";
+        stress.x_label = volume.x_label = "axial strain [-]";
+        stress.y_label = "q / p'0 [-]";
+        volume.y_label = "volumetric strain (compaction > 0) [-]";
+        volume.key_position = "bottom left";
+      }
+      const int colour = static_cast<int>(stress.series.size() / 2) + 1;
+      const training::TriaxialPrediction m = training::predict_triaxial(params, c);
+      char name[120];
+      std::snprintf(name, sizeof name, "%s, e0 %.3f%s", c.name.c_str(), c.initial.void_ratio,
+                    group == &held ? " (held out)" : "");
+      ChartSeries q_dem{name, c.axial_strain, {}, true, colour}, q_model{"", c.axial_strain, {}, false, colour};
+      ChartSeries v_dem = q_dem, v_model = q_model;
+      for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
+        q_dem.y.push_back(c.deviatoric_stress_Pa[k] / c.initial.mean_stress_Pa);
+        q_model.y.push_back(m.deviatoric_stress_Pa[k] / c.initial.mean_stress_Pa);
+        v_dem.y.push_back(c.volumetric_strain[k]);
+        v_model.y.push_back(m.volumetric_strain[k]);
+        csv << c.name << ',' << (group == &held ? "held out" : "fitted") << ',' << kPa << ',' << c.axial_strain[k]
+            << ',' << q_dem.y.back() << ',' << q_model.y.back() << ',' << v_dem.y.back() << ',' << v_model.y.back()
+            << '\n';
+      }
+      stress.series.push_back(std::move(q_dem));
+      stress.series.push_back(std::move(q_model));
+      volume.series.push_back(std::move(v_dem));
+      volume.series.push_back(std::move(v_model));
+    }
+  }
+  for (const auto& [kPa, pair] : charts) {
+    const std::string suffix = "-" + std::to_string(kPa) + "kPa.png";
+    draw_png(pair.first, (std::filesystem::path(dir) / ("triaxial-stress" + suffix)).string());
+    draw_png(pair.second, (std::filesystem::path(dir) / ("triaxial-volume" + suffix)).string());
+  }
 }
 
 }  // namespace
@@ -102,6 +155,7 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
   std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
   print_errors("fitted", fit.params, fit_cases);
   const CurveErrors held_out = print_errors("held out", fit.params, held_cases);
+  if (!o.curves_dir.empty()) write_curves(o.curves_dir, fit.params, fit_cases, held_cases);
   if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
   char metrics[200];
   std::snprintf(metrics, sizeof metrics, " rms of the %zu fitted runs' curves q/p'0 %.4f, eps_v %.5f", fit_cases.size(),
