@@ -85,6 +85,6 @@ void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<
 // n = 32, 100, 320: about 1.0e4, 1.0e5, 1.0e6 unknowns.
 BENCHMARK(BM_NewtonStep)->Args({32, 1})->Args({32, 2})->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UmfPack)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

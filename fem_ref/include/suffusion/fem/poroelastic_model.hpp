@@ -9,7 +9,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 #include <functional>
 #include <stdexcept>
@@ -100,7 +99,7 @@ class PoroelasticModel {
   // elements unscaled, 1e3 scaled).
   Eigen::VectorXd equation_scale_;
   Eigen::SparseMatrix<double> jacobian_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::AMDOrdering<int>> solver_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver_;  // COLAMD ordering
   bool pattern_analysed_ = false;
   double time_s_ = 0.0;
 };
