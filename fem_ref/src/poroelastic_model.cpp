@@ -226,11 +226,14 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
     }
     const auto solve_start = clock::now();
     if (!pattern_analysed_) {
-      solver_.analyzePattern(jacobian_);
+      Eigen::VectorXd signs = Eigen::VectorXd::Ones(dofs_.equations());
+      for (int k = 2 * dofs_.nodes(); k < dofs_.size(); ++k) {
+        if (dofs_.equation(k) >= 0) signs[dofs_.equation(k)] = -1.0;
+      }
+      solver_.set_equation_signs(signs);
       pattern_analysed_ = true;
     }
-    solver_.factorize(jacobian_);
-    if (solver_.info() != Eigen::Success) {
+    if (!solver_.factorize(jacobian_, dt_s > 0.0 || material_.storage_1_Pa > 0.0)) {
       now_ = start;
       throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +
                              " s: the Jacobian is singular (a body free to move?)");

@@ -1,6 +1,7 @@
 // Seconds per Newton iteration of the plane-strain Biot problem against its unknowns, split
 // into assembly and linear solve, with the two sparse direct solvers we could use: Eigen's
-// SparseLU (the default) and UMFPACK through Eigen's SuiteSparse support. The problem: a
+// the model's LDL^T of the quasi-definite system (mixed_system_solver.hpp), SparseLU and UMFPACK
+// through Eigen's SuiteSparse support. The problem: a
 // square of n x n Q8/Q4 elements, a uniform load on the top, drained top, fixed bottom,
 // rollers on the sides, one consolidation step of 1 day.
 //
@@ -78,6 +79,28 @@ void BM_SparseLU_COLAMD(benchmark::State& state) { factorise_and_solve<Eigen::Sp
 void BM_SparseLU_AMD(benchmark::State& state) {
   factorise_and_solve<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::AMDOrdering<int>>>(state);
 }
+// The model's own choice: LDL^T of the sign-flipped quasi-definite system.
+void BM_MixedSystemLDLT(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  PoroelasticModel model(square(n), PoroelasticMaterial{});
+  set_up(model);
+  model.step(86400.0);
+  const Eigen::SparseMatrix<double>& A = model.jacobian();
+  Eigen::VectorXd signs = Eigen::VectorXd::Ones(A.rows());
+  for (int k = 2 * model.dofs().nodes(); k < model.dofs().size(); ++k) {
+    if (model.dofs().equation(k) >= 0) signs[model.dofs().equation(k)] = -1.0;
+  }
+  MixedSystemSolver solver;
+  solver.set_equation_signs(signs);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+  for (auto _ : state) {
+    if (!solver.factorize(A, true) || !solver.symmetric()) state.SkipWithError("LDL^T refused");
+    Eigen::VectorXd x = solver.solve(b);
+    benchmark::DoNotOptimize(x.data());
+  }
+  set_counters(state, model);
+}
+
 void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>(state); }
 
 }  // namespace
@@ -86,5 +109,6 @@ void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<
 BENCHMARK(BM_NewtonStep)->Args({32, 1})->Args({32, 2})->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UmfPack)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,13 +2,16 @@
 // gradients against central differences), the element Jacobian against finite differences
 // of its residual on random states (relative error <= 1e-6 per block), the patch test
 // (distorted elements reproduce a linear displacement field and its constant stress to 1e-9)
-// and the mesh checks (each fault named).
+// the mesh checks (each fault named), and the mixed-system solver's choice between LDL^T and LU.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <string>
 
+#include <Eigen/Dense>
+
 #include "suffusion/fem/mesh.hpp"
+#include "suffusion/fem/mixed_system_solver.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
@@ -175,6 +178,25 @@ TEST(FemMesh, EachFaultIsNamed) {
   EXPECT_NE(message(out_of_range).find("element 1 names node 999"), std::string::npos) << message(out_of_range);
 
   EXPECT_THROW(good.node_group("crest"), std::invalid_argument);
+}
+
+// J = [K, -Q; Q^T, C] with K = [4 1; 1 3], Q = [1; 2]: LDL^T (of the sign-flipped matrix) when C
+// is definite, LU when C = 0 or when C has the wrong sign (the inertia check refuses the LDL^T);
+// the solution is J's either way.
+TEST(FemMixedSystemSolver, PicksLdltForQuasiDefiniteSystemsAndLuOtherwise) {
+  const auto solve = [](double c, bool definite, bool expect_symmetric) {
+    Eigen::Matrix3d J;
+    J << 4, 1, -1, 1, 3, -2, 1, 2, c;
+    MixedSystemSolver solver;
+    solver.set_equation_signs(Eigen::Vector3d(1, 1, -1));
+    ASSERT_TRUE(solver.factorize(J.sparseView(), definite));
+    EXPECT_EQ(solver.symmetric(), expect_symmetric) << "C = " << c;
+    const Eigen::Vector3d b(1.0, -2.0, 0.5);
+    EXPECT_LT((solver.solve(b) - J.fullPivLu().solve(b)).norm(), 1e-12) << "C = " << c;
+  };
+  solve(0.5, true, true);
+  solve(0.0, false, false);
+  solve(-5.0, true, false);
 }
 
 }  // namespace

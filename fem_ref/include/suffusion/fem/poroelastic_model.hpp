@@ -1,7 +1,6 @@
 // A plane-strain Biot consolidation problem on a mesh: constraints and loads on named
 // groups, backward-Euler steps solved by Newton's method on the assembled system (elements
-// in parallel with OpenMP, UMFPACK through Eigen: 2.5 times faster than Eigen's SparseLU
-// here, tests/bench/fem_newton_bench.cpp). A step of dt = 0 gives the undrained response
+// in parallel with OpenMP, sparse direct solves: mixed_system_solver.hpp). A step of dt = 0 gives the undrained response
 // to the loads applied since the last step. Apply a sudden load with such a step before the
 // drained boundaries are fixed: at t = 0+ the water has had no time to leave, and a pressure
 // forced to zero there makes the mixed element oscillate next to that boundary.
@@ -9,13 +8,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <functional>
 #include <stdexcept>
 #include <string>
 
 #include "suffusion/fem/dof_map.hpp"
 #include "suffusion/fem/mesh.hpp"
+#include "suffusion/fem/mixed_system_solver.hpp"
 #include "suffusion/fem/poroelastic_element.hpp"
 
 namespace suffusion::fem {
@@ -99,7 +98,7 @@ class PoroelasticModel {
   // elements unscaled, 1e3 scaled).
   Eigen::VectorXd equation_scale_;
   Eigen::SparseMatrix<double> jacobian_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver_;  // COLAMD ordering
+  MixedSystemSolver solver_;
   bool pattern_analysed_ = false;
   double time_s_ = 0.0;
 };
