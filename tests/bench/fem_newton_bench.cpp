@@ -1,11 +1,11 @@
 // Seconds per Newton iteration of the plane-strain Biot problem against its unknowns, split
-// into assembly and linear solve, with the two sparse direct solvers we could use: Eigen's
-// the model's LDL^T of the quasi-definite system (mixed_system_solver.hpp), SparseLU and UMFPACK
-// through Eigen's SuiteSparse support. The problem: a
-// square of n x n Q8/Q4 elements, a uniform load on the top, drained top, fixed bottom,
-// rollers on the sides, one consolidation step of 1 day.
+// into assembly and linear solve, and the sparse direct solvers we could use: the model's
+// LDL^T of the quasi-definite system (mixed_system_solver.hpp), Eigen's SparseLU (COLAMD, AMD
+// orderings) and UMFPACK through Eigen's SuiteSparse support. The problem: a square of n x n
+// Q8/Q4 elements, a uniform load on the top, drained top, fixed bottom, rollers on the sides,
+// one consolidation step of 1 day.
 //
-//   build/release/tests/fem_newton_bench [--benchmark_filter=...]
+//   build/ci/tests/fem_newton_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseLU>
