@@ -4,6 +4,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(suffusion_fem
   src/dof_map.cpp
+  src/gmsh_reader.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp
   src/poroelastic_element.cpp
