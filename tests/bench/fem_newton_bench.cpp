@@ -105,8 +105,10 @@ void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<
 
 }  // namespace
 
-// n = 32, 100, 320: about 1.0e4, 1.0e5, 1.0e6 unknowns.
-BENCHMARK(BM_NewtonStep)->Args({32, 1})->Args({32, 2})->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond);
+// n = 32, 64, 100: 7.2e3, 2.9e4, 7.0e4 unknowns (FEniCSx beside them: tests/bench/fenicsx/).
+BENCHMARK(BM_NewtonStep)
+    ->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({100, 1})->Args({100, 2})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
