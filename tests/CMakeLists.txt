@@ -142,3 +142,5 @@ target_link_libraries(fem_newton_bench PRIVATE suffusion::fem benchmark::benchma
 suffusion_warnings(fem_newton_bench)
 suffusion_test(fem_gmsh_test unit unit/fem_gmsh_test.cpp)
 target_link_libraries(fem_gmsh_test PRIVATE suffusion::fem)
+suffusion_test(fem_block_mesh_test unit unit/fem_block_mesh_test.cpp)
+target_link_libraries(fem_block_mesh_test PRIVATE suffusion::fem)
