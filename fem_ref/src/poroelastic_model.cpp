@@ -96,6 +96,18 @@ void PoroelasticModel::add_body_force(const std::function<Eigen::Vector2d(const 
   }
 }
 
+void PoroelasticModel::set_initial_effective_stress(
+    const std::function<Eigen::Vector3d(const Eigen::Vector2d&)>& stress_Pa) {
+  initial_stress_.resize(mesh_.element_count());
+  const std::vector<QuadraturePoint> points = gauss_square(3);
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const ElementCoordinates x = coordinates(e);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      initial_stress_[static_cast<std::size_t>(e)][k] = stress_Pa(x * serendipity8(points[k].xi));
+    }
+  }
+}
+
 void PoroelasticModel::add_fluid_source(const std::function<double(const Eigen::Vector2d&)>& source_1_s) {
   for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
     const ElementCoordinates x = coordinates(e);
@@ -138,7 +150,9 @@ void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::V
     triplets[t].reserve(static_cast<std::size_t>(elements / threads_ + 1) * element_dofs * element_dofs);
 #pragma omp for schedule(static)
     for (int e = 0; e < elements; ++e) {
-      const ElementSystem local = poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s);
+      const ElementSystem local =
+          poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,
+                              initial_stress_.empty() ? nullptr : &initial_stress_[static_cast<std::size_t>(e)]);
       const auto& d = element_dofs_[static_cast<std::size_t>(e)];
       for (int i = 0; i < element_dofs; ++i) {
         const int row = dofs_.equation(d[static_cast<std::size_t>(i)]);
@@ -249,7 +263,13 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
 }
 
 PointStress PoroelasticModel::centre_stress(int element) const {
-  return element_stress(coordinates(element), material_, gather(now_, element), Eigen::Vector2d::Zero());
+  PointStress s = element_stress(coordinates(element), material_, gather(now_, element), Eigen::Vector2d::Zero());
+  if (!initial_stress_.empty()) {
+    constexpr std::size_t centre = 4;  // the middle point of the 3 x 3 rule
+    s.effective_Pa += initial_stress_[static_cast<std::size_t>(element)][centre];
+    s.total_Pa += initial_stress_[static_cast<std::size_t>(element)][centre];
+  }
+  return s;
 }
 
 }  // namespace suffusion::fem

@@ -10,6 +10,8 @@
 // - manufactured solutions of one backward-Euler step on the unit square (body force and
 //   fluid source from the chosen fields): errors fall at the orders the shape functions allow,
 //   measured between 8 x 8 and 16 x 16 elements and accepted within 0.2 (0.1 for order 1) of them.
+// - a geostatic initial stress in equilibrium with gravity, and the oedometric settlement of a
+//   column under its weight without it (exact).
 // Incompressible constituents (alpha = 1, S = 0), so nu_u = 1/2 and B = 1.
 #include <gtest/gtest.h>
 
@@ -328,6 +330,45 @@ TEST(FemConsolidation, ManufacturedCoupledFieldsConvergeAtTheMixedOrders) {
   EXPECT_GT(r.u_H1, 1.8);
   EXPECT_GT(r.p_L2, 1.8);
   EXPECT_GT(r.p_H1, 0.9);
+}
+
+// A drained column under its buoyant weight gamma' (water hydrostatic, p_w the excess):
+// started from the geostatic state sigma'_yy = -gamma' depth, sigma'_xx = K_0 sigma'_yy with
+// K_0 = nu / (1 - nu), it stays put; started stress-free, its top settles by the oedometric
+// gamma' H^2 / (2 M) (exact for the quadratic displacement the Q8 element holds).
+TEST(FemConsolidation, AGeostaticInitialStressIsInEquilibriumWithGravity) {
+  const double H = 10.0, gamma = 10e3;  // buoyant unit weight [N/m^3]
+  PoroelasticMaterial material;
+  material.poisson_ratio = 0.25;
+  const double K0 = material.poisson_ratio / (1.0 - material.poisson_ratio);
+  const auto settle = [&](bool geostatic) {
+    RectangleMeshSpec spec;
+    spec.height_m = H;
+    spec.ny = 8;
+    PoroelasticModel model(rectangle_mesh(spec), material);
+    model.fix_displacement("left", 0);
+    model.fix_displacement("right", 0);
+    model.fix_displacement("bottom", 1);
+    model.fix_pressure("all");
+    model.add_body_force([&](const Eigen::Vector2d&) { return Eigen::Vector2d(0.0, -gamma); });
+    if (geostatic) {
+      model.set_initial_effective_stress([&](const Eigen::Vector2d& x) {
+        const double vertical = -gamma * (H - x.y());
+        return Eigen::Vector3d(K0 * vertical, vertical, 0.0);
+      });
+    }
+    model.step(1.0);
+    const int top = model.mesh().node_group("top").front();
+    if (geostatic) {
+      const PointStress s = model.centre_stress(0);  // the bottom element, centre at y = H/16
+      EXPECT_NEAR(s.effective_Pa.y(), -gamma * (H - H / 16), 1e-9 * gamma * H);
+      EXPECT_NEAR(s.effective_Pa.x(), K0 * s.effective_Pa.y(), 1e-9 * gamma * H);
+    }
+    return -model.displacement_m(top, 1);
+  };
+  EXPECT_LE(std::abs(settle(true)), 1e-15);
+  const double expected = gamma * H * H / (2.0 * material.constrained_modulus_Pa());
+  EXPECT_NEAR(settle(false), expected, 1e-9 * expected);
 }
 
 }  // namespace

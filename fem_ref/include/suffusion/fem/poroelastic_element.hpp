@@ -13,11 +13,12 @@
 //   alpha d(eps_v)/dt + S dp_w/dt + div q = 0,   q = -(k / gamma_w) grad p_w   (Darcy),
 // discretised in time by backward Euler. The fluid residual is multiplied by dt (a volume per
 // step), so dt = 0 is the undrained response to a sudden load:
-//   R_u = int B^T (D eps - alpha p_w m) dA - f_ext
+//   R_u = int B^T (sigma'_0 + D eps - alpha p_w m) dA - f_ext
 //   R_p = int N_p^T [alpha m^T B (u - u_old) + S (p_w - p_w,old)] dA + dt int grad N_p^T (k/gamma_w) grad p_w dA + dt Q_out.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 namespace suffusion::fem {
 
@@ -55,8 +56,13 @@ struct ElementSystem {
   ElementVector magnitude;
 };
 
+// The effective stress at the 3 x 3 Gauss points (gauss_square(3) order) before any
+// displacement: sigma' = sigma'_0 + D eps (the geostatic state of a dam's foundation).
+using GaussPointStresses = std::array<Eigen::Vector3d, 9>;
+
 ElementSystem poroelastic_element(const ElementCoordinates& x_m, const PoroelasticMaterial& material,
-                                  const ElementVector& now, const ElementVector& old, double dt_s);
+                                  const ElementVector& now, const ElementVector& old, double dt_s,
+                                  const GaussPointStresses* initial_stress_Pa = nullptr);
 
 // Stress (tension positive, Voigt xx, yy, xy) and the effective part at a reference point.
 struct PointStress {

@@ -63,6 +63,9 @@ class PoroelasticModel {
   // integrated with the element's Gauss rule (gravity; manufactured solutions).
   void add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3);
   void add_fluid_source(const std::function<double(const Eigen::Vector2d&)>& source_1_s);
+  // The effective stress before any displacement (tension positive, Voigt xx, yy, xy), at each
+  // Gauss point from its position: a geostatic state in equilibrium with gravity.
+  void set_initial_effective_stress(const std::function<Eigen::Vector3d(const Eigen::Vector2d&)>& stress_Pa);
 
   StepReport step(double dt_s, const NewtonSettings& newton = {});
 
@@ -91,6 +94,7 @@ class PoroelasticModel {
   int threads_;
   std::vector<std::array<int, element_dofs>> element_dofs_;
   Eigen::VectorXd now_, old_, external_;
+  std::vector<GaussPointStresses> initial_stress_;  // per element; empty: none
   Eigen::VectorXd source_;  // fluid sources [m^2/s per unit thickness]; their step volume is dt times this
   // Pressure rows and columns of the Jacobian are multiplied by the constrained modulus: the
   // blocks then share one magnitude, without which the undrained saddle-point system is
