@@ -11,8 +11,9 @@ add_library(suffusion_fem
   src/poroelastic_element.cpp
   src/poroelastic_model.cpp
   src/shape_functions.cpp
+  src/xdmf_output.cpp
 )
 add_library(suffusion::fem ALIAS suffusion_fem)
 target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX)
 suffusion_warnings(suffusion_fem)
