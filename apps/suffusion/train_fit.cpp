@@ -218,7 +218,8 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   fit->add_option("--method", o->method, "staged (Eq 6.2 to final losses, then Eq 6.1; the thesis') or joint");
   fit->add_option("--bootstrap", o->bootstrap, "resamples over scenes for the intervals (default 200; 0: none)")
       ->check(CLI::Range(0, 100000));
-  fit->add_flag("!--no-cross-validation", o->cross_validation, "skip the leave-one-scene-out error");
+  fit->add_flag("!--no-cross-validation", o->cross_validation,
+                "skip the leave-one-scene-out error (critical-state: leave-one-run-out)");
   fit->add_option("--peak-stress-ratio", o->peak_stress_ratio, "M_p of Eq 6.2 (default 0.85, HK-CDG)")
       ->check(CLI::Range(0.01, 10.0));
   fit->add_option("--seed", o->seed, "of the global search and the bootstrap (default 1)");
@@ -235,7 +236,8 @@ void add_train_fit(CLI::App& train, int& exit_code) {
       exit_code = train_fit(*o);
       return;
     }
-    exit_code = train_fit_critical_state({o->inputs, o->out, *base, *curves, o->hold_out, o->seed, o->accept_bounds});
+    exit_code = train_fit_critical_state(
+        {o->inputs, o->out, *base, *curves, o->hold_out, o->seed, o->accept_bounds, o->cross_validation});
   });
 }
 

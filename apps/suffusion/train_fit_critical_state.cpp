@@ -155,12 +155,35 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
   std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
   print_errors("fitted", fit.params, fit_cases);
   const CurveErrors held_out = print_errors("held out", fit.params, held_cases);
+  // Leave one run out: each fitted run predicted by a local refit to the others from the full
+  // optimum (the global search would only find the same basin again).
+  CurveErrors left_out;
+  if (o.cross_validation && fit_cases.size() > 1) {
+    training::LeastSquaresSettings local = settings;
+    local.global_evaluations = 0;
+    for (std::size_t k = 0; k < fit_cases.size(); ++k) {
+      std::vector<training::TriaxialCase> others = fit_cases;
+      others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+      const CurveErrors e = curve_errors(training::fit_critical_state(others, fit.params, local).params, fit_cases[k]);
+      left_out.stress_ratio += e.stress_ratio;
+      left_out.volumetric_strain += e.volumetric_strain;
+      left_out.points += e.points;
+      std::fprintf(stderr, "leave one run out: %zu of %zu\n", k + 1, fit_cases.size());
+    }
+    std::printf("leave one run out: rms q/p'0 %.4f, eps_v %.5f\n", left_out.rms_stress_ratio(),
+                left_out.rms_volumetric_strain());
+  }
   if (!o.curves_dir.empty()) write_curves(o.curves_dir, fit.params, fit_cases, held_cases);
   if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
   char metrics[200];
   std::snprintf(metrics, sizeof metrics, " rms of the %zu fitted runs' curves q/p'0 %.4f, eps_v %.5f", fit_cases.size(),
                 fit.rms_stress_ratio, fit.rms_volumetric_strain);
   notes += metrics;
+  if (left_out.points > 0) {
+    std::snprintf(metrics, sizeof metrics, "; leaving each fitted run out: q/p'0 %.4f, eps_v %.5f",
+                  left_out.rms_stress_ratio(), left_out.rms_volumetric_strain());
+    notes += metrics;
+  }
   if (held_out.points > 0) {
     std::snprintf(metrics, sizeof metrics, "; of the %zu held out: q/p'0 %.4f, eps_v %.5f", held_cases.size(),
                   held_out.rms_stress_ratio(), held_out.rms_volumetric_strain());
