@@ -1,7 +1,7 @@
 // A plane-strain Biot consolidation problem on a mesh: constraints and loads on named
 // groups, backward-Euler steps solved by Newton's method on the assembled system (elements
-// in parallel with OpenMP, sparse direct solves: mixed_system_solver.hpp). A step of dt = 0 gives the undrained response
-// to the loads applied since the last step. Apply a sudden load with such a step before the
+// in parallel with OpenMP, sparse direct solves: mixed_system_solver.hpp). A step of dt = 0
+// gives the undrained response to the loads applied since the last step. Apply a sudden load with such a step before the
 // drained boundaries are fixed: at t = 0+ the water has had no time to leave, and a pressure
 // forced to zero there makes the mixed element oscillate next to that boundary.
 #pragma once
