@@ -196,7 +196,10 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
       "\"\ndescription = \"Critical-state model fitted to dem_ref drained triaxial runs; erosion law of " + base.name +
       "\"\n\n[provenance]\nsource = \"suffusion train fit --model critical-state, " + SUFFUSION_GIT_DESCRIBE +
       "; erosion law: " + base.source + "\"\nfitted_to = \"" + fitted_to + "\"\nnotes = \"" + notes + "\"\n\n" +
-      erosion_tables(base.erosion) + "\n" + critical_state_table(fit.params);
+      erosion_tables(base.erosion) + "\n" + critical_state_table(fit.params) +
+      "\n[fit]\nmethod = \"critical_state\"\ncreated_utc = \"" + utc_now() + "\"\ngit_describe = \"" +
+      SUFFUSION_GIT_DESCRIBE + "\"\ncases_fitted = " + std::to_string(fit_cases.size()) +
+      "\ncases_held_out = " + std::to_string(held_cases.size()) + "\n";
   write_params_file(o.out, text);
   std::cout << "wrote " << o.out << '\n';
   return exit_ok;

@@ -57,8 +57,10 @@ std::vector<KeySpec> keys() {
       required_real("erosion.onset_steepness", "[velocity]^-1", positive(),
                     "s > 0 of 1 + exp(-s (v_f - v_fc)), Eq 6.2 (m_inf rises with v_f)"),
       required_real("erosion.v_fc", "[velocity]", non_negative(), "critical seepage velocity, Eq 6.2"),
-      {"fit.method", K::text, "-", 1.0, std::string(), false, {}, {"staged", "joint"},
-       "a fitted set: staged (Eq 6.2 to the final losses, then Eq 6.1; thesis §6.2.3) or joint"},
+      {"fit.method", K::text, "-", 1.0, std::string(), false, {}, {"staged", "joint", "critical_state"},
+       "a fitted set: staged (Eq 6.2 to the final losses, then Eq 6.1; thesis §6.2.3) or joint; "
+       "critical_state: the critical-state model fitted to drained triaxial runs (its errors in "
+       "provenance.notes), the erosion law kept from a base set"},
       {"fit.created_utc", K::text, "-", 1.0, std::string(), false, {}, {}, "when the fit ran (ISO 8601, UTC)"},
       {"fit.git_describe", K::text, "-", 1.0, std::string(), false, {}, {}, "the source that fitted it"},
       {"fit.cases_fitted", K::integer, "-", 1.0, std::int64_t{0}, false, {0.0, infinity, true, true}, {},
