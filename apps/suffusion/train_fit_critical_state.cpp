@@ -27,6 +27,12 @@ struct CurveErrors {
   std::size_t points = 0;
   double rms_stress_ratio() const { return std::sqrt(stress_ratio / static_cast<double>(points)); }
   double rms_volumetric_strain() const { return std::sqrt(volumetric_strain / static_cast<double>(points)); }
+  CurveErrors& operator+=(const CurveErrors& o) {
+    stress_ratio += o.stress_ratio;
+    volumetric_strain += o.volumetric_strain;
+    points += o.points;
+    return *this;
+  }
 };
 
 CurveErrors curve_errors(const CriticalStateParams& params, const training::TriaxialCase& c) {
@@ -48,9 +54,7 @@ CurveErrors print_errors(const char* role, const CriticalStateParams& params,
     const CurveErrors e = curve_errors(params, c);
     std::printf("  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
                 c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, e.rms_stress_ratio(), e.rms_volumetric_strain());
-    pooled.stress_ratio += e.stress_ratio;
-    pooled.volumetric_strain += e.volumetric_strain;
-    pooled.points += e.points;
+    pooled += e;
   }
   return pooled;
 }
@@ -164,10 +168,7 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
     for (std::size_t k = 0; k < fit_cases.size(); ++k) {
       std::vector<training::TriaxialCase> others = fit_cases;
       others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-      const CurveErrors e = curve_errors(training::fit_critical_state(others, fit.params, local).params, fit_cases[k]);
-      left_out.stress_ratio += e.stress_ratio;
-      left_out.volumetric_strain += e.volumetric_strain;
-      left_out.points += e.points;
+      left_out += curve_errors(training::fit_critical_state(others, fit.params, local).params, fit_cases[k]);
       std::fprintf(stderr, "leave one run out: %zu of %zu\n", k + 1, fit_cases.size());
     }
     std::printf("leave one run out: rms q/p'0 %.4f, eps_v %.5f\n", left_out.rms_stress_ratio(),
@@ -189,15 +190,16 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
                   held_out.rms_stress_ratio(), held_out.rms_volumetric_strain());
     notes += metrics;
   }
+  const std::string created_utc = utc_now();
   const std::string text =
-      "# Critical-state model fitted by `suffusion train fit --model critical-state` (" + utc_now() +
+      "# Critical-state model fitted by `suffusion train fit --model critical-state` (" + created_utc +
       "); keys and units: configs/README.md.\nkind = \"element_params\"\nname = \"" +
       std::filesystem::path(o.out).stem().string() +
       "\"\ndescription = \"Critical-state model fitted to dem_ref drained triaxial runs; erosion law of " + base.name +
       "\"\n\n[provenance]\nsource = \"suffusion train fit --model critical-state, " + SUFFUSION_GIT_DESCRIBE +
       "; erosion law: " + base.source + "\"\nfitted_to = \"" + fitted_to + "\"\nnotes = \"" + notes + "\"\n\n" +
       erosion_tables(base.erosion) + "\n" + critical_state_table(fit.params) +
-      "\n[fit]\nmethod = \"critical_state\"\ncreated_utc = \"" + utc_now() + "\"\ngit_describe = \"" +
+      "\n[fit]\nmethod = \"critical_state\"\ncreated_utc = \"" + created_utc + "\"\ngit_describe = \"" +
       SUFFUSION_GIT_DESCRIBE + "\"\ncases_fitted = " + std::to_string(fit_cases.size()) +
       "\ncases_held_out = " + std::to_string(held_cases.size()) + "\n";
   write_params_file(o.out, text);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <Eigen/LU>
 #include <stdexcept>
 
 #include "suffusion/fem/shape_functions.hpp"
@@ -129,8 +128,7 @@ void check_mesh(const Mesh& mesh) {
     // folded or flattened one shows.
     const double scale = (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).prod();
     for (const QuadraturePoint& q : points) {
-      const Eigen::Matrix2d J = serendipity8_gradients(q.xi) * x.transpose();
-      const double det = J.determinant();
+      const double det = jacobian_determinant(x, q.xi);
       if (!(det > 1e-12 * scale)) {
         throw std::invalid_argument("mesh: " + element_text(static_cast<int>(e)) + " is " +
                                     (det < 0.0 ? "inverted (clockwise or folded)" : "degenerate") +

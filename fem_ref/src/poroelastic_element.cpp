@@ -66,7 +66,7 @@ ElementSystem poroelastic_element(const ElementCoordinates& x_m, const Poroelast
   Eigen::Matrix<double, 16, 4> Q = Eigen::Matrix<double, 16, 4>::Zero();  // int B^T m N_p
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero(), H = Eigen::Matrix4d::Zero();
   Eigen::Matrix<double, 16, 1> initial_force = Eigen::Matrix<double, 16, 1>::Zero(), initial_magnitude = initial_force;
-  const std::vector<QuadraturePoint> points = gauss_square(3);
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const QuadraturePoint& q = points[k];
     const PointGeometry g = point_geometry(x_m, q.xi);

@@ -2,7 +2,6 @@
 
 #include <omp.h>
 
-#include <Eigen/LU>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -87,7 +86,7 @@ void PoroelasticModel::add_body_force(const std::function<Eigen::Vector2d(const 
     const auto& d = element_dofs_[static_cast<std::size_t>(e)];
     for (const QuadraturePoint& q : gauss_square(3)) {
       const Vector8 N = serendipity8(q.xi);
-      const double w = q.weight * (serendipity8_gradients(q.xi) * x.transpose()).determinant();
+      const double w = q.weight * jacobian_determinant(x, q.xi);
       const Eigen::Vector2d f = force_N_m3(x * N);
       for (std::size_t a = 0; a < 8; ++a) {
         for (std::size_t c = 0; c < 2; ++c) external_[d[2 * a + c]] += w * N[static_cast<Eigen::Index>(a)] * f[static_cast<Eigen::Index>(c)];
@@ -99,11 +98,11 @@ void PoroelasticModel::add_body_force(const std::function<Eigen::Vector2d(const 
 void PoroelasticModel::set_initial_effective_stress(
     const std::function<Eigen::Vector3d(const Eigen::Vector2d&)>& stress_Pa) {
   initial_stress_.resize(mesh_.element_count());
-  const std::vector<QuadraturePoint> points = gauss_square(3);
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
   for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
     const ElementCoordinates x = coordinates(e);
     for (std::size_t k = 0; k < points.size(); ++k) {
-      initial_stress_[static_cast<std::size_t>(e)][k] = stress_Pa(x * serendipity8(points[k].xi));
+      initial_stress_[static_cast<std::size_t>(e)][k] = stress_Pa(mapped_position(x, points[k].xi));
     }
   }
 }
@@ -113,8 +112,8 @@ void PoroelasticModel::add_fluid_source(const std::function<double(const Eigen::
     const ElementCoordinates x = coordinates(e);
     const auto& d = element_dofs_[static_cast<std::size_t>(e)];
     for (const QuadraturePoint& q : gauss_square(3)) {
-      const double w = q.weight * (serendipity8_gradients(q.xi) * x.transpose()).determinant();
-      const double s = source_1_s(x * serendipity8(q.xi));
+      const double w = q.weight * jacobian_determinant(x, q.xi);
+      const double s = source_1_s(mapped_position(x, q.xi));
       const Vector4 Np = bilinear4(q.xi);
       for (std::size_t a = 0; a < 4; ++a) source_[d[16 + a]] += w * Np[static_cast<Eigen::Index>(a)] * s;
     }
@@ -206,13 +205,24 @@ StepReport PoroelasticModel::measure(const Eigen::VectorXd& residual, const Eige
   return r;
 }
 
+// After a change of the constraints: the equations' numbering, the scale of the pressure
+// equations and their signs for the solver.
+void PoroelasticModel::number_equations() {
+  equation_scale_ = Eigen::VectorXd::Ones(dofs_.equations());
+  Eigen::VectorXd signs = equation_scale_;
+  for (int k = 2 * dofs_.nodes(); k < dofs_.size(); ++k) {
+    const int row = dofs_.equation(k);
+    if (row < 0) continue;
+    equation_scale_[row] = material_.constrained_modulus_Pa();
+    signs[row] = -1.0;
+  }
+  solver_.set_equation_signs(signs);
+  pattern_analysed_ = true;
+}
+
 StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
   if (!(dt_s >= 0.0)) throw std::invalid_argument("poroelastic step: dt must be >= 0 s");
-  // Number the equations before the parallel assembly reads them.
-  equation_scale_ = Eigen::VectorXd::Ones(dofs_.equations());
-  for (int k = 2 * dofs_.nodes(); k < dofs_.size(); ++k) {
-    if (dofs_.equation(k) >= 0) equation_scale_[dofs_.equation(k)] = material_.constrained_modulus_Pa();
-  }
+  if (!pattern_analysed_) number_equations();  // before the parallel assembly reads them
   const Eigen::VectorXd start = now_;
   Eigen::VectorXd residual, magnitude;
   using clock = std::chrono::steady_clock;
@@ -239,14 +249,6 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
                              std::to_string(newton.relative_tolerance));
     }
     const auto solve_start = clock::now();
-    if (!pattern_analysed_) {
-      Eigen::VectorXd signs = Eigen::VectorXd::Ones(dofs_.equations());
-      for (int k = 2 * dofs_.nodes(); k < dofs_.size(); ++k) {
-        if (dofs_.equation(k) >= 0) signs[dofs_.equation(k)] = -1.0;
-      }
-      solver_.set_equation_signs(signs);
-      pattern_analysed_ = true;
-    }
     if (!solver_.factorize(jacobian_, dt_s > 0.0 || material_.storage_1_Pa > 0.0)) {
       now_ = start;
       throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +

@@ -1,5 +1,6 @@
 #include "suffusion/fem/shape_functions.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -63,21 +64,34 @@ Gradients4 bilinear4_gradients(const Eigen::Vector2d& xi) {
   return g;
 }
 
-std::vector<std::pair<double, double>> gauss_line(int n) {
-  switch (n) {
-    case 1: return {{0.0, 2.0}};
-    case 2: return {{-1.0 / std::sqrt(3.0), 1.0}, {1.0 / std::sqrt(3.0), 1.0}};
-    case 3: return {{-std::sqrt(0.6), 5.0 / 9.0}, {0.0, 8.0 / 9.0}, {std::sqrt(0.6), 5.0 / 9.0}};
-    default: throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
-  }
+Eigen::Vector2d mapped_position(const NodeCoordinates& x_m, const Eigen::Vector2d& xi) {
+  return x_m * serendipity8(xi);
 }
 
-std::vector<QuadraturePoint> gauss_square(int n) {
-  std::vector<QuadraturePoint> points;
-  for (const auto& [x, wx] : gauss_line(n)) {
-    for (const auto& [y, wy] : gauss_line(n)) points.push_back({Eigen::Vector2d(x, y), wx * wy});
-  }
-  return points;
+double jacobian_determinant(const NodeCoordinates& x_m, const Eigen::Vector2d& xi) {
+  return Eigen::Matrix2d(serendipity8_gradients(xi) * x_m.transpose()).determinant();
+}
+
+const std::vector<std::pair<double, double>>& gauss_line(int n) {
+  static const std::vector<std::pair<double, double>> rules[3] = {
+      {{0.0, 2.0}},
+      {{-1.0 / std::sqrt(3.0), 1.0}, {1.0 / std::sqrt(3.0), 1.0}},
+      {{-std::sqrt(0.6), 5.0 / 9.0}, {0.0, 8.0 / 9.0}, {std::sqrt(0.6), 5.0 / 9.0}}};
+  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
+  return rules[n - 1];
+}
+
+const std::vector<QuadraturePoint>& gauss_square(int n) {
+  static const auto square = [](int m) {
+    std::vector<QuadraturePoint> points;
+    for (const auto& [x, wx] : gauss_line(m)) {
+      for (const auto& [y, wy] : gauss_line(m)) points.push_back({Eigen::Vector2d(x, y), wx * wy});
+    }
+    return points;
+  };
+  static const std::vector<QuadraturePoint> rules[3] = {square(1), square(2), square(3)};
+  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
+  return rules[n - 1];
 }
 
 }  // namespace suffusion::fem

@@ -3,7 +3,6 @@
 // points where the geometry puts them and its slope nodes on the slope.
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
 #include <cmath>
 
 #include "suffusion/fem/block_mesh.hpp"
@@ -15,10 +14,10 @@ namespace {
 double area_m2(const Mesh& mesh) {
   double area = 0.0;
   for (const auto& element : mesh.elements) {
-    Eigen::Matrix<double, 2, 8> x;
+    NodeCoordinates x;
     for (std::size_t a = 0; a < 8; ++a) x.col(static_cast<Eigen::Index>(a)) = mesh.nodes_m[static_cast<std::size_t>(element[a])];
     for (const QuadraturePoint& q : gauss_square(3)) {
-      area += q.weight * Eigen::Matrix2d(serendipity8_gradients(q.xi) * x.transpose()).determinant();
+      area += q.weight * jacobian_determinant(x, q.xi);
     }
   }
   return area;

@@ -20,6 +20,8 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "suffusion/fem/shape_functions.hpp"
+
 namespace suffusion::fem {
 
 struct PoroelasticMaterial {
@@ -44,7 +46,7 @@ inline constexpr int element_dofs = element_displacement_dofs + element_pressure
 
 using ElementVector = Eigen::Matrix<double, element_dofs, 1>;
 using ElementMatrix = Eigen::Matrix<double, element_dofs, element_dofs>;
-using ElementCoordinates = Eigen::Matrix<double, 2, 8>;  // node x, y [m] as columns
+using ElementCoordinates = NodeCoordinates;
 
 // The element's unknowns now and at the end of the previous step, in local order:
 // u_x0, u_y0, ..., u_x7, u_y7, p_0, ..., p_3.

@@ -87,6 +87,7 @@ class PoroelasticModel {
   // The residual of the free equations and the magnitude sums that scale it; the Jacobian.
   void assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude);
   StepReport measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
+  void number_equations();
 
   Mesh mesh_;
   PoroelasticMaterial material_;
@@ -103,7 +104,7 @@ class PoroelasticModel {
   Eigen::VectorXd equation_scale_;
   Eigen::SparseMatrix<double> jacobian_;
   MixedSystemSolver solver_;
-  bool pattern_analysed_ = false;
+  bool pattern_analysed_ = false;  // false: number_equations() before the next step
   double time_s_ = 0.0;
 };
 

@@ -17,6 +17,7 @@ using Vector8 = Eigen::Matrix<double, 8, 1>;
 using Vector4 = Eigen::Vector4d;
 using Gradients8 = Eigen::Matrix<double, 2, 8>;  // rows d/dxi, d/deta
 using Gradients4 = Eigen::Matrix<double, 2, 4>;
+using NodeCoordinates = Eigen::Matrix<double, 2, 8>;  // an element's node x, y [m] as columns
 
 // Reference coordinates of the local nodes.
 const std::array<Eigen::Vector2d, 8>& reference_nodes();
@@ -26,15 +27,19 @@ Gradients8 serendipity8_gradients(const Eigen::Vector2d& xi);
 Vector4 bilinear4(const Eigen::Vector2d& xi);
 Gradients4 bilinear4_gradients(const Eigen::Vector2d& xi);
 
+// The isoparametric map at a reference point: the position and det(d x / d xi).
+Eigen::Vector2d mapped_position(const NodeCoordinates& x_m, const Eigen::Vector2d& xi);
+double jacobian_determinant(const NodeCoordinates& x_m, const Eigen::Vector2d& xi);
+
 struct QuadraturePoint {
   Eigen::Vector2d xi;
   double weight;
 };
 // The n x n Gauss-Legendre rule on the square (n = 1, 2, 3): exact for polynomials of degree
 // 2n - 1 in each coordinate (3 x 3 integrates the serendipity stiffness exactly on
-// parallelograms).
-std::vector<QuadraturePoint> gauss_square(int n);
-// The n-point rule on [-1, 1], for edges.
-std::vector<std::pair<double, double>> gauss_line(int n);
+// parallelograms). Tables built once: no allocation in the assembly loop.
+const std::vector<QuadraturePoint>& gauss_square(int n);
+// The n-point rule on [-1, 1] (point, weight), for edges.
+const std::vector<std::pair<double, double>>& gauss_line(int n);
 
 }  // namespace suffusion::fem
