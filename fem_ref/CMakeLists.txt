@@ -5,6 +5,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(suffusion_fem
   src/block_mesh.cpp
   src/dof_map.cpp
+  src/element_geometry.cpp
+  src/erosion_element.cpp
   src/gmsh_reader.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp
@@ -15,5 +17,5 @@ add_library(suffusion_fem
 )
 add_library(suffusion::fem ALIAS suffusion_fem)
 target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX)
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX)
 suffusion_warnings(suffusion_fem)

@@ -5,12 +5,17 @@
 
 namespace suffusion::fem {
 
-DofMap::DofMap(const Mesh& mesh) : nodes_(static_cast<int>(mesh.node_count())) {
+DofMap::DofMap(const Mesh& mesh, int corner_fields)
+    : nodes_(static_cast<int>(mesh.node_count())), corner_fields_(corner_fields) {
+  if (corner_fields_ < 1) throw std::invalid_argument("dof map: corner_fields must be >= 1");
   const std::vector<bool> corner = mesh.corner_nodes();
   int next = 2 * nodes_;
-  pressure_of_node_.assign(mesh.node_count(), -1);
+  corner_base_.assign(mesh.node_count(), -1);
   for (std::size_t n = 0; n < corner.size(); ++n) {
-    if (corner[n]) pressure_of_node_[n] = next++;
+    if (corner[n]) {
+      corner_base_[n] = next;
+      next += corner_fields_;
+    }
   }
   size_ = next;
   fixed_.assign(static_cast<std::size_t>(size_), false);
@@ -18,10 +23,13 @@ DofMap::DofMap(const Mesh& mesh) : nodes_(static_cast<int>(mesh.node_count())) {
   tie_of_.assign(static_cast<std::size_t>(size_), -1);
 }
 
-int DofMap::pressure(int node) const {
-  const int dof = pressure_of_node_.at(static_cast<std::size_t>(node));
-  if (dof < 0) throw std::invalid_argument("node " + std::to_string(node) + " is a mid-side node: it carries no pressure");
-  return dof;
+int DofMap::corner(int node, int field) const {
+  const int base = corner_base_.at(static_cast<std::size_t>(node));
+  if (base < 0) throw std::invalid_argument("node " + std::to_string(node) + " is a mid-side node: it carries no pressure");
+  if (field < 0 || field >= corner_fields_) {
+    throw std::invalid_argument("corner field " + std::to_string(field) + ": accepted 0 to " + std::to_string(corner_fields_ - 1));
+  }
+  return base + field;
 }
 
 void DofMap::fix(int dof, double value) {

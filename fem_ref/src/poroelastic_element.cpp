@@ -1,60 +1,8 @@
 #include "suffusion/fem/poroelastic_element.hpp"
 
-#include <Eigen/LU>
-#include <stdexcept>
-
-#include "suffusion/fem/shape_functions.hpp"
+#include "suffusion/fem/element_geometry.hpp"
 
 namespace suffusion::fem {
-
-namespace {
-
-using StrainMatrix = Eigen::Matrix<double, 3, element_displacement_dofs>;
-
-// At a reference point: the physical gradients of both function sets and det J.
-struct PointGeometry {
-  Eigen::Matrix<double, 2, 8> displacement_gradients;  // d N_u / d(x, y)
-  Eigen::Matrix<double, 2, 4> pressure_gradients;      // d N_p / d(x, y)
-  double det_J;
-};
-
-PointGeometry point_geometry(const ElementCoordinates& x_m, const Eigen::Vector2d& xi) {
-  const Gradients8 dN_dxi = serendipity8_gradients(xi);
-  const Eigen::Matrix2d J = dN_dxi * x_m.transpose();  // J(i, j) = d x_j / d xi_i
-  const double det = J.determinant();
-  if (!(det > 0.0)) throw std::runtime_error("poroelastic element: Jacobian determinant <= 0 (inverted element)");
-  const Eigen::Matrix2d J_inv = J.inverse();
-  return {J_inv * dN_dxi, J_inv * bilinear4_gradients(xi), det};
-}
-
-StrainMatrix strain_matrix(const Eigen::Matrix<double, 2, 8>& dN) {
-  StrainMatrix B = StrainMatrix::Zero();
-  for (int a = 0; a < 8; ++a) {
-    B(0, 2 * a) = dN(0, a);
-    B(1, 2 * a + 1) = dN(1, a);
-    B(2, 2 * a) = dN(1, a);
-    B(2, 2 * a + 1) = dN(0, a);
-  }
-  return B;
-}
-
-const Eigen::Vector3d m_voigt(1.0, 1.0, 0.0);
-
-}  // namespace
-
-double PoroelasticMaterial::constrained_modulus_Pa() const {
-  return 2.0 * shear_modulus_Pa() * (1.0 - poisson_ratio) / (1.0 - 2.0 * poisson_ratio);
-}
-
-Eigen::Matrix3d PoroelasticMaterial::plane_strain_stiffness_Pa() const {
-  const double nu = poisson_ratio;
-  const double c = young_modulus_Pa / ((1.0 + nu) * (1.0 - 2.0 * nu));
-  Eigen::Matrix3d D;
-  D << c * (1.0 - nu), c * nu, 0.0,
-       c * nu, c * (1.0 - nu), 0.0,
-       0.0, 0.0, c * (1.0 - 2.0 * nu) / 2.0;
-  return D;
-}
 
 ElementSystem poroelastic_element(const ElementCoordinates& x_m, const PoroelasticMaterial& material,
                                   const ElementVector& now, const ElementVector& old, double dt_s,
@@ -76,7 +24,7 @@ ElementSystem poroelastic_element(const ElementCoordinates& x_m, const Poroelast
     K_uu.noalias() += w * B.transpose() * D * B;
     Q.noalias() += w * (B.transpose() * m_voigt) * Np.transpose();
     M.noalias() += w * Np * Np.transpose();
-    H.noalias() += w * g.pressure_gradients.transpose() * g.pressure_gradients;
+    H.noalias() += w * g.corner_gradients.transpose() * g.corner_gradients;
     if (initial_stress_Pa) {
       initial_force.noalias() += w * B.transpose() * (*initial_stress_Pa)[k];
       initial_magnitude.noalias() += w * B.cwiseAbs().transpose() * (*initial_stress_Pa)[k].cwiseAbs();

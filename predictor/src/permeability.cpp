@@ -32,4 +32,16 @@ double permeability(const PermeabilityParams& p, double phi, double f_c, double 
          detail::integer_aware_pow((1.0 - phi0) / (1.0 - phi), p.solid_fraction_exponent);
 }
 
+// fines_content: k = k_0 (s / s_0)^(3 m_k) with s = 1 - f_c (1 - phi), so d k / d s = 3 m_k k / s,
+// d s / d phi = f_c, d s / d f_c = -(1 - phi). porosity: d ln k / d phi = k_1 / phi + k_2 / (1 - phi).
+PermeabilitySlopes permeability_slopes(const PermeabilityParams& p, double phi, double f_c, double phi0,
+                                       double f_c0) {
+  const double k = permeability(p, phi, f_c, phi0, f_c0);
+  if (p.law == PermeabilityLaw::fines_content) {
+    const double by_skeleton = 3.0 * p.pore_geometry_index * k / (1.0 - f_c * (1.0 - phi));
+    return {k, by_skeleton * f_c, -by_skeleton * (1.0 - phi)};
+  }
+  return {k, k * (p.porosity_exponent / phi + p.solid_fraction_exponent / (1.0 - phi)), 0.0};
+}
+
 }  // namespace suffusion

@@ -12,6 +12,7 @@
 #include "suffusion/predictor/erosion_residual_fines.hpp"
 #include "suffusion/predictor/erosion_thesis.hpp"
 #include "suffusion/predictor/erosion_uzuoka.hpp"
+#include "suffusion/predictor/permeability.hpp"
 
 namespace suffusion {
 namespace {
@@ -138,6 +139,27 @@ TEST(ErosionDerivatives, ResidualFinesLaw) {
     wrt_parameter(&ResidualFinesErosionParams::stress_exponent, "d/db_e");
     wrt_parameter(&ResidualFinesErosionParams::reference_stress_Pa, "d/dp_ref");
     wrt_parameter(&ResidualFinesErosionParams::residual_fines_content, "d/df_rhs");
+  }
+}
+
+TEST(ErosionDerivatives, PermeabilityLaws) {
+  std::mt19937 random(91);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const PermeabilityParams laws[] = {{PermeabilityLaw::fines_content, 7.5e-5, 0.9, 0.0, 0.0},
+                                     {PermeabilityLaw::porosity, 7.5e-5, 0.0, 3.0, 2.0}};
+  for (const PermeabilityParams& p : laws) {
+    for (int s = 0; s < samples; ++s) {
+      const double phi = 0.2 + 0.3 * u(random), f_c = 0.1 + 0.3 * u(random);
+      const PermeabilitySlopes d = permeability_slopes(p, phi, f_c, 0.375, 0.4);
+      EXPECT_DOUBLE_EQ(d.permeability_m_s, permeability(p, phi, f_c, 0.375, 0.4));
+      const double floor = 1e-3 * d.permeability_m_s;
+      expect_derivative(d.by_porosity,
+                        central_difference([&](double x) { return permeability(p, x, f_c, 0.375, 0.4); }, phi),
+                        floor, "dk/dphi");
+      expect_derivative(d.by_fines_content,
+                        central_difference([&](double x) { return permeability(p, phi, x, 0.375, 0.4); }, f_c),
+                        floor, "dk/df_c");
+    }
   }
 }
 

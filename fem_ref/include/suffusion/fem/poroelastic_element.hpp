@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "suffusion/fem/linear_elasticity.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
@@ -33,11 +34,10 @@ struct PoroelasticMaterial {
   double water_unit_weight_N_m3 = 9810.0;    // gamma_w
 
   double mobility_m2_Pa_s() const { return hydraulic_conductivity_m_s / water_unit_weight_N_m3; }
-  double shear_modulus_Pa() const { return young_modulus_Pa / (2.0 * (1.0 + poisson_ratio)); }
-  // Constrained (oedometric) modulus M = 2G (1 - nu) / (1 - 2 nu).
-  double constrained_modulus_Pa() const;
-  // Plane-strain elasticity matrix, Voigt (xx, yy, xy with engineering shear strain).
-  Eigen::Matrix3d plane_strain_stiffness_Pa() const;
+  LinearElasticity skeleton() const { return {young_modulus_Pa, poisson_ratio}; }
+  double shear_modulus_Pa() const { return skeleton().shear_modulus_Pa(); }
+  double constrained_modulus_Pa() const { return skeleton().constrained_modulus_Pa(); }
+  Eigen::Matrix3d plane_strain_stiffness_Pa() const { return skeleton().plane_strain_stiffness_Pa(); }
 };
 
 inline constexpr int element_displacement_dofs = 16;  // (x, y) at nodes 0-7

@@ -31,6 +31,16 @@ ParameterCheck check(const PermeabilityParams& params);
 double permeability(const PermeabilityParams& params, double porosity, double fines_content,
                     double initial_porosity, double initial_fines_content);
 
+// k and its partial slopes at a state (analytic; fem_ref's Newton Jacobian needs them): d k /
+// d phi at fixed f_c and d k / d f_c at fixed phi [m/s].
+struct PermeabilitySlopes {
+  double permeability_m_s;
+  double by_porosity;
+  double by_fines_content;
+};
+PermeabilitySlopes permeability_slopes(const PermeabilityParams& params, double porosity, double fines_content,
+                                       double initial_porosity, double initial_fines_content);
+
 // The printed law without its coefficient, at a state: k / k_ref.
 double printed_law_factor(const PermeabilityParams& params, double porosity, double fines_content);
 

@@ -1,0 +1,97 @@
+// The five-field erosion element: its Jacobian against central finite differences of its
+// residual on random states and distorted geometries, block by block (relative error <= 1e-6
+// of the block's largest entry), for both permeability laws and with an outflow side.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "suffusion/fem/erosion_element.hpp"
+
+namespace suffusion::fem {
+namespace {
+
+ErosionMaterial test_material(PermeabilityLaw law) {
+  ErosionMaterial m;
+  m.skeleton = {2.0e7, 0.3};
+  m.permeability = {law, 7.5e-5, 0.9, 3.0, 2.0};
+  // lambda_e so large that dt n_hat is about 1e-2 at these fluxes: the erosion terms then
+  // weigh in the Jacobian as much as the storage terms.
+  m.erosion = {3.0e5, 2.0, 0.5, 30.0e3, 0.2};
+  m.fines_dispersion_m2_s = 1e-6;
+  return m;
+}
+
+// Block names in the local order of the fields.
+int field_of(int dof) { return dof < 16 ? 0 : 1 + std::min((dof - 16) % erosion_corner_fields, 3); }
+const char* field_name(int f) {
+  static const char* names[] = {"u", "p_w", "phi", "c", "q"};
+  return names[f];
+}
+
+TEST(ErosionElement, JacobianMatchesFiniteDifferences) {
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dt = 3600.0;
+  for (const PermeabilityLaw law : {PermeabilityLaw::fines_content, PermeabilityLaw::porosity}) {
+    const ErosionMaterial m = test_material(law);
+    for (int sample = 0; sample < 6; ++sample) {
+      NodeCoordinates x;
+      for (int a = 0; a < 8; ++a) {
+        x.col(a) = 0.5 * (reference_nodes()[static_cast<std::size_t>(a)] + Eigen::Vector2d(1.0, 1.0)) +
+                   0.08 * Eigen::Vector2d(u(random), u(random));
+      }
+      ErosionVector now, old;
+      for (int k = 0; k < 16; ++k) now[k] = 1e-3 * u(random);
+      for (int a = 0; a < 4; ++a) {
+        now[erosion_dof(a, pore_pressure)] = 2e4 * u(random);
+        now[erosion_dof(a, porosity)] = 0.40 + 0.03 * u(random);
+        now[erosion_dof(a, concentration)] = 0.02 + 0.015 * u(random);
+        now[erosion_dof(a, flux_x)] = 1e-5 * u(random);
+        now[erosion_dof(a, flux_y)] = 1e-5 + 5e-6 * u(random);  // out through side 0 (y = 0)
+      }
+      old = now;
+      for (int k = 0; k < erosion_element_dofs; ++k) old[k] -= 0.01 * now[k] * u(random);
+      ErosionInitialState initial;
+      for (std::size_t g = 0; g < 9; ++g) {
+        initial.effective_stress_Pa[g] = Eigen::Vector3d(-4e4, -6e4, 1e3 * u(random));
+        initial.mean_stress_Pa[g] = 5e4 + 1e4 * u(random);
+      }
+      const unsigned outflow = 0b0001;
+      const ErosionElementSystem system = erosion_element(x, m, now, old, dt, initial, outflow);
+      ErosionMatrix numeric;
+      for (int j = 0; j < erosion_element_dofs; ++j) {
+        const double h = 1e-6 * std::max(std::abs(now[j]), field_of(j) == 0 ? 1e-3 : field_of(j) == 1 ? 1e4 : 1e-5);
+        ErosionVector plus = now, minus = now;
+        plus[j] += h;
+        minus[j] -= h;
+        numeric.col(j) = (erosion_element(x, m, plus, old, dt, initial, outflow).residual -
+                          erosion_element(x, m, minus, old, dt, initial, outflow).residual) /
+                         (2.0 * h);
+      }
+      // Per block (row field, column field): largest error over the block's largest entry.
+      double block_max[5][5] = {}, block_error[5][5] = {};
+      for (int i = 0; i < erosion_element_dofs; ++i) {
+        for (int j = 0; j < erosion_element_dofs; ++j) {
+          const int r = field_of(i), c = field_of(j);
+          block_max[r][c] = std::max(block_max[r][c], std::abs(numeric(i, j)));
+          block_error[r][c] = std::max(block_error[r][c], std::abs(numeric(i, j) - system.jacobian(i, j)));
+        }
+      }
+      for (int r = 0; r < 5; ++r) {
+        double row_max = 0.0;
+        for (int c = 0; c < 5; ++c) row_max = std::max(row_max, block_max[r][c]);
+        for (int c = 0; c < 5; ++c) {
+          // A block that is zero must be zero to 1e-9 of its rows' scale.
+          const double scale = std::max(block_max[r][c], 1e-3 * row_max);
+          EXPECT_LE(block_error[r][c], 1e-6 * scale)
+              << "block d R(" << field_name(r) << ") / d " << field_name(c) << ", law " << static_cast<int>(law)
+              << ", sample " << sample << ": largest entry " << block_max[r][c];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace suffusion::fem
