@@ -3,6 +3,7 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(suffusion_fem
+  src/assembly.cpp
   src/block_mesh.cpp
   src/dof_map.cpp
   src/element_geometry.cpp

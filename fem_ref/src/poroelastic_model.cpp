@@ -1,11 +1,10 @@
 #include "suffusion/fem/poroelastic_model.hpp"
 
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <vector>
 
+#include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
@@ -61,38 +60,13 @@ void PoroelasticModel::tie_displacement(const std::string& node_group, int compo
 }
 
 void PoroelasticModel::add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa) {
-  // Consistent nodal forces of a uniform traction on the quadratic edge (corner, mid, corner).
-  for (const Edge& edge : mesh_.edge_group(edge_group)) {
-    const std::array<int, 3> nodes = mesh_.edge_nodes(edge);
-    std::array<Eigen::Vector2d, 3> x;
-    for (std::size_t k = 0; k < 3; ++k) x[k] = mesh_.nodes_m[static_cast<std::size_t>(nodes[k])];
-    for (const auto& [s, w] : gauss_line(3)) {
-      const Eigen::Vector3d N(0.5 * s * (s - 1.0), 1.0 - s * s, 0.5 * s * (s + 1.0));
-      const Eigen::Vector2d dx_ds = (s - 0.5) * x[0] - 2.0 * s * x[1] + (s + 0.5) * x[2];
-      const double length = dx_ds.norm();
-      for (std::size_t k = 0; k < 3; ++k) {
-        for (int c = 0; c < 2; ++c) external_[dofs_.displacement(nodes[k], c)] += w * length * N[static_cast<Eigen::Index>(k)] * traction_Pa[c];
-      }
-    }
-  }
+  add_traction_forces(mesh_, dofs_, edge_group, traction_Pa, external_);
 }
 
 void PoroelasticModel::add_nodal_force(int dof, double force_N_m) { external_[dof] += force_N_m; }
 
-// Both integrated as int N^T f dA over every element with the element's 3 x 3 rule.
 void PoroelasticModel::add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3) {
-  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
-    const ElementCoordinates x = coordinates(e);
-    const auto& d = element_dofs_[static_cast<std::size_t>(e)];
-    for (const QuadraturePoint& q : gauss_square(3)) {
-      const Vector8 N = serendipity8(q.xi);
-      const double w = q.weight * jacobian_determinant(x, q.xi);
-      const Eigen::Vector2d f = force_N_m3(x * N);
-      for (std::size_t a = 0; a < 8; ++a) {
-        for (std::size_t c = 0; c < 2; ++c) external_[d[2 * a + c]] += w * N[static_cast<Eigen::Index>(a)] * f[static_cast<Eigen::Index>(c)];
-      }
-    }
-  }
+  add_body_forces(mesh_, dofs_, force_N_m3, external_);
 }
 
 void PoroelasticModel::set_initial_effective_stress(
@@ -127,52 +101,16 @@ ElementVector PoroelasticModel::gather(const Eigen::VectorXd& values, int elemen
   return v;
 }
 
-ElementCoordinates PoroelasticModel::coordinates(int element) const {
-  ElementCoordinates x;
-  const auto& nodes = mesh_.elements[static_cast<std::size_t>(element)];
-  for (std::size_t a = 0; a < 8; ++a) x.col(static_cast<Eigen::Index>(a)) = mesh_.nodes_m[static_cast<std::size_t>(nodes[a])];
-  return x;
-}
+ElementCoordinates PoroelasticModel::coordinates(int element) const { return element_coordinates(mesh_, element); }
 
-// Elements are evaluated in parallel; each thread sums its own residual and collects its
-// triplets, merged afterwards.
 void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude) {
-  const int equations = dofs_.equations();
-  const int elements = static_cast<int>(mesh_.element_count());
-  const auto parts = static_cast<std::size_t>(threads_);
-  std::vector<Eigen::VectorXd> residual_part(parts, Eigen::VectorXd::Zero(equations));
-  std::vector<Eigen::VectorXd> magnitude_part(parts, Eigen::VectorXd::Zero(equations));
-  std::vector<std::vector<Eigen::Triplet<double>>> triplets(parts);
-#pragma omp parallel num_threads(threads_)
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    triplets[t].reserve(static_cast<std::size_t>(elements / threads_ + 1) * element_dofs * element_dofs);
-#pragma omp for schedule(static)
-    for (int e = 0; e < elements; ++e) {
-      const ElementSystem local =
-          poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,
-                              initial_stress_.empty() ? nullptr : &initial_stress_[static_cast<std::size_t>(e)]);
-      const auto& d = element_dofs_[static_cast<std::size_t>(e)];
-      for (int i = 0; i < element_dofs; ++i) {
-        const int row = dofs_.equation(d[static_cast<std::size_t>(i)]);
-        if (row < 0) continue;
-        residual_part[t][row] += local.residual[i];
-        magnitude_part[t][row] += local.magnitude[i];
-        for (int j = 0; j < element_dofs; ++j) {
-          const int column = dofs_.equation(d[static_cast<std::size_t>(j)]);
-          if (column >= 0 && local.jacobian(i, j) != 0.0) {
-            triplets[t].emplace_back(row, column, local.jacobian(i, j) * equation_scale_[row] * equation_scale_[column]);
-          }
-        }
-      }
-    }
-  }
-  residual = Eigen::VectorXd::Zero(equations);
-  magnitude = Eigen::VectorXd::Zero(equations);
-  for (std::size_t t = 0; t < parts; ++t) {
-    residual += residual_part[t];
-    magnitude += magnitude_part[t];
-  }
+  assemble_free_equations<element_dofs>(
+      dofs_, element_dofs_, threads_, equation_scale_,
+      [&](int e) {
+        return poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,
+                                   initial_stress_.empty() ? nullptr : &initial_stress_[static_cast<std::size_t>(e)]);
+      },
+      residual, magnitude, jacobian_);
   for (int k = 0; k < dofs_.size(); ++k) {
     const int row = dofs_.equation(k);
     if (row < 0) continue;
@@ -181,13 +119,6 @@ void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::V
     residual[row] -= load;
     magnitude[row] += std::abs(load);
   }
-  std::size_t count = 0;
-  for (const auto& part : triplets) count += part.size();
-  std::vector<Eigen::Triplet<double>> all;
-  all.reserve(count);
-  for (auto& part : triplets) all.insert(all.end(), part.begin(), part.end());
-  jacobian_.resize(equations, equations);
-  jacobian_.setFromTriplets(all.begin(), all.end());
 }
 
 StepReport PoroelasticModel::measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const {
