@@ -7,7 +7,9 @@ add_library(suffusion_fem
   src/block_mesh.cpp
   src/dof_map.cpp
   src/element_geometry.cpp
+  src/equilibrated_lu.cpp
   src/erosion_element.cpp
+  src/erosion_model.cpp
   src/gmsh_reader.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp

@@ -132,6 +132,8 @@ suffusion_test(fem_element_test unit unit/fem_element_test.cpp)
 target_link_libraries(fem_element_test PRIVATE suffusion::fem)
 suffusion_test(fem_erosion_element_test unit unit/fem_erosion_element_test.cpp)
 target_link_libraries(fem_erosion_element_test PRIVATE suffusion::fem)
+suffusion_test(fem_erosion_test verification verification/fem_erosion_test.cpp)
+target_link_libraries(fem_erosion_test PRIVATE suffusion::fem)
 suffusion_test(fem_consolidation_test verification verification/fem_consolidation_test.cpp)
 target_link_libraries(fem_consolidation_test PRIVATE suffusion::fem)
 

@@ -46,6 +46,10 @@ struct PointState {
   double speed;          // |q|
   double mean_stress;    // p'
   double rate;           // n_hat
+  // The size of the terms n_hat is the difference of: n_hat = A (f_c - f_rhs) with
+  // f_c = 1 - stable / solid, so A (1 + stable / solid + f_rhs). Near f_rhs the rate is the
+  // small difference of O(A) terms, and Newton's scale must know it.
+  double rate_magnitude;
   double rate_by_phi, rate_by_J;
   Eigen::Vector2d rate_by_q;
 };
@@ -77,6 +81,7 @@ PointState point_state(const ErosionMaterial& m, double J, double phi, double c,
                                m.initial_fines_content};
   s.rate = volume_exchange_rate(m.erosion, in);
   const ResidualFinesRateDerivatives d = volume_exchange_rate_derivatives(m.erosion, in);
+  s.rate_magnitude = d.fines_content * (1.0 + stable / solid + m.erosion.residual_fines_content);
   const double by_stress = floored ? 0.0 : d.mean_stress;
   s.rate_by_phi = d.fines_content * s.f_c_by_phi;
   s.rate_by_J = -by_stress * m.skeleton.bulk_modulus_Pa() + d.fines_content * s.f_c_by_J;
@@ -168,15 +173,15 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
 
     // R2: mixture volume.
     const double solid_now = (1.0 - phi) * J, solid_old = (1.0 - phi_old) * J_old;
-    const double eroded = dt * s.rate * J;
+    const double eroded = dt * s.rate * J, eroded_magnitude = dt * s.rate_magnitude * J;
     const double fines_now = c * phi * J, fines_old = c_old * phi_old * J_old;
     const Eigen::Vector2d fines_flux = c * q - dispersion * grad_c;
     const Vector4 r2 = N * (J - J_old) + dt * G.transpose() * darcy;
     const Vector4 m2 = N * std::abs(J - J_old) + dt * G.cwiseAbs().transpose() * darcy.cwiseAbs();
     const Vector4 r3 = N * (solid_old - solid_now - eroded);
-    const Vector4 m3 = N * (std::abs(solid_old) + std::abs(solid_now) + std::abs(eroded));
+    const Vector4 m3 = N * (std::abs(solid_old) + std::abs(solid_now) + eroded_magnitude);
     const Vector4 r4 = N * (fines_now - fines_old - eroded) - dt * G.transpose() * fines_flux;
-    const Vector4 m4 = N * (std::abs(fines_now) + std::abs(fines_old) + std::abs(eroded)) +
+    const Vector4 m4 = N * (std::abs(fines_now) + std::abs(fines_old) + eroded_magnitude) +
                        dt * G.cwiseAbs().transpose() * (c * q).cwiseAbs() +
                        dt * dispersion * G.cwiseAbs().transpose() * grad_c.cwiseAbs();
     const Eigen::Matrix<double, 8, 1> r5 = Nq.transpose() * (q + darcy);

@@ -8,7 +8,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <array>
+#include <exception>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,7 +33,9 @@ void add_body_forces(const Mesh& mesh, const DofMap& dofs,
 // Sums the element systems kernel(e) (members residual, magnitude, jacobian of size Dofs) into
 // the free equations, elements in parallel: each thread sums its own vectors and triplets,
 // merged afterwards in thread order (deterministic for a fixed thread count). Entry (i, j) of
-// the Jacobian is multiplied by scale[i] scale[j] (empty: 1).
+// the Jacobian is multiplied by scale[i] scale[j] (empty: 1). An element that throws (one
+// inverted by a Newton step) is reported after the parallel loop as std::runtime_error with
+// the element's message.
 template <int Dofs, class Kernel>
 void assemble_free_equations(const DofMap& dofs, const std::vector<std::array<int, Dofs>>& dofs_of_element, int threads,
                              const Eigen::VectorXd& scale, const Kernel& kernel, Eigen::VectorXd& residual,
@@ -43,13 +47,21 @@ void assemble_free_equations(const DofMap& dofs, const std::vector<std::array<in
   std::vector<Eigen::VectorXd> magnitude_part(parts, Eigen::VectorXd::Zero(equations));
   std::vector<std::vector<Eigen::Triplet<double>>> triplets(parts);
   auto scale_of = [&](int row) { return scale.size() ? scale[row] : 1.0; };
+  std::string failure;  // the first element error; exceptions must not leave the parallel region
 #pragma omp parallel num_threads(threads)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     triplets[t].reserve(static_cast<std::size_t>(elements / threads + 1) * Dofs * Dofs);
 #pragma omp for schedule(static)
     for (int e = 0; e < elements; ++e) {
-      const auto local = kernel(e);
+      decltype(kernel(e)) local;
+      try {
+        local = kernel(e);
+      } catch (const std::exception& error) {
+#pragma omp critical(suffusion_fem_assembly_failure)
+        if (failure.empty()) failure = "element " + std::to_string(e) + ": " + error.what();
+        continue;
+      }
       const auto& d = dofs_of_element[static_cast<std::size_t>(e)];
       for (int i = 0; i < Dofs; ++i) {
         const int row = dofs.equation(d[static_cast<std::size_t>(i)]);
@@ -65,6 +77,7 @@ void assemble_free_equations(const DofMap& dofs, const std::vector<std::array<in
       }
     }
   }
+  if (!failure.empty()) throw std::runtime_error(failure);
   residual = Eigen::VectorXd::Zero(equations);
   magnitude = Eigen::VectorXd::Zero(equations);
   std::size_t count = 0;

@@ -1,0 +1,146 @@
+// The coupled seepage-erosion-deformation problem of thesis §7.2-7.4 on a mesh of five-field
+// elements (erosion_element.hpp): constraints and loads on named groups, a fines outflow
+// boundary, backward-Euler steps solved by Newton's method with a backtracking line search,
+// and adaptive time steps that cut back when a step fails and grow after easy ones.
+//
+// A step fails, and the model keeps its last converged state, when Newton does not converge
+// (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
+// a porosity outside (0, 1) or a fluidised-fines concentration below -concentration_floor);
+// both messages name the element and the time.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "suffusion/fem/dof_map.hpp"
+#include "suffusion/fem/equilibrated_lu.hpp"
+#include "suffusion/fem/erosion_element.hpp"
+#include "suffusion/fem/mesh.hpp"
+#include "suffusion/fem/poroelastic_model.hpp"
+
+namespace suffusion::fem {
+
+struct ErosionNewtonSettings {
+  int max_iterations = 15;
+  // Per field (u, p_w, phi, c, q): largest residual over the largest row magnitude. The
+  // fines budget is exact up to the phi and c residuals: 1e-11 keeps it within 1e-8.
+  double relative_tolerance = 1e-11;
+  int line_search_halvings = 6;      // step lengths 1, 1/2, ..., 1/64
+  double concentration_floor = 1e-6;  // c >= -floor is accepted (Galerkin undershoot)
+};
+
+inline constexpr int erosion_fields = 5;  // u, p_w, phi, c, q: fields of the convergence test
+const char* erosion_field_name(int field);
+
+struct ErosionStepReport {
+  int iterations = 0;        // linear solves
+  int line_search_cuts = 0;  // step halvings over all iterations
+  std::array<double, erosion_fields> residual{};  // final, over each field's scale
+  double assembly_s = 0.0;
+  double solve_s = 0.0;
+};
+
+struct ErosionStateError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The fines of the whole body per unit thickness [m^2]: what the discrete equations conserve.
+struct FinesBudget {
+  double initial_m2 = 0.0;     // int f_c0 (1 - phi_0)
+  double attached_m2 = 0.0;    // still part of the skeleton
+  double fluidised_m2 = 0.0;   // suspended in the pore water
+  double discharged_m2 = 0.0;  // left through the outflow boundary
+  double relative_error() const {
+    return (attached_m2 + fluidised_m2 + discharged_m2 - initial_m2) / initial_m2;
+  }
+};
+
+// Initial effective stress at a point (tension positive): the in-plane Voigt components and
+// the out-of-plane normal stress, which enters the mean effective stress of the erosion law.
+struct InitialStress {
+  Eigen::Vector3d in_plane_Pa;
+  double out_of_plane_Pa;
+};
+
+class ErosionModel {
+ public:
+  ErosionModel(Mesh mesh, const ErosionMaterial& material, int threads = 1);
+
+  const Mesh& mesh() const { return mesh_; }
+  const DofMap& dofs() const { return dofs_; }
+  const ErosionMaterial& material() const { return material_; }
+
+  // Constraints (before the first step).
+  void fix_displacement(const std::string& node_group, int component, double value_m = 0.0);
+  void fix_pressure(const std::string& node_group, double value_Pa = 0.0);
+  // Loads, held from the next step on.
+  void add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa);
+  void add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3);
+  // Element sides through which fluidised fines leave with the outflowing water.
+  void set_fines_outflow(const std::string& edge_group);
+  void set_initial_effective_stress(const std::function<InitialStress(const Eigen::Vector2d&)>& stress);
+
+  ErosionStepReport step(double dt_s, const ErosionNewtonSettings& newton = {});
+
+  double time_s() const { return time_s_; }
+  const Eigen::VectorXd& unknowns() const { return now_; }
+  // Continues a stored run: its time, unknowns and the fines discharged so far.
+  void restore(double time_s, const Eigen::VectorXd& unknowns, double discharged_m2);
+  double value(int node, ErosionField field) const { return now_[dofs_.corner(node, field)]; }
+  double displacement_m(int node, int component) const { return now_[dofs_.displacement(node, component)]; }
+  ErosionPointFields point_fields(int element, const Eigen::Vector2d& xi) const;
+  FinesBudget fines() const;
+  // The Jacobian of the free equations as last assembled (benchmarks of the linear solvers).
+  const Eigen::SparseMatrix<double>& jacobian() const { return jacobian_; }
+
+ private:
+  ErosionVector gather(const Eigen::VectorXd& values, int element) const;
+  void assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude);
+  std::array<double, erosion_fields> measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
+  void check_state(const ErosionNewtonSettings& newton) const;
+  double discharge_rate_m2_s() const;
+
+  Mesh mesh_;
+  ErosionMaterial material_;
+  DofMap dofs_;
+  int threads_;
+  std::vector<std::array<int, erosion_element_dofs>> element_dofs_;
+  std::vector<unsigned> outflow_sides_;  // per element
+  std::vector<ErosionInitialState> initial_;
+  Eigen::VectorXd now_, old_, external_;
+  Eigen::SparseMatrix<double> jacobian_;
+  EquilibratedLU solver_;
+  double initial_fines_m2_ = 0.0;
+  double discharged_m2_ = 0.0;
+  double time_s_ = 0.0;
+};
+
+// Time steps that adapt to Newton's effort: after a failed step (divergence or a state out of
+// range) the step is cut by `cut` and retried; after a step that needed at most
+// `easy_iterations` it grows by `growth`, up to max_dt_s. A step below min_dt_s that fails
+// ends the run with the last failure's message.
+struct AdaptiveStepSettings {
+  double initial_dt_s = 3600.0;
+  double min_dt_s = 1.0;
+  double max_dt_s = 86400.0;
+  double growth = 1.5;
+  double cut = 0.5;
+  int easy_iterations = 4;
+};
+
+struct StepFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Advances the model to end_time_s (landing on it exactly), calling on_step after every
+// converged step; returns the step size to continue with. Throws StepFailure.
+double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
+               const ErosionNewtonSettings& newton,
+               const std::function<void(const ErosionStepReport&, double dt_s)>& on_step = {});
+
+}  // namespace suffusion::fem

@@ -1,0 +1,320 @@
+#include "suffusion/fem/erosion_model.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "suffusion/fem/assembly.hpp"
+
+namespace suffusion::fem {
+
+const char* erosion_field_name(int field) {
+  static const char* names[erosion_fields] = {"displacement", "pore pressure", "porosity", "concentration", "flux"};
+  return names[field];
+}
+
+namespace {
+
+// Field of a dof for the convergence test: u, p_w, phi, c, then both flux components as one.
+int convergence_field(const DofMap& dofs, int dof) { return std::min(dofs.field_of(dof), erosion_fields - 1); }
+
+std::string at_time(double time_s) {
+  std::ostringstream s;
+  s << "t = " << time_s << " s (" << time_s / 86400.0 << " d)";
+  return s.str();
+}
+
+}  // namespace
+
+ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threads)
+    : mesh_(std::move(mesh)), material_(material), dofs_(mesh_, erosion_corner_fields), threads_(threads) {
+  check_mesh(mesh_);
+  if (threads_ < 1) throw std::invalid_argument("erosion model: threads must be >= 1");
+  if (!material_.skeleton.valid()) throw std::invalid_argument("erosion model: accepted E > 0 and -1 < nu < 0.5");
+  for (const ParameterCheck& problem : {check(material_.permeability), check(material_.erosion)}) {
+    if (!problem) continue;
+    char message[256];
+    format_problem(*problem, message, sizeof message);
+    throw std::invalid_argument(std::string("erosion model: ") + message);
+  }
+  if (!(material_.erosion.velocity_exponent >= 1.0)) {
+    throw std::invalid_argument("erosion model: erosion velocity exponent a_e must be >= 1 (its Jacobian is infinite at q = 0 below 1)");
+  }
+  if (!(material_.initial_porosity > 0.0 && material_.initial_porosity < 1.0) ||
+      !(material_.initial_fines_content >= 0.0 && material_.initial_fines_content < 1.0)) {
+    throw std::invalid_argument("erosion model: accepted 0 < initial porosity < 1 and 0 <= initial fines content < 1");
+  }
+  if (!(material_.solid_density_kg_m3 > 0.0 && material_.fluid_density_kg_m3 > 0.0 && material_.gravity_m_s2 > 0.0 &&
+        material_.fines_dispersion_m2_s >= 0.0)) {
+    throw std::invalid_argument("erosion model: accepted densities > 0, gravity > 0, fines dispersion >= 0");
+  }
+  const auto elements = mesh_.element_count();
+  element_dofs_.resize(elements);
+  for (std::size_t e = 0; e < elements; ++e) {
+    const auto& element = mesh_.elements[e];
+    auto& d = element_dofs_[e];
+    for (std::size_t a = 0; a < 8; ++a) {
+      d[2 * a] = dofs_.displacement(element[a], 0);
+      d[2 * a + 1] = dofs_.displacement(element[a], 1);
+    }
+    for (int a = 0; a < 4; ++a) {
+      for (int f = 0; f < erosion_corner_fields; ++f) {
+        d[static_cast<std::size_t>(erosion_dof(a, f))] = dofs_.corner(element[static_cast<std::size_t>(a)], f);
+      }
+    }
+  }
+  outflow_sides_.assign(elements, 0u);
+  initial_.assign(elements, ErosionInitialState{});
+  now_ = Eigen::VectorXd::Zero(dofs_.size());
+  const std::vector<bool> corner = mesh_.corner_nodes();
+  for (std::size_t n = 0; n < mesh_.node_count(); ++n) {
+    if (corner[n]) now_[dofs_.corner(static_cast<int>(n), porosity)] = material_.initial_porosity;
+  }
+  old_ = now_;
+  external_ = Eigen::VectorXd::Zero(dofs_.size());
+  initial_fines_m2_ = fines().attached_m2;
+}
+
+void ErosionModel::fix_displacement(const std::string& node_group, int component, double value_m) {
+  for (const int n : mesh_.node_group(node_group)) {
+    const int dof = dofs_.displacement(n, component);
+    dofs_.fix(dof, value_m);
+    now_[dof] = old_[dof] = value_m;
+  }
+}
+
+void ErosionModel::fix_pressure(const std::string& node_group, double value_Pa) {
+  const std::vector<bool> corner = mesh_.corner_nodes();
+  for (const int n : mesh_.node_group(node_group)) {
+    if (!corner[static_cast<std::size_t>(n)]) continue;
+    const int dof = dofs_.pressure(n);
+    dofs_.fix(dof, value_Pa);
+    now_[dof] = old_[dof] = value_Pa;
+  }
+}
+
+void ErosionModel::add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa) {
+  add_traction_forces(mesh_, dofs_, edge_group, traction_Pa, external_);
+}
+
+void ErosionModel::add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3) {
+  add_body_forces(mesh_, dofs_, force_N_m3, external_);
+}
+
+void ErosionModel::set_fines_outflow(const std::string& edge_group) {
+  for (const Edge& edge : mesh_.edge_group(edge_group)) {
+    outflow_sides_[static_cast<std::size_t>(edge.element)] |= 1u << edge.side;
+  }
+}
+
+void ErosionModel::set_initial_effective_stress(const std::function<InitialStress(const Eigen::Vector2d&)>& stress) {
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const NodeCoordinates x = element_coordinates(mesh_, e);
+    auto& state = initial_[static_cast<std::size_t>(e)];
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const InitialStress s = stress(mapped_position(x, points[k].xi));
+      state.effective_stress_Pa[k] = s.in_plane_Pa;
+      state.mean_stress_Pa[k] = -(s.in_plane_Pa[0] + s.in_plane_Pa[1] + s.out_of_plane_Pa) / 3.0;
+    }
+  }
+}
+
+ErosionVector ErosionModel::gather(const Eigen::VectorXd& values, int element) const {
+  ErosionVector v;
+  const auto& d = element_dofs_[static_cast<std::size_t>(element)];
+  for (int k = 0; k < erosion_element_dofs; ++k) v[k] = values[d[static_cast<std::size_t>(k)]];
+  return v;
+}
+
+void ErosionModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude) {
+  assemble_free_equations<erosion_element_dofs>(
+      dofs_, element_dofs_, threads_, Eigen::VectorXd(),
+      [&](int e) {
+        const auto k = static_cast<std::size_t>(e);
+        return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
+                               initial_[k], outflow_sides_[k]);
+      },
+      residual, magnitude, jacobian_);
+  for (int k = 0; k < dofs_.size(); ++k) {
+    const int row = dofs_.equation(k);
+    if (row < 0) continue;
+    residual[row] -= external_[k];
+    magnitude[row] += std::abs(external_[k]);
+  }
+}
+
+std::array<double, erosion_fields> ErosionModel::measure(const Eigen::VectorXd& residual,
+                                                          const Eigen::VectorXd& magnitude) const {
+  std::array<double, erosion_fields> largest{}, scale{}, out{};
+  for (int k = 0; k < dofs_.size(); ++k) {
+    const int row = dofs_.equation(k);
+    if (row < 0) continue;
+    const auto f = static_cast<std::size_t>(convergence_field(dofs_, k));
+    largest[f] = std::max(largest[f], std::abs(residual[row]));
+    scale[f] = std::max(scale[f], magnitude[row]);
+  }
+  for (std::size_t f = 0; f < out.size(); ++f) {
+    out[f] = std::isfinite(largest[f]) ? (scale[f] > 0.0 ? largest[f] / scale[f] : 0.0) : HUGE_VAL;
+  }
+  return out;
+}
+
+void ErosionModel::check_state(const ErosionNewtonSettings& newton) const {
+  for (std::size_t e = 0; e < mesh_.element_count(); ++e) {
+    for (int a = 0; a < 4; ++a) {
+      const int node = mesh_.elements[e][static_cast<std::size_t>(a)];
+      const double phi = value(node, porosity), c = value(node, concentration);
+      if (!(phi > 0.0 && phi < 1.0)) {
+        throw ErosionStateError("erosion model at " + at_time(time_s_) + ": porosity " + std::to_string(phi) +
+                                " at node " + std::to_string(node) + " of element " + std::to_string(e) +
+                                " left (0, 1)");
+      }
+      if (!(c >= -newton.concentration_floor)) {
+        throw ErosionStateError("erosion model at " + at_time(time_s_) + ": fluidised-fines concentration " +
+                                std::to_string(c) + " at node " + std::to_string(node) + " of element " +
+                                std::to_string(e) + " is negative (accepted >= -" +
+                                std::to_string(newton.concentration_floor) + ")");
+      }
+    }
+  }
+}
+
+ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& newton) {
+  if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt must be >= 0 s");
+  using clock = std::chrono::steady_clock;
+  const Eigen::VectorXd start = now_;
+  ErosionStepReport report;
+  auto seconds_since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  auto assemble_and_measure = [&]() {
+    Eigen::VectorXd residual, magnitude;
+    const auto t = clock::now();
+    assemble(dt_s, residual, magnitude);
+    report.assembly_s += seconds_since(t);
+    report.residual = measure(residual, magnitude);
+    return residual;
+  };
+  auto merit = [&]() { return *std::max_element(report.residual.begin(), report.residual.end()); };
+  auto fail = [&](const std::string& why) {
+    now_ = start;
+    throw NewtonDivergence("erosion step at " + at_time(time_s_) + ", dt = " + std::to_string(dt_s) + " s: " + why);
+  };
+  Eigen::VectorXd residual = assemble_and_measure();
+  for (;;) {
+    if (merit() <= newton.relative_tolerance) break;
+    if (report.iterations == newton.max_iterations) {
+      std::string worst;
+      for (int f = 0; f < erosion_fields; ++f) {
+        worst += std::string(f ? ", " : "") + erosion_field_name(f) + " " + std::to_string(report.residual[static_cast<std::size_t>(f)]);
+      }
+      fail("no convergence after " + std::to_string(report.iterations) + " Newton iterations (residual over scale: " +
+           worst + "; accepted <= " + std::to_string(newton.relative_tolerance) + ")");
+    }
+    const auto t = clock::now();
+    if (!solver_.factorize(jacobian_)) fail("the Jacobian is singular");
+    const Eigen::VectorXd correction = solver_.solve(-residual);
+    report.solve_s += seconds_since(t);
+    ++report.iterations;
+    if (!correction.allFinite()) fail("the Newton correction is not finite");
+    // Backtracking: halve the step until the largest scaled residual falls.
+    const Eigen::VectorXd base = now_;
+    const double before = merit();
+    double length = 1.0;
+    for (int cut = 0;; ++cut) {
+      for (int k = 0; k < dofs_.size(); ++k) {
+        const int row = dofs_.equation(k);
+        if (row >= 0) now_[k] = base[k] + length * correction[row];
+      }
+      try {
+        residual = assemble_and_measure();
+      } catch (const std::runtime_error&) {  // an element inverted by a too long step
+        report.residual.fill(HUGE_VAL);
+      }
+      if (merit() < before || cut == newton.line_search_halvings) break;
+      length *= 0.5;
+      ++report.line_search_cuts;
+    }
+    if (!std::isfinite(merit())) fail("the residual is not finite after the line search");
+  }
+  try {
+    check_state(newton);
+  } catch (const ErosionStateError&) {
+    now_ = start;
+    throw;
+  }
+  discharged_m2_ += dt_s * discharge_rate_m2_s();
+  old_ = now_;
+  time_s_ += dt_s;
+  return report;
+}
+
+void ErosionModel::restore(double time_s, const Eigen::VectorXd& unknowns, double discharged_m2) {
+  if (unknowns.size() != dofs_.size()) {
+    throw std::invalid_argument("erosion model: restored state has " + std::to_string(unknowns.size()) +
+                                " unknowns, the mesh has " + std::to_string(dofs_.size()));
+  }
+  now_ = old_ = unknowns;
+  time_s_ = time_s;
+  discharged_m2_ = discharged_m2;
+}
+
+ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d& xi) const {
+  // The initial mean stress of the element's nearest Gauss point stands for the point's.
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if ((points[k].xi - xi).squaredNorm() < (points[nearest].xi - xi).squaredNorm()) nearest = k;
+  }
+  return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
+                              initial_[static_cast<std::size_t>(element)].mean_stress_Pa[nearest]);
+}
+
+double ErosionModel::discharge_rate_m2_s() const {
+  double rate = 0.0;
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const unsigned sides = outflow_sides_[static_cast<std::size_t>(e)];
+    if (sides) rate += element_fines(element_coordinates(mesh_, e), material_, gather(now_, e), sides).discharge_m2_s;
+  }
+  return rate;
+}
+
+FinesBudget ErosionModel::fines() const {
+  FinesBudget b;
+  b.initial_m2 = initial_fines_m2_;
+  b.discharged_m2 = discharged_m2_;
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const ElementFines f = element_fines(element_coordinates(mesh_, e), material_, gather(now_, e), 0u);
+    b.attached_m2 += f.attached_m2;
+    b.fluidised_m2 += f.fluidised_m2;
+  }
+  return b;
+}
+
+double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
+               const ErosionNewtonSettings& newton,
+               const std::function<void(const ErosionStepReport&, double dt_s)>& on_step) {
+  if (!(steps.min_dt_s > 0.0 && steps.min_dt_s <= steps.max_dt_s && steps.cut > 0.0 && steps.cut < 1.0 &&
+        steps.growth >= 1.0)) {
+    throw std::invalid_argument("adaptive steps: accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
+  }
+  dt_s = std::clamp(dt_s, steps.min_dt_s, steps.max_dt_s);
+  while (model.time_s() < end_time_s) {
+    const double remaining = end_time_s - model.time_s();
+    const bool last = dt_s >= remaining * (1.0 - 1e-12);
+    const double dt = last ? remaining : dt_s;
+    try {
+      const ErosionStepReport report = model.step(dt, newton);
+      if (on_step) on_step(report, dt);
+      if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
+    } catch (const std::runtime_error& failure) {  // NewtonDivergence or ErosionStateError
+      if (dt <= steps.min_dt_s) {
+        throw StepFailure(std::string(failure.what()) + "; the time step cannot be cut below " +
+                          std::to_string(steps.min_dt_s) + " s");
+      }
+      dt_s = std::max(dt * steps.cut, steps.min_dt_s);
+    }
+  }
+  return dt_s;
+}
+
+}  // namespace suffusion::fem

@@ -1,0 +1,83 @@
+// The five-field erosion model on a soil column with downward seepage toward an outflow
+// boundary that discharges fines (a seepage point in one dimension):
+//  - fines are conserved: attached + fluidised + discharged = initial, relative error <= 1e-8
+//    at every step (the discrete equations conserve them exactly; the error is Newton's);
+//  - where fines erode the porosity rises and f_c falls, never below f_rhs;
+//  - the eroded fines leave through the outflow boundary.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "suffusion/fem/erosion_model.hpp"
+
+namespace suffusion::fem {
+namespace {
+
+ErosionMaterial column_material() {
+  ErosionMaterial m;
+  m.skeleton = {3.0e7, 0.3};
+  m.permeability = {PermeabilityLaw::porosity, 7.5e-5, 0.0, 3.0, 2.0};
+  // lambda_e so that n_hat is about 1e-5 1/s at the column's flux (1.5e-4 m/s): f_c reaches
+  // f_rhs in about a day.
+  m.erosion = {4.0e3, 2.0, 0.5, 30.0e3, 0.2};
+  m.initial_porosity = 0.375;
+  m.initial_fines_content = 0.4;
+  m.fines_dispersion_m2_s = 1e-6;
+  return m;
+}
+
+struct Column {
+  ErosionModel model;
+  explicit Column(const ErosionMaterial& m) : model(rectangle_mesh({1.0, 1.0, 2, 8, 1.0, 1.0}), m, 2) {
+    model.fix_displacement("bottom", 0);
+    model.fix_displacement("bottom", 1);
+    model.fix_displacement("left", 0);
+    model.fix_displacement("right", 0);
+    model.fix_pressure("top", 0.0);
+    model.fix_pressure("bottom", -2.0e4);  // head 2 m below the top's: i = 2 downward
+    model.set_fines_outflow("bottom");
+    model.set_initial_effective_stress([](const Eigen::Vector2d&) {
+      return InitialStress{Eigen::Vector3d(-5e4, -5e4, 0.0), -5e4};
+    });
+  }
+};
+
+TEST(FemErosion, FinesAreConservedAndErosionRaisesPorosity) {
+  const ErosionMaterial m = column_material();
+  Column column(m);
+  const ErosionNewtonSettings newton;  // the default tolerance, 1e-11 per field
+  column.model.step(0.0, newton);  // the undrained response to the head difference
+  // Adaptive steps from 1 s: the first drained steps carry the seepage transient, whose flux
+  // near the outflow is many times the steady one.
+  const AdaptiveStepSettings steps{1.0, 1e-3, 3000.0, 2.0, 0.5, 5};
+  double worst = 0.0;
+  int count = 0;
+  advance(column.model, 1.2e5, steps.initial_dt_s, steps, newton, [&](const ErosionStepReport&, double) {
+    worst = std::max(worst, std::abs(column.model.fines().relative_error()));
+    ++count;
+  });
+  EXPECT_GT(count, 40);
+  const FinesBudget b = column.model.fines();
+  std::cout << "fines conservation: largest relative error " << worst << " over " << count << " steps; attached "
+            << b.attached_m2 / b.initial_m2 << ", fluidised " << b.fluidised_m2 / b.initial_m2 << ", discharged "
+            << b.discharged_m2 / b.initial_m2 << " of the initial fines\n";
+  EXPECT_LE(worst, 1e-8) << "attached + fluidised + discharged vs initial";
+  EXPECT_GT(b.discharged_m2, 0.01 * b.initial_m2) << "fines must leave through the outflow boundary";
+  EXPECT_LT(b.attached_m2, 0.8 * b.initial_m2) << "a quarter of the fines must have eroded";
+
+  const Mesh& mesh = column.model.mesh();
+  const std::vector<bool> corner = mesh.corner_nodes();
+  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+    if (!corner[n]) continue;
+    EXPECT_GT(column.model.value(static_cast<int>(n), porosity), m.initial_porosity + 0.01) << "node " << n;
+  }
+  for (int e = 0; e < static_cast<int>(mesh.element_count()); ++e) {
+    const ErosionPointFields f = column.model.point_fields(e, Eigen::Vector2d::Zero());
+    EXPECT_LT(f.fines_content, m.initial_fines_content - 0.02) << "element " << e;
+    EXPECT_GE(f.fines_content, m.erosion.residual_fines_content) << "element " << e;
+    EXPECT_GT(f.permeability_m_s, m.permeability.initial_m_s) << "element " << e;
+  }
+}
+
+}  // namespace
+}  // namespace suffusion::fem
