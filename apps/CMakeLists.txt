@@ -4,6 +4,8 @@ add_executable(suffusion
   suffusion/cmd_check.cpp
   suffusion/cmd_dem.cpp
   suffusion/cmd_export.cpp
+  suffusion/cmd_fem.cpp
+  suffusion/fem_run.cpp
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/chart.cpp
@@ -26,7 +28,7 @@ add_executable(suffusion
   suffusion/rve_runs.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::predictor_cvode suffusion::training
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::fem suffusion::predictor_cvode suffusion::training
                                         CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

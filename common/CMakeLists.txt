@@ -6,6 +6,7 @@ add_library(suffusion_common
   src/config_docs.cpp
   src/config_schema.cpp
   src/dem_scene.cpp
+  src/fem_scene.cpp
   src/sweep_file.cpp
   src/element_params_file.cpp
   src/element_scene.cpp

@@ -26,8 +26,20 @@ struct Chart {
   std::string key_position = "top right";  // gnuplot's: where the legend goes
 };
 
+// A scalar field at scattered points (mesh nodes), drawn as coloured marks.
+struct FieldMap {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::string value_label;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::vector<double> value;
+};
+
 // Writes PNG_PATH from `chart`; throws std::runtime_error naming the command when gnuplot is
 // missing or fails.
 void draw_png(const Chart& chart, const std::string& png_path);
+void draw_field_png(const FieldMap& map, const std::string& png_path);
 
 }  // namespace suffusion::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   add_export(app, global, exit_code);
   add_report(app, exit_code);
   add_dem(app, global, exit_code);
+  add_fem(app, global, exit_code);
   add_train(app, exit_code);
 
   try {

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "suffusion/common/dem_scene.hpp"
+#include "suffusion/common/fem_scene.hpp"
 #include "suffusion/common/sweep_file.hpp"
 #include "suffusion/common/element_params_file.hpp"
 #include "suffusion/common/element_scene.hpp"
@@ -364,7 +365,7 @@ void SceneTable::set(const std::string& path, Entry entry) { entries_[path] = st
 
 const std::vector<const SceneSchema*>& scene_schemas() {
   static const std::vector<const SceneSchema*> schemas = {&element_schema(), &element_params_schema(),
-                                                           &dem_schema(), &sweep_schema()};
+                                                           &dem_schema(), &fem_schema(), &sweep_schema()};
   return schemas;
 }
 

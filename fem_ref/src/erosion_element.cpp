@@ -121,7 +121,6 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
                                      const ErosionInitialState& initial, unsigned outflow_sides) {
   constexpr int U = 0;
   const Eigen::Matrix3d De = m.skeleton.plane_strain_stiffness_Pa();
-  const double dispersion = m.fines_dispersion_m2_s;
   const auto u = now.head<16>(), u_old = old.head<16>();
   const Vector4 p = corner_values(now, pore_pressure), phi_n = corner_values(now, porosity),
                 c_n = corner_values(now, concentration);
@@ -154,8 +153,13 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     const Vector4 N = bilinear4(points[g].xi);
     const Gradients4& G = geo.corner_gradients;
     const FluxShape Nq = flux_shape(N);
-    const double J = 1.0 + bv.dot(u), J_old = 1.0 + bv.dot(u_old);
-    const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n), c_old = N.dot(c_old_n);
+    // Changes over the step from the nodal changes: differences of O(1) totals would bury the
+    // small increments of short steps in round-off.
+    const Eigen::Matrix<double, 16, 1> du = u - u_old;
+    const double dJ = bv.dot(du), J = 1.0 + bv.dot(u);
+    const double dJ_magnitude = bv.cwiseAbs().dot(du.cwiseAbs());
+    const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n);
+    const double dphi = N.dot(phi_n - phi_old_n);
     const Eigen::Vector2d q = Nq * q_n, grad_p = G * p, grad_c = G * c_n;
     const PointState s = point_state(m, J, phi, c, q, initial.mean_stress_Pa[g]);
     const Eigen::Vector3d strain = B * u;
@@ -172,16 +176,31 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     for (int a = 0; a < 4; ++a) K.block<16, 1>(U, P[a]) -= w * Bm * N[a];
 
     // R2: mixture volume.
-    const double solid_now = (1.0 - phi) * J, solid_old = (1.0 - phi_old) * J_old;
+    // (1 - phi) J - (1 - phi_old) J_old and c phi J - (c phi J)_old, term by term. Their scales
+    // are the totals, (1 - phi) J and c phi J: an increment below the totals' round-off cannot
+    // be resolved, so a Newton test on the increments alone would never end for short steps.
+    const double solid_change = (1.0 - phi_old) * dJ - dphi * J;
+    const double solid_change_magnitude = (1.0 - phi) * J + (1.0 - phi_old) * (J - dJ);
+    // The fluidised fines are lumped in c (node a holds c_a int N_a phi J): the storage term
+    // then keeps c from undershooting after sudden changes, which the consistent form does not.
+    const double pore_volume = phi * J, pore_change = dphi * J + phi_old * dJ;
+    const double pore_volume_old = pore_volume - pore_change;
     const double eroded = dt * s.rate * J, eroded_magnitude = dt * s.rate_magnitude * J;
-    const double fines_now = c * phi * J, fines_old = c_old * phi_old * J_old;
+    const double dispersion = m.fines_dispersion_m2_s + m.dispersivity_m * s.speed;
     const Eigen::Vector2d fines_flux = c * q - dispersion * grad_c;
-    const Vector4 r2 = N * (J - J_old) + dt * G.transpose() * darcy;
-    const Vector4 m2 = N * std::abs(J - J_old) + dt * G.cwiseAbs().transpose() * darcy.cwiseAbs();
-    const Vector4 r3 = N * (solid_old - solid_now - eroded);
-    const Vector4 m3 = N * (std::abs(solid_old) + std::abs(solid_now) + eroded_magnitude);
-    const Vector4 r4 = N * (fines_now - fines_old - eroded) - dt * G.transpose() * fines_flux;
-    const Vector4 m4 = N * (std::abs(fines_now) + std::abs(fines_old) + eroded_magnitude) +
+    // d(D grad c)/dq = alpha_L grad c (q / |q|)^T Nq
+    const Eigen::Matrix<double, 2, 8> dispersion_by_q =
+        s.speed > 0.0 ? Eigen::Matrix<double, 2, 8>(m.dispersivity_m * grad_c * (q / s.speed).transpose() * Nq)
+                      : Eigen::Matrix<double, 2, 8>::Zero();
+    const Eigen::Matrix<double, 4, 8> Gt_dispersion_by_q = G.transpose() * dispersion_by_q;
+    const Vector4 r2 = N * dJ + dt * G.transpose() * darcy;
+    const Vector4 m2 = N * dJ_magnitude + dt * G.cwiseAbs().transpose() * darcy.cwiseAbs();
+    const Vector4 r3 = -N * (solid_change + eroded);
+    const Vector4 m3 = N * (solid_change_magnitude + eroded_magnitude);
+    const Vector4 fines_change = (c_n - c_old_n) * pore_volume + c_old_n * pore_change;
+    const Vector4 fines_change_magnitude = c_n.cwiseAbs() * pore_volume + c_old_n.cwiseAbs() * pore_volume_old;
+    const Vector4 r4 = N.cwiseProduct(fines_change) - N * eroded - dt * G.transpose() * fines_flux;
+    const Vector4 m4 = N.cwiseProduct(fines_change_magnitude) + N * eroded_magnitude +
                        dt * G.cwiseAbs().transpose() * (c * q).cwiseAbs() +
                        dt * dispersion * G.cwiseAbs().transpose() * grad_c.cwiseAbs();
     const Eigen::Matrix<double, 8, 1> r5 = Nq.transpose() * (q + darcy);
@@ -218,13 +237,15 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
       for (int b = 0; b < 4; ++b) K(F[a], F[b]) += wa * (J - eroded_by_phi) * N[b];
       for (int k = 0; k < 8; ++k) K(F[a], Q[k]) -= wa * eroded_by_q[k];
       // R4
-      K.block<1, 16>(C[a], U) += wa * (c * phi - eroded_by_J) * bv;
+      K.block<1, 16>(C[a], U) += wa * (c_n[a] * phi - eroded_by_J) * bv;
       for (int b = 0; b < 4; ++b) {
-        K(C[a], F[b]) += wa * (c * J - eroded_by_phi) * N[b];
-        K(C[a], C[b]) += wa * phi * J * N[b] - w * dt * G.col(a).dot(q) * N[b] +
+        K(C[a], F[b]) += wa * (c_n[a] * J - eroded_by_phi) * N[b];
+        K(C[a], C[b]) += (a == b ? wa * pore_volume : 0.0) - w * dt * G.col(a).dot(q) * N[b] +
                          w * dt * dispersion * G.col(a).dot(G.col(b));
       }
-      for (int k = 0; k < 8; ++k) K(C[a], Q[k]) += -wa * eroded_by_q[k] - w * dt * c * Gt_Nq(a, k);
+      for (int k = 0; k < 8; ++k) {
+        K(C[a], Q[k]) += -wa * eroded_by_q[k] - w * dt * c * Gt_Nq(a, k) + w * dt * Gt_dispersion_by_q(a, k);
+      }
     }
     // R5: rows (corner a, component d) = N_a (q_d + mobility d_d p_w).
     for (int k = 0; k < 8; ++k) {
@@ -289,7 +310,7 @@ ElementFines element_fines(const NodeCoordinates& x_m, const ErosionMaterial& m,
     const double J = 1.0 + (B.row(0) + B.row(1)).dot(now.head<16>());
     const double phi = N.dot(phi_n);
     fines.attached_m2 += w * ((1.0 - phi) * J - stable);
-    fines.fluidised_m2 += w * N.dot(c_n) * phi * J;
+    fines.fluidised_m2 += w * N.dot(c_n) * phi * J;  // = sum over a of c_a int N_a phi J, R4's storage
   }
   for (int side = 0; side < 4; ++side) {
     if (!(outflow_sides & (1u << side))) continue;

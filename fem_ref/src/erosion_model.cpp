@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "suffusion/fem/assembly.hpp"
+#include "suffusion/fem/element_geometry.hpp"
 
 namespace suffusion::fem {
 
@@ -161,6 +163,12 @@ std::array<double, erosion_fields> ErosionModel::measure(const Eigen::VectorXd& 
 }
 
 void ErosionModel::check_state(const ErosionNewtonSettings& newton) const {
+  double largest_c = 0.0;
+  const std::vector<bool> corner = mesh_.corner_nodes();
+  for (std::size_t n = 0; n < mesh_.node_count(); ++n) {
+    if (corner[n]) largest_c = std::max(largest_c, value(static_cast<int>(n), concentration));
+  }
+  const double lowest_c = -newton.concentration_floor * largest_c;
   for (std::size_t e = 0; e < mesh_.element_count(); ++e) {
     for (int a = 0; a < 4; ++a) {
       const int node = mesh_.elements[e][static_cast<std::size_t>(a)];
@@ -170,11 +178,11 @@ void ErosionModel::check_state(const ErosionNewtonSettings& newton) const {
                                 " at node " + std::to_string(node) + " of element " + std::to_string(e) +
                                 " left (0, 1)");
       }
-      if (!(c >= -newton.concentration_floor)) {
+      if (!(c >= lowest_c)) {
         throw ErosionStateError("erosion model at " + at_time(time_s_) + ": fluidised-fines concentration " +
                                 std::to_string(c) + " at node " + std::to_string(node) + " of element " +
-                                std::to_string(e) + " is negative (accepted >= -" +
-                                std::to_string(newton.concentration_floor) + ")");
+                                std::to_string(e) + " is negative (accepted >= " + std::to_string(lowest_c) +
+                                ", " + std::to_string(newton.concentration_floor) + " of the largest)");
       }
     }
   }
@@ -203,12 +211,14 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
   for (;;) {
     if (merit() <= newton.relative_tolerance) break;
     if (report.iterations == newton.max_iterations) {
-      std::string worst;
+      std::ostringstream worst;
+      worst << std::setprecision(3);
       for (int f = 0; f < erosion_fields; ++f) {
-        worst += std::string(f ? ", " : "") + erosion_field_name(f) + " " + std::to_string(report.residual[static_cast<std::size_t>(f)]);
+        worst << (f ? ", " : "") << erosion_field_name(f) << ' ' << report.residual[static_cast<std::size_t>(f)];
       }
+      worst << "; accepted <= " << newton.relative_tolerance;
       fail("no convergence after " + std::to_string(report.iterations) + " Newton iterations (residual over scale: " +
-           worst + "; accepted <= " + std::to_string(newton.relative_tolerance) + ")");
+           worst.str() + ")");
     }
     const auto t = clock::now();
     if (!solver_.factorize(jacobian_)) fail("the Jacobian is singular");
@@ -267,6 +277,15 @@ ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d
   }
   return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
                               initial_[static_cast<std::size_t>(element)].mean_stress_Pa[nearest]);
+}
+
+double ErosionModel::shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const {
+  const PointGeometry g = point_geometry(element_coordinates(mesh_, element), xi);
+  const Eigen::Vector3d strain =
+      strain_matrix(g.displacement_gradients) * (gather(now_, element) - gather(reference, element)).head<16>();
+  const double mean = (strain[0] + strain[1]) / 3.0;
+  const double dxx = strain[0] - mean, dyy = strain[1] - mean, dzz = -mean, half_shear = 0.5 * strain[2];
+  return std::sqrt(2.0 / 3.0 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * half_shear * half_shear));
 }
 
 double ErosionModel::discharge_rate_m2_s() const {

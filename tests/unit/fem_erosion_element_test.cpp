@@ -19,6 +19,7 @@ ErosionMaterial test_material(PermeabilityLaw law) {
   // weigh in the Jacobian as much as the storage terms.
   m.erosion = {3.0e5, 2.0, 0.5, 30.0e3, 0.2};
   m.fines_dispersion_m2_s = 1e-6;
+  m.dispersivity_m = 0.3;
   return m;
 }
 

@@ -23,6 +23,7 @@ ErosionMaterial column_material() {
   m.initial_porosity = 0.375;
   m.initial_fines_content = 0.4;
   m.fines_dispersion_m2_s = 1e-6;
+  m.dispersivity_m = 0.1;  // element Peclet number 1.25
   return m;
 }
 

@@ -19,9 +19,11 @@
 // k is the hydraulic conductivity of clear water (Eq 6.16 or Eq 7.10); the thesis' kinematic
 // viscosity eta_k is held fixed, so that the mixture's mobility falls with its density. Eq 7.8
 // as printed, with (1 + eps_v) in the numerator, is the first-order form of 1 / J for a
-// compression-positive eps_v; the exact 1 / J is used. D [m^2/s] is a dispersion of the
-// suspended fines (not in the thesis): without it the pure advection of c by Galerkin
-// functions oscillates. n_hat is the residual-fines law of the predictor (Eq 7.42 with
+// compression-positive eps_v; the exact 1 / J is used. D = D_0 + alpha_L |q| [m^2/s] is the
+// hydrodynamic dispersion of the suspended fines (not in the thesis; isotropic, with the
+// mechanical part of a longitudinal dispersivity alpha_L): without it the pure advection of c
+// by Galerkin functions oscillates, and an element Peclet number |q| h / D of at most 2 keeps
+// the fines concentration from undershooting (alpha_L >= h / 2). n_hat is the residual-fines law of the predictor (Eq 7.42 with
 // f_c - f_rhs) at the local |q|, the mean effective stress p' and f_c.
 //
 // Residuals (backward Euler; the balance rows are volumes per step, so a step of dt = 0 is the
@@ -29,8 +31,10 @@
 //   R1 = int B^T (sigma'_0 + D_e eps - p_w m)                         (external forces by the model)
 //   R2 = int N (J - J_old) + dt int grad N . (k / (rho_bar g)) grad p_w
 //   R3 = int N [(1 - phi_old) J_old - (1 - phi) J - dt n_hat J]
-//   R4 = int N [c phi J - (c phi J)_old - dt n_hat J] - dt int grad N . (c q - D grad c)
-//        + dt int_outflow N c max(q . n, 0)
+//   R4_a = (c_a - c_a,old) int N_a phi J + c_a,old int N_a (phi J - (phi J)_old) - dt int N_a n_hat J
+//          - dt int grad N_a . (c q - D grad c) + dt int_outflow N_a c max(q . n, 0)
+// R4's storage is lumped in c (node a holds c_a int N_a phi J, whose sum over the nodes is
+// int c phi J): unlike the consistent form it keeps c from undershooting after sudden changes.
 //   R5 = int N (q + (k / (rho_bar g)) grad p_w)
 // Summed over all nodes, R3 + R4 state that attached + fluidised + discharged fines are
 // conserved exactly by the discrete equations (the test of fines conservation relies on it).
@@ -56,7 +60,8 @@ struct ErosionMaterial {
   double solid_density_kg_m3 = 2650.0;      // rho_s
   double fluid_density_kg_m3 = 1000.0;      // rho_f
   double gravity_m_s2 = 9.81;               // g
-  double fines_dispersion_m2_s = 0.0;       // D
+  double fines_dispersion_m2_s = 0.0;       // D_0 of D = D_0 + alpha_L |q|
+  double dispersivity_m = 0.0;              // alpha_L
   // Below this mean effective stress the erosion law sees this value (the law needs p' > 0).
   double minimum_mean_stress_Pa = 1.0e3;
 };

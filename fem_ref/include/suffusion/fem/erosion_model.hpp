@@ -5,7 +5,8 @@
 //
 // A step fails, and the model keeps its last converged state, when Newton does not converge
 // (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
-// a porosity outside (0, 1) or a fluidised-fines concentration below -concentration_floor);
+// a porosity outside (0, 1) or a fluidised-fines concentration below -concentration_floor
+// times the largest);
 // both messages name the element and the time.
 #pragma once
 
@@ -31,7 +32,9 @@ struct ErosionNewtonSettings {
   // fines budget is exact up to the phi and c residuals: 1e-11 keeps it within 1e-8.
   double relative_tolerance = 1e-11;
   int line_search_halvings = 6;      // step lengths 1, 1/2, ..., 1/64
-  double concentration_floor = 1e-6;  // c >= -floor is accepted (Galerkin undershoot)
+  // c >= -floor max(c) is accepted: a Galerkin undershoot of a thousandth of the peak is
+  // round-off of the method, a larger one a mesh too coarse for the dispersion.
+  double concentration_floor = 1e-3;
 };
 
 inline constexpr int erosion_fields = 5;  // u, p_w, phi, c, q: fields of the convergence test
@@ -95,6 +98,9 @@ class ErosionModel {
   double displacement_m(int node, int component) const { return now_[dofs_.displacement(node, component)]; }
   ErosionPointFields point_fields(int element, const Eigen::Vector2d& xi) const;
   FinesBudget fines() const;
+  // The equivalent shear strain sqrt(2/3 e : e) (e the strain deviator, plane strain) of the
+  // displacement since `reference` (unknowns of an earlier state) at a reference point.
+  double shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const;
   // The Jacobian of the free equations as last assembled (benchmarks of the linear solvers).
   const Eigen::SparseMatrix<double>& jacobian() const { return jacobian_; }
 

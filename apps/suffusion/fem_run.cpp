@@ -1,0 +1,388 @@
+#include "fem_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+#include "chart.hpp"
+#include "commands.hpp"
+#include "suffusion/common/run_file.hpp"
+#include "suffusion/fem/block_mesh.hpp"
+#include "suffusion/fem/erosion_model.hpp"
+#include "suffusion/fem/xdmf_output.hpp"
+#include "suffusion/predictor/conventions.hpp"
+
+namespace suffusion::cli {
+
+namespace {
+
+using fem::ErosionModel;
+
+// The nodes whose series the run file keeps (thesis Fig 7.5).
+const char* const watched_points[] = {"slope crest", "slope toe", "seepage point"};
+const char* const watched_keys[] = {"slope_crest", "slope_toe", "seepage_point"};
+
+// The ground surface's height above the bottom at x: crest, slope, ground beyond the toe.
+double surface_height_m(const FemScene& s, double x) {
+  const double toe_x = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
+  if (x <= s.crest_half_width_m) return s.foundation_height_m + s.dam_height_m;
+  if (x >= toe_x) return s.foundation_height_m;
+  return s.foundation_height_m + s.dam_height_m - (x - s.crest_half_width_m) / s.slope_run_per_rise;
+}
+
+fem::ErosionMaterial erosion_material(const FemScene& s) {
+  fem::ErosionMaterial m;
+  m.skeleton = {s.young_modulus_Pa, s.poisson_ratio};
+  m.permeability = {s.permeability_law == "porosity" ? PermeabilityLaw::porosity : PermeabilityLaw::fines_content,
+                    s.permeability_m_s, s.pore_geometry_index, s.porosity_exponent, s.solid_fraction_exponent};
+  m.erosion = {s.rate_coefficient, s.velocity_exponent, s.stress_exponent, s.reference_stress_Pa,
+               s.residual_fines_content};
+  m.initial_porosity = s.initial_porosity;
+  m.initial_fines_content = s.initial_fines_content;
+  m.solid_density_kg_m3 = s.solid_density_kg_m3;
+  m.fluid_density_kg_m3 = s.fluid_density_kg_m3;
+  m.fines_dispersion_m2_s = s.fines_dispersion_m2_s;
+  m.dispersivity_m = s.dispersivity_m;
+  return m;
+}
+
+// The dam mesh with the seepage point's groups: bottom nodes (and the sides between them)
+// with x <= seepage.width.
+fem::Mesh dam_model_mesh(const FemScene& s) {
+  fem::DamMeshSpec spec;
+  spec.length_m = s.length_m;
+  spec.foundation_height_m = s.foundation_height_m;
+  spec.dam_height_m = s.dam_height_m;
+  spec.crest_half_width_m = s.crest_half_width_m;
+  spec.slope_run_per_rise = s.slope_run_per_rise;
+  spec.seepage_point_x_m = 0.5 * s.seepage_width_m;
+  spec.element_size_m = s.element_size_m;
+  fem::Mesh mesh = fem::dam_mesh(spec);
+  auto inside = [&](int node) { return mesh.nodes_m[static_cast<std::size_t>(node)].x() <= s.seepage_width_m + 1e-9; };
+  std::vector<int>& nodes = mesh.node_groups["seepage"];
+  for (const int n : mesh.node_group("bottom")) {
+    if (inside(n)) nodes.push_back(n);
+  }
+  std::vector<fem::Edge>& edges = mesh.edge_groups["seepage"];
+  for (const fem::Edge& e : mesh.edge_group("bottom")) {
+    const std::array<int, 3> ends = mesh.edge_nodes(e);
+    if (inside(ends[0]) && inside(ends[2])) edges.push_back(e);
+  }
+  if (edges.empty()) throw BadInput("fem: seepage.width is narrower than the bottom elements; accepted at least one element side");
+  return mesh;
+}
+
+// The constraints and loads of the dam on a model built from dam_model_mesh().
+void set_up_dam(const FemScene& s, ErosionModel& model) {
+  // Fixed and impermeable: symmetry plane (rollers), bottom, right side (thesis §7.4).
+  model.fix_displacement("symmetry", 0);
+  model.fix_displacement("right", 0);
+  model.fix_displacement("bottom", 0);
+  model.fix_displacement("bottom", 1);
+  for (const char* surface : {"ground", "slope", "crest"}) model.fix_pressure(surface, 0.0);
+  const double gravity = model.material().gravity_m_s2;
+  model.fix_pressure("seepage", -s.fluid_density_kg_m3 * gravity * s.seepage_head_drop_m);
+  model.set_fines_outflow("seepage");
+  // Excess pore pressure: the skeleton carries its buoyant weight.
+  const double buoyant_weight = (1.0 - s.initial_porosity) * (s.solid_density_kg_m3 - s.fluid_density_kg_m3) * gravity;
+  model.add_body_force([buoyant_weight](const Eigen::Vector2d&) { return Eigen::Vector2d(0.0, -buoyant_weight); });
+  const double k0 = s.lateral_stress_ratio;
+  model.set_initial_effective_stress([&s, buoyant_weight, k0](const Eigen::Vector2d& x) {
+    const double vertical = -buoyant_weight * (surface_height_m(s, x.x()) - x.y());  // tension positive
+    return fem::InitialStress{Eigen::Vector3d(k0 * vertical, vertical, 0.0), k0 * vertical};
+  });
+}
+
+// An element with `node` as a corner, and the corner's reference point.
+struct NodeSite {
+  int element;
+  Eigen::Vector2d xi;
+};
+
+std::vector<NodeSite> corner_sites(const fem::Mesh& mesh) {
+  std::vector<NodeSite> sites(mesh.node_count(), NodeSite{-1, Eigen::Vector2d::Zero()});
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    for (std::size_t a = 0; a < 4; ++a) {
+      NodeSite& site = sites[static_cast<std::size_t>(mesh.elements[e][a])];
+      if (site.element < 0) site = {static_cast<int>(e), fem::reference_nodes()[a]};
+    }
+  }
+  return sites;
+}
+
+// The corner node nearest to `node` (the fines content lives on corners).
+int nearest_corner(const fem::Mesh& mesh, int node) {
+  const std::vector<bool> corner = mesh.corner_nodes();
+  const Eigen::Vector2d& x = mesh.nodes_m[static_cast<std::size_t>(node)];
+  int best = -1;
+  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+    if (corner[n] && (best < 0 || (mesh.nodes_m[n] - x).squaredNorm() < (mesh.nodes_m[static_cast<std::size_t>(best)] - x).squaredNorm())) {
+      best = static_cast<int>(n);
+    }
+  }
+  return best;
+}
+
+std::vector<SeriesSpec> fem_series() {
+  std::vector<SeriesSpec> series;
+  for (const char* key : watched_keys) {
+    series.push_back({std::string("fines_content_") + key, "-", std::string("f_c at the ") + key});
+    series.push_back({std::string("settlement_") + key, "m", std::string("downward displacement at the ") + key +
+                                                              " since the undrained start"});
+  }
+  series.push_back({"eroded_fraction", "-", "fines detached from the skeleton over the initial fines"});
+  series.push_back({"discharged_fraction", "-", "fines out through the seepage point over the initial fines"});
+  series.push_back({"fines_budget_error", "-", "(attached + fluidised + discharged - initial) / initial"});
+  series.push_back({"dt", "s", "time step"});
+  series.push_back({"newton_iterations", "-", "linear solves of the step"});
+  return series;
+}
+
+class FemRun {
+ public:
+  FemRun(const FemScene& scene, const FemRunOptions& options, std::ostream& out)
+      : scene_(scene),
+        options_(options),
+        out_(out),
+        file_(options.run_file.empty() ? scene.run_file : options.run_file),
+        model_(dam_model_mesh(scene), erosion_material(scene), static_cast<int>(scene.threads)),
+        sites_(corner_sites(model_.mesh())),
+        writer_(open_writer()) {
+    set_up_dam(scene_, model_);
+    for (const char* point : watched_points) watched_.push_back(nearest_corner(model_.mesh(), model_.mesh().node_group(point).front()));
+  }
+
+  void run() {
+    out_ << "mesh         " << model_.mesh().element_count() << " elements, " << model_.mesh().node_count()
+         << " nodes, " << model_.dofs().equations() << " equations\n";
+    dt_s_ = scene_.initial_step_s;
+    if (options_.resume) {
+      resume();
+    } else {
+      model_.step(0.0);  // the undrained response to the head difference: the reference state
+      reference_ = model_.unknowns();
+      append_row(0.0, 0);
+      commit();
+    }
+    Progress progress("fem " + scene_.name, scene_.duration_s / units::day, "d", options_.progress, std::cerr);
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<double> stops = scene_.output_times_s;
+    stops.push_back(scene_.duration_s);
+    for (const double stop : stops) {
+      if (stop <= model_.time_s()) continue;
+      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), {}, [&](const fem::ErosionStepReport& report, double dt) {
+        append_row(dt, report.iterations);
+        if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
+        progress.update(model_.time_s() / units::day);
+      });
+      commit();
+      if (std::find(scene_.output_times_s.begin(), scene_.output_times_s.end(), stop) != scene_.output_times_s.end()) {
+        write_fields();
+      }
+    }
+    progress.finish();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_summary(wall_s);
+    writer_.close();
+    draw_charts();
+    out_ << "run file     " << file_ << '\n';
+  }
+
+ private:
+  RunWriter open_writer() {
+    const RunInfo info{"fem_ref", std::string(SUFFUSION_VERSION) + " FEM (five-field seepage-erosion, Q8/Q4)",
+                       scene_.name, scene_.scene_toml, 0, scene_.threads};
+    std::filesystem::create_directories(std::filesystem::absolute(file_).parent_path());
+    if (options_.resume) return RunWriter(file_, info, fem_series(), RunWriter::ResumeAtCheckpoint{});
+    RunWriterOptions w;
+    w.overwrite = true;
+    return RunWriter(file_, info, fem_series(), w);
+  }
+
+  fem::AdaptiveStepSettings steps() const {
+    fem::AdaptiveStepSettings a;
+    a.initial_dt_s = scene_.initial_step_s;
+    a.min_dt_s = scene_.min_step_s;
+    a.max_dt_s = scene_.max_step_s;
+    return a;
+  }
+
+  void resume() {
+    const std::optional<Checkpoint>& c = writer_.checkpoint();
+    model_.restore(c->time_s, Eigen::Map<const Eigen::VectorXd>(c->reals.at("fem.unknowns").data(),
+                                                                 static_cast<Eigen::Index>(c->reals.at("fem.unknowns").size())),
+                   c->reals.at("fem.discharged_m2").at(0));
+    const std::vector<double>& r = c->reals.at("fem.reference");
+    reference_ = Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+    dt_s_ = c->reals.at("fem.dt_s").at(0);
+    step_ = c->step;
+    out_ << "resumed      at t = " << model_.time_s() / units::day << " d\n";
+  }
+
+  void commit() {
+    Checkpoint c;
+    c.step = step_;
+    c.time_s = model_.time_s();
+    c.reals["fem.unknowns"].assign(model_.unknowns().data(), model_.unknowns().data() + model_.unknowns().size());
+    c.reals["fem.reference"].assign(reference_.data(), reference_.data() + reference_.size());
+    c.reals["fem.discharged_m2"] = {model_.fines().discharged_m2};
+    c.reals["fem.dt_s"] = {dt_s_};
+    writer_.commit(std::move(c));
+    steps_since_commit_ = 0;
+  }
+
+  double fines_content(int node) const {
+    const NodeSite& site = sites_[static_cast<std::size_t>(node)];
+    return model_.point_fields(site.element, site.xi).fines_content;
+  }
+  double settlement_m(int node) const {
+    const int dof = model_.dofs().displacement(node, 1);
+    return -(model_.unknowns()[dof] - reference_[dof]);
+  }
+
+  void append_row(double dt, int iterations) {
+    ++step_;
+    std::vector<double> row;
+    for (const int node : watched_) {
+      row.push_back(fines_content(node));
+      row.push_back(settlement_m(node));
+    }
+    const fem::FinesBudget b = model_.fines();
+    row.push_back(1.0 - b.attached_m2 / b.initial_m2);
+    row.push_back(b.discharged_m2 / b.initial_m2);
+    row.push_back(b.relative_error());
+    row.push_back(dt);
+    row.push_back(iterations);
+    writer_.append(model_.time_s(), row);
+  }
+
+  void write_fields() {
+    const fem::Mesh& mesh = model_.mesh();
+    const std::size_t nodes = mesh.node_count();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    std::vector<double> displacement(2 * nodes), pressure(nodes), porosity(nodes), concentration(nodes),
+        fines(nodes), flux(2 * nodes), shear(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      const int node = static_cast<int>(n);
+      for (int c = 0; c < 2; ++c) {
+        const int dof = model_.dofs().displacement(node, c);
+        displacement[2 * n + static_cast<std::size_t>(c)] = model_.unknowns()[dof] - reference_[dof];
+      }
+      if (!corner[n]) continue;
+      pressure[n] = model_.value(node, fem::pore_pressure);
+      porosity[n] = model_.value(node, fem::porosity);
+      concentration[n] = model_.value(node, fem::concentration);
+      flux[2 * n] = model_.value(node, fem::flux_x);
+      flux[2 * n + 1] = model_.value(node, fem::flux_y);
+      fines[n] = fines_content(node);
+    }
+    for (std::size_t n = 0; n < nodes; ++n) {
+      if (!corner[n]) continue;
+      const NodeSite& site = sites_[n];
+      shear[n] = model_.shear_strain(site.element, site.xi, reference_);
+    }
+    auto mid = [&](std::vector<double> v) { return fem::complete_at_mid_side_nodes(mesh, std::move(v)); };
+    std::vector<double> flux_x(nodes), flux_y(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      flux_x[n] = flux[2 * n];
+      flux_y[n] = flux[2 * n + 1];
+    }
+    flux_x = mid(flux_x);
+    flux_y = mid(flux_y);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      flux[2 * n] = flux_x[n];
+      flux[2 * n + 1] = flux_y[n];
+    }
+    const int day = static_cast<int>(std::lround(model_.time_s() / units::day));
+    const std::filesystem::path path = fields_path(day);
+    fem::XdmfWriter writer(path, mesh);
+    writer.write(model_.time_s(), {{"displacement", 2, displacement},
+                                   {"pore_pressure", 1, mid(pressure)},
+                                   {"porosity", 1, mid(porosity)},
+                                   {"fines_content", 1, mid(fines)},
+                                   {"concentration", 1, mid(concentration)},
+                                   {"flux", 2, flux},
+                                   {"shear_strain", 1, mid(shear)}});
+    out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
+    last_fines_ = fines;
+  }
+
+  std::filesystem::path fields_path(int day) const {
+    std::filesystem::path p = file_;
+    return p.replace_filename(p.stem().string() + "-day" + std::to_string(day) + ".xdmf");
+  }
+
+  void write_summary(double wall_s) {
+    const fem::FinesBudget b = model_.fines();
+    writer_.write_summary("eroded_fraction", 1.0 - b.attached_m2 / b.initial_m2, "-",
+                          "fines detached from the skeleton at the end, over the initial fines");
+    writer_.write_summary("discharged_fraction", b.discharged_m2 / b.initial_m2, "-",
+                          "fines out through the seepage point at the end, over the initial fines");
+    writer_.write_summary("fines_budget_error", b.relative_error(), "-", "relative error of the fines budget");
+    writer_.write_summary("elements", static_cast<double>(model_.mesh().element_count()), "-", "mesh elements");
+    writer_.write_summary("equations", model_.dofs().equations(), "-", "free equations");
+    writer_.write_summary("wall_seconds_stepping", wall_s, "s", "wall time of the time steps of this process");
+    out_ << std::setprecision(4) << "eroded       " << 100.0 * (1.0 - b.attached_m2 / b.initial_m2)
+         << " % of the fines; discharged " << 100.0 * b.discharged_m2 / b.initial_m2 << " %; budget error "
+         << b.relative_error() << "\nwall time    " << wall_s << " s\n";
+  }
+
+  void draw_charts() {
+    const std::vector<double>& t = writer_.values("t");
+    std::vector<double> days(t.size());
+    std::transform(t.begin(), t.end(), days.begin(), [](double s) { return s / units::day; });
+    std::filesystem::path base = file_;
+    base.replace_extension();
+    Chart fines{scene_.name + ": fines content at the watched nodes", "time [d]", "f_c [-]", false, false, {}, "top right"};
+    Chart settlement{scene_.name + ": settlement at the watched nodes", "time [d]", "settlement [mm]", false, false, {}, "top left"};
+    for (std::size_t k = 0; k < std::size(watched_points); ++k) {
+      fines.series.push_back({watched_points[k], days, writer_.values(std::string("fines_content_") + watched_keys[k])});
+      std::vector<double> mm = writer_.values(std::string("settlement_") + watched_keys[k]);
+      for (double& v : mm) v *= 1e3;
+      settlement.series.push_back({watched_points[k], days, mm});
+    }
+    draw_png(fines, base.string() + "-fines.png");
+    draw_png(settlement, base.string() + "-settlement.png");
+    if (last_fines_.empty()) return;
+    const fem::Mesh& mesh = model_.mesh();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    FieldMap map{scene_.name + ": fines content at day " + std::to_string(static_cast<int>(std::lround(t.back() / units::day))),
+                 "x [m]", "y [m]", "f_c", {}, {}, {}};
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      map.x.push_back(mesh.nodes_m[n].x());
+      map.y.push_back(mesh.nodes_m[n].y());
+      map.value.push_back(last_fines_[n]);
+    }
+    draw_field_png(map, base.string() + "-fines-map.png");
+    out_ << "charts       " << base.string() << "-{fines,settlement,fines-map}.png\n";
+  }
+
+  FemScene scene_;
+  FemRunOptions options_;
+  std::ostream& out_;
+  std::string file_;
+  ErosionModel model_;
+  std::vector<NodeSite> sites_;
+  RunWriter writer_;
+  std::vector<int> watched_;
+  Eigen::VectorXd reference_;  // the unknowns after the undrained start
+  std::vector<double> last_fines_;
+  double dt_s_ = 0.0;
+  std::int64_t step_ = 0;
+  std::int64_t steps_since_commit_ = 0;
+};
+
+}  // namespace
+
+FemScene load_fem_scene(const std::string& file) { return make_fem_scene(load_kind(file, "fem")); }
+
+void run_fem_scene(const FemScene& scene, const FemRunOptions& options, std::ostream& out) {
+  FemRun(scene, options, out).run();
+}
+
+}  // namespace suffusion::cli
