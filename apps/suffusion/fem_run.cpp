@@ -309,6 +309,31 @@ class FemRun {
                                    {"shear_strain", 1, mid(shear)}});
     out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
     last_fines_ = fines;
+    summarise_eroded_zone(day, fines);
+  }
+
+  // The eroded zone at an output day: corner nodes whose f_c fell by more than a quarter of
+  // what can erode (f_c0 - f_rhs); its share of the corner nodes and its reach, the largest
+  // distance of such a node from the seepage point.
+  void summarise_eroded_zone(int day, const std::vector<double>& fines) {
+    const fem::Mesh& mesh = model_.mesh();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    const double threshold = scene_.initial_fines_content - 0.25 * (scene_.initial_fines_content - scene_.residual_fines_content);
+    const Eigen::Vector2d seepage = mesh.nodes_m[static_cast<std::size_t>(watched_[2])];
+    double eroded = 0.0, corners = 0.0, reach = 0.0;
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      ++corners;
+      if (fines[n] < threshold) {
+        ++eroded;
+        reach = std::max(reach, (mesh.nodes_m[n] - seepage).norm());
+      }
+    }
+    const std::string d = "_day" + std::to_string(day);
+    writer_.write_summary("eroded_node_share" + d, eroded / corners, "-",
+                          "corner nodes with f_c below f_c0 - (f_c0 - f_rhs)/4, over all corner nodes");
+    writer_.write_summary("eroded_zone_reach" + d, reach, "m",
+                          "largest distance of such a node from the seepage point");
   }
 
   std::filesystem::path fields_path(int day) const {
@@ -318,6 +343,12 @@ class FemRun {
 
   void write_summary(double wall_s) {
     const fem::FinesBudget b = model_.fines();
+    for (std::size_t k = 0; k < std::size(watched_keys); ++k) {
+      const Eigen::Vector2d& x = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[k])];
+      const Eigen::Vector2d& seepage = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[2])];
+      writer_.write_summary(std::string("distance_to_seepage_point_") + watched_keys[k], (x - seepage).norm(), "m",
+                            "distance of the watched node from the seepage point");
+    }
     writer_.write_summary("eroded_fraction", 1.0 - b.attached_m2 / b.initial_m2, "-",
                           "fines detached from the skeleton at the end, over the initial fines");
     writer_.write_summary("discharged_fraction", b.discharged_m2 / b.initial_m2, "-",

@@ -65,7 +65,7 @@ std::vector<KeySpec> fem_keys() {
        "k_2 of Eq 7.10 (Table 7.1: 2)"},
       {"soil.pore_geometry_index", K::real, "-", 1.0, 0.9, false, closed(0.0, 20.0), {}, "m_k of Eq 6.16"},
 
-      {"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 6.0e3, false, left_open(0.0, 1e20), {},
+      {"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, left_open(0.0, 1e20), {},
        "lambda_e of Eq 7.42 for v_f in m/s and time in s. Table 7.1's 1.1e-7 states no units; the "
        "default makes the fines near the seepage point reach f_rhs within weeks, as the thesis' "
        "Fig 7.5 shows"},

@@ -1,0 +1,83 @@
+// `suffusion fem` end to end on the coarse dam scene (configs/scenes/fem/dam-coarse.toml,
+// about a minute on 2 cores): the run file, the fields of each output day and the charts are
+// written, the fines budget closes, and the trends of thesis §7.5 that the erosion fields carry:
+//  - the eroded zone grows from the seepage point: its reach and its share of the nodes rise
+//    from day 150 to day 350;
+//  - fines loss is slower farther from the seepage point: the watched nodes (seepage point,
+//    slope crest, slope toe) lose a quarter of their erodible fines in the order of their
+//    distance from it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "suffusion/common/run_file.hpp"
+#include "temp_dir.hpp"
+
+namespace suffusion {
+namespace {
+
+std::map<std::string, double> summary_of(const RunReader& run) {
+  std::map<std::string, double> out;
+  for (const SummaryValue& v : run.summary()) out[v.name] = v.value;
+  return out;
+}
+
+// The first time [d] at which a series falls below `level`; infinity if never.
+double first_time_below(const std::vector<double>& t, const std::vector<double>& values, double level) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (values[k] < level) return t[k] / 86400.0;
+  }
+  return HUGE_VAL;
+}
+
+TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
+  testing::TempDir dir;
+  const auto run_file = dir / "dam.h5";
+  const std::string command = std::string(SUFFUSION_CLI) + " -q fem configs/scenes/fem/dam-coarse.toml -o " +
+                              run_file.string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << std::ifstream(dir / "log.txt").rdbuf();
+  for (const char* day : {"150", "250", "300", "350"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / (std::string("dam-day") + day + ".xdmf"))) << day;
+    EXPECT_TRUE(std::filesystem::exists(dir / (std::string("dam-day") + day + ".h5"))) << day;
+  }
+  for (const char* chart : {"dam-fines.png", "dam-settlement.png", "dam-fines-map.png"}) {
+    EXPECT_GT(std::filesystem::file_size(dir / chart), 1000u) << chart;
+  }
+
+  const RunReader run(run_file);
+  ASSERT_TRUE(run.complete());
+  const std::map<std::string, double> s = summary_of(run);
+  EXPECT_LE(std::abs(s.at("fines_budget_error")), 1e-8);
+  const SeriesData budget = run.series("fines_budget_error");
+  for (const double e : budget.values) ASSERT_LE(std::abs(e), 1e-8);
+  EXPECT_GT(s.at("eroded_fraction"), 0.05);
+  EXPECT_NEAR(s.at("discharged_fraction"), s.at("eroded_fraction"), 0.01) << "eroded fines leave, few stay suspended";
+
+  EXPECT_LT(s.at("eroded_zone_reach_day150"), s.at("eroded_zone_reach_day350"));
+  EXPECT_LE(s.at("eroded_zone_reach_day150"), s.at("eroded_zone_reach_day250"));
+  EXPECT_LT(s.at("eroded_node_share_day150"), s.at("eroded_node_share_day250"));
+  EXPECT_LT(s.at("eroded_node_share_day250"), s.at("eroded_node_share_day350"));
+
+  const std::vector<double> t = run.series("t").values;
+  const double level = 0.4 - 0.25 * (0.4 - 0.2);
+  std::vector<std::pair<double, double>> distance_and_time;
+  for (const char* key : {"seepage_point", "slope_crest", "slope_toe"}) {
+    distance_and_time.emplace_back(s.at(std::string("distance_to_seepage_point_") + key),
+                                   first_time_below(t, run.series(std::string("fines_content_") + key).values, level));
+  }
+  std::sort(distance_and_time.begin(), distance_and_time.end());
+  for (std::size_t k = 1; k < distance_and_time.size(); ++k) {
+    EXPECT_LT(distance_and_time[k - 1].second, distance_and_time[k].second)
+        << "the node " << distance_and_time[k].first << " m from the seepage point loses its fines before the one "
+        << distance_and_time[k - 1].first << " m from it";
+  }
+}
+
+}  // namespace
+}  // namespace suffusion
