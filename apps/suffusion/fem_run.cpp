@@ -87,6 +87,7 @@ void set_up_dam(const FemScene& s, ErosionModel& model) {
   const double gravity = model.material().gravity_m_s2;
   model.fix_pressure("seepage", -s.fluid_density_kg_m3 * gravity * s.seepage_head_drop_m);
   model.set_fines_outflow("seepage");
+  if (s.suffusion_strains) model.enable_suffusion_strains(thesis_table_7_1_critical_state());
   // Excess pore pressure: the skeleton carries its buoyant weight.
   const double buoyant_weight = (1.0 - s.initial_porosity) * (s.solid_density_kg_m3 - s.fluid_density_kg_m3) * gravity;
   model.add_body_force([buoyant_weight](const Eigen::Vector2d&) { return Eigen::Vector2d(0.0, -buoyant_weight); });
@@ -112,6 +113,17 @@ std::vector<NodeSite> corner_sites(const fem::Mesh& mesh) {
     }
   }
   return sites;
+}
+
+int nearest_gauss_point(const Eigen::Vector2d& xi) {
+  const std::vector<fem::QuadraturePoint>& points = fem::gauss_square(3);
+  int best = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if ((points[k].xi - xi).squaredNorm() < (points[static_cast<std::size_t>(best)].xi - xi).squaredNorm()) {
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
 }
 
 // The corner node nearest to `node` (the fines content lives on corners).
@@ -219,6 +231,7 @@ class FemRun {
     const std::vector<double>& r = c->reals.at("fem.reference");
     reference_ = Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
     dt_s_ = c->reals.at("fem.dt_s").at(0);
+    model_.restore_point_history(c->reals.at("fem.point_history"), c->integers.at("fem.failed_points").at(0));
     step_ = c->step;
     out_ << "resumed      at t = " << model_.time_s() / units::day << " d\n";
   }
@@ -231,6 +244,8 @@ class FemRun {
     c.reals["fem.reference"].assign(reference_.data(), reference_.data() + reference_.size());
     c.reals["fem.discharged_m2"] = {model_.fines().discharged_m2};
     c.reals["fem.dt_s"] = {dt_s_};
+    c.reals["fem.point_history"] = model_.point_history();
+    c.integers["fem.failed_points"] = {model_.failed_points()};
     writer_.commit(std::move(c));
     steps_since_commit_ = 0;
   }
@@ -280,10 +295,12 @@ class FemRun {
       flux[2 * n + 1] = model_.value(node, fem::flux_y);
       fines[n] = fines_content(node);
     }
+    std::vector<double> suffusion_shear(nodes);
     for (std::size_t n = 0; n < nodes; ++n) {
       if (!corner[n]) continue;
       const NodeSite& site = sites_[n];
       shear[n] = model_.shear_strain(site.element, site.xi, reference_);
+      suffusion_shear[n] = model_.suffusion_shear_strain(site.element, nearest_gauss_point(site.xi));
     }
     auto mid = [&](std::vector<double> v) { return fem::complete_at_mid_side_nodes(mesh, std::move(v)); };
     std::vector<double> flux_x(nodes), flux_y(nodes);
@@ -306,7 +323,8 @@ class FemRun {
                                    {"fines_content", 1, mid(fines)},
                                    {"concentration", 1, mid(concentration)},
                                    {"flux", 2, flux},
-                                   {"shear_strain", 1, mid(shear)}});
+                                   {"shear_strain", 1, mid(shear)},
+                                   {"suffusion_shear_strain", 1, mid(suffusion_shear)}});
     out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
     last_fines_ = fines;
     summarise_eroded_zone(day, fines);
@@ -354,6 +372,8 @@ class FemRun {
     writer_.write_summary("discharged_fraction", b.discharged_m2 / b.initial_m2, "-",
                           "fines out through the seepage point at the end, over the initial fines");
     writer_.write_summary("fines_budget_error", b.relative_error(), "-", "relative error of the fines budget");
+    writer_.write_summary("failed_points", static_cast<double>(model_.failed_points()), "-",
+                          "Gauss-point updates whose suffusion strain was not applied: stress ratio at the peak strength");
     writer_.write_summary("elements", static_cast<double>(model_.mesh().element_count()), "-", "mesh elements");
     writer_.write_summary("equations", model_.dofs().equations(), "-", "free equations");
     writer_.write_summary("wall_seconds_stepping", wall_s, "s", "wall time of the time steps of this process");

@@ -49,6 +49,9 @@ std::vector<KeySpec> fem_keys() {
        "drained Poisson's ratio (from K_0, G_0 of Table 7.1: 0.35)"},
       {"soil.lateral_stress_ratio", K::real, "-", 1.0, 0.5, false, left_open(0.0, 3.0), {},
        "K_0 = sigma'_h / sigma'_v of the initial geostatic stress"},
+      {"soil.suffusion_strains", K::boolean, "-", 1.0, true, false, {}, {},
+       "erosion deforms the skeleton: the strains at constant stress of the critical-state model "
+       "(thesis Eqs 6.41-6.43, Table 7.1's parameters) at every Gauss point; false: linear elasticity only"},
       {"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
        "rho_s (Table 7.1: 2.65 g/cm^3)"},
       {"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
@@ -78,7 +81,7 @@ std::vector<KeySpec> fem_keys() {
        "f_rhs: no erosion below it (thesis §7.4: 0.2)"},
       {"erosion.fines_dispersion", K::real, "m^2/s", 1.0, 1e-6, false, closed(0.0, 1.0), {},
        "D_0: the flux-independent part of the dispersion of the suspended fines (not in the thesis)"},
-      {"erosion.dispersivity", K::real, "m", 1.0, 0.5, false, closed(0.0, 100.0), {},
+      {"erosion.dispersivity", K::real, "m", 1.0, 1.0, false, closed(0.0, 100.0), {},
        "alpha_L: dispersion D = D_0 + alpha_L |q| (about a tenth of the flow path, the field-scale "
        "rule; at least half the element size keeps the Galerkin fines concentration from undershooting)"},
 
@@ -144,6 +147,7 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   s.young_modulus_Pa = t.real("soil.young_modulus");
   s.poisson_ratio = t.real("soil.poisson_ratio");
   s.lateral_stress_ratio = t.real("soil.lateral_stress_ratio");
+  s.suffusion_strains = t.boolean("soil.suffusion_strains");
   s.solid_density_kg_m3 = t.real("soil.solid_density");
   s.fluid_density_kg_m3 = t.real("soil.fluid_density");
   s.initial_porosity = t.real("soil.initial_porosity");

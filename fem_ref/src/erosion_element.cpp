@@ -118,7 +118,7 @@ SidePoint outflow_point(const NodeCoordinates& x_m, int side, double t) {
 
 ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& m,
                                      const ErosionVector& now, const ErosionVector& old, double dt,
-                                     const ErosionInitialState& initial, unsigned outflow_sides) {
+                                     const ErosionPointState& initial, unsigned outflow_sides) {
   constexpr int U = 0;
   const Eigen::Matrix3d De = m.skeleton.plane_strain_stiffness_Pa();
   const auto u = now.head<16>(), u_old = old.head<16>();
@@ -161,8 +161,10 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n);
     const double dphi = N.dot(phi_n - phi_old_n);
     const Eigen::Vector2d q = Nq * q_n, grad_p = G * p, grad_c = G * c_n;
-    const PointState s = point_state(m, J, phi, c, q, initial.mean_stress_Pa[g]);
-    const Eigen::Vector3d strain = B * u;
+    const Eigen::Vector3d& eigenstrain = initial.suffusion_strain[g];
+    const PointState s = point_state(m, J, phi, c, q,
+                                     initial.mean_stress_Pa[g] + m.skeleton.bulk_modulus_Pa() * (eigenstrain[0] + eigenstrain[1]));
+    const Eigen::Vector3d strain = B * u - eigenstrain;
     const Eigen::Vector3d stress = initial.effective_stress_Pa[g] + De * strain;
     const double p_w = N.dot(p);
     const Eigen::Vector2d darcy = s.mobility * grad_p;  // -q of Darcy's law
@@ -281,6 +283,17 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     }
   }
   return out;
+}
+
+PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionMaterial& m, const ErosionVector& now,
+                                      const ErosionPointState& state, int g) {
+  const auto k = static_cast<std::size_t>(g);
+  const PointGeometry geo = point_geometry(x_m, gauss_square(3)[k].xi);
+  const Eigen::Vector3d change =
+      m.skeleton.plane_strain_stiffness_Pa() * (strain_matrix(geo.displacement_gradients) * now.head<16>() - state.suffusion_strain[k]);
+  const Eigen::Vector3d& initial = state.effective_stress_Pa[k];
+  const double initial_zz = -3.0 * state.mean_stress_Pa[k] - initial[0] - initial[1];
+  return {initial + change, initial_zz + m.skeleton.poisson_ratio * (change[0] + change[1])};
 }
 
 ErosionPointFields erosion_point_fields(const NodeCoordinates& x_m, const ErosionMaterial& m,

@@ -66,7 +66,11 @@ ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threa
     }
   }
   outflow_sides_.assign(elements, 0u);
-  initial_.assign(elements, ErosionInitialState{});
+  initial_.assign(elements, ErosionPointState{});
+  const double initial_void_ratio = material_.initial_porosity / (1.0 - material_.initial_porosity);
+  std::array<PointHistory, 9> start{};
+  start.fill({initial_void_ratio, material_.initial_fines_content, 0.0});
+  history_.assign(elements, start);
   now_ = Eigen::VectorXd::Zero(dofs_.size());
   const std::vector<bool> corner = mesh_.corner_nodes();
   for (std::size_t n = 0; n < mesh_.node_count(); ++n) {
@@ -255,7 +259,99 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
   discharged_m2_ += dt_s * discharge_rate_m2_s();
   old_ = now_;
   time_s_ += dt_s;
+  if (suffusion_params_) update_suffusion_strains();
   return report;
+}
+
+void ErosionModel::enable_suffusion_strains(const CriticalStateParams& params) {
+  if (const ParameterCheck problem = check(params)) {
+    char message[256];
+    format_problem(*problem, message, sizeof message);
+    throw std::invalid_argument(std::string("erosion model: suffusion strains: ") + message);
+  }
+  suffusion_params_ = params;
+}
+
+double ErosionModel::initial_mean_stress_at(int element, std::size_t g) const {
+  const ErosionPointState& state = initial_[static_cast<std::size_t>(element)];
+  const Eigen::Vector3d& eigenstrain = state.suffusion_strain[g];
+  return state.mean_stress_Pa[g] + material_.skeleton.bulk_modulus_Pa() * (eigenstrain[0] + eigenstrain[1]);
+}
+
+// Compression-positive invariants of the point's effective stress; the in-plane strain along
+// the in-plane stress deviator (plane strain has no out-of-plane strain to give it).
+void ErosionModel::update_suffusion_strains() {
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
+  long failed = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : failed)
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const auto k = static_cast<std::size_t>(e);
+    const NodeCoordinates x = element_coordinates(mesh_, e);
+    const ErosionVector values = gather(now_, e);
+    for (std::size_t g = 0; g < points.size(); ++g) {
+      PointHistory& h = history_[k][g];
+      const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, initial_mean_stress_at(e, g));
+      if (f.fines_content >= h.fines_content) continue;  // no erosion here in this step
+      const PointStressState stress = erosion_point_stress(x, material_, values, initial_[k], static_cast<int>(g));
+      const Eigen::Vector3d& s = stress.in_plane_Pa;
+      const double mean = -(s[0] + s[1] + stress.out_of_plane_Pa) / 3.0;
+      const double dxx = -s[0] - mean, dyy = -s[1] - mean, dzz = -stress.out_of_plane_Pa - mean;
+      const double deviatoric = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * s[2] * s[2]));
+      const double void_ratio = f.porosity / (1.0 - f.porosity);
+      if (mean > 0.0) {
+        const StrainIncrement d = constant_stress_strain_increment(
+            *suffusion_params_, {h.void_ratio, h.fines_content, mean, deviatoric}, {void_ratio, f.fines_content, mean, deviatoric});
+        if (std::isfinite(d.volumetric) && std::isfinite(d.shear)) {
+          const double half_difference = 0.5 * (s[0] - s[1]);
+          const double in_plane = std::sqrt(2.0 * half_difference * half_difference + 2.0 * s[2] * s[2]);
+          Eigen::Vector3d increment(-0.5 * d.volumetric, -0.5 * d.volumetric, 0.0);
+          if (in_plane > 0.0) {
+            const double along = std::sqrt(1.5) * d.shear / in_plane;
+            increment += along * Eigen::Vector3d(half_difference, -half_difference, 2.0 * s[2]);
+          }
+          initial_[k].suffusion_strain[g] += increment;
+          h.shear_strain += std::abs(d.shear);
+        } else {
+          ++failed;
+        }
+      }
+      h.void_ratio = void_ratio;
+      h.fines_content = f.fines_content;
+    }
+  }
+  failed_points_ += failed;
+}
+
+double ErosionModel::suffusion_shear_strain(int element, int g) const {
+  return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].shear_strain;
+}
+
+std::vector<double> ErosionModel::point_history() const {
+  std::vector<double> out;
+  out.reserve(history_.size() * 9 * 6);
+  for (std::size_t e = 0; e < history_.size(); ++e) {
+    for (std::size_t g = 0; g < 9; ++g) {
+      const Eigen::Vector3d& eps = initial_[e].suffusion_strain[g];
+      const PointHistory& h = history_[e][g];
+      out.insert(out.end(), {eps[0], eps[1], eps[2], h.void_ratio, h.fines_content, h.shear_strain});
+    }
+  }
+  return out;
+}
+
+void ErosionModel::restore_point_history(const std::vector<double>& history, long failed_points) {
+  if (history.size() != history_.size() * 9 * 6) {
+    throw std::invalid_argument("erosion model: restored point history has " + std::to_string(history.size()) +
+                                " values, the mesh needs " + std::to_string(history_.size() * 9 * 6));
+  }
+  std::size_t i = 0;
+  for (std::size_t e = 0; e < history_.size(); ++e) {
+    for (std::size_t g = 0; g < 9; ++g, i += 6) {
+      initial_[e].suffusion_strain[g] = {history[i], history[i + 1], history[i + 2]};
+      history_[e][g] = {history[i + 3], history[i + 4], history[i + 5]};
+    }
+  }
+  failed_points_ = failed_points;
 }
 
 void ErosionModel::restore(double time_s, const Eigen::VectorXd& unknowns, double discharged_m2) {
@@ -276,7 +372,7 @@ ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d
     if ((points[k].xi - xi).squaredNorm() < (points[nearest].xi - xi).squaredNorm()) nearest = k;
   }
   return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
-                              initial_[static_cast<std::size_t>(element)].mean_stress_Pa[nearest]);
+                              initial_mean_stress_at(element, nearest));
 }
 
 double ErosionModel::shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const {

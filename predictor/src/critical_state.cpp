@@ -31,6 +31,15 @@ CriticalStateParams thesis_table_6_4_critical_state() {
   return p;
 }
 
+CriticalStateParams thesis_table_7_1_critical_state() {
+  CriticalStateParams p = thesis_table_6_4_critical_state();
+  p.coarse_critical_void_ratio = 0.805;
+  p.fine_critical_void_ratio = 1.03;
+  p.csl_exponent = 0.19;
+  p.csl_slope = 0.081;
+  return p;
+}
+
 ParameterCheck check(const CriticalStateParams& p) {
   if (auto e = require_positive("critical_state.bulk_modulus_ref_Pa", p.bulk_modulus_ref_Pa)) return e;
   if (auto e = require_positive("critical_state.shear_modulus_ref_Pa", p.shear_modulus_ref_Pa)) return e;

@@ -5,7 +5,8 @@
 //    from day 150 to day 350;
 //  - fines loss is slower farther from the seepage point: the watched nodes (seepage point,
 //    slope crest, slope toe) lose a quarter of their erodible fines in the order of their
-//    distance from it.
+//    distance from it;
+//  - erosion settles the slope: the toe keeps settling while its fines go (day 150 to 350).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +72,13 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
     distance_and_time.emplace_back(s.at(std::string("distance_to_seepage_point_") + key),
                                    first_time_below(t, run.series(std::string("fines_content_") + key).values, level));
   }
+  const std::vector<double> toe = run.series("settlement_slope_toe").values;
+  auto at_day = [&](const std::vector<double>& v, double day) {
+    const auto k = std::lower_bound(t.begin(), t.end(), day * 86400.0) - t.begin();
+    return v[static_cast<std::size_t>(std::min<std::ptrdiff_t>(k, static_cast<std::ptrdiff_t>(v.size()) - 1))];
+  };
+  EXPECT_GT(at_day(toe, 350.0), 1.5 * at_day(toe, 150.0)) << "the toe must settle on as it erodes";
+  EXPECT_GT(at_day(toe, 150.0), 0.0);
   std::sort(distance_and_time.begin(), distance_and_time.end());
   for (std::size_t k = 1; k < distance_and_time.size(); ++k) {
     EXPECT_LT(distance_and_time[k - 1].second, distance_and_time[k].second)

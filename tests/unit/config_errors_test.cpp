@@ -155,10 +155,10 @@ TEST(ConfigErrors, MissingRequiredKey) {
 TEST(ConfigErrors, MissingOrUnknownKind) {
   EXPECT_EQ(errors_of("name = \"x\"\n"),
             "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"element_params\", \"dem\", "
-            "\"sweep\"");
+            "\"fem\", \"sweep\"");
   EXPECT_EQ(errors_of("kind = \"dam\"\nname = \"x\"\n"),
             "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\", "
-            "\"element_params\", \"dem\", \"sweep\"");
+            "\"element_params\", \"dem\", \"fem\", \"sweep\"");
 }
 
 TEST(ConfigErrors, ScheduleTimesMustIncrease) {

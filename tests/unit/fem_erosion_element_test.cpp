@@ -53,7 +53,7 @@ TEST(ErosionElement, JacobianMatchesFiniteDifferences) {
       }
       old = now;
       for (int k = 0; k < erosion_element_dofs; ++k) old[k] -= 0.01 * now[k] * u(random);
-      ErosionInitialState initial;
+      ErosionPointState initial;
       for (std::size_t g = 0; g < 9; ++g) {
         initial.effective_stress_Pa[g] = Eigen::Vector3d(-4e4, -6e4, 1e3 * u(random));
         initial.mean_stress_Pa[g] = 5e4 + 1e4 * u(random);

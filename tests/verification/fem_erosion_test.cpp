@@ -37,6 +37,7 @@ struct Column {
     model.fix_pressure("top", 0.0);
     model.fix_pressure("bottom", -2.0e4);  // head 2 m below the top's: i = 2 downward
     model.set_fines_outflow("bottom");
+    model.add_traction("top", Eigen::Vector2d(0.0, -5e4));  // the load the initial stress carries
     model.set_initial_effective_stress([](const Eigen::Vector2d&) {
       return InitialStress{Eigen::Vector3d(-5e4, -5e4, 0.0), -5e4};
     });
@@ -78,6 +79,24 @@ TEST(FemErosion, FinesAreConservedAndErosionRaisesPorosity) {
     EXPECT_GE(f.fines_content, m.erosion.residual_fines_content) << "element " << e;
     EXPECT_GT(f.permeability_m_s, m.permeability.initial_m_s) << "element " << e;
   }
+}
+
+// With suffusion strains (the critical-state model's strains at constant stress, Table 7.1),
+// the eroding column compacts: its top settles by more than the seepage forces alone make it.
+TEST(FemErosion, SuffusionStrainsSettleTheErodingColumn) {
+  auto settlement_of_top = [](bool suffusion_strains) {
+    Column column(column_material());
+    if (suffusion_strains) column.model.enable_suffusion_strains(thesis_table_7_1_critical_state());
+    column.model.step(0.0);
+    const AdaptiveStepSettings steps{1.0, 1e-3, 3000.0, 2.0, 0.5, 5};
+    advance(column.model, 6.0e4, steps.initial_dt_s, steps, {});
+    const int top = column.model.mesh().node_group("top").front();
+    return -column.model.displacement_m(top, 1);
+  };
+  const double elastic = settlement_of_top(false), eroded = settlement_of_top(true);
+  std::cout << "top settlement: " << elastic * 1e3 << " mm (seepage forces), " << eroded * 1e3
+            << " mm (with suffusion strains)\n";
+  EXPECT_GT(eroded, elastic + 1e-4) << "erosion must compact the column by more than 0.1 mm";
 }
 
 }  // namespace

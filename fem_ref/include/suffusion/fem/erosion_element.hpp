@@ -28,7 +28,7 @@
 //
 // Residuals (backward Euler; the balance rows are volumes per step, so a step of dt = 0 is the
 // undrained response; N are the corner functions):
-//   R1 = int B^T (sigma'_0 + D_e eps - p_w m)                         (external forces by the model)
+//   R1 = int B^T (sigma'_0 + D_e (eps - eps*) - p_w m)               (external forces by the model)
 //   R2 = int N (J - J_old) + dt int grad N . (k / (rho_bar g)) grad p_w
 //   R3 = int N [(1 - phi_old) J_old - (1 - phi) J - dt n_hat J]
 //   R4_a = (c_a - c_a,old) int N_a phi J + c_a,old int N_a (phi J - (phi J)_old) - dt int N_a n_hat J
@@ -76,13 +76,25 @@ constexpr int erosion_dof(int corner, int field) { return 16 + erosion_corner_fi
 using ErosionVector = Eigen::Matrix<double, erosion_element_dofs, 1>;
 using ErosionMatrix = Eigen::Matrix<double, erosion_element_dofs, erosion_element_dofs>;
 
-// Per Gauss point (3 x 3 rule, gauss_square(3) order): the effective stress before any
-// displacement (tension positive, Voigt) and its mean value p'_0 (compression positive,
-// including the out-of-plane stress).
-struct ErosionInitialState {
+// Per Gauss point (3 x 3 rule, gauss_square(3) order), what a step takes as given: the
+// effective stress before any displacement (tension positive, Voigt), its mean value p'_0
+// (compression positive, including the out-of-plane stress), and the suffusion strain eps*
+// (extension positive, Voigt) that erosion has caused so far at constant stress (thesis
+// Eqs 6.41-6.43; erosion_model.hpp), so that sigma' = sigma'_0 + D_e (eps - eps*).
+struct ErosionPointState {
   std::array<Eigen::Vector3d, 9> effective_stress_Pa{};
   std::array<double, 9> mean_stress_Pa{};
+  std::array<Eigen::Vector3d, 9> suffusion_strain{};
 };
+
+// The effective stress at Gauss point g of an element (tension positive): in-plane Voigt and
+// out-of-plane, with plane strain's sigma_zz = sigma_zz,0 + nu (d sigma_xx + d sigma_yy).
+struct PointStressState {
+  Eigen::Vector3d in_plane_Pa;
+  double out_of_plane_Pa;
+};
+PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionMaterial& material,
+                                      const ErosionVector& now, const ErosionPointState& state, int gauss_point);
 
 struct ErosionElementSystem {
   ErosionVector residual;
@@ -93,7 +105,7 @@ struct ErosionElementSystem {
 // outflow_sides: bit s set when side s (corner s to corner s + 1) discharges fines.
 ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& material,
                                      const ErosionVector& now, const ErosionVector& old, double dt_s,
-                                     const ErosionInitialState& initial, unsigned outflow_sides);
+                                     const ErosionPointState& initial, unsigned outflow_sides);
 
 // The derived fields at a reference point.
 struct ErosionPointFields {

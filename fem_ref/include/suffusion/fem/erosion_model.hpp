@@ -3,6 +3,15 @@
 // boundary, backward-Euler steps solved by Newton's method with a backtracking line search,
 // and adaptive time steps that cut back when a step fails and grow after easy ones.
 //
+// With suffusion strains enabled, erosion also deforms the skeleton: after each converged step
+// the critical-state model of the predictor gives, at every Gauss point, the strains at
+// constant stress that the step's change of void ratio and fines content causes (thesis
+// Eqs 6.41-6.43: the critical state line falls with f_c, the peak strength with it, and the
+// mobilised shear strain grows), which join the point's suffusion strain eps*. The update is
+// explicit (the next step sees it), so Newton's Jacobian is that of linear elasticity; a point
+// whose stress ratio has reached the peak strength has failed, and its increment is not
+// applied but counted (failed_points).
+//
 // A step fails, and the model keeps its last converged state, when Newton does not converge
 // (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
 // a porosity outside (0, 1) or a fluidised-fines concentration below -concentration_floor
@@ -14,6 +23,7 @@
 #include <Eigen/SparseCore>
 #include <array>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +33,7 @@
 #include "suffusion/fem/erosion_element.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
+#include "suffusion/predictor/critical_state.hpp"
 
 namespace suffusion::fem {
 
@@ -88,6 +99,8 @@ class ErosionModel {
   void set_fines_outflow(const std::string& edge_group);
   void set_initial_effective_stress(const std::function<InitialStress(const Eigen::Vector2d&)>& stress);
 
+  void enable_suffusion_strains(const CriticalStateParams& params);
+
   ErosionStepReport step(double dt_s, const ErosionNewtonSettings& newton = {});
 
   double time_s() const { return time_s_; }
@@ -101,6 +114,14 @@ class ErosionModel {
   // The equivalent shear strain sqrt(2/3 e : e) (e the strain deviator, plane strain) of the
   // displacement since `reference` (unknowns of an earlier state) at a reference point.
   double shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const;
+  // The accumulated equivalent shear strain of erosion (sum of |d eps_d|) at Gauss point g.
+  double suffusion_shear_strain(int element, int g) const;
+  // Gauss points whose suffusion strain could not be applied since the start (failed soil).
+  long failed_points() const { return failed_points_; }
+  // Per Gauss point, 6 values each: eps* (3), void ratio, fines content, suffusion shear strain;
+  // for restarts (restore after restore()).
+  std::vector<double> point_history() const;
+  void restore_point_history(const std::vector<double>& history, long failed_points);
   // The Jacobian of the free equations as last assembled (benchmarks of the linear solvers).
   const Eigen::SparseMatrix<double>& jacobian() const { return jacobian_; }
 
@@ -110,6 +131,8 @@ class ErosionModel {
   std::array<double, erosion_fields> measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
   void check_state(const ErosionNewtonSettings& newton) const;
   double discharge_rate_m2_s() const;
+  void update_suffusion_strains();
+  double initial_mean_stress_at(int element, std::size_t g) const;
 
   Mesh mesh_;
   ErosionMaterial material_;
@@ -117,7 +140,13 @@ class ErosionModel {
   int threads_;
   std::vector<std::array<int, erosion_element_dofs>> element_dofs_;
   std::vector<unsigned> outflow_sides_;  // per element
-  std::vector<ErosionInitialState> initial_;
+  std::vector<ErosionPointState> initial_;
+  struct PointHistory {
+    double void_ratio, fines_content, shear_strain;
+  };
+  std::vector<std::array<PointHistory, 9>> history_;  // per element and Gauss point
+  std::optional<CriticalStateParams> suffusion_params_;
+  long failed_points_ = 0;
   Eigen::VectorXd now_, old_, external_;
   Eigen::SparseMatrix<double> jacobian_;
   EquilibratedLU solver_;

@@ -50,6 +50,9 @@ struct CriticalStateParams {
 // Thesis Table 6.4 (HK-CDG mixture), with zeta, f_th and R_d, which the table does not give,
 // chosen as documented in docs/critical-state-model.md.
 CriticalStateParams thesis_table_6_4_critical_state();
+// Thesis Table 7.1, the dam of §7.4 (after Yang et al. 2020a): Table 6.4's set with
+// e_hc,cr0 = 0.805, e_hf,cr0 = 1.03, xi = 0.19, lambda = 0.081.
+CriticalStateParams thesis_table_7_1_critical_state();
 
 ParameterCheck check(const CriticalStateParams& params);
 
