@@ -32,10 +32,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
                   "         suffusion dem configs/scenes/rve/t1-d0-cp50.toml --fidelity 4\n"
                   "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
   command->callback([options, &global, &exit_code] {
-    if (!options->out.empty() && options->out.size() < 4) throw BadInput("dem: --out must end in .h5");
-    if (!options->out.empty() && options->out.compare(options->out.size() - 3, 3, ".h5") != 0) {
-      throw BadInput("dem: --out must end in .h5, got '" + options->out + "'");
-    }
+    check_run_file_option("dem", options->out);
     DemScene scene = load_dem_scene(options->scene_file);
     if (options->fidelity != -1) {
       if (options->fidelity < 1 || options->fidelity > 1000) {

@@ -24,9 +24,7 @@ void add_fem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   command->footer("Example: suffusion fem configs/scenes/fem/dam-coarse.toml\n"
                   "         suffusion fem configs/scenes/fem/dam-fine.toml --resume");
   command->callback([options, &global, &exit_code] {
-    if (!options->out.empty() && (options->out.size() < 4 || options->out.compare(options->out.size() - 3, 3, ".h5") != 0)) {
-      throw BadInput("fem: --out must end in .h5, got '" + options->out + "'");
-    }
+    check_run_file_option("fem", options->out);
     const FemScene scene = load_fem_scene(options->scene_file);
     std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
     FemRunOptions run;

@@ -22,6 +22,9 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// BadInput unless `out` (a run file option of `command`) is empty or ends in .h5.
+void check_run_file_option(const std::string& command, const std::string& out);
+
 // The validated scene in `file`; BadInput when it is of another kind.
 config::SceneTable load_kind(const std::string& file, const std::string& kind);
 

@@ -59,6 +59,12 @@ double peak_permeability(const ElementSeries& s) {
 
 }  // namespace
 
+void check_run_file_option(const std::string& command, const std::string& out) {
+  if (!out.empty() && (out.size() < 4 || out.compare(out.size() - 3, 3, ".h5") != 0)) {
+    throw BadInput(command + ": --out must end in .h5, got '" + out + "'");
+  }
+}
+
 config::SceneTable load_kind(const std::string& file, const std::string& kind) {
   config::SceneTable table = config::load_scene(file);
   if (table.schema().kind != kind) {

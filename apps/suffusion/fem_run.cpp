@@ -186,7 +186,8 @@ class FemRun {
     stops.push_back(scene_.duration_s);
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
-      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), {}, [&](const fem::ErosionStepReport& report, double dt) {
+      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), {}, [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
+        dt_s_ = next_dt;
         append_row(dt, report.iterations);
         if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
         progress.update(model_.time_s() / units::day);

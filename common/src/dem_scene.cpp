@@ -17,9 +17,6 @@ namespace {
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double millimetre = 1e-3;
 
-Range closed(double min, double max) { return {min, max, true, true}; }
-Range open(double min, double max) { return {min, max, false, false}; }
-Range left_open(double min, double max) { return {min, max, false, true}; }
 
 std::vector<KeySpec> dem_keys() {
   using K = ValueKind;

@@ -15,10 +15,7 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-Range closed(double min, double max) { return {min, max, true, true}; }
-Range open(double min, double max) { return {min, max, false, false}; }
 Range at_least(double min) { return {min, infinity, true, true}; }
-Range left_open(double min, double max) { return {min, max, false, true}; }
 
 std::vector<KeySpec> element_keys() {
   using K = ValueKind;

@@ -11,9 +11,6 @@ namespace config {
 namespace {
 
 
-Range closed(double min, double max) { return {min, max, true, true}; }
-Range open(double min, double max) { return {min, max, false, false}; }
-Range left_open(double min, double max) { return {min, max, false, true}; }
 
 std::vector<KeySpec> fem_keys() {
   using K = ValueKind;

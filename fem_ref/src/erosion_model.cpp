@@ -407,7 +407,7 @@ FinesBudget ErosionModel::fines() const {
 
 double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
                const ErosionNewtonSettings& newton,
-               const std::function<void(const ErosionStepReport&, double dt_s)>& on_step) {
+               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step) {
   if (!(steps.min_dt_s > 0.0 && steps.min_dt_s <= steps.max_dt_s && steps.cut > 0.0 && steps.cut < 1.0 &&
         steps.growth >= 1.0)) {
     throw std::invalid_argument("adaptive steps: accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
@@ -419,8 +419,8 @@ double advance(ErosionModel& model, double end_time_s, double dt_s, const Adapti
     const double dt = last ? remaining : dt_s;
     try {
       const ErosionStepReport report = model.step(dt, newton);
-      if (on_step) on_step(report, dt);
       if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
+      if (on_step) on_step(report, dt, dt_s);
     } catch (const std::runtime_error& failure) {  // NewtonDivergence or ErosionStateError
       if (dt <= steps.min_dt_s) {
         throw StepFailure(std::string(failure.what()) + "; the time step cannot be cut below " +

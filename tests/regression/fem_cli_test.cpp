@@ -6,7 +6,9 @@
 //  - fines loss is slower farther from the seepage point: the watched nodes (seepage point,
 //    slope crest, slope toe) lose a quarter of their erodible fines in the order of their
 //    distance from it;
-//  - erosion settles the slope: the toe keeps settling while its fines go (day 150 to 350).
+//  - erosion settles the slope: the toe keeps settling while its fines go (day 150 to 350);
+// and a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
+// uninterrupted run, bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -85,6 +87,30 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
         << "the node " << distance_and_time[k].first << " m from the seepage point loses its fines before the one "
         << distance_and_time[k - 1].first << " m from it";
   }
+}
+
+TEST(FemCli, KilledAndResumedEqualsAnUninterruptedRun) {
+  testing::TempDir dir;
+  const auto scene = dir / "short.toml";
+  std::ofstream(scene) << "kind = \"fem\"\nname = \"short\"\n[time]\nduration = 30.0\n"
+                          "[output]\ntimes = [10.0, 30.0]\ncheckpoint_steps = 5\n";
+  const std::string cli = std::string(SUFFUSION_CLI) + " -q fem " + scene.string() + " -o ";
+  const std::string quiet = " > " + (dir / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system((cli + (dir / "full.h5").string() + quiet).c_str()), 0);
+  // Killed after 3 s (the run takes about 12 s), then resumed.
+  std::system(("timeout -s KILL 3 " + cli + (dir / "killed.h5").string() + quiet).c_str());
+  {
+    const RunReader killed(dir / "killed.h5");
+    ASSERT_FALSE(killed.complete()) << "the run ended before it was killed";
+  }
+  ASSERT_EQ(std::system((cli + (dir / "killed.h5").string() + " --resume" + quiet).c_str()), 0)
+      << std::ifstream(dir / "log.txt").rdbuf();
+  const RunReader full(dir / "full.h5"), resumed(dir / "killed.h5");
+  ASSERT_TRUE(resumed.complete());
+  for (const std::string& name : full.series_names()) {
+    EXPECT_EQ(full.series(name).values, resumed.series(name).values) << name;
+  }
+  EXPECT_EQ(summary_of(full).at("eroded_fraction"), summary_of(resumed).at("eroded_fraction"));
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(FemErosion, FinesAreConservedAndErosionRaisesPorosity) {
   const AdaptiveStepSettings steps{1.0, 1e-3, 3000.0, 2.0, 0.5, 5};
   double worst = 0.0;
   int count = 0;
-  advance(column.model, 1.2e5, steps.initial_dt_s, steps, newton, [&](const ErosionStepReport&, double) {
+  advance(column.model, 1.2e5, steps.initial_dt_s, steps, newton, [&](const ErosionStepReport&, double, double) {
     worst = std::max(worst, std::abs(column.model.fines().relative_error()));
     ++count;
   });

@@ -31,6 +31,11 @@ struct Range {
   std::string describe(const std::string& key, const std::string& unit) const;
 };
 
+// The ranges scene schemas declare most.
+inline Range closed(double min, double max) { return {min, max, true, true}; }
+inline Range open(double min, double max) { return {min, max, false, false}; }
+inline Range left_open(double min, double max) { return {min, max, false, true}; }
+
 struct KeySpec {
   std::string path;            // dotted: "stress.confining"
   ValueKind kind = ValueKind::real;

@@ -173,9 +173,11 @@ struct StepFailure : std::runtime_error {
 };
 
 // Advances the model to end_time_s (landing on it exactly), calling on_step after every
-// converged step; returns the step size to continue with. Throws StepFailure.
+// converged step with the step taken and the one to take next (a checkpoint stores the
+// latter, so that a resumed run steps as the uninterrupted one); returns the step size to
+// continue with. Throws StepFailure.
 double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
                const ErosionNewtonSettings& newton,
-               const std::function<void(const ErosionStepReport&, double dt_s)>& on_step = {});
+               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step = {});
 
 }  // namespace suffusion::fem
