@@ -67,8 +67,7 @@ std::vector<KeySpec> fem_keys() {
 
       {"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, left_open(0.0, 1e20), {},
        "lambda_e of Eq 7.42 for v_f in m/s and time in s. Table 7.1's 1.1e-7 states no units; the "
-       "default makes the fines near the seepage point reach f_rhs within weeks, as the thesis' "
-       "Fig 7.5 shows"},
+       "default brings the slope crest and toe to f_rhs near day 300, as the thesis' Fig 7.5 shows"},
       {"erosion.velocity_exponent", K::real, "-", 1.0, 2.0, false, closed(1.0, 10.0), {},
        "a_e (Table 7.1: 2; at least 1, or the Jacobian is infinite at q = 0)"},
       {"erosion.stress_exponent", K::real, "-", 1.0, 0.5, false, closed(0.0, 10.0), {}, "b_e (Table 7.1: 0.5)"},
