@@ -26,14 +26,6 @@ using fem::ErosionModel;
 const char* const watched_points[] = {"slope crest", "slope toe", "seepage point"};
 const char* const watched_keys[] = {"slope_crest", "slope_toe", "seepage_point"};
 
-// The ground surface's height above the bottom at x: crest, slope, ground beyond the toe.
-double surface_height_m(const FemScene& s, double x) {
-  const double toe_x = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
-  if (x <= s.crest_half_width_m) return s.foundation_height_m + s.dam_height_m;
-  if (x >= toe_x) return s.foundation_height_m;
-  return s.foundation_height_m + s.dam_height_m - (x - s.crest_half_width_m) / s.slope_run_per_rise;
-}
-
 fem::ErosionMaterial erosion_material(const FemScene& s) {
   fem::ErosionMaterial m;
   m.skeleton = {s.young_modulus_Pa, s.poisson_ratio};
@@ -50,9 +42,7 @@ fem::ErosionMaterial erosion_material(const FemScene& s) {
   return m;
 }
 
-// The dam mesh with the seepage point's groups: bottom nodes (and the sides between them)
-// with x <= seepage.width.
-fem::Mesh dam_model_mesh(const FemScene& s) {
+fem::DamMeshSpec dam_spec(const FemScene& s) {
   fem::DamMeshSpec spec;
   spec.length_m = s.length_m;
   spec.foundation_height_m = s.foundation_height_m;
@@ -61,7 +51,13 @@ fem::Mesh dam_model_mesh(const FemScene& s) {
   spec.slope_run_per_rise = s.slope_run_per_rise;
   spec.seepage_point_x_m = 0.5 * s.seepage_width_m;
   spec.element_size_m = s.element_size_m;
-  fem::Mesh mesh = fem::dam_mesh(spec);
+  return spec;
+}
+
+// The dam mesh with the seepage point's groups: bottom nodes (and the sides between them)
+// with x <= seepage.width.
+fem::Mesh dam_model_mesh(const FemScene& s) {
+  fem::Mesh mesh = fem::dam_mesh(dam_spec(s));
   auto inside = [&](int node) { return mesh.nodes_m[static_cast<std::size_t>(node)].x() <= s.seepage_width_m + 1e-9; };
   std::vector<int>& nodes = mesh.node_groups["seepage"];
   for (const int n : mesh.node_group("bottom")) {
@@ -92,8 +88,9 @@ void set_up_dam(const FemScene& s, ErosionModel& model) {
   const double buoyant_weight = (1.0 - s.initial_porosity) * (s.solid_density_kg_m3 - s.fluid_density_kg_m3) * gravity;
   model.add_body_force([buoyant_weight](const Eigen::Vector2d&) { return Eigen::Vector2d(0.0, -buoyant_weight); });
   const double k0 = s.lateral_stress_ratio;
-  model.set_initial_effective_stress([&s, buoyant_weight, k0](const Eigen::Vector2d& x) {
-    const double vertical = -buoyant_weight * (surface_height_m(s, x.x()) - x.y());  // tension positive
+  const fem::DamMeshSpec outline = dam_spec(s);
+  model.set_initial_effective_stress([&outline, buoyant_weight, k0](const Eigen::Vector2d& x) {
+    const double vertical = -buoyant_weight * (outline.surface_height_m(x.x()) - x.y());  // tension positive
     return fem::InitialStress{Eigen::Vector3d(k0 * vertical, vertical, 0.0), k0 * vertical};
   });
 }
@@ -113,17 +110,6 @@ std::vector<NodeSite> corner_sites(const fem::Mesh& mesh) {
     }
   }
   return sites;
-}
-
-int nearest_gauss_point(const Eigen::Vector2d& xi) {
-  const std::vector<fem::QuadraturePoint>& points = fem::gauss_square(3);
-  int best = 0;
-  for (std::size_t k = 1; k < points.size(); ++k) {
-    if ((points[k].xi - xi).squaredNorm() < (points[static_cast<std::size_t>(best)].xi - xi).squaredNorm()) {
-      best = static_cast<int>(k);
-    }
-  }
-  return best;
 }
 
 // The corner node nearest to `node` (the fines content lives on corners).
@@ -281,7 +267,7 @@ class FemRun {
     const std::size_t nodes = mesh.node_count();
     const std::vector<bool> corner = mesh.corner_nodes();
     std::vector<double> displacement(2 * nodes), pressure(nodes), porosity(nodes), concentration(nodes),
-        fines(nodes), flux(2 * nodes), shear(nodes);
+        fines(nodes), flux_x(nodes), flux_y(nodes), shear(nodes);
     for (std::size_t n = 0; n < nodes; ++n) {
       const int node = static_cast<int>(n);
       for (int c = 0; c < 2; ++c) {
@@ -292,8 +278,8 @@ class FemRun {
       pressure[n] = model_.value(node, fem::pore_pressure);
       porosity[n] = model_.value(node, fem::porosity);
       concentration[n] = model_.value(node, fem::concentration);
-      flux[2 * n] = model_.value(node, fem::flux_x);
-      flux[2 * n + 1] = model_.value(node, fem::flux_y);
+      flux_x[n] = model_.value(node, fem::flux_x);
+      flux_y[n] = model_.value(node, fem::flux_y);
       fines[n] = fines_content(node);
     }
     std::vector<double> suffusion_shear(nodes);
@@ -301,16 +287,12 @@ class FemRun {
       if (!corner[n]) continue;
       const NodeSite& site = sites_[n];
       shear[n] = model_.shear_strain(site.element, site.xi, reference_);
-      suffusion_shear[n] = model_.suffusion_shear_strain(site.element, nearest_gauss_point(site.xi));
+      suffusion_shear[n] = model_.suffusion_shear_strain(site.element, fem::nearest_gauss_point(3, site.xi));
     }
     auto mid = [&](std::vector<double> v) { return fem::complete_at_mid_side_nodes(mesh, std::move(v)); };
-    std::vector<double> flux_x(nodes), flux_y(nodes);
-    for (std::size_t n = 0; n < nodes; ++n) {
-      flux_x[n] = flux[2 * n];
-      flux_y[n] = flux[2 * n + 1];
-    }
-    flux_x = mid(flux_x);
-    flux_y = mid(flux_y);
+    flux_x = mid(std::move(flux_x));
+    flux_y = mid(std::move(flux_y));
+    std::vector<double> flux(2 * nodes);
     for (std::size_t n = 0; n < nodes; ++n) {
       flux[2 * n] = flux_x[n];
       flux[2 * n + 1] = flux_y[n];

@@ -91,8 +91,14 @@ Mesh block_mesh(const std::vector<MeshBlock>& blocks, const std::map<std::string
   return mesh;
 }
 
+double DamMeshSpec::surface_height_m(double x) const {
+  if (x <= crest_half_width_m) return foundation_height_m + dam_height_m;
+  if (x >= toe_x_m()) return foundation_height_m;
+  return foundation_height_m + dam_height_m - (x - crest_half_width_m) / slope_run_per_rise;
+}
+
 Mesh dam_mesh(const DamMeshSpec& s) {
-  const double toe_x = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
+  const double toe_x = s.toe_x_m();
   if (!(s.element_size_m > 0.0) || !(s.crest_half_width_m > 0.0) || !(s.dam_height_m > 0.0) ||
       !(s.foundation_height_m > 0.0) || !(s.slope_run_per_rise > 0.0)) {
     throw std::invalid_argument("dam mesh: sizes and the slope must be > 0");

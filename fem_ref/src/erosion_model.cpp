@@ -366,11 +366,7 @@ void ErosionModel::restore(double time_s, const Eigen::VectorXd& unknowns, doubl
 
 ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d& xi) const {
   // The initial mean stress of the element's nearest Gauss point stands for the point's.
-  const std::vector<QuadraturePoint>& points = gauss_square(3);
-  std::size_t nearest = 0;
-  for (std::size_t k = 1; k < points.size(); ++k) {
-    if ((points[k].xi - xi).squaredNorm() < (points[nearest].xi - xi).squaredNorm()) nearest = k;
-  }
+  const auto nearest = static_cast<std::size_t>(nearest_gauss_point(3, xi));
   return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
                               initial_mean_stress_at(element, nearest));
 }

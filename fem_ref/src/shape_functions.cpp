@@ -94,4 +94,13 @@ const std::vector<QuadraturePoint>& gauss_square(int n) {
   return rules[n - 1];
 }
 
+int nearest_gauss_point(int n, const Eigen::Vector2d& xi) {
+  const std::vector<QuadraturePoint>& points = gauss_square(n);
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if ((points[k].xi - xi).squaredNorm() < (points[nearest].xi - xi).squaredNorm()) nearest = k;
+  }
+  return static_cast<int>(nearest);
+}
+
 }  // namespace suffusion::fem

@@ -36,6 +36,10 @@ struct DamMeshSpec {
   double slope_run_per_rise = 2.0;    // horizontal over vertical
   double seepage_point_x_m = 2.0;     // at the foundation bottom
   double element_size_m = 0.5;        // target
+
+  double toe_x_m() const { return crest_half_width_m + slope_run_per_rise * dam_height_m; }
+  // The ground surface's height above the bottom at x: crest, slope, ground beyond the toe.
+  double surface_height_m(double x_m) const;
 };
 // Groups: edges and nodes "symmetry" (x = 0), "bottom", "right", "ground" (foundation top
 // beyond the toe), "slope", "crest"; nodes "slope crest", "slope toe", "seepage point".

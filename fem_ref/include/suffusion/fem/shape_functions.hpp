@@ -39,6 +39,8 @@ struct QuadraturePoint {
 // 2n - 1 in each coordinate (3 x 3 integrates the serendipity stiffness exactly on
 // parallelograms). Tables built once: no allocation in the assembly loop.
 const std::vector<QuadraturePoint>& gauss_square(int n);
+// The index in gauss_square(n) of the point nearest to the reference point xi.
+int nearest_gauss_point(int n, const Eigen::Vector2d& xi);
 // The n-point rule on [-1, 1] (point, weight), for edges.
 const std::vector<std::pair<double, double>>& gauss_line(int n);
 
