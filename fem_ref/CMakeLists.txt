@@ -1,18 +1,23 @@
 # fem_ref: the FEM reference solver (thesis Ch. 7): plane-strain mixed elements, Biot
 # consolidation with the erosion fields to come, sparse direct solves.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MUMPS, sequential build (Debian libmumps-seq-dev): its fake-MPI library stands in for MPI.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(DMUMPS_SEQ_LIBRARY dmumps_seq REQUIRED)
+find_library(MUMPS_COMMON_SEQ_LIBRARY mumps_common_seq REQUIRED)
+find_library(MPISEQ_SEQ_LIBRARY mpiseq_seq REQUIRED)
 
 add_library(suffusion_fem
   src/assembly.cpp
   src/block_mesh.cpp
   src/dof_map.cpp
   src/element_geometry.cpp
-  src/equilibrated_lu.cpp
   src/erosion_element.cpp
   src/erosion_model.cpp
   src/gmsh_reader.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp
+  src/mumps_lu.cpp
   src/poroelastic_element.cpp
   src/poroelastic_model.cpp
   src/shape_functions.cpp
@@ -20,5 +25,7 @@ add_library(suffusion_fem
 )
 add_library(suffusion::fem ALIAS suffusion_fem)
 target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX)
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX
+  ${DMUMPS_SEQ_LIBRARY} ${MUMPS_COMMON_SEQ_LIBRARY} ${MPISEQ_SEQ_LIBRARY})
+target_include_directories(suffusion_fem SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 suffusion_warnings(suffusion_fem)

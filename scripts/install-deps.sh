@@ -7,7 +7,9 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config git  # build tools
   libeigen3-dev                         # dense/sparse linear algebra
-  libsuitesparse-dev                    # UMFPACK, compared with SparseLU in fem_newton_bench
+  libsuitesparse-dev                    # UMFPACK, compared with MUMPS in the FEM benches
+  libmumps-seq-dev                      # MUMPS (sequential): fem_ref's sparse direct solves
+  libopenblas0-pthread                  # BLAS for MUMPS' frontal matrices (6x reference BLAS)
   libsundials-dev                       # CVODE/KINSOL/IDA (pulls an MPI/PETSc tree)
   libnlopt-cxx-dev                      # calibration
   libhdf5-dev                           # run files (serial build)

@@ -133,6 +133,8 @@ suffusion_warnings(dem_bench)
 
 suffusion_test(fem_element_test unit unit/fem_element_test.cpp)
 target_link_libraries(fem_element_test PRIVATE suffusion::fem)
+suffusion_test(fem_mumps_lu_test unit unit/fem_mumps_lu_test.cpp)
+target_link_libraries(fem_mumps_lu_test PRIVATE suffusion::fem)
 suffusion_test(fem_erosion_element_test unit unit/fem_erosion_element_test.cpp)
 target_link_libraries(fem_erosion_element_test PRIVATE suffusion::fem)
 suffusion_test(fem_erosion_test verification verification/fem_erosion_test.cpp)

@@ -180,7 +180,7 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
                              std::to_string(newton.relative_tolerance));
     }
     const auto solve_start = clock::now();
-    if (!solver_.factorize(jacobian_, dt_s > 0.0 || material_.storage_1_Pa > 0.0)) {
+    if (!solver_.factorize(jacobian_)) {
       now_ = start;
       throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +
                              " s: the Jacobian is singular (a body free to move?)");

@@ -1,7 +1,7 @@
 // Seconds per Newton iteration of the five-field erosion model against its unknowns, split
-// into assembly and linear solve (Ruiz-equilibrated SparseLU, equilibrated_lu.hpp), and the
-// direct solvers on its Jacobian: the model's, SparseLU unscaled, UMFPACK unscaled (each with
-// the relative residual of its solution, since a solver may return a wrong one silently). The
+// into assembly and linear solve (MUMPS, mumps_lu.hpp), and the direct solvers on its
+// Jacobian: the model's, Eigen's SparseLU (COLAMD) and UMFPACK (each with the relative residual
+// of its solution, since a solver may return a wrong one silently). The
 // problem: a 20 m square of n x n elements eroding under downward seepage (i = 0.2) toward a
 // drained bottom that discharges fines; after the undrained start and a step of 1 s, steps of
 // 2 s in the seepage transient.
@@ -13,6 +13,7 @@
 #include <Eigen/UmfPackSupport>
 
 #include "suffusion/fem/erosion_model.hpp"
+#include "suffusion/fem/mumps_lu.hpp"
 
 namespace {
 
@@ -96,10 +97,10 @@ struct Analysed : Eigen_solver {
   }
 };
 
-void BM_EquilibratedLU(benchmark::State& state) { factorise_and_solve<EquilibratedLU>(state); }
 void BM_SparseLU(benchmark::State& state) { factorise_and_solve<Analysed<Eigen::SparseLU<Eigen::SparseMatrix<double>>>>(state); }
 void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Analysed<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>>(state); }
-BENCHMARK(BM_EquilibratedLU)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
+void BM_Mumps(benchmark::State& state) { factorise_and_solve<MumpsLU>(state); }
+BENCHMARK(BM_Mumps)->Arg(29)->Arg(60)->Arg(100)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_SparseLU)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_UmfPack)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 

@@ -1,16 +1,18 @@
 // Seconds per Newton iteration of the plane-strain Biot problem against its unknowns, split
 // into assembly and linear solve, and the sparse direct solvers we could use: the model's
-// LDL^T of the quasi-definite system (mixed_system_solver.hpp), Eigen's SparseLU (COLAMD, AMD
-// orderings) and UMFPACK through Eigen's SuiteSparse support. The problem: a square of n x n
+// (MUMPS' LDL^T of the sign-flipped system, mixed_system_solver.hpp), Eigen's simplicial LDL^T,
+// Eigen's SparseLU (COLAMD, AMD orderings) and UMFPACK through Eigen's SuiteSparse support. The problem: a square of n x n
 // Q8/Q4 elements, a uniform load on the top, drained top, fixed bottom, rollers on the sides,
 // one consolidation step of 1 day.
 //
 //   build/ci/tests/fem_newton_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
 
+#include "suffusion/fem/mixed_system_solver.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
 
 namespace {
@@ -57,6 +59,15 @@ void BM_NewtonStep(benchmark::State& state) {
   state.counters["solve_s"] = solve / static_cast<double>(state.iterations());
 }
 
+// +1 for a displacement equation, -1 for a pressure equation.
+Eigen::VectorXd equation_signs(const PoroelasticModel& model) {
+  Eigen::VectorXd signs = Eigen::VectorXd::Ones(model.dofs().equations());
+  for (int k = 2 * model.dofs().nodes(); k < model.dofs().size(); ++k) {
+    if (model.dofs().equation(k) >= 0) signs[model.dofs().equation(k)] = -1.0;
+  }
+  return signs;
+}
+
 template <class Solver>
 void factorise_and_solve(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -79,22 +90,36 @@ void BM_SparseLU_COLAMD(benchmark::State& state) { factorise_and_solve<Eigen::Sp
 void BM_SparseLU_AMD(benchmark::State& state) {
   factorise_and_solve<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::AMDOrdering<int>>>(state);
 }
-// The model's own choice: LDL^T of the sign-flipped quasi-definite system.
+// The model's own choice: MUMPS' LDL^T of the sign-flipped system, with the sign flip.
 void BM_MixedSystemLDLT(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   PoroelasticModel model(square(n), PoroelasticMaterial{});
   set_up(model);
   model.step(86400.0);
   const Eigen::SparseMatrix<double>& A = model.jacobian();
-  Eigen::VectorXd signs = Eigen::VectorXd::Ones(A.rows());
-  for (int k = 2 * model.dofs().nodes(); k < model.dofs().size(); ++k) {
-    if (model.dofs().equation(k) >= 0) signs[model.dofs().equation(k)] = -1.0;
-  }
   MixedSystemSolver solver;
-  solver.set_equation_signs(signs);
+  solver.set_equation_signs(equation_signs(model));
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
   for (auto _ : state) {
-    if (!solver.factorize(A, true) || !solver.symmetric()) state.SkipWithError("LDL^T refused");
+    if (!solver.factorize(A)) state.SkipWithError("LDL^T failed");
+    Eigen::VectorXd x = solver.solve(b);
+    benchmark::DoNotOptimize(x.data());
+  }
+  set_counters(state, model);
+}
+
+// The previous choice: Eigen's simplicial LDL^T of the sign-flipped (quasi-definite) system.
+void BM_SimplicialLDLT(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  PoroelasticModel model(square(n), PoroelasticMaterial{});
+  set_up(model);
+  model.step(86400.0);
+  const Eigen::SparseMatrix<double> A = equation_signs(model).asDiagonal() * model.jacobian();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  solver.analyzePattern(A);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+  for (auto _ : state) {
+    solver.factorize(A);
     Eigen::VectorXd x = solver.solve(b);
     benchmark::DoNotOptimize(x.data());
   }
@@ -111,6 +136,7 @@ BENCHMARK(BM_NewtonStep)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimplicialLDLT)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UmfPack)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

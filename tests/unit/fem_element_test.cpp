@@ -180,23 +180,23 @@ TEST(FemMesh, EachFaultIsNamed) {
   EXPECT_THROW(good.node_group("crest"), std::invalid_argument);
 }
 
-// J = [K, -Q; Q^T, C] with K = [4 1; 1 3], Q = [1; 2]: LDL^T (of the sign-flipped matrix) when C
-// is definite, LU when C = 0 or when C has the wrong sign (the inertia check refuses the LDL^T);
-// the solution is J's either way.
-TEST(FemMixedSystemSolver, PicksLdltForQuasiDefiniteSystemsAndLuOtherwise) {
-  const auto solve = [](double c, bool definite, bool expect_symmetric) {
+// J = [K, -Q; Q^T, C] with K = [4 1; 1 3], Q = [1; 2]: the LDL^T of the sign-flipped matrix
+// solves J for a definite C (then its inertia is one negative pivot), for C = 0 (the undrained
+// step) and for a C of the wrong sign, to round-off of a dense LU.
+TEST(FemMixedSystemSolver, SolvesDefiniteZeroAndIndefinitePressureBlocks) {
+  const auto solve = [](double c) {
     Eigen::Matrix3d J;
     J << 4, 1, -1, 1, 3, -2, 1, 2, c;
     MixedSystemSolver solver;
     solver.set_equation_signs(Eigen::Vector3d(1, 1, -1));
-    ASSERT_TRUE(solver.factorize(J.sparseView(), definite));
-    EXPECT_EQ(solver.symmetric(), expect_symmetric) << "C = " << c;
+    EXPECT_TRUE(solver.factorize(J.sparseView())) << "C = " << c;
     const Eigen::Vector3d b(1.0, -2.0, 0.5);
     EXPECT_LT((solver.solve(b) - J.fullPivLu().solve(b)).norm(), 1e-12) << "C = " << c;
+    return solver.negative_pivots();
   };
-  solve(0.5, true, true);
-  solve(0.0, false, false);
-  solve(-5.0, true, false);
+  EXPECT_EQ(solve(0.5), 1);
+  solve(0.0);
+  solve(-5.0);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "suffusion/fem/dof_map.hpp"
-#include "suffusion/fem/equilibrated_lu.hpp"
+#include "suffusion/fem/mumps_lu.hpp"
 #include "suffusion/fem/erosion_element.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
@@ -149,7 +149,7 @@ class ErosionModel {
   long failed_points_ = 0;
   Eigen::VectorXd now_, old_, external_;
   Eigen::SparseMatrix<double> jacobian_;
-  EquilibratedLU solver_;
+  MumpsLU solver_;
   double initial_fines_m2_ = 0.0;
   double discharged_m2_ = 0.0;
   double time_s_ = 0.0;
