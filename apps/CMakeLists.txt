@@ -28,13 +28,15 @@ add_executable(suffusion
   suffusion/rve_runs.cpp
   suffusion/scene_summary.cpp
 )
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::fem suffusion::predictor_cvode suffusion::training
-                                        CLI11::CLI11)
-target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
-suffusion_warnings(suffusion)
 if(MPI_C_FOUND)
   target_sources(suffusion PRIVATE suffusion/sweep_mpi.cpp)
+  # Linked ahead of fem_ref: the sequential MUMPS there carries stand-ins for MPI_Init,
+  # MPI_Comm_rank, MPI_Finalize and MPI_Wtime, and the sweep's calls must reach the real ones.
   target_link_libraries(suffusion PRIVATE MPI::MPI_C)
   # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.
   target_compile_definitions(suffusion PRIVATE SUFFUSION_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::fem suffusion::predictor_cvode suffusion::training
+                                        CLI11::CLI11)
+target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
+suffusion_warnings(suffusion)

@@ -10,6 +10,7 @@ find_library(MPISEQ_SEQ_LIBRARY mpiseq_seq REQUIRED)
 add_library(suffusion_fem
   src/assembly.cpp
   src/block_mesh.cpp
+  src/critical_state_skeleton.cpp
   src/dof_map.cpp
   src/element_geometry.cpp
   src/erosion_element.cpp

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 
 #include "chart.hpp"
@@ -25,6 +26,20 @@ using fem::ErosionModel;
 // The nodes whose series the run file keeps (thesis Fig 7.5).
 const char* const watched_points[] = {"slope crest", "slope toe", "seepage point"};
 const char* const watched_keys[] = {"slope_crest", "slope_toe", "seepage_point"};
+
+// The first time [s] at which a series has gone `fraction` of the way from its first value to
+// its last (linear between rows); NaN for a series that does not change.
+double time_to_fraction(const std::vector<double>& t_s, const std::vector<double>& v, double fraction) {
+  const double change = v.back() - v.front();
+  if (change == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    const double now = (v[k] - v.front()) / change;
+    if (now < fraction) continue;
+    const double before = (v[k - 1] - v.front()) / change;
+    return t_s[k - 1] + (fraction - before) / (now - before) * (t_s[k] - t_s[k - 1]);
+  }
+  return t_s.back();
+}
 
 fem::ErosionMaterial erosion_material(const FemScene& s) {
   fem::ErosionMaterial m;
@@ -93,6 +108,7 @@ void set_up_dam(const FemScene& s, ErosionModel& model) {
     const double vertical = -buoyant_weight * (outline.surface_height_m(x.x()) - x.y());  // tension positive
     return fem::InitialStress{Eigen::Vector3d(k0 * vertical, vertical, 0.0), k0 * vertical};
   });
+  if (s.critical_state_skeleton) model.enable_critical_state_skeleton(thesis_table_7_1_critical_state());
 }
 
 // An element with `node` as a corner, and the corner's reference point.
@@ -349,6 +365,15 @@ class FemRun {
       const Eigen::Vector2d& seepage = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[2])];
       writer_.write_summary(std::string("distance_to_seepage_point_") + watched_keys[k], (x - seepage).norm(), "m",
                             "distance of the watched node from the seepage point");
+    }
+    // Does the displacement lag the fines loss? The days to 90 % of each's change at the end.
+    const std::vector<double>& t = writer_.values("t");
+    for (const char* key : {"slope_crest", "slope_toe"}) {
+      const std::string node(key);
+      writer_.write_summary("t90_fines_loss_" + node, time_to_fraction(t, writer_.values("fines_content_" + node), 0.9) / units::day,
+                            "d", "time to 90 % of the final fines loss at the node");
+      writer_.write_summary("t90_settlement_" + node, time_to_fraction(t, writer_.values("settlement_" + node), 0.9) / units::day,
+                            "d", "time to 90 % of the final settlement at the node");
     }
     writer_.write_summary("eroded_fraction", 1.0 - b.attached_m2 / b.initial_m2, "-",
                           "fines detached from the skeleton at the end, over the initial fines");

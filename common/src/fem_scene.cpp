@@ -48,7 +48,10 @@ std::vector<KeySpec> fem_keys() {
        "K_0 = sigma'_h / sigma'_v of the initial geostatic stress"},
       {"soil.suffusion_strains", K::boolean, "-", 1.0, true, false, {}, {},
        "erosion deforms the skeleton: the strains at constant stress of the critical-state model "
-       "(thesis Eqs 6.41-6.43, Table 7.1's parameters) at every Gauss point; false: linear elasticity only"},
+       "(thesis Eqs 6.41-6.43, Table 7.1's parameters) at every Gauss point; false: none"},
+      {"soil.skeleton", K::text, "-", 1.0, std::string("elastic"), false, {}, {"elastic", "critical_state"},
+       "the skeleton's response to loading: elastic (young_modulus, poisson_ratio) or critical_state "
+       "(thesis Eqs 6.31-6.39 with Table 7.1's parameters: the tangent at each Gauss point's state)"},
       {"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
        "rho_s (Table 7.1: 2.65 g/cm^3)"},
       {"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
@@ -144,6 +147,7 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   s.poisson_ratio = t.real("soil.poisson_ratio");
   s.lateral_stress_ratio = t.real("soil.lateral_stress_ratio");
   s.suffusion_strains = t.boolean("soil.suffusion_strains");
+  s.critical_state_skeleton = t.text("soil.skeleton") == "critical_state";
   s.solid_density_kg_m3 = t.real("soil.solid_density");
   s.fluid_density_kg_m3 = t.real("soil.fluid_density");
   s.initial_porosity = t.real("soil.initial_porosity");

@@ -35,10 +35,13 @@ int DofMap::corner(int node, int field) const {
 void DofMap::fix(int dof, double value) {
   const auto k = static_cast<std::size_t>(dof);
   if (tie_of_.at(k) >= 0) throw std::invalid_argument("dof " + std::to_string(dof) + " is tied: it cannot be fixed");
-  if (!fixed_[k]) fixed_list_.push_back(dof);
+  if (!fixed_[k]) {
+    fixed_list_.push_back(dof);
+    equations_ = -1;
+    ++numbering_;
+  }
   fixed_[k] = true;
   value_[k] = value;
-  equations_ = -1;
 }
 
 void DofMap::tie(const std::vector<int>& dofs) {
@@ -50,6 +53,7 @@ void DofMap::tie(const std::vector<int>& dofs) {
   }
   ++ties_;
   equations_ = -1;
+  ++numbering_;
 }
 
 void DofMap::number() const {

@@ -55,7 +55,7 @@ struct PointState {
 };
 
 PointState point_state(const ErosionMaterial& m, double J, double phi, double c, const Eigen::Vector2d& q,
-                       double initial_mean_stress) {
+                       const SkeletonPoint& skeleton) {
   PointState s{};
   s.J = J;
   s.phi = phi;
@@ -75,7 +75,7 @@ PointState point_state(const ErosionMaterial& m, double J, double phi, double c,
   s.mobility_by_J = k.by_fines_content * s.f_c_by_J / weight;
   s.mobility_by_c = -s.mobility * (m.solid_density_kg_m3 - m.fluid_density_kg_m3) / density;
   s.speed = q.norm();
-  s.mean_stress = initial_mean_stress - m.skeleton.bulk_modulus_Pa() * (J - 1.0);
+  s.mean_stress = skeleton.mean_stress_Pa - skeleton.bulk_modulus_Pa * (J - skeleton.volume_ratio);
   const bool floored = s.mean_stress < m.minimum_mean_stress_Pa;
   const ResidualFinesInputs in{s.speed, floored ? m.minimum_mean_stress_Pa : s.mean_stress, s.f_c,
                                m.initial_fines_content};
@@ -84,7 +84,7 @@ PointState point_state(const ErosionMaterial& m, double J, double phi, double c,
   s.rate_magnitude = d.fines_content * (1.0 + stable / solid + m.erosion.residual_fines_content);
   const double by_stress = floored ? 0.0 : d.mean_stress;
   s.rate_by_phi = d.fines_content * s.f_c_by_phi;
-  s.rate_by_J = -by_stress * m.skeleton.bulk_modulus_Pa() + d.fines_content * s.f_c_by_J;
+  s.rate_by_J = -by_stress * skeleton.bulk_modulus_Pa + d.fines_content * s.f_c_by_J;
   s.rate_by_q = s.speed > 0.0 ? Eigen::Vector2d(d.seepage_velocity * q / s.speed) : Eigen::Vector2d::Zero();
   return s;
 }
@@ -120,7 +120,6 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
                                      const ErosionVector& now, const ErosionVector& old, double dt,
                                      const ErosionPointState& initial, unsigned outflow_sides) {
   constexpr int U = 0;
-  const Eigen::Matrix3d De = m.skeleton.plane_strain_stiffness_Pa();
   const auto u = now.head<16>(), u_old = old.head<16>();
   const Vector4 p = corner_values(now, pore_pressure), phi_n = corner_values(now, porosity),
                 c_n = corner_values(now, concentration);
@@ -161,11 +160,10 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n);
     const double dphi = N.dot(phi_n - phi_old_n);
     const Eigen::Vector2d q = Nq * q_n, grad_p = G * p, grad_c = G * c_n;
-    const Eigen::Vector3d& eigenstrain = initial.suffusion_strain[g];
-    const PointState s = point_state(m, J, phi, c, q,
-                                     initial.mean_stress_Pa[g] + m.skeleton.bulk_modulus_Pa() * (eigenstrain[0] + eigenstrain[1]));
-    const Eigen::Vector3d strain = B * u - eigenstrain;
-    const Eigen::Vector3d stress = initial.effective_stress_Pa[g] + De * strain;
+    const SkeletonPoint& skeleton = initial[g];
+    const PointState s = point_state(m, J, phi, c, q, skeleton);
+    const Eigen::Matrix3d tangent = skeleton.tangent_Pa.topRows<3>();
+    const Eigen::Vector3d stress = skeleton.effective_stress_Pa + tangent * (B * du - skeleton.suffusion_strain_increment);
     const double p_w = N.dot(p);
     const Eigen::Vector2d darcy = s.mobility * grad_p;  // -q of Darcy's law
     const Vector4 Gt_grad_p = G.transpose() * grad_p;
@@ -173,7 +171,7 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     // R1: equilibrium.
     R.segment<16>(U) += w * B.transpose() * (stress - p_w * m_voigt);
     mag.segment<16>(U) += w * B.cwiseAbs().transpose() * (stress.cwiseAbs() + std::abs(p_w) * m_voigt);
-    K.block<16, 16>(U, U) += w * B.transpose() * De * B;
+    K.block<16, 16>(U, U) += w * B.transpose() * tangent * B;
     const Eigen::Matrix<double, 16, 1> Bm = B.transpose() * m_voigt;
     for (int a = 0; a < 4; ++a) K.block<16, 1>(U, P[a]) -= w * Bm * N[a];
 
@@ -285,27 +283,43 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
   return out;
 }
 
-PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionMaterial& m, const ErosionVector& now,
-                                      const ErosionPointState& state, int g) {
-  const auto k = static_cast<std::size_t>(g);
-  const PointGeometry geo = point_geometry(x_m, gauss_square(3)[k].xi);
-  const Eigen::Vector3d change =
-      m.skeleton.plane_strain_stiffness_Pa() * (strain_matrix(geo.displacement_gradients) * now.head<16>() - state.suffusion_strain[k]);
-  const Eigen::Vector3d& initial = state.effective_stress_Pa[k];
-  const double initial_zz = -3.0 * state.mean_stress_Pa[k] - initial[0] - initial[1];
-  return {initial + change, initial_zz + m.skeleton.poisson_ratio * (change[0] + change[1])};
+PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
+                                      const SkeletonPoint& start, int g) {
+  const PointGeometry geo = point_geometry(x_m, gauss_square(3)[static_cast<std::size_t>(g)].xi);
+  const Eigen::Vector3d strain =
+      strain_matrix(geo.displacement_gradients) * (now.head<16>() - old.head<16>()) - start.suffusion_strain_increment;
+  const Eigen::Vector4d change = start.tangent_Pa * strain;
+  return {start.effective_stress_Pa + change.head<3>(), start.out_of_plane_stress_Pa + change[3]};
+}
+
+SkeletonTangent elastic_tangent(const LinearElasticity& skeleton) {
+  SkeletonTangent C;
+  C.topRows<3>() = skeleton.plane_strain_stiffness_Pa();
+  C.row(3) = skeleton.poisson_ratio * (C.row(0) + C.row(1));
+  return C;
+}
+
+double tangent_bulk_modulus(const SkeletonTangent& C) {
+  return (C(0, 0) + C(0, 1) + C(1, 0) + C(1, 1) + C(3, 0) + C(3, 1)) / 6.0;
+}
+
+SkeletonPoint elastic_point(const LinearElasticity& skeleton) {
+  SkeletonPoint p;
+  p.tangent_Pa = elastic_tangent(skeleton);
+  p.bulk_modulus_Pa = tangent_bulk_modulus(p.tangent_Pa);
+  return p;
 }
 
 ErosionPointFields erosion_point_fields(const NodeCoordinates& x_m, const ErosionMaterial& m,
                                         const ErosionVector& now, const Eigen::Vector2d& xi,
-                                        double initial_mean_stress_Pa) {
+                                        const SkeletonPoint& skeleton) {
   const PointGeometry geo = point_geometry(x_m, xi);
   const StrainMatrix B = strain_matrix(geo.displacement_gradients);
   const Vector4 N = bilinear4(xi);
   const double J = 1.0 + (B.row(0) + B.row(1)).dot(now.head<16>());
   const Eigen::Vector2d q = flux_shape(N) * flux_values(now);
   const PointState s = point_state(m, J, N.dot(corner_values(now, porosity)), N.dot(corner_values(now, concentration)), q,
-                                   initial_mean_stress_Pa);
+                                   skeleton);
   return {J, s.phi, s.c, s.f_c, s.permeability, s.speed, s.mean_stress, s.rate};
 }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "suffusion/fem/assembly.hpp"
+#include "suffusion/fem/free_equation_assembler_impl.hpp"
+#include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/element_geometry.hpp"
 
 namespace suffusion::fem {
@@ -66,7 +68,9 @@ ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threa
     }
   }
   outflow_sides_.assign(elements, 0u);
-  initial_.assign(elements, ErosionPointState{});
+  ErosionPointState at_rest;
+  at_rest.fill(elastic_point(material_.skeleton));
+  skeleton_.assign(elements, at_rest);
   const double initial_void_ratio = material_.initial_porosity / (1.0 - material_.initial_porosity);
   std::array<PointHistory, 9> start{};
   start.fill({initial_void_ratio, material_.initial_fines_content, 0.0});
@@ -117,11 +121,12 @@ void ErosionModel::set_initial_effective_stress(const std::function<InitialStres
   const std::vector<QuadraturePoint>& points = gauss_square(3);
   for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
     const NodeCoordinates x = element_coordinates(mesh_, e);
-    auto& state = initial_[static_cast<std::size_t>(e)];
+    ErosionPointState& state = skeleton_[static_cast<std::size_t>(e)];
     for (std::size_t k = 0; k < points.size(); ++k) {
       const InitialStress s = stress(mapped_position(x, points[k].xi));
-      state.effective_stress_Pa[k] = s.in_plane_Pa;
-      state.mean_stress_Pa[k] = -(s.in_plane_Pa[0] + s.in_plane_Pa[1] + s.out_of_plane_Pa) / 3.0;
+      state[k].effective_stress_Pa = s.in_plane_Pa;
+      state[k].out_of_plane_stress_Pa = s.out_of_plane_Pa;
+      state[k].mean_stress_Pa = -(s.in_plane_Pa[0] + s.in_plane_Pa[1] + s.out_of_plane_Pa) / 3.0;
     }
   }
 }
@@ -134,12 +139,12 @@ ErosionVector ErosionModel::gather(const Eigen::VectorXd& values, int element) c
 }
 
 void ErosionModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude) {
-  assemble_free_equations<erosion_element_dofs>(
+  assembler_.assemble(
       dofs_, element_dofs_, threads_, Eigen::VectorXd(),
       [&](int e) {
         const auto k = static_cast<std::size_t>(e);
         return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
-                               initial_[k], outflow_sides_[k]);
+                               skeleton_[k], outflow_sides_[k]);
       },
       residual, magnitude, jacobian_);
   for (int k = 0; k < dofs_.size(); ++k) {
@@ -257,98 +262,156 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
     throw;
   }
   discharged_m2_ += dt_s * discharge_rate_m2_s();
+  update_skeleton();
   old_ = now_;
   time_s_ += dt_s;
-  if (suffusion_params_) update_suffusion_strains();
   return report;
 }
 
-void ErosionModel::enable_suffusion_strains(const CriticalStateParams& params) {
+namespace {
+
+CriticalStateParams checked(const CriticalStateParams& params, const char* what) {
   if (const ParameterCheck problem = check(params)) {
     char message[256];
     format_problem(*problem, message, sizeof message);
-    throw std::invalid_argument(std::string("erosion model: suffusion strains: ") + message);
+    throw std::invalid_argument(std::string("erosion model: ") + what + ": " + message);
   }
-  suffusion_params_ = params;
+  return params;
 }
 
-double ErosionModel::initial_mean_stress_at(int element, std::size_t g) const {
-  const ErosionPointState& state = initial_[static_cast<std::size_t>(element)];
-  const Eigen::Vector3d& eigenstrain = state.suffusion_strain[g];
-  return state.mean_stress_Pa[g] + material_.skeleton.bulk_modulus_Pa() * (eigenstrain[0] + eigenstrain[1]);
+}  // namespace
+
+void ErosionModel::enable_suffusion_strains(const CriticalStateParams& params) {
+  suffusion_params_ = checked(params, "suffusion strains");
 }
 
-// Compression-positive invariants of the point's effective stress; the in-plane strain along
-// the in-plane stress deviator (plane strain has no out-of-plane strain to give it).
-void ErosionModel::update_suffusion_strains() {
+void ErosionModel::enable_critical_state_skeleton(const CriticalStateParams& params) {
+  skeleton_params_ = checked(params, "critical-state skeleton");
+  update_tangents();
+}
+
+// The strains of erosion for the next step at a point whose fines content fell in this one:
+// Eqs 6.41-6.43 at the point's p' and q (compression-positive invariants of its effective
+// stress), the in-plane strain along the in-plane stress deviator (plane strain has no
+// out-of-plane strain to give it). Zero where nothing eroded; a failed point adds to `failed`.
+Eigen::Vector3d ErosionModel::suffusion_strain_increment(const PointStressState& stress, PointHistory& h,
+                                                         double void_ratio, double fines_content, long& failed) const {
+  const Eigen::Vector3d& s = stress.in_plane_Pa;
+  const double mean = -(s[0] + s[1] + stress.out_of_plane_Pa) / 3.0;
+  if (!(mean > 0.0)) return Eigen::Vector3d::Zero();
+  const double dxx = -s[0] - mean, dyy = -s[1] - mean, dzz = -stress.out_of_plane_Pa - mean;
+  const double deviatoric = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * s[2] * s[2]));
+  const StrainIncrement d = constant_stress_strain_increment(
+      *suffusion_params_, {h.void_ratio, h.fines_content, mean, deviatoric}, {void_ratio, fines_content, mean, deviatoric});
+  if (!std::isfinite(d.volumetric) || !std::isfinite(d.shear)) {
+    ++failed;
+    return Eigen::Vector3d::Zero();
+  }
+  const double half_difference = 0.5 * (s[0] - s[1]);
+  const double in_plane = std::sqrt(2.0 * half_difference * half_difference + 2.0 * s[2] * s[2]);
+  Eigen::Vector3d increment(-0.5 * d.volumetric, -0.5 * d.volumetric, 0.0);
+  if (in_plane > 0.0) {
+    const double along = std::sqrt(1.5) * d.shear / in_plane;
+    increment += along * Eigen::Vector3d(half_difference, -half_difference, 2.0 * s[2]);
+  }
+  h.shear_strain += std::abs(d.shear);
+  return increment;
+}
+
+// After a converged step: each point's stress, p' and J carried to the step's end; the strains
+// of erosion for the next step; the tangent at the new state.
+void ErosionModel::update_skeleton() {
   const std::vector<QuadraturePoint>& points = gauss_square(3);
   long failed = 0;
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : failed)
   for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
     const auto k = static_cast<std::size_t>(e);
     const NodeCoordinates x = element_coordinates(mesh_, e);
-    const ErosionVector values = gather(now_, e);
+    const ErosionVector values = gather(now_, e), start = gather(old_, e);
     for (std::size_t g = 0; g < points.size(); ++g) {
+      SkeletonPoint& point = skeleton_[k][g];
+      const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, point);
+      const PointStressState stress = erosion_point_stress(x, values, start, point, static_cast<int>(g));
+      point.effective_stress_Pa = stress.in_plane_Pa;
+      point.out_of_plane_stress_Pa = stress.out_of_plane_Pa;
+      point.mean_stress_Pa = -(stress.in_plane_Pa[0] + stress.in_plane_Pa[1] + stress.out_of_plane_Pa) / 3.0;
+      point.volume_ratio = f.volume_ratio;
+      point.suffusion_strain_increment.setZero();
       PointHistory& h = history_[k][g];
-      const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, initial_mean_stress_at(e, g));
-      if (f.fines_content >= h.fines_content) continue;  // no erosion here in this step
-      const PointStressState stress = erosion_point_stress(x, material_, values, initial_[k], static_cast<int>(g));
-      const Eigen::Vector3d& s = stress.in_plane_Pa;
-      const double mean = -(s[0] + s[1] + stress.out_of_plane_Pa) / 3.0;
-      const double dxx = -s[0] - mean, dyy = -s[1] - mean, dzz = -stress.out_of_plane_Pa - mean;
-      const double deviatoric = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * s[2] * s[2]));
       const double void_ratio = f.porosity / (1.0 - f.porosity);
-      if (mean > 0.0) {
-        const StrainIncrement d = constant_stress_strain_increment(
-            *suffusion_params_, {h.void_ratio, h.fines_content, mean, deviatoric}, {void_ratio, f.fines_content, mean, deviatoric});
-        if (std::isfinite(d.volumetric) && std::isfinite(d.shear)) {
-          const double half_difference = 0.5 * (s[0] - s[1]);
-          const double in_plane = std::sqrt(2.0 * half_difference * half_difference + 2.0 * s[2] * s[2]);
-          Eigen::Vector3d increment(-0.5 * d.volumetric, -0.5 * d.volumetric, 0.0);
-          if (in_plane > 0.0) {
-            const double along = std::sqrt(1.5) * d.shear / in_plane;
-            increment += along * Eigen::Vector3d(half_difference, -half_difference, 2.0 * s[2]);
-          }
-          initial_[k].suffusion_strain[g] += increment;
-          h.shear_strain += std::abs(d.shear);
-        } else {
-          ++failed;
-        }
+      if (f.fines_content >= h.fines_content) continue;  // no erosion here in this step
+      if (suffusion_params_) {
+        point.suffusion_strain_increment = suffusion_strain_increment(stress, h, void_ratio, f.fines_content, failed);
       }
       h.void_ratio = void_ratio;
       h.fines_content = f.fines_content;
     }
   }
   failed_points_ += failed;
+  if (skeleton_params_) update_tangents();
+}
+
+void ErosionModel::update_tangents() {
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (int e = 0; e < static_cast<int>(mesh_.element_count()); ++e) {
+    const auto k = static_cast<std::size_t>(e);
+    const NodeCoordinates x = element_coordinates(mesh_, e);
+    const ErosionVector values = gather(now_, e);
+    for (std::size_t g = 0; g < points.size(); ++g) {
+      SkeletonPoint& point = skeleton_[k][g];
+      const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, point);
+      point.tangent_Pa = critical_state_tangent(*skeleton_params_, point.effective_stress_Pa, point.out_of_plane_stress_Pa,
+                                                f.porosity / (1.0 - f.porosity), f.fines_content,
+                                                material_.minimum_mean_stress_Pa);
+      point.bulk_modulus_Pa = tangent_bulk_modulus(point.tangent_Pa);
+    }
+  }
 }
 
 double ErosionModel::suffusion_shear_strain(int element, int g) const {
   return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].shear_strain;
 }
 
+// Per point: stress (3 + 1), strain of erosion (3), p', J, K_t, tangent (12), history (3).
+constexpr std::size_t values_per_point = 25;
+
 std::vector<double> ErosionModel::point_history() const {
   std::vector<double> out;
-  out.reserve(history_.size() * 9 * 6);
+  out.reserve(history_.size() * 9 * values_per_point);
   for (std::size_t e = 0; e < history_.size(); ++e) {
     for (std::size_t g = 0; g < 9; ++g) {
-      const Eigen::Vector3d& eps = initial_[e].suffusion_strain[g];
+      const SkeletonPoint& p = skeleton_[e][g];
       const PointHistory& h = history_[e][g];
-      out.insert(out.end(), {eps[0], eps[1], eps[2], h.void_ratio, h.fines_content, h.shear_strain});
+      out.insert(out.end(), p.effective_stress_Pa.data(), p.effective_stress_Pa.data() + 3);
+      out.push_back(p.out_of_plane_stress_Pa);
+      out.insert(out.end(), p.suffusion_strain_increment.data(), p.suffusion_strain_increment.data() + 3);
+      out.insert(out.end(), {p.mean_stress_Pa, p.volume_ratio, p.bulk_modulus_Pa});
+      out.insert(out.end(), p.tangent_Pa.data(), p.tangent_Pa.data() + 12);
+      out.insert(out.end(), {h.void_ratio, h.fines_content, h.shear_strain});
     }
   }
   return out;
 }
 
 void ErosionModel::restore_point_history(const std::vector<double>& history, long failed_points) {
-  if (history.size() != history_.size() * 9 * 6) {
+  if (history.size() != history_.size() * 9 * values_per_point) {
     throw std::invalid_argument("erosion model: restored point history has " + std::to_string(history.size()) +
-                                " values, the mesh needs " + std::to_string(history_.size() * 9 * 6));
+                                " values, the mesh needs " + std::to_string(history_.size() * 9 * values_per_point));
   }
-  std::size_t i = 0;
+  const double* v = history.data();
   for (std::size_t e = 0; e < history_.size(); ++e) {
-    for (std::size_t g = 0; g < 9; ++g, i += 6) {
-      initial_[e].suffusion_strain[g] = {history[i], history[i + 1], history[i + 2]};
-      history_[e][g] = {history[i + 3], history[i + 4], history[i + 5]};
+    for (std::size_t g = 0; g < 9; ++g) {
+      SkeletonPoint& p = skeleton_[e][g];
+      p.effective_stress_Pa = Eigen::Map<const Eigen::Vector3d>(v);
+      p.out_of_plane_stress_Pa = v[3];
+      p.suffusion_strain_increment = Eigen::Map<const Eigen::Vector3d>(v + 4);
+      p.mean_stress_Pa = v[7];
+      p.volume_ratio = v[8];
+      p.bulk_modulus_Pa = v[9];
+      p.tangent_Pa = Eigen::Map<const SkeletonTangent>(v + 10);
+      history_[e][g] = {v[22], v[23], v[24]};
+      v += values_per_point;
     }
   }
   failed_points_ = failed_points;
@@ -365,10 +428,10 @@ void ErosionModel::restore(double time_s, const Eigen::VectorXd& unknowns, doubl
 }
 
 ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d& xi) const {
-  // The initial mean stress of the element's nearest Gauss point stands for the point's.
+  // The skeleton state of the element's nearest Gauss point stands for the point's.
   const auto nearest = static_cast<std::size_t>(nearest_gauss_point(3, xi));
   return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
-                              initial_mean_stress_at(element, nearest));
+                              skeleton_[static_cast<std::size_t>(element)][nearest]);
 }
 
 double ErosionModel::shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "suffusion/fem/assembly.hpp"
+#include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
@@ -104,7 +105,7 @@ ElementVector PoroelasticModel::gather(const Eigen::VectorXd& values, int elemen
 ElementCoordinates PoroelasticModel::coordinates(int element) const { return element_coordinates(mesh_, element); }
 
 void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude) {
-  assemble_free_equations<element_dofs>(
+  assembler_.assemble(
       dofs_, element_dofs_, threads_, equation_scale_,
       [&](int e) {
         return poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,

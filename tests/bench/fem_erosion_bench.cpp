@@ -100,12 +100,12 @@ struct Analysed : Eigen_solver {
 void BM_SparseLU(benchmark::State& state) { factorise_and_solve<Analysed<Eigen::SparseLU<Eigen::SparseMatrix<double>>>>(state); }
 void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Analysed<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>>(state); }
 void BM_Mumps(benchmark::State& state) { factorise_and_solve<MumpsLU>(state); }
-BENCHMARK(BM_Mumps)->Arg(29)->Arg(60)->Arg(100)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK(BM_Mumps)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_SparseLU)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_UmfPack)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 
-// unknowns about 1e4 (n = 29) and 4e4 (60), 1 and 2 threads.
-BENCHMARK(BM_ErosionNewtonIteration)->Args({29, 1})->Args({29, 2})->Args({60, 2})
+// unknowns about 1e4 (n = 29), 1.1e5 (100) and 1e6 (300), 1 and 2 threads.
+BENCHMARK(BM_ErosionNewtonIteration)->Args({29, 1})->Args({29, 2})->Args({100, 1})->Args({100, 2})->Args({300, 2})
     ->Unit(benchmark::kSecond)->Iterations(2);
 
 }  // namespace

@@ -48,6 +48,7 @@ void BM_NewtonStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   PoroelasticModel model(square(n), PoroelasticMaterial{}, static_cast<int>(state.range(1)));
   set_up(model);
+  model.step(86400.0);  // the pattern's first analysis is not timed (nor is FEniCSx' first step)
   double assembly = 0.0, solve = 0.0;
   for (auto _ : state) {
     const StepReport r = model.step(86400.0);
@@ -130,13 +131,14 @@ void BM_UmfPack(benchmark::State& state) { factorise_and_solve<Eigen::UmfPackLU<
 
 }  // namespace
 
-// n = 32, 64, 100: 7.2e3, 2.9e4, 7.0e4 unknowns (FEniCSx beside them: tests/bench/fenicsx/).
+// n = 32, 64, 120, 378: 7.2e3, 2.9e4, 1.0e5, 1.0e6 unknowns (FEniCSx beside them:
+// tests/bench/fenicsx/).
 BENCHMARK(BM_NewtonStep)
-    ->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({100, 1})->Args({100, 2})
+    ->Args({32, 1})->Args({32, 2})->Args({64, 1})->Args({120, 1})->Args({120, 2})->Args({378, 1})->Args({378, 2})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_COLAMD)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseLU_AMD)->Arg(32)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MixedSystemLDLT)->Arg(32)->Arg(64)->Arg(120)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimplicialLDLT)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UmfPack)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

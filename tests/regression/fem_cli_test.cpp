@@ -7,6 +7,8 @@
 //    slope crest, slope toe) lose a quarter of their erodible fines in the order of their
 //    distance from it;
 //  - erosion settles the slope: the toe keeps settling while its fines go (day 150 to 350);
+//  - displacement lags fines loss (thesis Fig 7.5): the toe reaches 90 % of its final
+//    settlement more than 10 days after 90 % of its final fines loss;
 // and a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
 // uninterrupted run, bit for bit.
 #include <gtest/gtest.h>
@@ -81,6 +83,8 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
   };
   EXPECT_GT(at_day(toe, 350.0), 1.5 * at_day(toe, 150.0)) << "the toe must settle on as it erodes";
   EXPECT_GT(at_day(toe, 150.0), 0.0);
+  EXPECT_GT(s.at("t90_settlement_slope_toe"), s.at("t90_fines_loss_slope_toe") + 10.0)
+      << "the toe's settlement must lag its fines loss";
   std::sort(distance_and_time.begin(), distance_and_time.end());
   for (std::size_t k = 1; k < distance_and_time.size(); ++k) {
     EXPECT_LT(distance_and_time[k - 1].second, distance_and_time[k].second)
@@ -92,12 +96,12 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
 TEST(FemCli, KilledAndResumedEqualsAnUninterruptedRun) {
   testing::TempDir dir;
   const auto scene = dir / "short.toml";
-  std::ofstream(scene) << "kind = \"fem\"\nname = \"short\"\n[time]\nduration = 30.0\n"
-                          "[output]\ntimes = [10.0, 30.0]\ncheckpoint_steps = 5\n";
+  std::ofstream(scene) << "kind = \"fem\"\nname = \"short\"\n[time]\nduration = 80.0\n"
+                          "[output]\ntimes = [10.0, 80.0]\ncheckpoint_steps = 5\n";
   const std::string cli = std::string(SUFFUSION_CLI) + " -q fem " + scene.string() + " -o ";
   const std::string quiet = " > " + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(std::system((cli + (dir / "full.h5").string() + quiet).c_str()), 0);
-  // Killed after 3 s (the run takes about 12 s), then resumed.
+  // Killed after 3 s (the run takes about 8 s), then resumed.
   std::system(("timeout -s KILL 3 " + cli + (dir / "killed.h5").string() + quiet).c_str());
   {
     const RunReader killed(dir / "killed.h5");

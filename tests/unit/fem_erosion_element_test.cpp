@@ -1,11 +1,13 @@
 // The five-field erosion element: its Jacobian against central finite differences of its
 // residual on random states and distorted geometries, block by block (relative error <= 1e-6
-// of the block's largest entry), for both permeability laws and with an outflow side.
+// of the block's largest entry), for both permeability laws, with an outflow side, and for the
+// linear-elastic and the critical-state skeleton.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <string>
 
+#include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/erosion_element.hpp"
 
 namespace suffusion::fem {
@@ -53,10 +55,19 @@ TEST(ErosionElement, JacobianMatchesFiniteDifferences) {
       }
       old = now;
       for (int k = 0; k < erosion_element_dofs; ++k) old[k] -= 0.01 * now[k] * u(random);
+      // Odd samples: the critical-state skeleton's tangent at the point's stress (unsymmetric:
+      // dilatancy and the stress-ratio coupling); even ones linear elasticity.
       ErosionPointState initial;
-      for (std::size_t g = 0; g < 9; ++g) {
-        initial.effective_stress_Pa[g] = Eigen::Vector3d(-4e4, -6e4, 1e3 * u(random));
-        initial.mean_stress_Pa[g] = 5e4 + 1e4 * u(random);
+      for (SkeletonPoint& point : initial) {
+        point.effective_stress_Pa = Eigen::Vector3d(-4e4, -6e4, 1e4 * u(random));
+        point.out_of_plane_stress_Pa = -5e4;
+        point.tangent_Pa = sample % 2 ? critical_state_tangent(thesis_table_7_1_critical_state(), point.effective_stress_Pa,
+                                                               point.out_of_plane_stress_Pa, 0.6, 0.35, 1e3)
+                                      : elastic_tangent(m.skeleton);
+        point.suffusion_strain_increment = 1e-4 * Eigen::Vector3d(u(random), u(random), u(random));
+        point.mean_stress_Pa = 5e4 + 1e4 * u(random);
+        point.volume_ratio = 1.0 + 1e-3 * u(random);
+        point.bulk_modulus_Pa = tangent_bulk_modulus(point.tangent_Pa);
       }
       const unsigned outflow = 0b0001;
       const ErosionElementSystem system = erosion_element(x, m, now, old, dt, initial, outflow);

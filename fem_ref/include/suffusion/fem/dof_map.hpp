@@ -35,6 +35,8 @@ class DofMap {
   // The equation of each dof, -1 for a fixed one (numbered on first use after a change).
   int equation(int dof) const;
   int equations() const;
+  // Changes whenever the equations are renumbered (a dof newly fixed or tied).
+  long numbering() const { return numbering_; }
 
  private:
   void number() const;
@@ -49,6 +51,7 @@ class DofMap {
   int ties_ = 0;
   mutable std::vector<int> equation_;
   mutable int equations_ = -1;
+  long numbering_ = 0;
 };
 
 }  // namespace suffusion::fem

@@ -76,25 +76,43 @@ constexpr int erosion_dof(int corner, int field) { return 16 + erosion_corner_fi
 using ErosionVector = Eigen::Matrix<double, erosion_element_dofs, 1>;
 using ErosionMatrix = Eigen::Matrix<double, erosion_element_dofs, erosion_element_dofs>;
 
-// Per Gauss point (3 x 3 rule, gauss_square(3) order), what a step takes as given: the
-// effective stress before any displacement (tension positive, Voigt), its mean value p'_0
-// (compression positive, including the out-of-plane stress), and the suffusion strain eps*
-// (extension positive, Voigt) that erosion has caused so far at constant stress (thesis
-// Eqs 6.41-6.43; erosion_model.hpp), so that sigma' = sigma'_0 + D_e (eps - eps*).
-struct ErosionPointState {
-  std::array<Eigen::Vector3d, 9> effective_stress_Pa{};
-  std::array<double, 9> mean_stress_Pa{};
-  std::array<Eigen::Vector3d, 9> suffusion_strain{};
+// The skeleton at a Gauss point at the start of a step, tension positive, Voigt (xx, yy, xy with
+// the engineering shear strain): the effective stress, in plane and out of plane; the tangent
+// that turns the step's in-plane strain increment into the stress increment (rows xx, yy, xy,
+// zz): linear elasticity, or the critical-state model at the point's state
+// (critical_state_skeleton.hpp), along which the stress is carried over the step (forward Euler
+// in the stress, so Newton's Jacobian is exact for it); the strain of erosion at constant
+// stress applied over the step (thesis Eqs 6.41-6.43; erosion_model.hpp); and what the erosion
+// law reads: p' [Pa], compression positive, follows the volume ratio J with the tangent's bulk
+// modulus, p' = p'_start - K_t (J - J_start).
+//   sigma' = sigma'_start + C (B (u - u_start) - d eps*)
+using SkeletonTangent = Eigen::Matrix<double, 4, 3>;
+struct SkeletonPoint {
+  Eigen::Vector3d effective_stress_Pa = Eigen::Vector3d::Zero();
+  double out_of_plane_stress_Pa = 0.0;
+  SkeletonTangent tangent_Pa = SkeletonTangent::Zero();
+  Eigen::Vector3d suffusion_strain_increment = Eigen::Vector3d::Zero();
+  double mean_stress_Pa = 0.0;  // p'_start
+  double volume_ratio = 1.0;    // J_start
+  double bulk_modulus_Pa = 0.0; // K_t
 };
+using ErosionPointState = std::array<SkeletonPoint, 9>;  // gauss_square(3) order
 
-// The effective stress at Gauss point g of an element (tension positive): in-plane Voigt and
-// out-of-plane, with plane strain's sigma_zz = sigma_zz,0 + nu (d sigma_xx + d sigma_yy).
+// Linear elasticity as a SkeletonTangent (plane strain: d sigma_zz = nu (d sigma_xx + d sigma_yy)).
+SkeletonTangent elastic_tangent(const LinearElasticity& skeleton);
+// K_t of a tangent: the change of p' per volumetric strain of an isotropic in-plane strain
+// increment, (1/6) sum over rows xx, yy, zz of the columns xx and yy (K for linear elasticity).
+double tangent_bulk_modulus(const SkeletonTangent& tangent);
+// A point at rest: no stress, the elastic tangent.
+SkeletonPoint elastic_point(const LinearElasticity& skeleton);
+
+// The effective stress at the end of the step at Gauss point g of an element.
 struct PointStressState {
   Eigen::Vector3d in_plane_Pa;
   double out_of_plane_Pa;
 };
-PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionMaterial& material,
-                                      const ErosionVector& now, const ErosionPointState& state, int gauss_point);
+PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
+                                      const SkeletonPoint& start, int gauss_point);
 
 struct ErosionElementSystem {
   ErosionVector residual;
@@ -120,7 +138,7 @@ struct ErosionPointFields {
 };
 ErosionPointFields erosion_point_fields(const NodeCoordinates& x_m, const ErosionMaterial& material,
                                         const ErosionVector& now, const Eigen::Vector2d& xi,
-                                        double initial_mean_stress_Pa);
+                                        const SkeletonPoint& skeleton);
 
 // The element's fines volumes per unit thickness [m^2]: attached to the skeleton,
 // int [(1 - phi) J - (1 - phi_0)(1 - f_c0)], and fluidised, int c phi J (the 3 x 3 rule of

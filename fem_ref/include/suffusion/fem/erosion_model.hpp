@@ -29,9 +29,10 @@
 #include <vector>
 
 #include "suffusion/fem/dof_map.hpp"
-#include "suffusion/fem/mumps_lu.hpp"
 #include "suffusion/fem/erosion_element.hpp"
+#include "suffusion/fem/free_equation_assembler.hpp"
 #include "suffusion/fem/mesh.hpp"
+#include "suffusion/fem/mumps_lu.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
 #include "suffusion/predictor/critical_state.hpp"
 
@@ -100,6 +101,10 @@ class ErosionModel {
   void set_initial_effective_stress(const std::function<InitialStress(const Eigen::Vector2d&)>& stress);
 
   void enable_suffusion_strains(const CriticalStateParams& params);
+  // The skeleton's response to loading by the critical-state model (thesis Eqs 6.31-6.39) at
+  // every Gauss point instead of linear elasticity: the tangent at each point's state at the
+  // start of every step (critical_state_skeleton.hpp).
+  void enable_critical_state_skeleton(const CriticalStateParams& params);
 
   ErosionStepReport step(double dt_s, const ErosionNewtonSettings& newton = {});
 
@@ -118,8 +123,9 @@ class ErosionModel {
   double suffusion_shear_strain(int element, int g) const;
   // Gauss points whose suffusion strain could not be applied since the start (failed soil).
   long failed_points() const { return failed_points_; }
-  // Per Gauss point, 6 values each: eps* (3), void ratio, fines content, suffusion shear strain;
-  // for restarts (restore after restore()).
+  // Per Gauss point, 25 values each: its SkeletonPoint and its erosion history (void ratio,
+  // fines content, suffusion shear strain at the last erosion); for restarts (restore after
+  // restore()).
   std::vector<double> point_history() const;
   void restore_point_history(const std::vector<double>& history, long failed_points);
   // The Jacobian of the free equations as last assembled (benchmarks of the linear solvers).
@@ -131,8 +137,13 @@ class ErosionModel {
   std::array<double, erosion_fields> measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
   void check_state(const ErosionNewtonSettings& newton) const;
   double discharge_rate_m2_s() const;
-  void update_suffusion_strains();
-  double initial_mean_stress_at(int element, std::size_t g) const;
+  struct PointHistory {
+    double void_ratio, fines_content, shear_strain;
+  };
+  void update_skeleton();
+  void update_tangents();
+  Eigen::Vector3d suffusion_strain_increment(const PointStressState& stress, PointHistory& h, double void_ratio,
+                                             double fines_content, long& failed) const;
 
   Mesh mesh_;
   ErosionMaterial material_;
@@ -140,14 +151,12 @@ class ErosionModel {
   int threads_;
   std::vector<std::array<int, erosion_element_dofs>> element_dofs_;
   std::vector<unsigned> outflow_sides_;  // per element
-  std::vector<ErosionPointState> initial_;
-  struct PointHistory {
-    double void_ratio, fines_content, shear_strain;
-  };
+  std::vector<ErosionPointState> skeleton_;
   std::vector<std::array<PointHistory, 9>> history_;  // per element and Gauss point
-  std::optional<CriticalStateParams> suffusion_params_;
+  std::optional<CriticalStateParams> suffusion_params_, skeleton_params_;
   long failed_points_ = 0;
   Eigen::VectorXd now_, old_, external_;
+  FreeEquationAssembler<erosion_element_dofs> assembler_;
   Eigen::SparseMatrix<double> jacobian_;
   MumpsLU solver_;
   double initial_fines_m2_ = 0.0;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "suffusion/fem/dof_map.hpp"
+#include "suffusion/fem/free_equation_assembler.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/mixed_system_solver.hpp"
 #include "suffusion/fem/poroelastic_element.hpp"
@@ -102,6 +103,7 @@ class PoroelasticModel {
   // singular in double precision beyond some 2000 elements (condition 1e16 at 12 x 12
   // elements unscaled, 1e3 scaled).
   Eigen::VectorXd equation_scale_;
+  FreeEquationAssembler<element_dofs> assembler_;
   Eigen::SparseMatrix<double> jacobian_;
   MixedSystemSolver solver_;
   bool pattern_analysed_ = false;  // false: number_equations() before the next step
