@@ -172,7 +172,7 @@ class FemRun {
 
   void run() {
     out_ << "mesh         " << model_.mesh().element_count() << " elements, " << model_.mesh().node_count()
-         << " nodes, " << model_.dofs().equations() << " equations\n";
+         << " nodes, " << model_.dofs().equations() << " equations" << std::endl;  // before a long first step
     dt_s_ = scene_.initial_step_s;
     if (options_.resume) {
       resume();
@@ -327,6 +327,41 @@ class FemRun {
     out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
     last_fines_ = fines;
     summarise_eroded_zone(day, fines);
+    if (!last_shear_.empty()) summarise_shear_growth(day, shear, fines);
+    last_shear_ = shear;
+  }
+
+  // Where the shear strain grew since the last output day: its mean within 2.5 m of the slope
+  // toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the
+  // growth concentrates there. Not written for the first output day of a process (a resumed run
+  // starts without the last day's field).
+  void summarise_shear_growth(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
+    const fem::Mesh& mesh = model_.mesh();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    const double threshold = scene_.initial_fines_content - 0.25 * (scene_.initial_fines_content - scene_.residual_fines_content);
+    double zone_sum = 0.0, zone_count = 0.0;
+    std::array<double, 2> near_sum{}, near_count{};
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      const double growth = shear[n] - last_shear_[n];
+      if (fines[n] < threshold) {
+        zone_sum += growth;
+        ++zone_count;
+      }
+      for (std::size_t k = 0; k < 2; ++k) {
+        const Eigen::Vector2d& site = mesh.nodes_m[static_cast<std::size_t>(watched_[k])];
+        if ((mesh.nodes_m[n] - site).norm() <= 2.5) {
+          near_sum[k] += growth;
+          ++near_count[k];
+        }
+      }
+    }
+    const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double ratio = zone_mean > 0.0 && near_count[k] > 0.0 ? near_sum[k] / near_count[k] / zone_mean : 0.0;
+      writer_.write_summary(std::string("shear_growth_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
+                            "mean shear-strain growth since the last output day within 2.5 m of the node, over its mean in the eroded zone");
+    }
   }
 
   // The eroded zone at an output day: corner nodes whose f_c fell by more than a quarter of
@@ -430,7 +465,7 @@ class FemRun {
   RunWriter writer_;
   std::vector<int> watched_;
   Eigen::VectorXd reference_;  // the unknowns after the undrained start
-  std::vector<double> last_fines_;
+  std::vector<double> last_fines_, last_shear_;  // of the last output day
   double dt_s_ = 0.0;
   std::int64_t step_ = 0;
   std::int64_t steps_since_commit_ = 0;

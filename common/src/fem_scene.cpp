@@ -32,7 +32,7 @@ std::vector<KeySpec> fem_keys() {
       {"dam.slope", K::real, "-", 1.0, 2.0, false, left_open(0.0, 20.0), {},
        "slope run per rise (Fig 7.2 read as 1:2)"},
       {"mesh.element_size", K::real, "m", 1.0, 1.0, false, closed(0.01, 10.0), {},
-       "target element size of the built-in mesher (1 m: about 250 elements; 0.07 m: about 10^5)"},
+       "target element size of the built-in mesher (1 m: 266 elements; 0.05 m: 99,600)"},
 
       {"seepage.width", K::real, "m", 1.0, 1.0, false, left_open(0.0, 1e3), {},
        "the seepage point: bottom nodes with x at most this (thesis: nodes of high permeability "

@@ -93,6 +93,18 @@ void ErosionModel::fix_displacement(const std::string& node_group, int component
   }
 }
 
+void ErosionModel::prescribe_displacement(const std::string& node_group, int component, double value_m) {
+  for (const int n : mesh_.node_group(node_group)) {
+    const int dof = dofs_.displacement(n, component);
+    if (!dofs_.fixed(dof)) {
+      throw std::invalid_argument("erosion model: displacement " + std::to_string(component) + " of node " +
+                                  std::to_string(n) + " in '" + node_group + "' is not fixed; fix_displacement first");
+    }
+    dofs_.fix(dof, value_m);
+    now_[dof] = value_m;
+  }
+}
+
 void ErosionModel::fix_pressure(const std::string& node_group, double value_Pa) {
   const std::vector<bool> corner = mesh_.corner_nodes();
   for (const int n : mesh_.node_group(node_group)) {
@@ -432,6 +444,11 @@ ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d
   const auto nearest = static_cast<std::size_t>(nearest_gauss_point(3, xi));
   return erosion_point_fields(element_coordinates(mesh_, element), material_, gather(now_, element), xi,
                               skeleton_[static_cast<std::size_t>(element)][nearest]);
+}
+
+PointStressState ErosionModel::effective_stress(int element, int g) const {
+  const SkeletonPoint& p = skeleton_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)];
+  return {p.effective_stress_Pa, p.out_of_plane_stress_Pa};
 }
 
 double ErosionModel::shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const {

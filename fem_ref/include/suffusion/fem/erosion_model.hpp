@@ -7,10 +7,11 @@
 // the critical-state model of the predictor gives, at every Gauss point, the strains at
 // constant stress that the step's change of void ratio and fines content causes (thesis
 // Eqs 6.41-6.43: the critical state line falls with f_c, the peak strength with it, and the
-// mobilised shear strain grows), which join the point's suffusion strain eps*. The update is
-// explicit (the next step sees it), so Newton's Jacobian is that of linear elasticity; a point
-// whose stress ratio has reached the peak strength has failed, and its increment is not
-// applied but counted (failed_points).
+// mobilised shear strain grows), applied as an eigenstrain over the next step (explicit, so
+// Newton's Jacobian holds the skeleton's tangent only); a point whose stress ratio has reached
+// the peak strength has failed, and its increment is not applied but counted (failed_points).
+// The skeleton's tangent is linear elasticity's, or with enable_critical_state_skeleton the
+// critical-state model's at each point's state (erosion_element.hpp, SkeletonPoint).
 //
 // A step fails, and the model keeps its last converged state, when Newton does not converge
 // (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
@@ -92,6 +93,9 @@ class ErosionModel {
 
   // Constraints (before the first step).
   void fix_displacement(const std::string& node_group, int component, double value_m = 0.0);
+  // A fixed displacement moved to value_m over the next step (a loading path; fix_displacement
+  // first): the step sees the change, where fix_displacement sets the state.
+  void prescribe_displacement(const std::string& node_group, int component, double value_m);
   void fix_pressure(const std::string& node_group, double value_Pa = 0.0);
   // Loads, held from the next step on.
   void add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa);
@@ -115,6 +119,8 @@ class ErosionModel {
   double value(int node, ErosionField field) const { return now_[dofs_.corner(node, field)]; }
   double displacement_m(int node, int component) const { return now_[dofs_.displacement(node, component)]; }
   ErosionPointFields point_fields(int element, const Eigen::Vector2d& xi) const;
+  // The effective stress at Gauss point g after the last converged step (tension positive).
+  PointStressState effective_stress(int element, int g) const;
   FinesBudget fines() const;
   // The equivalent shear strain sqrt(2/3 e : e) (e the strain deviator, plane strain) of the
   // displacement since `reference` (unknowns of an earlier state) at a reference point.
