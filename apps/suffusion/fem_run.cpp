@@ -188,7 +188,8 @@ class FemRun {
     stops.push_back(scene_.duration_s);
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
-      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), {}, [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
+      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), newton_settings(), [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
+        step_start_ = std::chrono::steady_clock::now();
         dt_s_ = next_dt;
         append_row(dt, report.iterations);
         if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
@@ -216,6 +217,23 @@ class FemRun {
     RunWriterOptions w;
     w.overwrite = true;
     return RunWriter(file_, info, fem_series(), w);
+  }
+
+  // A step of a large mesh can take minutes: after 30 s in one step, a line per Newton
+  // iteration (at most one each 30 s) says how far it is.
+  fem::ErosionNewtonSettings newton_settings() {
+    fem::ErosionNewtonSettings newton;
+    if (options_.progress == ProgressStyle::quiet) return newton;
+    step_start_ = std::chrono::steady_clock::now();
+    newton.on_iteration = [this, tolerance = newton.relative_tolerance](int iteration, double residual) {
+      const auto now = std::chrono::steady_clock::now();
+      auto since = [&](std::chrono::steady_clock::time_point t) { return std::chrono::duration<double>(now - t).count(); };
+      if (since(step_start_) < 30.0 || since(last_iteration_note_) < 30.0) return;
+      last_iteration_note_ = now;
+      std::cerr << "fem " << scene_.name << ": step from t = " << model_.time_s() / units::day << " d, Newton iteration "
+                << iteration << ", residual " << residual << " of its scale (converged at " << tolerance << ")" << std::endl;
+    };
+    return newton;
   }
 
   fem::AdaptiveStepSettings steps() const {
@@ -466,6 +484,7 @@ class FemRun {
   std::vector<int> watched_;
   Eigen::VectorXd reference_;  // the unknowns after the undrained start
   std::vector<double> last_fines_, last_shear_;  // of the last output day
+  std::chrono::steady_clock::time_point step_start_, last_iteration_note_;
   double dt_s_ = 0.0;
   std::int64_t step_ = 0;
   std::int64_t steps_since_commit_ = 0;

@@ -266,6 +266,7 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
       ++report.line_search_cuts;
     }
     if (!std::isfinite(merit())) fail("the residual is not finite after the line search");
+    if (newton.on_iteration) newton.on_iteration(report.iterations, merit());
   }
   try {
     check_state(newton);

@@ -48,6 +48,9 @@ struct ErosionNewtonSettings {
   // c >= -floor max(c) is accepted: a Galerkin undershoot of a thousandth of the peak is
   // round-off of the method, a larger one a mesh too coarse for the dispersion.
   double concentration_floor = 1e-3;
+  // Called after every Newton iteration with its number and the largest residual over scale
+  // (the progress of long steps); empty: not called.
+  std::function<void(int iteration, double residual)> on_iteration;
 };
 
 inline constexpr int erosion_fields = 5;  // u, p_w, phi, c, q: fields of the convergence test
