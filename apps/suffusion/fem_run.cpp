@@ -356,7 +356,7 @@ class FemRun {
   void summarise_shear_growth(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
     const fem::Mesh& mesh = model_.mesh();
     const std::vector<bool> corner = mesh.corner_nodes();
-    const double threshold = scene_.initial_fines_content - 0.25 * (scene_.initial_fines_content - scene_.residual_fines_content);
+    const double threshold = eroded_level();
     double zone_sum = 0.0, zone_count = 0.0;
     std::array<double, 2> near_sum{}, near_count{};
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
@@ -382,13 +382,18 @@ class FemRun {
     }
   }
 
+  // f_c0 - (f_c0 - f_rhs)/4: below it a node counts as eroded.
+  double eroded_level() const {
+    return scene_.initial_fines_content - 0.25 * (scene_.initial_fines_content - scene_.residual_fines_content);
+  }
+
   // The eroded zone at an output day: corner nodes whose f_c fell by more than a quarter of
   // what can erode (f_c0 - f_rhs); its share of the corner nodes and its reach, the largest
   // distance of such a node from the seepage point.
   void summarise_eroded_zone(int day, const std::vector<double>& fines) {
     const fem::Mesh& mesh = model_.mesh();
     const std::vector<bool> corner = mesh.corner_nodes();
-    const double threshold = scene_.initial_fines_content - 0.25 * (scene_.initial_fines_content - scene_.residual_fines_content);
+    const double threshold = eroded_level();
     const Eigen::Vector2d seepage = mesh.nodes_m[static_cast<std::size_t>(watched_[2])];
     double eroded = 0.0, corners = 0.0, reach = 0.0;
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {

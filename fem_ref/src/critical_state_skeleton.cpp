@@ -1,7 +1,5 @@
 #include "suffusion/fem/critical_state_skeleton.hpp"
 
-#include <algorithm>
-
 #include "suffusion/predictor/critical_state_tensor.hpp"
 
 namespace suffusion::fem {

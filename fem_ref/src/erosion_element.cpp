@@ -118,7 +118,7 @@ SidePoint outflow_point(const NodeCoordinates& x_m, int side, double t) {
 
 ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& m,
                                      const ErosionVector& now, const ErosionVector& old, double dt,
-                                     const ErosionPointState& initial, unsigned outflow_sides) {
+                                     const ErosionPointState& skeleton_start, unsigned outflow_sides) {
   constexpr int U = 0;
   const auto u = now.head<16>(), u_old = old.head<16>();
   const Vector4 p = corner_values(now, pore_pressure), phi_n = corner_values(now, porosity),
@@ -160,7 +160,7 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
     const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n);
     const double dphi = N.dot(phi_n - phi_old_n);
     const Eigen::Vector2d q = Nq * q_n, grad_p = G * p, grad_c = G * c_n;
-    const SkeletonPoint& skeleton = initial[g];
+    const SkeletonPoint& skeleton = skeleton_start[g];
     const PointState s = point_state(m, J, phi, c, q, skeleton);
     const Eigen::Matrix3d tangent = skeleton.tangent_Pa.topRows<3>();
     const Eigen::Vector3d stress = skeleton.effective_stress_Pa + tangent * (B * du - skeleton.suffusion_strain_increment);

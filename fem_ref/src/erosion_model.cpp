@@ -331,8 +331,8 @@ Eigen::Vector3d ErosionModel::suffusion_strain_increment(const PointStressState&
   return increment;
 }
 
-// After a converged step: each point's stress, p' and J carried to the step's end; the strains
-// of erosion for the next step; the tangent at the new state.
+// After a converged step: each point's stress, p' and J carried to the step's end; the tangent
+// at the new state (critical-state skeleton); the strains of erosion for the next step.
 void ErosionModel::update_skeleton() {
   const std::vector<QuadraturePoint>& points = gauss_square(3);
   long failed = 0;
@@ -350,6 +350,7 @@ void ErosionModel::update_skeleton() {
       point.mean_stress_Pa = -(stress.in_plane_Pa[0] + stress.in_plane_Pa[1] + stress.out_of_plane_Pa) / 3.0;
       point.volume_ratio = f.volume_ratio;
       point.suffusion_strain_increment.setZero();
+      if (skeleton_params_) set_tangent(point, f);
       PointHistory& h = history_[k][g];
       const double void_ratio = f.porosity / (1.0 - f.porosity);
       if (f.fines_content >= h.fines_content) continue;  // no erosion here in this step
@@ -361,7 +362,13 @@ void ErosionModel::update_skeleton() {
     }
   }
   failed_points_ += failed;
-  if (skeleton_params_) update_tangents();
+}
+
+void ErosionModel::set_tangent(SkeletonPoint& point, const ErosionPointFields& fields) const {
+  point.tangent_Pa = critical_state_tangent(*skeleton_params_, point.effective_stress_Pa, point.out_of_plane_stress_Pa,
+                                            fields.porosity / (1.0 - fields.porosity), fields.fines_content,
+                                            material_.minimum_mean_stress_Pa);
+  point.bulk_modulus_Pa = tangent_bulk_modulus(point.tangent_Pa);
 }
 
 void ErosionModel::update_tangents() {
@@ -373,11 +380,7 @@ void ErosionModel::update_tangents() {
     const ErosionVector values = gather(now_, e);
     for (std::size_t g = 0; g < points.size(); ++g) {
       SkeletonPoint& point = skeleton_[k][g];
-      const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, point);
-      point.tangent_Pa = critical_state_tangent(*skeleton_params_, point.effective_stress_Pa, point.out_of_plane_stress_Pa,
-                                                f.porosity / (1.0 - f.porosity), f.fines_content,
-                                                material_.minimum_mean_stress_Pa);
-      point.bulk_modulus_Pa = tangent_bulk_modulus(point.tangent_Pa);
+      set_tangent(point, erosion_point_fields(x, material_, values, points[g].xi, point));
     }
   }
 }

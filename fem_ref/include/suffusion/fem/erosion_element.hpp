@@ -123,7 +123,7 @@ struct ErosionElementSystem {
 // outflow_sides: bit s set when side s (corner s to corner s + 1) discharges fines.
 ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& material,
                                      const ErosionVector& now, const ErosionVector& old, double dt_s,
-                                     const ErosionPointState& initial, unsigned outflow_sides);
+                                     const ErosionPointState& skeleton_start, unsigned outflow_sides);
 
 // The derived fields at a reference point.
 struct ErosionPointFields {

@@ -150,7 +150,8 @@ class ErosionModel {
     double void_ratio, fines_content, shear_strain;
   };
   void update_skeleton();
-  void update_tangents();
+  void update_tangents();  // every point's, from its state (enable_critical_state_skeleton)
+  void set_tangent(SkeletonPoint& point, const ErosionPointFields& fields) const;
   Eigen::Vector3d suffusion_strain_increment(const PointStressState& stress, PointHistory& h, double void_ratio,
                                              double fines_content, long& failed) const;
 

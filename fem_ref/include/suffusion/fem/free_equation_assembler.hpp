@@ -37,6 +37,7 @@ class FreeEquationAssembler {
   long numbering_ = -1;
   Eigen::SparseMatrix<double> pattern_;
   std::vector<Slots> slots_;
+  std::vector<std::vector<double>> value_part_;  // the values of threads 1, 2, ...: kept between assemblies
 };
 
 }  // namespace suffusion::fem

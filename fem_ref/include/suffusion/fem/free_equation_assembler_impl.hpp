@@ -63,7 +63,7 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
   std::vector<Eigen::VectorXd> residual_part(parts, Eigen::VectorXd::Zero(equations));
   std::vector<Eigen::VectorXd> magnitude_part(parts, Eigen::VectorXd::Zero(equations));
   if (jacobian.nonZeros() != pattern_.nonZeros() || jacobian.rows() != equations) jacobian = pattern_;
-  std::vector<std::vector<double>> value_part(parts - 1);  // thread 0 adds into the Jacobian itself
+  value_part_.resize(parts - 1);  // thread 0 adds into the Jacobian itself
   double* const values = jacobian.valuePtr();
   auto scale_of = [&](int row) { return scale.size() ? scale[row] : 1.0; };
   std::string failure;  // the first element error; exceptions must not leave the parallel region
@@ -72,8 +72,8 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     double* own = values;
     if (t > 0) {
-      value_part[t - 1].assign(entries, 0.0);
-      own = value_part[t - 1].data();
+      value_part_[t - 1].assign(entries, 0.0);
+      own = value_part_[t - 1].data();
     } else {
       std::fill(values, values + entries, 0.0);
     }
@@ -90,16 +90,21 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
       }
       const auto& d = dofs_of_element[static_cast<std::size_t>(e)];
       const Slots& slot = slots_[static_cast<std::size_t>(e)];
+      std::array<int, Dofs> row;
+      std::array<double, Dofs> row_scale;
       for (int i = 0; i < Dofs; ++i) {
-        const int row = dofs.equation(d[static_cast<std::size_t>(i)]);
-        if (row < 0) continue;
-        residual_part[t][row] += local.residual[i];
-        magnitude_part[t][row] += local.magnitude[i];
+        const auto k = static_cast<std::size_t>(i);
+        row[k] = dofs.equation(d[k]);
+        row_scale[k] = row[k] >= 0 ? scale_of(row[k]) : 0.0;
+      }
+      for (int i = 0; i < Dofs; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (row[k] < 0) continue;
+        residual_part[t][row[k]] += local.residual[i];
+        magnitude_part[t][row[k]] += local.magnitude[i];
         for (int j = 0; j < Dofs; ++j) {
           const int place = slot[static_cast<std::size_t>(i * Dofs + j)];
-          if (place >= 0) {
-            own[place] += local.jacobian(i, j) * scale_of(row) * scale_of(dofs.equation(d[static_cast<std::size_t>(j)]));
-          }
+          if (place >= 0) own[place] += local.jacobian(i, j) * row_scale[k] * row_scale[static_cast<std::size_t>(j)];
         }
       }
     }
@@ -110,7 +115,7 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
   for (std::size_t t = 1; t < parts; ++t) {
     residual += residual_part[t];
     magnitude += magnitude_part[t];
-    const double* other = value_part[t - 1].data();
+    const double* other = value_part_[t - 1].data();
     for (std::size_t k = 0; k < entries; ++k) values[k] += other[k];
   }
 }
