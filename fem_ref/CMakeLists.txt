@@ -15,6 +15,7 @@ add_library(suffusion_fem
   src/element_geometry.cpp
   src/erosion_element.cpp
   src/erosion_model.cpp
+  src/gmres.cpp
   src/gmsh_reader.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp

@@ -152,7 +152,10 @@ std::vector<SeriesSpec> fem_series() {
   series.push_back({"discharged_fraction", "-", "fines out through the seepage point over the initial fines"});
   series.push_back({"fines_budget_error", "-", "(attached + fluidised + discharged - initial) / initial"});
   series.push_back({"dt", "s", "time step"});
-  series.push_back({"newton_iterations", "-", "linear solves of the step"});
+  series.push_back({"newton_iterations", "-", "Newton iterations of the step (linear solves)"});
+  series.push_back({"factorisations", "-", "of the Jacobian in the step (its other solves by GMRES)"});
+  series.push_back({"krylov_iterations", "-", "GMRES iterations of the step"});
+  series.push_back({"step_wall_s", "s", "wall time of the step, failed tries included"});
   return series;
 }
 
@@ -179,7 +182,7 @@ class FemRun {
     } else {
       model_.step(0.0);  // the undrained response to the head difference: the reference state
       reference_ = model_.unknowns();
-      append_row(0.0, 0);
+      append_row(0.0, {}, 0.0);
       commit();
     }
     Progress progress("fem " + scene_.name, scene_.duration_s / units::day, "d", options_.progress, std::cerr);
@@ -189,9 +192,11 @@ class FemRun {
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
       dt_s_ = fem::advance(model_, stop, dt_s_, steps(), newton_settings(), [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
-        step_start_ = std::chrono::steady_clock::now();
+        const auto now = std::chrono::steady_clock::now();
+        const double step_wall_s = std::chrono::duration<double>(now - step_start_).count();
+        step_start_ = now;
         dt_s_ = next_dt;
-        append_row(dt, report.iterations);
+        append_row(dt, report, step_wall_s);
         if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
         progress.update(model_.time_s() / units::day);
       });
@@ -221,10 +226,11 @@ class FemRun {
 
   // A step of a large mesh can take minutes: after 30 s in one step, a line per Newton
   // iteration (at most one each 30 s) says how far it is.
+  // Called as each stretch between output times starts, which is where its first step starts.
   fem::ErosionNewtonSettings newton_settings() {
     fem::ErosionNewtonSettings newton;
-    if (options_.progress == ProgressStyle::quiet) return newton;
     step_start_ = std::chrono::steady_clock::now();
+    if (options_.progress == ProgressStyle::quiet) return newton;
     newton.on_iteration = [this, tolerance = newton.relative_tolerance](int iteration, double residual) {
       const auto now = std::chrono::steady_clock::now();
       auto since = [&](std::chrono::steady_clock::time_point t) { return std::chrono::duration<double>(now - t).count(); };
@@ -269,6 +275,7 @@ class FemRun {
     c.integers["fem.failed_points"] = {model_.failed_points()};
     writer_.commit(std::move(c));
     steps_since_commit_ = 0;
+    model_.forget_factorisation();  // a run resumed from here starts with a fresh one
   }
 
   double fines_content(int node) const {
@@ -280,7 +287,7 @@ class FemRun {
     return -(model_.unknowns()[dof] - reference_[dof]);
   }
 
-  void append_row(double dt, int iterations) {
+  void append_row(double dt, const fem::ErosionStepReport& report, double step_wall_s) {
     ++step_;
     std::vector<double> row;
     for (const int node : watched_) {
@@ -292,7 +299,10 @@ class FemRun {
     row.push_back(b.discharged_m2 / b.initial_m2);
     row.push_back(b.relative_error());
     row.push_back(dt);
-    row.push_back(iterations);
+    row.push_back(report.iterations);
+    row.push_back(report.factorisations);
+    row.push_back(report.krylov_iterations);
+    row.push_back(step_wall_s);
     writer_.append(model_.time_s(), row);
   }
 

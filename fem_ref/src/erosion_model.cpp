@@ -209,6 +209,45 @@ void ErosionModel::check_state(const ErosionNewtonSettings& newton) const {
   }
 }
 
+bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, const ErosionNewtonSettings& newton,
+                                     ErosionStepReport& report, Eigen::VectorXd& correction) {
+  if (newton.krylov.max_iterations > 0 && factorised_numbering_ == dofs_.numbering()) {
+    // Each row over its largest entry: the fields' equations differ by orders of magnitude, and
+    // GMRES' 2-norm would see the largest only.
+    Eigen::VectorXd row_scale = Eigen::VectorXd::Zero(jacobian_.rows());
+    for (int k = 0; k < jacobian_.outerSize(); ++k) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(jacobian_, k); it; ++it) {
+        row_scale[it.row()] = std::max(row_scale[it.row()], std::abs(it.value()));
+      }
+    }
+    if ((row_scale.array() > 0.0).all()) {
+      // Newton's last iterations need only the reduction that lands below its tolerance; the
+      // margin of 1000 covers GMRES' 2-norm against Newton's largest-entry test.
+      GmresSettings krylov = newton.krylov;
+      const double merit = *std::max_element(report.residual.begin(), report.residual.end());
+      krylov.relative_tolerance = std::max(krylov.relative_tolerance, std::min(1e-3, 1e-3 * newton.relative_tolerance / merit));
+      const Eigen::VectorXd weight = row_scale.cwiseInverse();
+      const GmresReport g = gmres(
+          [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) { out = weight.cwiseProduct(jacobian_ * in); },
+          [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) { out = solver_.solve_unrefined(in.cwiseProduct(row_scale)); },
+          -weight.cwiseProduct(residual), correction, krylov);
+      report.krylov_iterations += g.iterations;
+      if (g.converged) {
+        if (g.iterations > newton.refactorise_after) forget_factorisation();
+        return true;
+      }
+    }
+  }
+  ++report.factorisations;
+  if (!solver_.factorize(jacobian_)) {
+    forget_factorisation();
+    return false;
+  }
+  factorised_numbering_ = dofs_.numbering();
+  correction = solver_.solve(-residual);
+  return true;
+}
+
 ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& newton) {
   if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt must be >= 0 s");
   using clock = std::chrono::steady_clock;
@@ -226,6 +265,7 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
   auto merit = [&]() { return *std::max_element(report.residual.begin(), report.residual.end()); };
   auto fail = [&](const std::string& why) {
     now_ = start;
+    forget_factorisation();  // of a state the step left
     throw NewtonDivergence("erosion step at " + at_time(time_s_) + ", dt = " + std::to_string(dt_s) + " s: " + why);
   };
   Eigen::VectorXd residual = assemble_and_measure();
@@ -242,8 +282,8 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
            worst.str() + ")");
     }
     const auto t = clock::now();
-    if (!solver_.factorize(jacobian_)) fail("the Jacobian is singular");
-    const Eigen::VectorXd correction = solver_.solve(-residual);
+    Eigen::VectorXd correction;
+    if (!newton_correction(residual, newton, report, correction)) fail("the Jacobian is singular");
     report.solve_s += seconds_since(t);
     ++report.iterations;
     if (!correction.allFinite()) fail("the Newton correction is not finite");
@@ -272,6 +312,7 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
     check_state(newton);
   } catch (const ErosionStateError&) {
     now_ = start;
+    forget_factorisation();
     throw;
   }
   discharged_m2_ += dt_s * discharge_rate_m2_s();
@@ -441,6 +482,7 @@ void ErosionModel::restore(double time_s, const Eigen::VectorXd& unknowns, doubl
   now_ = old_ = unknowns;
   time_s_ = time_s;
   discharged_m2_ = discharged_m2;
+  forget_factorisation();
 }
 
 ErosionPointFields ErosionModel::point_fields(int element, const Eigen::Vector2d& xi) const {

@@ -46,7 +46,6 @@ struct MumpsLU::Instance {
     // afresh at each factorisation.
     icntl(mumps, 6) = 0;
     icntl(mumps, 8) = 7;   // simultaneous row and column iterative scaling
-    icntl(mumps, 10) = 1;  // one step of iterative refinement
     icntl(mumps, 14) = 40; // workspace estimate + 40 % (the pivoting of the erosion rows)
   }
   ~Instance() {
@@ -62,6 +61,16 @@ struct MumpsLU::Instance {
     throw std::runtime_error(std::string("MUMPS ") + phase + " failed: INFOG(1) = " +
                              std::to_string(infog(mumps, 1)) + ", INFOG(2) = " +
                              std::to_string(infog(mumps, 2)));
+  }
+
+  Eigen::VectorXd substitute(const Eigen::VectorXd& rhs) {
+    solution = rhs;
+    mumps.nrhs = 1;
+    mumps.lrhs = mumps.n;
+    mumps.rhs = solution.data();
+    run(job_solve);
+    if (infog(mumps, 1) < 0) fail("solve");
+    return solution;
   }
 
   // The coordinates of the matrix (its lower triangle when symmetric); true if the pattern
@@ -120,14 +129,13 @@ bool MumpsLU::factorize(const Matrix& matrix) {
 }
 
 Eigen::VectorXd MumpsLU::solve(const Eigen::VectorXd& rhs) {
-  Instance& s = *instance_;
-  s.solution = rhs;
-  s.mumps.nrhs = 1;
-  s.mumps.lrhs = s.mumps.n;
-  s.mumps.rhs = s.solution.data();
-  s.run(job_solve);
-  if (infog(s.mumps, 1) < 0) s.fail("solve");
-  return s.solution;
+  icntl(instance_->mumps, 10) = 1;  // one step of iterative refinement
+  return instance_->substitute(rhs);
+}
+
+Eigen::VectorXd MumpsLU::solve_unrefined(const Eigen::VectorXd& rhs) {
+  icntl(instance_->mumps, 10) = 0;  // read at the solve phase: may change between solves
+  return instance_->substitute(rhs);
 }
 
 long MumpsLU::negative_pivots() const { return infog(instance_->mumps, 12); }

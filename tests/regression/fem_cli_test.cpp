@@ -112,6 +112,7 @@ TEST(FemCli, KilledAndResumedEqualsAnUninterruptedRun) {
   const RunReader full(dir / "full.h5"), resumed(dir / "killed.h5");
   ASSERT_TRUE(resumed.complete());
   for (const std::string& name : full.series_names()) {
+    if (name == "step_wall_s") continue;  // the machine's time, not the run's
     EXPECT_EQ(full.series(name).values, resumed.series(name).values) << name;
   }
   EXPECT_EQ(summary_of(full).at("eroded_fraction"), summary_of(resumed).at("eroded_fraction"));

@@ -110,7 +110,9 @@ TEST(FemCriticalStateSkeleton, PlaneStrainCompressionFollowsThePointIntegration)
     const std::vector<PathPoint> fem = fem_path(porosity), point = point_path(porosity);
     for (int k = 0; k < steps; ++k) {
       const auto i = static_cast<std::size_t>(k);
-      ASSERT_NEAR(fem[i].vertical_Pa, point[i].vertical_Pa, 1e-9 * lateral_Pa) << "porosity " << porosity << ", step " << k;
+      // Relative to the stress: Newton's tolerance is relative to the equations' scale.
+      ASSERT_NEAR(fem[i].vertical_Pa, point[i].vertical_Pa, 1e-9 * std::abs(point[i].vertical_Pa))
+          << "porosity " << porosity << ", step " << k;
       ASSERT_NEAR(fem[i].lateral_strain, point[i].lateral_strain, 1e-9) << "porosity " << porosity << ", step " << k;
     }
   }

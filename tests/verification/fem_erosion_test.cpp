@@ -81,6 +81,58 @@ TEST(FemErosion, FinesAreConservedAndErosionRaisesPorosity) {
   }
 }
 
+// Newton's systems solved by GMRES preconditioned with a kept factorisation (the default)
+// reach the state of a factorisation at every iteration: both converge to the same residual
+// tolerance, so the states agree to that tolerance times the conditioning, far below what the
+// physics resolves; the Krylov run factorises in fewer than a third of its iterations.
+TEST(FemErosion, KrylovSolvesWithAKeptFactorisationReachTheDirectSolvesState) {
+  struct Run {
+    Eigen::VectorXd unknowns;
+    int iterations = 0, factorisations = 0, krylov_iterations = 0;
+  };
+  auto run = [](const ErosionNewtonSettings& newton) {
+    Column column(column_material());
+    column.model.step(0.0, newton);
+    const AdaptiveStepSettings steps{1.0, 1e-3, 3000.0, 2.0, 0.5, 5};
+    Run r;
+    advance(column.model, 2.0e4, steps.initial_dt_s, steps, newton, [&](const ErosionStepReport& s, double, double) {
+      r.iterations += s.iterations;
+      r.factorisations += s.factorisations;
+      r.krylov_iterations += s.krylov_iterations;
+    });
+    r.unknowns = column.model.unknowns();
+    return r;
+  };
+  ErosionNewtonSettings direct;
+  direct.krylov.max_iterations = 0;
+  const Run d = run(direct), k = run({});
+  std::cout << "direct: " << d.iterations << " Newton iterations, " << d.factorisations << " factorisations; Krylov: "
+            << k.iterations << " Newton iterations, " << k.factorisations << " factorisations, "
+            << k.krylov_iterations << " GMRES iterations\n";
+  EXPECT_EQ(d.factorisations, d.iterations);
+  EXPECT_EQ(d.krylov_iterations, 0);
+  EXPECT_LT(3 * k.factorisations, k.iterations);
+  EXPECT_LE(k.iterations, d.iterations + d.iterations / 5) << "inexact solves may cost Newton a few iterations";
+  const Eigen::VectorXd difference = (k.unknowns - d.unknowns).cwiseAbs();
+  // Per field, relative to the field's largest value.
+  Column layout(column_material());
+  const DofMap& dofs = layout.model.dofs();
+  const Mesh& mesh = layout.model.mesh();
+  const std::vector<bool> corner = mesh.corner_nodes();
+  const std::pair<ErosionField, const char*> fields[] = {{pore_pressure, "p_w"}, {porosity, "phi"}, {concentration, "c"}};
+  for (const auto& [f, name] : fields) {
+    double largest = 0.0, worst = 0.0;
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      const int dof = dofs.corner(static_cast<int>(n), f);
+      largest = std::max(largest, std::abs(d.unknowns[dof]));
+      worst = std::max(worst, difference[dof]);
+    }
+    std::cout << name << ": largest difference " << worst / largest << " of the field's largest value\n";
+    EXPECT_LE(worst, 1e-8 * largest) << name;
+  }
+}
+
 // With suffusion strains (the critical-state model's strains at constant stress, Table 7.1),
 // the eroding column compacts: its top settles by more than the seepage forces alone make it.
 TEST(FemErosion, SuffusionStrainsSettleTheErodingColumn) {

@@ -32,6 +32,7 @@
 #include "suffusion/fem/dof_map.hpp"
 #include "suffusion/fem/erosion_element.hpp"
 #include "suffusion/fem/free_equation_assembler.hpp"
+#include "suffusion/fem/gmres.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/mumps_lu.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
@@ -51,6 +52,15 @@ struct ErosionNewtonSettings {
   // Called after every Newton iteration with its number and the largest residual over scale
   // (the progress of long steps); empty: not called.
   std::function<void(int iteration, double residual)> on_iteration;
+  // The Newton systems are solved by GMRES on the row-equilibrated Jacobian, preconditioned by
+  // the last factorisation (gmres.hpp), which is kept over iterations and steps: a sparse LU
+  // costs 15-30 times a solve with it, and the Jacobian changes little from one iteration or
+  // step to the next. It is renewed, and the system solved with it, when GMRES does not reach
+  // krylov.relative_tolerance within krylov.max_iterations; a solve that took more than
+  // refactorise_after iterations renews it for the next. krylov.max_iterations = 0: a
+  // factorisation at every iteration (Newton with a direct solve).
+  GmresSettings krylov{30, 20, 1e-8};
+  int refactorise_after = 12;
 };
 
 inline constexpr int erosion_fields = 5;  // u, p_w, phi, c, q: fields of the convergence test
@@ -59,6 +69,8 @@ const char* erosion_field_name(int field);
 struct ErosionStepReport {
   int iterations = 0;        // linear solves
   int line_search_cuts = 0;  // step halvings over all iterations
+  int factorisations = 0;    // of the Jacobian (the other iterations solved by GMRES)
+  int krylov_iterations = 0; // of GMRES over all iterations
   std::array<double, erosion_fields> residual{};  // final, over each field's scale
   double assembly_s = 0.0;
   double solve_s = 0.0;
@@ -114,6 +126,10 @@ class ErosionModel {
   void enable_critical_state_skeleton(const CriticalStateParams& params);
 
   ErosionStepReport step(double dt_s, const ErosionNewtonSettings& newton = {});
+  // The next Newton iteration factorises its Jacobian afresh. After a checkpoint: the run
+  // resumed from it has no factorisation to reuse, and so that it repeats the uninterrupted run
+  // bit for bit, neither may the uninterrupted run (restore() forgets it too).
+  void forget_factorisation() { factorised_numbering_ = -1; }
 
   double time_s() const { return time_s_; }
   const Eigen::VectorXd& unknowns() const { return now_; }
@@ -145,6 +161,10 @@ class ErosionModel {
   void assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude);
   std::array<double, erosion_fields> measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
   void check_state(const ErosionNewtonSettings& newton) const;
+  // J dx = -r by GMRES preconditioned with the kept factorisation, or by a fresh one; false:
+  // the Jacobian is singular.
+  bool newton_correction(const Eigen::VectorXd& residual, const ErosionNewtonSettings& newton, ErosionStepReport& report,
+                         Eigen::VectorXd& correction);
   double discharge_rate_m2_s() const;
   struct PointHistory {
     double void_ratio, fines_content, shear_strain;
@@ -169,6 +189,7 @@ class ErosionModel {
   FreeEquationAssembler<erosion_element_dofs> assembler_;
   Eigen::SparseMatrix<double> jacobian_;
   MumpsLU solver_;
+  long factorised_numbering_ = -1;  // the dof numbering solver_'s factorisation is of; -1: none
   double initial_fines_m2_ = 0.0;
   double discharged_m2_ = 0.0;
   double time_s_ = 0.0;

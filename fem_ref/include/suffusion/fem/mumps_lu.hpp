@@ -32,6 +32,9 @@ class MumpsLU {
   // std::runtime_error with MUMPS' error code.
   bool factorize(const Matrix& matrix);
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs);
+  // The substitutions only, without the refinement step (half the work): for a preconditioner,
+  // whose Krylov method corrects the solution anyway.
+  Eigen::VectorXd solve_unrefined(const Eigen::VectorXd& rhs);
   // Inertia of the last symmetric factorisation: the number of negative pivots.
   long negative_pivots() const;
 
