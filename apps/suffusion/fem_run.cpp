@@ -356,7 +356,43 @@ class FemRun {
     last_fines_ = fines;
     summarise_eroded_zone(day, fines);
     if (!last_shear_.empty()) summarise_shear_growth(day, shear, fines);
+    summarise_shear_paths(day, shear, fines);
     last_shear_ = shear;
+  }
+
+  // Localisation along the paths of thesis Fig 7.6: the mean shear strain of the corner nodes
+  // within 1 m of the straight path from the seepage point to the slope crest (toe), over its
+  // mean in the eroded zone. Above 1 the strain concentrates along the path, as a band does.
+  void summarise_shear_paths(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
+    const fem::Mesh& mesh = model_.mesh();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    const Eigen::Vector2d& seepage = mesh.nodes_m[static_cast<std::size_t>(watched_[2])];
+    auto distance_to_path = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& end) {
+      const Eigen::Vector2d path = end - seepage;
+      const double along = std::clamp((x - seepage).dot(path) / path.squaredNorm(), 0.0, 1.0);
+      return (x - seepage - along * path).norm();
+    };
+    double zone_sum = 0.0, zone_count = 0.0;
+    std::array<double, 2> path_sum{}, path_count{};
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      if (fines[n] < eroded_level()) {
+        zone_sum += shear[n];
+        ++zone_count;
+      }
+      for (std::size_t k = 0; k < 2; ++k) {
+        if (distance_to_path(mesh.nodes_m[n], mesh.nodes_m[static_cast<std::size_t>(watched_[k])]) <= 1.0) {
+          path_sum[k] += shear[n];
+          ++path_count[k];
+        }
+      }
+    }
+    const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double ratio = zone_mean > 0.0 && path_count[k] > 0.0 ? path_sum[k] / path_count[k] / zone_mean : 0.0;
+      writer_.write_summary(std::string("shear_path_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
+                            "mean shear strain within 1 m of the path from the seepage point to the node, over its mean in the eroded zone");
+    }
   }
 
   // Where the shear strain grew since the last output day: its mean within 2.5 m of the slope

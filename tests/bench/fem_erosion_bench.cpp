@@ -1,8 +1,8 @@
 // Seconds per Newton iteration of the five-field erosion model against its unknowns, split
-// into assembly and linear solve (MUMPS, mumps_lu.hpp), and the direct solvers on its
-// Jacobian: the model's, Eigen's SparseLU (COLAMD) and UMFPACK (each with the relative residual
-// of its solution, since a solver may return a wrong one silently). The
-// problem: a 20 m square of n x n elements eroding under downward seepage (i = 0.2) toward a
+// into assembly and linear solve (a MUMPS factorisation at every iteration, or GMRES with a
+// kept one), and the direct solvers on its Jacobian: the model's, Eigen's SparseLU (COLAMD)
+// and UMFPACK (each with the relative residual of its solution, since a solver may return a
+// wrong one silently). The problem: a 20 m square of n x n elements eroding under downward seepage (i = 0.2) toward a
 // drained bottom that discharges fines; after the undrained start and a step of 1 s, steps of
 // 2 s in the seepage transient.
 //
@@ -53,21 +53,30 @@ void set_up(ErosionModel& model) {
   model.step(1.0);
 }
 
+// Arguments: n, threads, and the linear solves: 0 a factorisation at every Newton iteration,
+// 1 GMRES with a kept factorisation (the default, erosion_model.hpp).
 void BM_ErosionNewtonIteration(benchmark::State& state) {
   ErosionModel model(square(static_cast<int>(state.range(0))), material(), static_cast<int>(state.range(1)));
   set_up(model);
+  ErosionNewtonSettings newton;
+  if (state.range(2) == 0) newton.krylov.max_iterations = 0;
   double assembly = 0.0, solve = 0.0;
-  long iterations = 0;
+  long iterations = 0, factorisations = 0, krylov_iterations = 0;
   for (auto _ : state) {
-    const ErosionStepReport r = model.step(2.0);
+    const ErosionStepReport r = model.step(2.0, newton);
     assembly += r.assembly_s;
     solve += r.solve_s;
     iterations += r.iterations;
+    factorisations += r.factorisations;
+    krylov_iterations += r.krylov_iterations;
   }
+  const auto per_iteration = [&](double total) { return total / static_cast<double>(iterations); };
   state.counters["unknowns"] = static_cast<double>(model.dofs().equations());
   state.counters["newton_iterations"] = static_cast<double>(iterations);
-  state.counters["assembly_s_per_iteration"] = assembly / static_cast<double>(iterations);
-  state.counters["solve_s_per_iteration"] = solve / static_cast<double>(iterations);
+  state.counters["assembly_s_per_iteration"] = per_iteration(assembly);
+  state.counters["solve_s_per_iteration"] = per_iteration(solve);
+  state.counters["factorisations_per_iteration"] = per_iteration(static_cast<double>(factorisations));
+  state.counters["gmres_per_iteration"] = per_iteration(static_cast<double>(krylov_iterations));
 }
 template <class Solver>
 void factorise_and_solve(benchmark::State& state) {
@@ -104,9 +113,11 @@ BENCHMARK(BM_Mumps)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_SparseLU)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_UmfPack)->Arg(29)->Arg(60)->Unit(benchmark::kSecond)->Iterations(2);
 
-// unknowns about 1e4 (n = 29), 1.1e5 (100) and 1e6 (300), 1 and 2 threads.
-BENCHMARK(BM_ErosionNewtonIteration)->Args({29, 1})->Args({29, 2})->Args({100, 1})->Args({100, 2})->Args({300, 2})
-    ->Unit(benchmark::kSecond)->Iterations(2);
+// unknowns about 1e4 (n = 29), 1.1e5 (100) and 1e6 (300), 1 and 2 threads; each with both
+// linear solves. Ten steps a run, so that a kept factorisation ages as it does in a run.
+BENCHMARK(BM_ErosionNewtonIteration)
+    ->ArgsProduct({{29, 100}, {1, 2}, {0, 1}})->Args({300, 2, 0})->Args({300, 2, 1})
+    ->Unit(benchmark::kSecond)->Iterations(10);
 
 }  // namespace
 
