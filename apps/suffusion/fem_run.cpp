@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <ostream>
@@ -364,65 +365,51 @@ class FemRun {
   // within 1 m of the straight path from the seepage point to the slope crest (toe), over its
   // mean in the eroded zone. Above 1 the strain concentrates along the path, as a band does.
   void summarise_shear_paths(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
-    const fem::Mesh& mesh = model_.mesh();
-    const std::vector<bool> corner = mesh.corner_nodes();
-    const Eigen::Vector2d& seepage = mesh.nodes_m[static_cast<std::size_t>(watched_[2])];
-    auto distance_to_path = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& end) {
-      const Eigen::Vector2d path = end - seepage;
-      const double along = std::clamp((x - seepage).dot(path) / path.squaredNorm(), 0.0, 1.0);
-      return (x - seepage - along * path).norm();
-    };
-    double zone_sum = 0.0, zone_count = 0.0;
-    std::array<double, 2> path_sum{}, path_count{};
-    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
-      if (!corner[n]) continue;
-      if (fines[n] < eroded_level()) {
-        zone_sum += shear[n];
-        ++zone_count;
-      }
-      for (std::size_t k = 0; k < 2; ++k) {
-        if (distance_to_path(mesh.nodes_m[n], mesh.nodes_m[static_cast<std::size_t>(watched_[k])]) <= 1.0) {
-          path_sum[k] += shear[n];
-          ++path_count[k];
-        }
-      }
-    }
-    const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
+    const Eigen::Vector2d& seepage = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[2])];
     for (std::size_t k = 0; k < 2; ++k) {
-      const double ratio = zone_mean > 0.0 && path_count[k] > 0.0 ? path_sum[k] / path_count[k] / zone_mean : 0.0;
+      const Eigen::Vector2d path = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[k])] - seepage;
+      const double ratio = ratio_to_eroded_zone(shear, fines, [&](const Eigen::Vector2d& x) {
+        const double along = std::clamp((x - seepage).dot(path) / path.squaredNorm(), 0.0, 1.0);
+        return (x - seepage - along * path).norm() <= 1.0;
+      });
       writer_.write_summary(std::string("shear_path_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
                             "mean shear strain within 1 m of the path from the seepage point to the node, over its mean in the eroded zone");
     }
   }
+
+  // The mean of a corner-node field over the nodes `near` accepts, over its mean in the eroded
+  // zone; 0 when either set is empty or the zone's mean is not positive.
+  double ratio_to_eroded_zone(const std::vector<double>& field, const std::vector<double>& fines,
+                              const std::function<bool(const Eigen::Vector2d&)>& near) const {
+    const fem::Mesh& mesh = model_.mesh();
+    const std::vector<bool> corner = mesh.corner_nodes();
+    double zone_sum = 0.0, zone_count = 0.0, near_sum = 0.0, near_count = 0.0;
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      if (!corner[n]) continue;
+      if (fines[n] < eroded_level()) {
+        zone_sum += field[n];
+        ++zone_count;
+      }
+      if (near(mesh.nodes_m[n])) {
+        near_sum += field[n];
+        ++near_count;
+      }
+    }
+    const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
+    return zone_mean > 0.0 && near_count > 0.0 ? near_sum / near_count / zone_mean : 0.0;
+  }
+
 
   // Where the shear strain grew since the last output day: its mean within 2.5 m of the slope
   // toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the
   // growth concentrates there. Not written for the first output day of a process (a resumed run
   // starts without the last day's field).
   void summarise_shear_growth(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
-    const fem::Mesh& mesh = model_.mesh();
-    const std::vector<bool> corner = mesh.corner_nodes();
-    const double threshold = eroded_level();
-    double zone_sum = 0.0, zone_count = 0.0;
-    std::array<double, 2> near_sum{}, near_count{};
-    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
-      if (!corner[n]) continue;
-      const double growth = shear[n] - last_shear_[n];
-      if (fines[n] < threshold) {
-        zone_sum += growth;
-        ++zone_count;
-      }
-      for (std::size_t k = 0; k < 2; ++k) {
-        const Eigen::Vector2d& site = mesh.nodes_m[static_cast<std::size_t>(watched_[k])];
-        if ((mesh.nodes_m[n] - site).norm() <= 2.5) {
-          near_sum[k] += growth;
-          ++near_count[k];
-        }
-      }
-    }
-    const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
+    std::vector<double> growth(shear.size());
+    for (std::size_t n = 0; n < shear.size(); ++n) growth[n] = shear[n] - last_shear_[n];
     for (std::size_t k = 0; k < 2; ++k) {
-      const double ratio = zone_mean > 0.0 && near_count[k] > 0.0 ? near_sum[k] / near_count[k] / zone_mean : 0.0;
+      const Eigen::Vector2d& site = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[k])];
+      const double ratio = ratio_to_eroded_zone(growth, fines, [&](const Eigen::Vector2d& x) { return (x - site).norm() <= 2.5; });
       writer_.write_summary(std::string("shear_growth_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
                             "mean shear-strain growth since the last output day within 2.5 m of the node, over its mean in the eroded zone");
     }

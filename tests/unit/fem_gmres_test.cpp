@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "random_sparse.hpp"
 #include "suffusion/fem/gmres.hpp"
 
 namespace suffusion::fem {
@@ -16,20 +17,9 @@ namespace {
 
 using Matrix = Eigen::SparseMatrix<double>;
 
-// About `per_row` entries of [-1, 1] a row within 20 columns of the diagonal, and a diagonal of
-// `diagonal` (dominant when it exceeds per_row).
+// Local random matrices with the diagonal `diagonal` (dominant when it exceeds per_row).
 Matrix random_matrix(int n, int per_row, double diagonal, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::uniform_int_distribution<int> offset(-20, 20);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int i = 0; i < n; ++i) {
-    entries.emplace_back(i, i, diagonal);
-    for (int k = 0; k < per_row; ++k) entries.emplace_back(i, std::clamp(i + offset(rng), 0, n - 1), value(rng));
-  }
-  Matrix A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
+  return test::random_local_matrix(n, per_row, 20, false, seed, [diagonal](std::mt19937&) { return diagonal; });
 }
 
 LinearOperator product(const Matrix& A) {

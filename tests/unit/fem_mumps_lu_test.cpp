@@ -10,6 +10,7 @@
 
 #include <Eigen/SparseLU>
 
+#include "random_sparse.hpp"
 #include "suffusion/fem/mumps_lu.hpp"
 
 namespace suffusion::fem {
@@ -17,26 +18,11 @@ namespace {
 
 using Matrix = Eigen::SparseMatrix<double>;
 
-// A random matrix with about `per_row` off-diagonal entries a row within 30 columns of the
-// diagonal (local, as a mesh's), and a diagonal that does not dominate (so that pivoting
-// matters); symmetric on request.
+// Local random matrices whose diagonal does not dominate (so that pivoting matters).
 Matrix random_matrix(int n, int per_row, bool symmetric, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::uniform_int_distribution<int> offset(-30, 30);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int i = 0; i < n; ++i) {
-    entries.emplace_back(i, i, 0.5 * per_row * value(rng));
-    for (int k = 0; k < per_row; ++k) {
-      const int j = std::clamp(i + offset(rng), 0, n - 1);
-      const double a = value(rng);
-      entries.emplace_back(i, j, a);
-      if (symmetric) entries.emplace_back(j, i, a);
-    }
-  }
-  Matrix A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
+  return test::random_local_matrix(n, per_row, 30, symmetric, seed, [per_row](std::mt19937& rng) {
+    return 0.5 * per_row * std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+  });
 }
 
 Eigen::VectorXd reference_solution(const Matrix& A, const Eigen::VectorXd& b) {
