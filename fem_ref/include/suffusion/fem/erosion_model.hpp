@@ -56,7 +56,8 @@ struct ErosionNewtonSettings {
   // the last factorisation (gmres.hpp), which is kept over iterations and steps: a sparse LU
   // costs 15-30 times a solve with it, and the Jacobian changes little from one iteration or
   // step to the next. It is renewed, and the system solved with it, when GMRES does not reach
-  // krylov.relative_tolerance within krylov.max_iterations; a solve that took more than
+  // krylov.relative_tolerance (relaxed in Newton's last iterations to what lands 1000 times
+  // below relative_tolerance) within krylov.max_iterations; a solve that took more than
   // refactorise_after iterations renews it for the next. krylov.max_iterations = 0: a
   // factorisation at every iteration (Newton with a direct solve).
   GmresSettings krylov{30, 20, 1e-8};
