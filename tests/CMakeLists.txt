@@ -101,6 +101,7 @@ target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusi
 add_dependencies(cli_test suffusion)
 suffusion_test(fem_cli_test regression regression/fem_cli_test.cpp)
 target_compile_definitions(fem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+target_link_libraries(fem_cli_test PRIVATE Eigen3::Eigen hdf5::hdf5)
 add_dependencies(fem_cli_test suffusion)
 suffusion_test(dem_cli_test regression regression/dem_cli_test.cpp)
 target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")

@@ -9,6 +9,7 @@
 //  - erosion settles the slope: the toe keeps settling while its fines go (day 150 to 350);
 //  - displacement lags fines loss (thesis Fig 7.5): the toe reaches 90 % of its final
 //    settlement more than 10 days after 90 % of its final fines loss;
+//  - the shear path summaries equal their recomputation from the day-350 fields file;
 // and a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
 // uninterrupted run, bit for bit.
 #include <gtest/gtest.h>
@@ -20,6 +21,9 @@
 #include <fstream>
 #include <map>
 #include <string>
+
+#include <Eigen/Core>
+#include <hdf5.h>
 
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
@@ -39,6 +43,52 @@ double first_time_below(const std::vector<double>& t, const std::vector<double>&
     if (values[k] < level) return t[k] / 86400.0;
   }
   return HUGE_VAL;
+}
+
+// A dataset of a fields file, flattened.
+template <class T>
+std::vector<T> read_dataset(hid_t file, const char* name, hid_t type) {
+  const hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
+  EXPECT_GE(dataset, 0) << name;
+  const hid_t space = H5Dget_space(dataset);
+  std::vector<T> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  EXPECT_GE(H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0) << name;
+  H5Sclose(space);
+  H5Dclose(dataset);
+  return values;
+}
+
+// shear_path_ratio_* recomputed from a day's fields file: the corner nodes' shear strain within
+// 1 m of the straight path from the seepage point to `end`, over the mean of the nodes whose f_c
+// is below the eroded level (0.35 for this scene).
+double shear_path_ratio_from_fields(const std::filesystem::path& fields, const Eigen::Vector2d& end) {
+  const hid_t file = H5Fopen(fields.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(file, 0) << fields;
+  const std::vector<double> xy = read_dataset<double>(file, "/mesh/geometry", H5T_NATIVE_DOUBLE);
+  const std::vector<long long> topology = read_dataset<long long>(file, "/mesh/topology", H5T_NATIVE_LLONG);
+  const std::vector<double> shear = read_dataset<double>(file, "/step0/shear_strain", H5T_NATIVE_DOUBLE);
+  const std::vector<double> fines = read_dataset<double>(file, "/step0/fines_content", H5T_NATIVE_DOUBLE);
+  H5Fclose(file);
+  std::vector<bool> corner(shear.size(), false);
+  for (std::size_t k = 0; k < topology.size(); ++k) {
+    if (k % 8 < 4) corner[static_cast<std::size_t>(topology[k])] = true;
+  }
+  const Eigen::Vector2d seepage(0.0, 0.0), path = end - seepage;
+  double zone_sum = 0.0, zone_count = 0.0, path_sum = 0.0, path_count = 0.0;
+  for (std::size_t n = 0; n < shear.size(); ++n) {
+    if (!corner[n]) continue;
+    const Eigen::Vector2d x(xy[2 * n], xy[2 * n + 1]);
+    if (fines[n] < 0.35) {
+      zone_sum += shear[n];
+      ++zone_count;
+    }
+    const double along = std::clamp((x - seepage).dot(path) / path.squaredNorm(), 0.0, 1.0);
+    if ((x - seepage - along * path).norm() <= 1.0) {
+      path_sum += shear[n];
+      ++path_count;
+    }
+  }
+  return path_sum / path_count / (zone_sum / zone_count);
 }
 
 TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
@@ -85,6 +135,13 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
   EXPECT_GT(at_day(toe, 150.0), 0.0);
   EXPECT_GT(s.at("t90_settlement_slope_toe"), s.at("t90_fines_loss_slope_toe") + 10.0)
       << "the toe's settlement must lag its fines loss";
+  // The shear path summaries against the day-350 fields (the dam's geometry: seepage point at
+  // the symmetry plane's bottom, crest edge 4 m out on the 10.5 m top, toe 16 m out on the
+  // 4.5 m ground).
+  EXPECT_NEAR(s.at("shear_path_ratio_slope_crest_day350"),
+              shear_path_ratio_from_fields(dir / "dam-day350.h5", Eigen::Vector2d(4.0, 10.5)), 1e-12);
+  EXPECT_NEAR(s.at("shear_path_ratio_slope_toe_day350"),
+              shear_path_ratio_from_fields(dir / "dam-day350.h5", Eigen::Vector2d(16.0, 4.5)), 1e-12);
   std::sort(distance_and_time.begin(), distance_and_time.end());
   for (std::size_t k = 1; k < distance_and_time.size(); ++k) {
     EXPECT_LT(distance_and_time[k - 1].second, distance_and_time[k].second)
