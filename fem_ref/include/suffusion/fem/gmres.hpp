@@ -10,7 +10,7 @@
 
 namespace suffusion::fem {
 
-// out = (operator) in; out is sized by the caller's vector type on first use.
+// Applies an operator: out = A in (out is assigned, whatever its size on entry).
 using LinearOperator = std::function<void(const Eigen::VectorXd& in, Eigen::VectorXd& out)>;
 
 struct GmresSettings {
