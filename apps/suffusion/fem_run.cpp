@@ -8,6 +8,7 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <ostream>
 
 #include "chart.hpp"
@@ -476,9 +477,14 @@ class FemRun {
     writer_.write_summary("elements", static_cast<double>(model_.mesh().element_count()), "-", "mesh elements");
     writer_.write_summary("equations", model_.dofs().equations(), "-", "free equations");
     writer_.write_summary("wall_seconds_stepping", wall_s, "s", "wall time of the time steps of this process");
+    const std::vector<double>& step_wall = writer_.values("step_wall_s");
+    const double all_steps_s = std::accumulate(step_wall.begin(), step_wall.end(), 0.0);
+    writer_.write_summary("wall_seconds_all_steps", all_steps_s, "s",
+                          "wall time of every step of the run, over all its processes when resumed");
     out_ << std::setprecision(4) << "eroded       " << 100.0 * (1.0 - b.attached_m2 / b.initial_m2)
          << " % of the fines; discharged " << 100.0 * b.discharged_m2 / b.initial_m2 << " %; budget error "
-         << b.relative_error() << "\nwall time    " << wall_s << " s\n";
+         << b.relative_error() << "\nwall time    " << wall_s << " s (the steps of the whole run, resumed parts included: " << all_steps_s
+         << " s)\n";
   }
 
   void draw_charts() {
