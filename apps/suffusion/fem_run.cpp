@@ -193,6 +193,7 @@ class FemRun {
     stops.push_back(scene_.duration_s);
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
+      step_start_ = std::chrono::steady_clock::now();  // the stretch's first step starts here
       dt_s_ = fem::advance(model_, stop, dt_s_, steps(), newton_settings(), [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
         const auto now = std::chrono::steady_clock::now();
         const double step_wall_s = std::chrono::duration<double>(now - step_start_).count();
@@ -228,10 +229,8 @@ class FemRun {
 
   // A step of a large mesh can take minutes: after 30 s in one step, a line per Newton
   // iteration (at most one each 30 s) says how far it is.
-  // Called as each stretch between output times starts, which is where its first step starts.
   fem::ErosionNewtonSettings newton_settings() {
     fem::ErosionNewtonSettings newton;
-    step_start_ = std::chrono::steady_clock::now();
     if (options_.progress == ProgressStyle::quiet) return newton;
     newton.on_iteration = [this, tolerance = newton.relative_tolerance](int iteration, double residual) {
       const auto now = std::chrono::steady_clock::now();
@@ -384,10 +383,11 @@ class FemRun {
                               const std::function<bool(const Eigen::Vector2d&)>& near) const {
     const fem::Mesh& mesh = model_.mesh();
     const std::vector<bool> corner = mesh.corner_nodes();
+    const double threshold = eroded_level();
     double zone_sum = 0.0, zone_count = 0.0, near_sum = 0.0, near_count = 0.0;
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
       if (!corner[n]) continue;
-      if (fines[n] < eroded_level()) {
+      if (fines[n] < threshold) {
         zone_sum += field[n];
         ++zone_count;
       }
@@ -399,7 +399,6 @@ class FemRun {
     const double zone_mean = zone_count > 0.0 ? zone_sum / zone_count : 0.0;
     return zone_mean > 0.0 && near_count > 0.0 ? near_sum / near_count / zone_mean : 0.0;
   }
-
 
   // Where the shear strain grew since the last output day: its mean within 2.5 m of the slope
   // toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the

@@ -209,7 +209,7 @@ void ErosionModel::check_state(const ErosionNewtonSettings& newton) const {
   }
 }
 
-bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, const ErosionNewtonSettings& newton,
+bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, double merit, const ErosionNewtonSettings& newton,
                                      ErosionStepReport& report, Eigen::VectorXd& correction) {
   if (newton.krylov.max_iterations > 0 && factorised_numbering_ == dofs_.numbering()) {
     // Each row over its largest entry: the fields' equations differ by orders of magnitude, and
@@ -224,7 +224,6 @@ bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, const Eros
       // Newton's last iterations need only the reduction that lands below its tolerance; the
       // margin of 1000 covers GMRES' 2-norm against Newton's largest-entry test.
       GmresSettings krylov = newton.krylov;
-      const double merit = *std::max_element(report.residual.begin(), report.residual.end());
       krylov.relative_tolerance = std::max(krylov.relative_tolerance, std::min(1e-3, 1e-3 * newton.relative_tolerance / merit));
       const Eigen::VectorXd weight = row_scale.cwiseInverse();
       const GmresReport g = gmres(
@@ -283,7 +282,7 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
     }
     const auto t = clock::now();
     Eigen::VectorXd correction;
-    if (!newton_correction(residual, newton, report, correction)) fail("the Jacobian is singular");
+    if (!newton_correction(residual, merit(), newton, report, correction)) fail("the Jacobian is singular");
     report.solve_s += seconds_since(t);
     ++report.iterations;
     if (!correction.allFinite()) fail("the Newton correction is not finite");

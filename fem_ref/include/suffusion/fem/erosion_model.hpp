@@ -162,10 +162,10 @@ class ErosionModel {
   void assemble(double dt_s, Eigen::VectorXd& residual, Eigen::VectorXd& magnitude);
   std::array<double, erosion_fields> measure(const Eigen::VectorXd& residual, const Eigen::VectorXd& magnitude) const;
   void check_state(const ErosionNewtonSettings& newton) const;
-  // J dx = -r by GMRES preconditioned with the kept factorisation, or by a fresh one; false:
-  // the Jacobian is singular.
-  bool newton_correction(const Eigen::VectorXd& residual, const ErosionNewtonSettings& newton, ErosionStepReport& report,
-                         Eigen::VectorXd& correction);
+  // J dx = -r by GMRES preconditioned with the kept factorisation, or by a fresh one; merit:
+  // the residual's largest field over its scale (Newton's test). false: the Jacobian is singular.
+  bool newton_correction(const Eigen::VectorXd& residual, double merit, const ErosionNewtonSettings& newton,
+                         ErosionStepReport& report, Eigen::VectorXd& correction);
   double discharge_rate_m2_s() const;
   struct PointHistory {
     double void_ratio, fines_content, shear_strain;
