@@ -15,9 +15,11 @@
 #include "commands.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/fem/block_mesh.hpp"
+#include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/erosion_model.hpp"
 #include "suffusion/fem/xdmf_output.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/predictor/critical_state_tensor.hpp"
 
 namespace suffusion::cli {
 
@@ -327,12 +329,20 @@ class FemRun {
       flux_y[n] = model_.value(node, fem::flux_y);
       fines[n] = fines_content(node);
     }
-    std::vector<double> suffusion_shear(nodes);
+    std::vector<double> suffusion_shear(nodes), plastic_shear(nodes), strength(nodes);
+    const CriticalStateParams soil = thesis_table_7_1_critical_state();
     for (std::size_t n = 0; n < nodes; ++n) {
       if (!corner[n]) continue;
       const NodeSite& site = sites_[n];
+      const int g = fem::nearest_gauss_point(3, site.xi);
       shear[n] = model_.shear_strain(site.element, site.xi, reference_);
-      suffusion_shear[n] = model_.suffusion_shear_strain(site.element, fem::nearest_gauss_point(3, site.xi));
+      suffusion_shear[n] = model_.suffusion_shear_strain(site.element, g);
+      plastic_shear[n] = model_.plastic_shear_strain(site.element, g);
+      const fem::PointStressState stress = model_.effective_stress(site.element, g);
+      const fem::ErosionPointFields f = model_.point_fields(site.element, fem::gauss_square(3)[static_cast<std::size_t>(g)].xi);
+      strength[n] = mobilised_strength(soil, fem::compression_tensor(stress.in_plane_Pa, stress.out_of_plane_Pa),
+                                       f.porosity / (1.0 - f.porosity), f.fines_content,
+                                       model_.material().minimum_mean_stress_Pa);
     }
     auto mid = [&](std::vector<double> v) { return fem::complete_at_mid_side_nodes(mesh, std::move(v)); };
     flux_x = mid(std::move(flux_x));
@@ -352,18 +362,20 @@ class FemRun {
                                    {"concentration", 1, mid(concentration)},
                                    {"flux", 2, flux},
                                    {"shear_strain", 1, mid(shear)},
-                                   {"suffusion_shear_strain", 1, mid(suffusion_shear)}});
+                                   {"suffusion_shear_strain", 1, mid(suffusion_shear)},
+                                   {"plastic_shear_strain", 1, mid(plastic_shear)},
+                                   {"mobilised_strength", 1, mid(strength)}});
     out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
     last_fines_ = fines;
     summarise_eroded_zone(day, fines);
-    if (!last_shear_.empty()) summarise_shear_growth(day, shear, fines);
-    summarise_shear_paths(day, shear, fines);
-    last_shear_ = shear;
+    if (!last_plastic_shear_.empty()) summarise_shear_growth(day, plastic_shear, fines);
+    summarise_shear_paths(day, plastic_shear, fines);
+    last_plastic_shear_ = plastic_shear;
   }
 
-  // Localisation along the paths of thesis Fig 7.6: the mean shear strain of the corner nodes
-  // within 1 m of the straight path from the seepage point to the slope crest (toe), over its
-  // mean in the eroded zone. Above 1 the strain concentrates along the path, as a band does.
+  // Localisation along the paths of thesis Fig 7.6: the mean plastic shear strain of the corner
+  // nodes within 1 m of the straight path from the seepage point to the slope crest (toe), over
+  // its mean in the eroded zone. Above 1 the strain concentrates along the path, as a band does.
   void summarise_shear_paths(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
     const Eigen::Vector2d& seepage = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[2])];
     for (std::size_t k = 0; k < 2; ++k) {
@@ -373,7 +385,7 @@ class FemRun {
         return (x - seepage - along * path).norm() <= 1.0;
       });
       writer_.write_summary(std::string("shear_path_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
-                            "mean shear strain within 1 m of the path from the seepage point to the node, over its mean in the eroded zone");
+                            "mean plastic shear strain within 1 m of the path from the seepage point to the node, over its mean in the eroded zone");
     }
   }
 
@@ -400,18 +412,18 @@ class FemRun {
     return zone_mean > 0.0 && near_count > 0.0 ? near_sum / near_count / zone_mean : 0.0;
   }
 
-  // Where the shear strain grew since the last output day: its mean within 2.5 m of the slope
+  // Where the plastic shear strain grew since the last output day: its mean within 2.5 m of the slope
   // toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the
   // growth concentrates there. Not written for the first output day of a process (a resumed run
   // starts without the last day's field).
   void summarise_shear_growth(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
     std::vector<double> growth(shear.size());
-    for (std::size_t n = 0; n < shear.size(); ++n) growth[n] = shear[n] - last_shear_[n];
+    for (std::size_t n = 0; n < shear.size(); ++n) growth[n] = shear[n] - last_plastic_shear_[n];
     for (std::size_t k = 0; k < 2; ++k) {
       const Eigen::Vector2d& site = model_.mesh().nodes_m[static_cast<std::size_t>(watched_[k])];
       const double ratio = ratio_to_eroded_zone(growth, fines, [&](const Eigen::Vector2d& x) { return (x - site).norm() <= 2.5; });
       writer_.write_summary(std::string("shear_growth_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
-                            "mean shear-strain growth since the last output day within 2.5 m of the node, over its mean in the eroded zone");
+                            "mean plastic shear-strain growth since the last output day within 2.5 m of the node, over its mean in the eroded zone");
     }
   }
 
@@ -526,7 +538,7 @@ class FemRun {
   RunWriter writer_;
   std::vector<int> watched_;
   Eigen::VectorXd reference_;  // the unknowns after the undrained start
-  std::vector<double> last_fines_, last_shear_;  // of the last output day
+  std::vector<double> last_fines_, last_plastic_shear_;  // of the last output day
   std::chrono::steady_clock::time_point step_start_, last_iteration_note_;
   double dt_s_ = 0.0;
   std::int64_t step_ = 0;

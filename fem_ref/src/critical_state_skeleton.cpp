@@ -4,11 +4,16 @@
 
 namespace suffusion::fem {
 
+Eigen::Matrix3d compression_tensor(const Eigen::Vector3d& s, double s_zz) {
+  Eigen::Matrix3d compression;
+  compression << -s[0], -s[2], 0.0, -s[2], -s[1], 0.0, 0.0, 0.0, -s_zz;
+  return compression;
+}
+
 SkeletonTangent critical_state_tangent(const CriticalStateParams& params, const Eigen::Vector3d& s,
                                        double s_zz, double void_ratio, double fines_content,
                                        double minimum_mean_stress_Pa) {
-  Eigen::Matrix3d compression;  // the predictor's stress tensor
-  compression << -s[0], -s[2], 0.0, -s[2], -s[1], 0.0, 0.0, 0.0, -s_zz;
+  Eigen::Matrix3d compression = compression_tensor(s, s_zz);
   const double mean = compression.trace() / 3.0;
   if (mean < minimum_mean_stress_Pa) compression += (minimum_mean_stress_Pa - mean) * Eigen::Matrix3d::Identity();
   SkeletonTangent C;

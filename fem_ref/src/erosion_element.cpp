@@ -283,13 +283,33 @@ ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMa
   return out;
 }
 
+Eigen::Vector3d erosion_point_strain_increment(const NodeCoordinates& x_m, const ErosionVector& now,
+                                               const ErosionVector& old, int g) {
+  const PointGeometry geo = point_geometry(x_m, gauss_square(3)[static_cast<std::size_t>(g)].xi);
+  return strain_matrix(geo.displacement_gradients) * (now.head<16>() - old.head<16>());
+}
+
 PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
                                       const SkeletonPoint& start, int g) {
-  const PointGeometry geo = point_geometry(x_m, gauss_square(3)[static_cast<std::size_t>(g)].xi);
-  const Eigen::Vector3d strain =
-      strain_matrix(geo.displacement_gradients) * (now.head<16>() - old.head<16>()) - start.suffusion_strain_increment;
+  const Eigen::Vector3d strain = erosion_point_strain_increment(x_m, now, old, g) - start.suffusion_strain_increment;
   const Eigen::Vector4d change = start.tangent_Pa * strain;
   return {start.effective_stress_Pa + change.head<3>(), start.out_of_plane_stress_Pa + change[3]};
+}
+
+double equivalent_shear_strain(const Eigen::Vector3d& e, double e_zz) {
+  const double mean = (e[0] + e[1] + e_zz) / 3.0;
+  const double dxx = e[0] - mean, dyy = e[1] - mean, dzz = e_zz - mean, half_shear = 0.5 * e[2];
+  return std::sqrt(2.0 / 3.0 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * half_shear * half_shear));
+}
+
+double plastic_shear_increment(const Eigen::Vector3d& strain, const PointStressState& ds, const SkeletonPoint& start) {
+  const double mean = (ds.in_plane_Pa[0] + ds.in_plane_Pa[1] + ds.out_of_plane_Pa) / 3.0;
+  const double volumetric = mean / (3.0 * start.elastic_bulk_Pa);  // per normal component
+  const double two_g = 2.0 * start.elastic_shear_Pa;
+  const Eigen::Vector3d elastic((ds.in_plane_Pa[0] - mean) / two_g + volumetric,
+                                (ds.in_plane_Pa[1] - mean) / two_g + volumetric, ds.in_plane_Pa[2] / start.elastic_shear_Pa);
+  const double elastic_zz = (ds.out_of_plane_Pa - mean) / two_g + volumetric;
+  return equivalent_shear_strain(strain - elastic, -elastic_zz);
 }
 
 SkeletonTangent elastic_tangent(const LinearElasticity& skeleton) {
@@ -307,6 +327,8 @@ SkeletonPoint elastic_point(const LinearElasticity& skeleton) {
   SkeletonPoint p;
   p.tangent_Pa = elastic_tangent(skeleton);
   p.bulk_modulus_Pa = tangent_bulk_modulus(p.tangent_Pa);
+  p.elastic_bulk_Pa = skeleton.bulk_modulus_Pa();
+  p.elastic_shear_Pa = skeleton.shear_modulus_Pa();
   return p;
 }
 

@@ -9,6 +9,7 @@
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/element_geometry.hpp"
+#include "suffusion/predictor/critical_state_tensor.hpp"
 
 namespace suffusion::fem {
 
@@ -73,7 +74,7 @@ ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threa
   skeleton_.assign(elements, at_rest);
   const double initial_void_ratio = material_.initial_porosity / (1.0 - material_.initial_porosity);
   std::array<PointHistory, 9> start{};
-  start.fill({initial_void_ratio, material_.initial_fines_content, 0.0});
+  start.fill({initial_void_ratio, material_.initial_fines_content, 0.0, 0.0});
   history_.assign(elements, start);
   now_ = Eigen::VectorXd::Zero(dofs_.size());
   const std::vector<bool> corner = mesh_.corner_nodes();
@@ -346,9 +347,11 @@ void ErosionModel::enable_critical_state_skeleton(const CriticalStateParams& par
 // The strains of erosion for the next step at a point whose fines content fell in this one:
 // Eqs 6.41-6.43 at the point's p' and q (compression-positive invariants of its effective
 // stress), the in-plane strain along the in-plane stress deviator (plane strain has no
-// out-of-plane strain to give it). Zero where nothing eroded; a failed point adds to `failed`.
+// out-of-plane strain to give it). Zero, and beyond_strength set, where the stress ratio is at or
+// beyond the peak strength of the new state.
 Eigen::Vector3d ErosionModel::suffusion_strain_increment(const PointStressState& stress, PointHistory& h,
-                                                         double void_ratio, double fines_content, long& failed) const {
+                                                         double void_ratio, double fines_content,
+                                                         bool& beyond_strength) const {
   const Eigen::Vector3d& s = stress.in_plane_Pa;
   const double mean = -(s[0] + s[1] + stress.out_of_plane_Pa) / 3.0;
   if (!(mean > 0.0)) return Eigen::Vector3d::Zero();
@@ -357,7 +360,7 @@ Eigen::Vector3d ErosionModel::suffusion_strain_increment(const PointStressState&
   const StrainIncrement d = constant_stress_strain_increment(
       *suffusion_params_, {h.void_ratio, h.fines_content, mean, deviatoric}, {void_ratio, fines_content, mean, deviatoric});
   if (!std::isfinite(d.volumetric) || !std::isfinite(d.shear)) {
-    ++failed;
+    beyond_strength = true;
     return Eigen::Vector3d::Zero();
   }
   const double half_difference = 0.5 * (s[0] - s[1]);
@@ -385,23 +388,45 @@ void ErosionModel::update_skeleton() {
       SkeletonPoint& point = skeleton_[k][g];
       const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, point);
       const PointStressState stress = erosion_point_stress(x, values, start, point, static_cast<int>(g));
+      const PointStressState stress_start{point.effective_stress_Pa, point.out_of_plane_stress_Pa};
       point.effective_stress_Pa = stress.in_plane_Pa;
       point.out_of_plane_stress_Pa = stress.out_of_plane_Pa;
       point.mean_stress_Pa = -(stress.in_plane_Pa[0] + stress.in_plane_Pa[1] + stress.out_of_plane_Pa) / 3.0;
       point.volume_ratio = f.volume_ratio;
       point.suffusion_strain_increment.setZero();
-      if (skeleton_params_) set_tangent(point, f);
       PointHistory& h = history_[k][g];
       const double void_ratio = f.porosity / (1.0 - f.porosity);
-      if (f.fines_content >= h.fines_content) continue;  // no erosion here in this step
-      if (suffusion_params_) {
-        point.suffusion_strain_increment = suffusion_strain_increment(stress, h, void_ratio, f.fines_content, failed);
+      bool beyond_strength = false;
+      if (f.fines_content < h.fines_content) {  // erosion here in this step
+        if (suffusion_params_) {
+          point.suffusion_strain_increment =
+              suffusion_strain_increment(stress, h, void_ratio, f.fines_content, beyond_strength);
+        }
+        h.void_ratio = void_ratio;
+        h.fines_content = f.fines_content;
       }
-      h.void_ratio = void_ratio;
-      h.fines_content = f.fines_content;
+      if (skeleton_params_) beyond_strength |= hold_to_peak_strength(point, void_ratio, f.fines_content);
+      if (beyond_strength) ++failed;
+      const PointStressState stress_change{point.effective_stress_Pa - stress_start.in_plane_Pa,
+                                           point.out_of_plane_stress_Pa - stress_start.out_of_plane_Pa};
+      h.plastic_shear_strain += plastic_shear_increment(
+          erosion_point_strain_increment(x, values, start, static_cast<int>(g)), stress_change, point);
+      if (skeleton_params_) set_tangent(point, f);
     }
   }
   failed_points_ += failed;
+}
+
+// A critical-state point's stress beyond its peak strength (the step's loading, or erosion
+// lowering M_p) held to it: the excess deviator is shed, and the next step's equilibrium hands
+// it to the neighbours (predictor within_peak_strength). true when the stress was beyond.
+bool ErosionModel::hold_to_peak_strength(SkeletonPoint& point, double void_ratio, double fines_content) const {
+  const Eigen::Matrix3d compression = compression_tensor(point.effective_stress_Pa, point.out_of_plane_stress_Pa);
+  const Eigen::Matrix3d held = within_peak_strength(*skeleton_params_, compression, void_ratio, fines_content);
+  if (held == compression) return false;
+  point.effective_stress_Pa << -held(0, 0), -held(1, 1), -held(0, 1);
+  point.out_of_plane_stress_Pa = -held(2, 2);
+  return true;
 }
 
 void ErosionModel::set_tangent(SkeletonPoint& point, const ErosionPointFields& fields) const {
@@ -409,6 +434,13 @@ void ErosionModel::set_tangent(SkeletonPoint& point, const ErosionPointFields& f
                                             fields.porosity / (1.0 - fields.porosity), fields.fines_content,
                                             material_.minimum_mean_stress_Pa);
   point.bulk_modulus_Pa = tangent_bulk_modulus(point.tangent_Pa);
+  const StressInvariants stress =
+      invariants(compression_tensor(point.effective_stress_Pa, point.out_of_plane_stress_Pa));
+  const ElasticModuli moduli = elastic_moduli(
+      *skeleton_params_, {fields.porosity / (1.0 - fields.porosity), fields.fines_content,
+                          std::max(stress.mean_stress_Pa, material_.minimum_mean_stress_Pa), stress.deviatoric_stress_Pa});
+  point.elastic_bulk_Pa = moduli.bulk_Pa;
+  point.elastic_shear_Pa = moduli.shear_Pa;
 }
 
 void ErosionModel::update_tangents() {
@@ -429,8 +461,13 @@ double ErosionModel::suffusion_shear_strain(int element, int g) const {
   return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].shear_strain;
 }
 
-// Per point: stress (3 + 1), strain of erosion (3), p', J, K_t, tangent (12), history (3).
-constexpr std::size_t values_per_point = 25;
+double ErosionModel::plastic_shear_strain(int element, int g) const {
+  return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].plastic_shear_strain;
+}
+
+// Per point: stress (3 + 1), strain of erosion (3), p', J, K_t, tangent (12), elastic K and G,
+// history (4).
+constexpr std::size_t values_per_point = 28;
 
 std::vector<double> ErosionModel::point_history() const {
   std::vector<double> out;
@@ -444,7 +481,8 @@ std::vector<double> ErosionModel::point_history() const {
       out.insert(out.end(), p.suffusion_strain_increment.data(), p.suffusion_strain_increment.data() + 3);
       out.insert(out.end(), {p.mean_stress_Pa, p.volume_ratio, p.bulk_modulus_Pa});
       out.insert(out.end(), p.tangent_Pa.data(), p.tangent_Pa.data() + 12);
-      out.insert(out.end(), {h.void_ratio, h.fines_content, h.shear_strain});
+      out.insert(out.end(), {p.elastic_bulk_Pa, p.elastic_shear_Pa});
+      out.insert(out.end(), {h.void_ratio, h.fines_content, h.shear_strain, h.plastic_shear_strain});
     }
   }
   return out;
@@ -466,7 +504,9 @@ void ErosionModel::restore_point_history(const std::vector<double>& history, lon
       p.volume_ratio = v[8];
       p.bulk_modulus_Pa = v[9];
       p.tangent_Pa = Eigen::Map<const SkeletonTangent>(v + 10);
-      history_[e][g] = {v[22], v[23], v[24]};
+      p.elastic_bulk_Pa = v[22];
+      p.elastic_shear_Pa = v[23];
+      history_[e][g] = {v[24], v[25], v[26], v[27]};
       v += values_per_point;
     }
   }
@@ -498,11 +538,8 @@ PointStressState ErosionModel::effective_stress(int element, int g) const {
 
 double ErosionModel::shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const {
   const PointGeometry g = point_geometry(element_coordinates(mesh_, element), xi);
-  const Eigen::Vector3d strain =
-      strain_matrix(g.displacement_gradients) * (gather(now_, element) - gather(reference, element)).head<16>();
-  const double mean = (strain[0] + strain[1]) / 3.0;
-  const double dxx = strain[0] - mean, dyy = strain[1] - mean, dzz = -mean, half_shear = 0.5 * strain[2];
-  return std::sqrt(2.0 / 3.0 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * half_shear * half_shear));
+  return equivalent_shear_strain(
+      strain_matrix(g.displacement_gradients) * (gather(now_, element) - gather(reference, element)).head<16>(), 0.0);
 }
 
 double ErosionModel::discharge_rate_m2_s() const {

@@ -1,5 +1,6 @@
 #include "suffusion/predictor/critical_state_tensor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace suffusion {
@@ -39,6 +40,26 @@ Eigen::Matrix3d stress_increment(const CriticalStateParams& params, const Eigen:
   const double dq = t.q_v * d_eps_v + t.q_d * d_eps_d;
   const double shear = elastic_moduli(params, state).shear_Pa;
   return dp * identity + sqrt_two_thirds * dq * n + 2.0 * shear * (d_e - n_de * n);
+}
+
+Eigen::Matrix3d within_peak_strength(const CriticalStateParams& params, const Eigen::Matrix3d& sigma,
+                                     double void_ratio, double fines_content) {
+  const StressInvariants inv = invariants(sigma);
+  if (!(inv.mean_stress_Pa > 0.0)) return sigma;
+  const SoilState state{void_ratio, fines_content, inv.mean_stress_Pa, inv.deviatoric_stress_Pa};
+  const double strength_Pa = strength_ratios(params, state).peak * inv.mean_stress_Pa;
+  if (inv.deviatoric_stress_Pa <= strength_Pa) return sigma;
+  const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+  return inv.mean_stress_Pa * identity +
+         (strength_Pa / inv.deviatoric_stress_Pa) * (sigma - inv.mean_stress_Pa * identity);
+}
+
+double mobilised_strength(const CriticalStateParams& params, const Eigen::Matrix3d& sigma, double void_ratio,
+                          double fines_content, double floor_Pa) {
+  const StressInvariants inv = invariants(sigma);
+  const double mean_Pa = std::max(inv.mean_stress_Pa, floor_Pa);
+  const SoilState state{void_ratio, fines_content, mean_Pa, inv.deviatoric_stress_Pa};
+  return inv.deviatoric_stress_Pa / (strength_ratios(params, state).peak * mean_Pa);
 }
 
 }  // namespace suffusion

@@ -58,15 +58,15 @@ std::vector<T> read_dataset(hid_t file, const char* name, hid_t type) {
   return values;
 }
 
-// shear_path_ratio_* recomputed from a day's fields file: the corner nodes' shear strain within
-// 1 m of the straight path from the seepage point to `end`, over the mean of the nodes whose f_c
-// is below the eroded level (0.35 for this scene).
+// shear_path_ratio_* recomputed from a day's fields file: the corner nodes' plastic shear strain
+// within 1 m of the straight path from the seepage point to `end`, over the mean of the nodes
+// whose f_c is below the eroded level (0.35 for this scene).
 double shear_path_ratio_from_fields(const std::filesystem::path& fields, const Eigen::Vector2d& end) {
   const hid_t file = H5Fopen(fields.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   EXPECT_GE(file, 0) << fields;
   const std::vector<double> xy = read_dataset<double>(file, "/mesh/geometry", H5T_NATIVE_DOUBLE);
   const std::vector<long long> topology = read_dataset<long long>(file, "/mesh/topology", H5T_NATIVE_LLONG);
-  const std::vector<double> shear = read_dataset<double>(file, "/step0/shear_strain", H5T_NATIVE_DOUBLE);
+  const std::vector<double> shear = read_dataset<double>(file, "/step0/plastic_shear_strain", H5T_NATIVE_DOUBLE);
   const std::vector<double> fines = read_dataset<double>(file, "/step0/fines_content", H5T_NATIVE_DOUBLE);
   H5Fclose(file);
   std::vector<bool> corner(shear.size(), false);

@@ -143,6 +143,38 @@ TEST(CriticalStateTensor, RotatesWithTheFrame) {
   EXPECT_LE((rotated - expected).norm(), 1e-9 * expected.norm());
 }
 
+// Held to the peak strength: a stress beyond q = M_p p' keeps its p' and the direction of its
+// deviator and lands on the strength (mobilising all of it); one within is left as it is.
+TEST(CriticalStateTensor, StressBeyondThePeakStrengthIsHeldToIt) {
+  const double e = 0.75, f_c = 0.2;  // loose after erosion
+  Eigen::Matrix3d within;
+  within << 110e3, 8e3, 0, 8e3, 90e3, 0, 0, 0, 100e3;
+  const StressInvariants before = invariants(within);
+  const double m_p = strength_ratios(params, SoilState{e, f_c, before.mean_stress_Pa, 0.0}).peak;
+  EXPECT_LT(before.deviatoric_stress_Pa, m_p * before.mean_stress_Pa);
+  EXPECT_EQ(within_peak_strength(params, within, e, f_c), within);
+  EXPECT_NEAR(mobilised_strength(params, within, e, f_c, 1e3),
+              before.deviatoric_stress_Pa / (m_p * before.mean_stress_Pa), 1e-14);
+
+  const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d deviator = within - before.mean_stress_Pa * identity;
+  const Eigen::Matrix3d beyond = before.mean_stress_Pa * identity + 20.0 * deviator;
+  ASSERT_GT(invariants(beyond).deviatoric_stress_Pa, m_p * before.mean_stress_Pa);
+  const Eigen::Matrix3d held = within_peak_strength(params, beyond, e, f_c);
+  const StressInvariants after = invariants(held);
+  EXPECT_NEAR(after.mean_stress_Pa, before.mean_stress_Pa, 1e-9);
+  EXPECT_NEAR(after.deviatoric_stress_Pa, m_p * before.mean_stress_Pa, 1e-9);
+  const Eigen::Matrix3d held_deviator = held - after.mean_stress_Pa * identity;
+  EXPECT_LE((held_deviator / held_deviator.norm() - deviator / deviator.norm()).norm(), 1e-12);
+  EXPECT_NEAR(mobilised_strength(params, held, e, f_c, 1e3), 1.0, 1e-12);
+
+  // No strength without p' > 0; the mobilised share is then taken at the floor.
+  const Eigen::Matrix3d tension = deviator;
+  EXPECT_EQ(within_peak_strength(params, tension, e, f_c), tension);
+  const double m_p_floor = strength_ratios(params, SoilState{e, f_c, 1e3, 0.0}).peak;
+  EXPECT_NEAR(mobilised_strength(params, tension, e, f_c, 1e3), before.deviatoric_stress_Pa / (m_p_floor * 1e3), 1e-12);
+}
+
 // Eqs 6.41-6.43: at constant stresses, erosion (e up, f_c down) strains the sample, more at a
 // higher stress ratio; an unchanged state gives no strain.
 TEST(CriticalState, ConstantStressStrainsOfErosion) {

@@ -1,9 +1,10 @@
 // The five-field erosion element: its Jacobian against central finite differences of its
 // residual on random states and distorted geometries, block by block (relative error <= 1e-6
 // of the block's largest entry), for both permeability laws, with an outflow side, and for the
-// linear-elastic and the critical-state skeleton.
+// linear-elastic and the critical-state skeleton; the plastic shear strain of a step.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -103,6 +104,32 @@ TEST(ErosionElement, JacobianMatchesFiniteDifferences) {
       }
     }
   }
+}
+
+// The plastic shear strain of a step: none for a stress increment that linear elasticity gives
+// the strain increment; for one that leaves out a strain of erosion, that strain's equivalent
+// shear strain (engineering shear gamma: gamma / sqrt 3; an in-plane volumetric strain also has
+// a deviator in plane strain: the out-of-plane strain stays zero).
+TEST(ErosionElement, PlasticShearStrainIsTheStrainElasticityDoesNotRecover) {
+  const LinearElasticity elastic{2.0e7, 0.3};
+  const SkeletonPoint point = elastic_point(elastic);
+  const SkeletonTangent C = elastic_tangent(elastic);
+  const auto stress_for = [&C](const Eigen::Vector3d& strain) {
+    const Eigen::Vector4d ds = C * strain;
+    return PointStressState{ds.head<3>(), ds[3]};
+  };
+  const Eigen::Vector3d strain(3e-4, -1e-4, 2e-4);
+  EXPECT_NEAR(plastic_shear_increment(strain, stress_for(strain), point), 0.0, 1e-12 * strain.norm());
+
+  const double gamma = 5e-4;
+  const Eigen::Vector3d shear_of_erosion(0.0, 0.0, gamma);
+  EXPECT_NEAR(plastic_shear_increment(strain, stress_for(strain - shear_of_erosion), point), gamma / std::sqrt(3.0),
+              1e-12 * gamma);
+  // eps_xx = eps_yy = v/2, eps_zz = 0: deviator (v/6, v/6, -v/3), equivalent shear v/3.
+  const double v = 4e-4;
+  const Eigen::Vector3d volume_of_erosion(0.5 * v, 0.5 * v, 0.0);
+  EXPECT_NEAR(plastic_shear_increment(strain, stress_for(strain - volume_of_erosion), point), v / 3.0, 1e-12 * v);
+  EXPECT_NEAR(equivalent_shear_strain(volume_of_erosion, 0.0), v / 3.0, 1e-15);
 }
 
 }  // namespace

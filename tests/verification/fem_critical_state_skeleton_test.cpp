@@ -4,7 +4,7 @@
 // steps. The whole FEM path (assembly, Newton, constraints, the point updates and tangents)
 // against an independent point integration of the predictor's stress_increment
 // (critical_state_tensor.hpp) with the same strain steps: forward Euler in the stress, the
-// lateral strain solved from a constant lateral stress, e following the volume. They agree to
+// lateral strain solved from a constant lateral stress, e following the volume, the stress held to the peak strength. They agree to
 // round-off (tolerance 1e-9 of the stresses). And the model's behaviour in that test (thesis
 // §6.6): a dense sample peaks, softens and, after contracting, dilates; a loose one hardens and
 // contracts throughout; the dense one mobilises the higher stress ratio.
@@ -16,6 +16,7 @@
 
 #include <Eigen/Dense>
 
+#include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/erosion_model.hpp"
 #include "suffusion/predictor/critical_state_tensor.hpp"
 
@@ -27,6 +28,7 @@ constexpr int steps = 60;
 
 struct PathPoint {
   double vertical_Pa, lateral_strain, volumetric_strain, stress_ratio;  // tension-positive stress, strains
+  double mobilised_strength = 0.0;  // eta / M_p (the model's path only)
 };
 
 ErosionMaterial material(double porosity) {
@@ -68,13 +70,19 @@ std::vector<PathPoint> fem_path(double porosity) {
     model.step(1.0);
     const PointStressState s = model.effective_stress(0, 4);  // the centre (uniform anyway)
     const double lateral_strain = model.displacement_m(corner, 0);  // width 1 m
-    path.push_back({s.in_plane_Pa[1], lateral_strain, -(lateral_strain - strain_step * k), stress_ratio(s.in_plane_Pa, s.out_of_plane_Pa)});
+    const ErosionPointFields f = model.point_fields(0, gauss_square(3)[4].xi);
+    const double mobilised = mobilised_strength(thesis_table_7_1_critical_state(),
+                                                compression_tensor(s.in_plane_Pa, s.out_of_plane_Pa),
+                                                f.porosity / (1.0 - f.porosity), f.fines_content, 0.0);
+    path.push_back({s.in_plane_Pa[1], lateral_strain, -(lateral_strain - strain_step * k),
+                    stress_ratio(s.in_plane_Pa, s.out_of_plane_Pa), mobilised});
   }
   return path;
 }
 
 // The same path at a point: compression-positive stress, strain increments d = diag(dx, -step, 0)
-// (tension positive) with dx chosen so that d sigma_xx = 0 (the increment is linear in d).
+// (tension positive) with dx chosen so that sigma_xx ends at the lateral stress (the increment
+// is linear in d).
 std::vector<PathPoint> point_path(double porosity) {
   const CriticalStateParams params = thesis_table_7_1_critical_state();
   Eigen::Matrix3d sigma = lateral_Pa * Eigen::Matrix3d::Identity();  // compression positive
@@ -90,10 +98,14 @@ std::vector<PathPoint> point_path(double porosity) {
       return stress_increment(params, sigma, void_ratio, fines_content, d);
     };
     const double by_x = increment(1.0, 0.0)(0, 0), by_y = increment(0.0, 1.0)(0, 0);
-    const double dx = by_y * strain_step / by_x;  // by_x dx + by_y (-step) = 0
-    sigma += increment(dx, -strain_step);
+    // sigma_xx ends at the lateral stress: by_x dx + by_y (-step) = lateral - sigma_xx (nonzero
+    // after a step that held the stress to the peak strength).
+    const double dx = (by_y * strain_step + lateral_Pa - sigma(0, 0)) / by_x;
     ex += dx;
     ey -= strain_step;
+    // Held to the peak strength at the step's end state, as the model's points are.
+    sigma = within_peak_strength(params, sigma + increment(dx, -strain_step), (1.0 + e0) * (1.0 + ex + ey) - 1.0,
+                                 fines_content);
     const Eigen::Vector3d s(-sigma(0, 0), -sigma(1, 1), -sigma(0, 1));
     path.push_back({s[1], ex, -(ex + ey), stress_ratio(s, -sigma(2, 2))});
   }
@@ -108,12 +120,19 @@ double critical_porosity() {
 TEST(FemCriticalStateSkeleton, PlaneStrainCompressionFollowsThePointIntegration) {
   for (const double porosity : {critical_porosity() - 0.05, critical_porosity() + 0.02}) {
     const std::vector<PathPoint> fem = fem_path(porosity), point = point_path(porosity);
+    int held_steps = 0;
     for (int k = 0; k < steps; ++k) {
       const auto i = static_cast<std::size_t>(k);
+      ASSERT_LE(fem[i].mobilised_strength, 1.0 + 1e-12) << "porosity " << porosity << ", step " << k;
+      if (fem[i].mobilised_strength > 1.0 - 1e-12) ++held_steps;
       // Relative to the stress: Newton's tolerance is relative to the equations' scale.
       ASSERT_NEAR(fem[i].vertical_Pa, point[i].vertical_Pa, 1e-9 * std::abs(point[i].vertical_Pa))
           << "porosity " << porosity << ", step " << k;
       ASSERT_NEAR(fem[i].lateral_strain, point[i].lateral_strain, 1e-9) << "porosity " << porosity << ", step " << k;
+    }
+    // The dense sample's forward-Euler steps overshoot its peak and are held to it.
+    if (porosity < critical_porosity()) {
+      EXPECT_GT(held_steps, 0);
     }
   }
 }
@@ -130,8 +149,8 @@ TEST(FemCriticalStateSkeleton, DenseSamplesDilateAndLooseOnesContract) {
     }
   }
   // Measured over the 1.2 % of vertical strain: dense, q/p' peaks at 1.78 and softens to 1.70,
-  // the volume contracts by 1.9e-3 and then dilates by 1.3e-4; loose, q/p' rises to 1.48 and
-  // the volume contracts throughout (2.8e-3).
+  // the volume contracts by 1.9e-3 and then dilates by 1.0e-4; loose, q/p' rises to 1.48 and
+  // the volume contracts throughout (2.9e-3).
   EXPECT_GT(dense_most, 0.0) << "the dense sample first contracts";
   EXPECT_LT(dense.back().volumetric_strain, dense_most - 5e-5) << "then dilates";
   EXPECT_LT(dense.back().stress_ratio, dense_ratio - 0.03) << "and softens after its peak";

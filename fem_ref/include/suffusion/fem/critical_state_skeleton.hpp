@@ -18,6 +18,10 @@
 
 namespace suffusion::fem {
 
+// The predictor's stress tensor (compression positive) of a point's in-plane stress (xx, yy, xy)
+// and out-of-plane stress, tension positive.
+Eigen::Matrix3d compression_tensor(const Eigen::Vector3d& in_plane_stress_Pa, double out_of_plane_stress_Pa);
+
 SkeletonTangent critical_state_tangent(const CriticalStateParams& params, const Eigen::Vector3d& in_plane_stress_Pa,
                                        double out_of_plane_stress_Pa, double void_ratio, double fines_content,
                                        double minimum_mean_stress_Pa);

@@ -95,6 +95,10 @@ struct SkeletonPoint {
   double mean_stress_Pa = 0.0;  // p'_start
   double volume_ratio = 1.0;    // J_start
   double bulk_modulus_Pa = 0.0; // K_t
+  // The elastic part of the tangent (linear elasticity's, or Hardin's K and G of Eqs 6.31-6.32
+  // at the point's state): what of the step's strain is recoverable (plastic_shear_increment).
+  double elastic_bulk_Pa = 0.0;
+  double elastic_shear_Pa = 0.0;
 };
 using ErosionPointState = std::array<SkeletonPoint, 9>;  // gauss_square(3) order
 
@@ -113,6 +117,18 @@ struct PointStressState {
 };
 PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
                                       const SkeletonPoint& start, int gauss_point);
+// The in-plane strain increment B (u - u_start) over the step at Gauss point g.
+Eigen::Vector3d erosion_point_strain_increment(const NodeCoordinates& x_m, const ErosionVector& now,
+                                               const ErosionVector& old, int gauss_point);
+
+// sqrt(2/3 e : e), e the deviator of a plane-strain strain (xx, yy, gamma_xy in plane, zz out).
+double equivalent_shear_strain(const Eigen::Vector3d& in_plane_strain, double out_of_plane_strain);
+// The equivalent plastic shear strain of a step at a point: of the strain increment less its
+// elastic part, the stress increment over the point's elastic moduli (the strains of erosion
+// and the skeleton's plastic flow; linear elasticity's share is zero). Plane strain: the
+// out-of-plane strain increment is zero, its elastic part is not.
+double plastic_shear_increment(const Eigen::Vector3d& strain_increment, const PointStressState& stress_increment_Pa,
+                               const SkeletonPoint& start);
 
 struct ErosionElementSystem {
   ErosionVector residual;

@@ -147,10 +147,13 @@ class ErosionModel {
   double shear_strain(int element, const Eigen::Vector2d& xi, const Eigen::VectorXd& reference) const;
   // The accumulated equivalent shear strain of erosion (sum of |d eps_d|) at Gauss point g.
   double suffusion_shear_strain(int element, int g) const;
+  // The accumulated equivalent plastic shear strain at Gauss point g: of the strain less its
+  // elastic part in every step (erosion's strains and the skeleton's plastic flow).
+  double plastic_shear_strain(int element, int g) const;
   // Gauss points whose suffusion strain could not be applied since the start (failed soil).
   long failed_points() const { return failed_points_; }
-  // Per Gauss point, 25 values each: its SkeletonPoint and its erosion history (void ratio,
-  // fines content, suffusion shear strain at the last erosion); for restarts (restore after
+  // Per Gauss point, 28 values each: its SkeletonPoint and its history (void ratio, fines
+  // content and suffusion shear strain at the last erosion, plastic shear strain); for restarts (restore after
   // restore()).
   std::vector<double> point_history() const;
   void restore_point_history(const std::vector<double>& history, long failed_points);
@@ -168,13 +171,14 @@ class ErosionModel {
                          ErosionStepReport& report, Eigen::VectorXd& correction);
   double discharge_rate_m2_s() const;
   struct PointHistory {
-    double void_ratio, fines_content, shear_strain;
+    double void_ratio, fines_content, shear_strain, plastic_shear_strain;
   };
   void update_skeleton();
   void update_tangents();  // every point's, from its state (enable_critical_state_skeleton)
   void set_tangent(SkeletonPoint& point, const ErosionPointFields& fields) const;
   Eigen::Vector3d suffusion_strain_increment(const PointStressState& stress, PointHistory& h, double void_ratio,
-                                             double fines_content, long& failed) const;
+                                             double fines_content, bool& beyond_strength) const;
+  bool hold_to_peak_strength(SkeletonPoint& point, double void_ratio, double fines_content) const;
 
   Mesh mesh_;
   ErosionMaterial material_;

@@ -31,4 +31,16 @@ Eigen::Matrix3d stress_increment(const CriticalStateParams& params,
                                  const Eigen::Matrix3d& effective_stress, double void_ratio,
                                  double fines_content, const Eigen::Matrix3d& d_strain);
 
+// The stress held to the peak strength q <= M_p p' (Eq 6.34, M_p at the stress's own p', e and
+// f_c): beyond it, the deviator scaled down at constant p'. A cohesionless skeleton carries no
+// more than its peak; an explicit solver sheds the excess onto the neighbours through
+// equilibrium in its next step. Unchanged within the strength and where p' <= 0.
+Eigen::Matrix3d within_peak_strength(const CriticalStateParams& params, const Eigen::Matrix3d& effective_stress,
+                                     double void_ratio, double fines_content);
+
+// eta / M_p = q / (M_p p'): the share of the peak strength a stress mobilises (1 at the peak),
+// with p' and M_p at max(p', floor_Pa) (a cohesionless soil near p' = 0 has next to none).
+double mobilised_strength(const CriticalStateParams& params, const Eigen::Matrix3d& effective_stress,
+                          double void_ratio, double fines_content, double floor_Pa);
+
 }  // namespace suffusion
