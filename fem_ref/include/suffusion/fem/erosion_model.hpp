@@ -11,7 +11,10 @@
 // Newton's Jacobian holds the skeleton's tangent only); a point whose stress ratio has reached
 // the peak strength has failed, and its increment is not applied but counted (failed_points).
 // The skeleton's tangent is linear elasticity's, or with enable_critical_state_skeleton the
-// critical-state model's at each point's state (erosion_element.hpp, SkeletonPoint).
+// critical-state model's at each point's state (erosion_element.hpp, SkeletonPoint); then a
+// point's stress that ends a step beyond its peak strength is held to it (counted as failed
+// too), and the next step's equilibrium sheds the excess to its neighbours. Every point sums
+// its equivalent plastic shear strain (the strain its elastic moduli do not recover).
 //
 // A step fails, and the model keeps its last converged state, when Newton does not converge
 // (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
