@@ -515,18 +515,26 @@ class FemRun {
     draw_png(fines, base.string() + "-fines.png");
     draw_png(settlement, base.string() + "-settlement.png");
     if (last_fines_.empty()) return;
+    const std::string day = std::to_string(static_cast<int>(std::lround(t.back() / units::day)));
+    draw_corner_map("fines content at day " + day, "f_c", last_fines_, base.string() + "-fines-map.png");
+    draw_corner_map("plastic shear strain at day " + day, "eps_d^p", last_plastic_shear_,
+                    base.string() + "-shear-map.png");
+    out_ << "charts       " << base.string() << "-{fines,settlement,fines-map,shear-map}.png\n";
+  }
+
+  // A field of the last output day at the corner nodes.
+  void draw_corner_map(const std::string& title, const std::string& label, const std::vector<double>& field,
+                       const std::string& png_path) const {
     const fem::Mesh& mesh = model_.mesh();
     const std::vector<bool> corner = mesh.corner_nodes();
-    FieldMap map{scene_.name + ": fines content at day " + std::to_string(static_cast<int>(std::lround(t.back() / units::day))),
-                 "x [m]", "y [m]", "f_c", {}, {}, {}};
+    FieldMap map{scene_.name + ": " + title, "x [m]", "y [m]", label, {}, {}, {}};
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
       if (!corner[n]) continue;
       map.x.push_back(mesh.nodes_m[n].x());
       map.y.push_back(mesh.nodes_m[n].y());
-      map.value.push_back(last_fines_[n]);
+      map.value.push_back(field[n]);
     }
-    draw_field_png(map, base.string() + "-fines-map.png");
-    out_ << "charts       " << base.string() << "-{fines,settlement,fines-map}.png\n";
+    draw_field_png(map, png_path);
   }
 
   FemScene scene_;

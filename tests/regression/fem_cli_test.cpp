@@ -101,7 +101,7 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("dam-day") + day + ".xdmf"))) << day;
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("dam-day") + day + ".h5"))) << day;
   }
-  for (const char* chart : {"dam-fines.png", "dam-settlement.png", "dam-fines-map.png"}) {
+  for (const char* chart : {"dam-fines.png", "dam-settlement.png", "dam-fines-map.png", "dam-shear-map.png"}) {
     EXPECT_GT(std::filesystem::file_size(dir / chart), 1000u) << chart;
   }
 
