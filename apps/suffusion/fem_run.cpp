@@ -412,8 +412,8 @@ class FemRun {
     return zone_mean > 0.0 && near_count > 0.0 ? near_sum / near_count / zone_mean : 0.0;
   }
 
-  // Where the plastic shear strain grew since the last output day: its mean within 2.5 m of the slope
-  // toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the
+  // Where the plastic shear strain grew since the last output day: its mean within 2.5 m of the
+  // slope toe and of the slope crest over its mean in the eroded zone (corner nodes). Above 1 the
   // growth concentrates there. Not written for the first output day of a process (a resumed run
   // starts without the last day's field).
   void summarise_shear_growth(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
