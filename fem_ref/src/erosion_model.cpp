@@ -491,7 +491,9 @@ std::vector<double> ErosionModel::point_history() const {
 void ErosionModel::restore_point_history(const std::vector<double>& history, long failed_points) {
   if (history.size() != history_.size() * 9 * values_per_point) {
     throw std::invalid_argument("erosion model: restored point history has " + std::to_string(history.size()) +
-                                " values, the mesh needs " + std::to_string(history_.size() * 9 * values_per_point));
+                                " values, the mesh needs " + std::to_string(history_.size() * 9 * values_per_point) +
+                                " (" + std::to_string(values_per_point) +
+                                " per Gauss point; a checkpoint of another mesh or of an older version)");
   }
   const double* v = history.data();
   for (std::size_t e = 0; e < history_.size(); ++e) {

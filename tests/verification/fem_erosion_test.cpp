@@ -3,10 +3,14 @@
 //  - fines are conserved: attached + fluidised + discharged = initial, relative error <= 1e-8
 //    at every step (the discrete equations conserve them exactly; the error is Newton's);
 //  - where fines erode the porosity rises and f_c falls, never below f_rhs;
-//  - the eroded fines leave through the outflow boundary.
+//  - the eroded fines leave through the outflow boundary;
+//  - a point history of the wrong size is refused with a message that names the sizes.
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "suffusion/fem/erosion_model.hpp"
 
@@ -43,6 +47,23 @@ struct Column {
     });
   }
 };
+
+// A point history that does not fit the mesh (another mesh, or an older version's checkpoint
+// with fewer values a point) is refused with the counts, and the model keeps its own.
+TEST(FemErosion, RestoringAPointHistoryOfTheWrongSizeNamesTheSizes) {
+  Column c(column_material());
+  const std::vector<double> saved = c.model.point_history();
+  ASSERT_EQ(saved.size(), 16u * 9u * 28u);  // 2 x 8 elements, 9 points, 28 values
+  const std::vector<double> older(16u * 9u * 25u, 0.0);
+  try {
+    c.model.restore_point_history(older, 0);
+    FAIL() << "accepted a history of the wrong size";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("has 3600 values, the mesh needs 4032 (28 per Gauss point"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(c.model.point_history(), saved);
+}
 
 TEST(FemErosion, FinesAreConservedAndErosionRaisesPorosity) {
   const ErosionMaterial m = column_material();
