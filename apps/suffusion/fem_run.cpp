@@ -196,15 +196,20 @@ class FemRun {
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
       step_start_ = std::chrono::steady_clock::now();  // the stretch's first step starts here
-      dt_s_ = fem::advance(model_, stop, dt_s_, steps(), newton_settings(), [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
-        const auto now = std::chrono::steady_clock::now();
-        const double step_wall_s = std::chrono::duration<double>(now - step_start_).count();
-        step_start_ = now;
-        dt_s_ = next_dt;
-        append_row(dt, report, step_wall_s);
-        if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
-        progress.update(model_.time_s() / units::day);
-      });
+      try {
+        dt_s_ = fem::advance(model_, stop, dt_s_, steps(), newton_settings(), [&](const fem::ErosionStepReport& report, double dt, double next_dt) {
+          const auto now = std::chrono::steady_clock::now();
+          const double step_wall_s = std::chrono::duration<double>(now - step_start_).count();
+          step_start_ = now;
+          dt_s_ = next_dt;
+          append_row(dt, report, step_wall_s);
+          if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
+          progress.update(model_.time_s() / units::day);
+        });
+      } catch (const fem::StepFailure&) {
+        keep_last_converged_state();
+        throw;
+      }
       commit();
       if (std::find(scene_.output_times_s.begin(), scene_.output_times_s.end(), stop) != scene_.output_times_s.end()) {
         write_fields();
@@ -309,7 +314,34 @@ class FemRun {
     writer_.append(model_.time_s(), row);
   }
 
+  // At an output day: the fields file, and the summaries of the day read from it.
   void write_fields() {
+    const int day = static_cast<int>(std::lround(model_.time_s() / units::day));
+    const CornerFields fields = write_field_file(fields_path(day));
+    out_ << "fields       day " << day << ": " << fields_path(day).string() << '\n';
+    last_fines_ = fields.fines;
+    summarise_eroded_zone(day, fields.fines);
+    if (!last_plastic_shear_.empty()) summarise_shear_growth(day, fields.plastic_shear, fields.fines);
+    summarise_shear_paths(day, fields.plastic_shear, fields.fines);
+    last_plastic_shear_ = fields.plastic_shear;
+  }
+
+  // A step that cannot be taken ends the run: the last converged state is checkpointed (a
+  // resume, with a smaller time.min_step say, goes on from it) and its fields written to
+  // RUN-last.xdmf, to see what the soil did.
+  void keep_last_converged_state() {
+    commit();
+    std::filesystem::path path = file_;
+    path.replace_filename(path.stem().string() + "-last.xdmf");
+    write_field_file(path);
+    out_ << "fields       the last converged state, day " << model_.time_s() / units::day << ": " << path.string()
+         << std::endl;
+  }
+
+  struct CornerFields {
+    std::vector<double> fines, plastic_shear;  // per node, at the corner nodes
+  };
+  CornerFields write_field_file(const std::filesystem::path& path) const {
     const fem::Mesh& mesh = model_.mesh();
     const std::size_t nodes = mesh.node_count();
     const std::vector<bool> corner = mesh.corner_nodes();
@@ -352,8 +384,6 @@ class FemRun {
       flux[2 * n] = flux_x[n];
       flux[2 * n + 1] = flux_y[n];
     }
-    const int day = static_cast<int>(std::lround(model_.time_s() / units::day));
-    const std::filesystem::path path = fields_path(day);
     fem::XdmfWriter writer(path, mesh);
     writer.write(model_.time_s(), {{"displacement", 2, displacement},
                                    {"pore_pressure", 1, mid(pressure)},
@@ -365,12 +395,7 @@ class FemRun {
                                    {"suffusion_shear_strain", 1, mid(suffusion_shear)},
                                    {"plastic_shear_strain", 1, mid(plastic_shear)},
                                    {"mobilised_strength", 1, mid(strength)}});
-    out_ << "fields       day " << day << ": " << writer.xdmf_file().string() << '\n';
-    last_fines_ = fines;
-    summarise_eroded_zone(day, fines);
-    if (!last_plastic_shear_.empty()) summarise_shear_growth(day, plastic_shear, fines);
-    summarise_shear_paths(day, plastic_shear, fines);
-    last_plastic_shear_ = plastic_shear;
+    return {fines, plastic_shear};
   }
 
   // Localisation along the paths of thesis Fig 7.6: the mean plastic shear strain of the corner

@@ -10,8 +10,11 @@
 //  - displacement lags fines loss (thesis Fig 7.5): the toe reaches 90 % of its final
 //    settlement more than 10 days after 90 % of its final fines loss;
 //  - the shear path summaries equal their recomputation from the day-350 fields file;
-// and a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
-// uninterrupted run, bit for bit.
+// a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
+// uninterrupted run, bit for bit; and a run whose step cannot be taken (a first step of two
+// days, which diverges, and a smallest step too large to cut to) fails with a message naming
+// the time, keeps its last converged state (checkpoint, fields file) and goes on from it when
+// resumed with a smaller smallest step.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +23,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 #include <Eigen/Core>
 #include <hdf5.h>
@@ -173,6 +178,43 @@ TEST(FemCli, KilledAndResumedEqualsAnUninterruptedRun) {
     EXPECT_EQ(full.series(name).values, resumed.series(name).values) << name;
   }
   EXPECT_EQ(summary_of(full).at("eroded_fraction"), summary_of(resumed).at("eroded_fraction"));
+}
+
+TEST(FemCli, AStepThatCannotBeTakenKeepsTheLastConvergedStateToResumeFrom) {
+  testing::TempDir dir;
+  const std::string scene = "kind = \"fem\"\nname = \"stiff\"\n[output]\ntimes = [10.0]\n"
+                            "[time]\nduration = 10.0\ninitial_step = 1.7e5\n";
+  const auto failing = dir / "failing.toml", finer = dir / "finer.toml";
+  std::ofstream(failing) << scene << "min_step = 1.0e5\n";
+  std::ofstream(finer) << scene << "min_step = 1.0\n";
+  const auto run_file = dir / "stiff.h5", log = dir / "log.txt";
+  const std::string cli = std::string(SUFFUSION_CLI) + " -q fem ";
+  const std::string to_log = " -o " + run_file.string() + " > " + log.string() + " 2>&1";
+  const int status = std::system((cli + failing.string() + to_log).c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::stringstream message;
+  message << std::ifstream(log).rdbuf();
+  EXPECT_NE(message.str().find("erosion step at t = 0 s"), std::string::npos) << message.str();
+  EXPECT_NE(message.str().find("the time step cannot be cut below 100000"), std::string::npos) << message.str();
+  {
+    const RunReader failed(run_file);
+    EXPECT_FALSE(failed.complete());
+    ASSERT_TRUE(failed.checkpoint().has_value());
+    EXPECT_EQ(failed.checkpoint()->time_s, 0.0);  // the undrained start, the last converged state
+    EXPECT_EQ(failed.series("t").values.size(), 1u);
+  }
+  const auto last_fields = dir / "stiff-last.h5";
+  ASSERT_TRUE(std::filesystem::exists(dir / "stiff-last.xdmf"));
+  const hid_t file = H5Fopen(last_fields.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_GT(H5Lexists(file, "/step0/plastic_shear_strain", H5P_DEFAULT), 0);
+  H5Fclose(file);
+
+  ASSERT_EQ(std::system((cli + finer.string() + to_log + " --resume").c_str()), 0) << std::ifstream(log).rdbuf();
+  const RunReader resumed(run_file);
+  EXPECT_TRUE(resumed.complete());
+  EXPECT_NEAR(resumed.series("t").values.back(), 10.0 * 86400.0, 1e-6);
 }
 
 }  // namespace
