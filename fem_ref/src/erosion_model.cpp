@@ -422,7 +422,8 @@ void ErosionModel::update_skeleton() {
 // it to the neighbours (predictor within_peak_strength). true when the stress was beyond.
 bool ErosionModel::hold_to_peak_strength(SkeletonPoint& point, double void_ratio, double fines_content) const {
   const Eigen::Matrix3d compression = compression_tensor(point.effective_stress_Pa, point.out_of_plane_stress_Pa);
-  const Eigen::Matrix3d held = within_peak_strength(*skeleton_params_, compression, void_ratio, fines_content);
+  const Eigen::Matrix3d held = within_peak_strength(*skeleton_params_, compression, void_ratio, fines_content,
+                                                    material_.minimum_mean_stress_Pa);
   if (held == compression) return false;
   point.effective_stress_Pa << -held(0, 0), -held(1, 1), -held(0, 1);
   point.out_of_plane_stress_Pa = -held(2, 2);

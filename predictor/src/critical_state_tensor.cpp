@@ -43,11 +43,11 @@ Eigen::Matrix3d stress_increment(const CriticalStateParams& params, const Eigen:
 }
 
 Eigen::Matrix3d within_peak_strength(const CriticalStateParams& params, const Eigen::Matrix3d& sigma,
-                                     double void_ratio, double fines_content) {
+                                     double void_ratio, double fines_content, double floor_Pa) {
   const StressInvariants inv = invariants(sigma);
-  if (!(inv.mean_stress_Pa > 0.0)) return sigma;
-  const SoilState state{void_ratio, fines_content, inv.mean_stress_Pa, inv.deviatoric_stress_Pa};
-  const double strength_Pa = strength_ratios(params, state).peak * inv.mean_stress_Pa;
+  const double mean_Pa = std::max(inv.mean_stress_Pa, floor_Pa);
+  const SoilState state{void_ratio, fines_content, mean_Pa, inv.deviatoric_stress_Pa};
+  const double strength_Pa = strength_ratios(params, state).peak * mean_Pa;
   if (inv.deviatoric_stress_Pa <= strength_Pa) return sigma;
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   return inv.mean_stress_Pa * identity +

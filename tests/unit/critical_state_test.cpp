@@ -144,7 +144,8 @@ TEST(CriticalStateTensor, RotatesWithTheFrame) {
 }
 
 // Held to the peak strength: a stress beyond q = M_p p' keeps its p' and the direction of its
-// deviator and lands on the strength (mobilising all of it); one within is left as it is.
+// deviator and lands on the strength (mobilising all of it); one within is left as it is. Below
+// the floor (here 1 kPa) the strength is the floor's, M_p p'_floor.
 TEST(CriticalStateTensor, StressBeyondThePeakStrengthIsHeldToIt) {
   const double e = 0.75, f_c = 0.2;  // loose after erosion
   Eigen::Matrix3d within;
@@ -152,7 +153,7 @@ TEST(CriticalStateTensor, StressBeyondThePeakStrengthIsHeldToIt) {
   const StressInvariants before = invariants(within);
   const double m_p = strength_ratios(params, SoilState{e, f_c, before.mean_stress_Pa, 0.0}).peak;
   EXPECT_LT(before.deviatoric_stress_Pa, m_p * before.mean_stress_Pa);
-  EXPECT_EQ(within_peak_strength(params, within, e, f_c), within);
+  EXPECT_EQ(within_peak_strength(params, within, e, f_c, 1e3), within);
   EXPECT_NEAR(mobilised_strength(params, within, e, f_c, 1e3),
               before.deviatoric_stress_Pa / (m_p * before.mean_stress_Pa), 1e-14);
 
@@ -160,7 +161,7 @@ TEST(CriticalStateTensor, StressBeyondThePeakStrengthIsHeldToIt) {
   const Eigen::Matrix3d deviator = within - before.mean_stress_Pa * identity;
   const Eigen::Matrix3d beyond = before.mean_stress_Pa * identity + 20.0 * deviator;
   ASSERT_GT(invariants(beyond).deviatoric_stress_Pa, m_p * before.mean_stress_Pa);
-  const Eigen::Matrix3d held = within_peak_strength(params, beyond, e, f_c);
+  const Eigen::Matrix3d held = within_peak_strength(params, beyond, e, f_c, 1e3);
   const StressInvariants after = invariants(held);
   EXPECT_NEAR(after.mean_stress_Pa, before.mean_stress_Pa, 1e-9);
   EXPECT_NEAR(after.deviatoric_stress_Pa, m_p * before.mean_stress_Pa, 1e-9);
@@ -168,11 +169,17 @@ TEST(CriticalStateTensor, StressBeyondThePeakStrengthIsHeldToIt) {
   EXPECT_LE((held_deviator / held_deviator.norm() - deviator / deviator.norm()).norm(), 1e-12);
   EXPECT_NEAR(mobilised_strength(params, held, e, f_c, 1e3), 1.0, 1e-12);
 
-  // No strength without p' > 0; the mobilised share is then taken at the floor.
-  const Eigen::Matrix3d tension = deviator;
-  EXPECT_EQ(within_peak_strength(params, tension, e, f_c), tension);
+  // p' = 0: the deviator (22 kPa) held to the floor's strength, p' unchanged; the mobilised
+  // share taken at the floor too.
+  const Eigen::Matrix3d unconfined = deviator;
   const double m_p_floor = strength_ratios(params, SoilState{e, f_c, 1e3, 0.0}).peak;
-  EXPECT_NEAR(mobilised_strength(params, tension, e, f_c, 1e3), before.deviatoric_stress_Pa / (m_p_floor * 1e3), 1e-12);
+  EXPECT_NEAR(mobilised_strength(params, unconfined, e, f_c, 1e3), before.deviatoric_stress_Pa / (m_p_floor * 1e3),
+              1e-12);
+  const Eigen::Matrix3d held_unconfined = within_peak_strength(params, unconfined, e, f_c, 1e3);
+  EXPECT_NEAR(invariants(held_unconfined).mean_stress_Pa, 0.0, 1e-9);
+  EXPECT_NEAR(invariants(held_unconfined).deviatoric_stress_Pa, m_p_floor * 1e3, 1e-9);
+  const Eigen::Matrix3d small = 1e-2 * deviator;  // 0.22 kPa: within the floor's strength
+  EXPECT_EQ(within_peak_strength(params, small, e, f_c, 1e3), small);
 }
 
 // Eqs 6.41-6.43: at constant stresses, erosion (e up, f_c down) strains the sample, more at a

@@ -105,7 +105,7 @@ std::vector<PathPoint> point_path(double porosity) {
     ey -= strain_step;
     // Held to the peak strength at the step's end state, as the model's points are.
     sigma = within_peak_strength(params, sigma + increment(dx, -strain_step), (1.0 + e0) * (1.0 + ex + ey) - 1.0,
-                                 fines_content);
+                                 fines_content, ErosionMaterial{}.minimum_mean_stress_Pa);
     const Eigen::Vector3d s(-sigma(0, 0), -sigma(1, 1), -sigma(0, 1));
     path.push_back({s[1], ex, -(ex + ey), stress_ratio(s, -sigma(2, 2))});
   }

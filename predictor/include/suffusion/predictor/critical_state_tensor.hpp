@@ -31,12 +31,14 @@ Eigen::Matrix3d stress_increment(const CriticalStateParams& params,
                                  const Eigen::Matrix3d& effective_stress, double void_ratio,
                                  double fines_content, const Eigen::Matrix3d& d_strain);
 
-// The stress held to the peak strength q <= M_p p' (Eq 6.34, M_p at the stress's own p', e and
-// f_c): beyond it, the deviator scaled down at constant p'. A cohesionless skeleton carries no
-// more than its peak; an explicit solver sheds the excess onto the neighbours through
-// equilibrium in its next step. Unchanged within the strength and where p' <= 0.
+// The stress held to the peak strength q <= M_p p' (Eq 6.34, M_p at the stress's e and f_c),
+// with p' and M_p taken at max(p', floor_Pa): beyond it, the deviator scaled down at constant
+// p'. A cohesionless skeleton carries no more than its peak; an explicit solver sheds the
+// excess onto the neighbours through equilibrium in its next step. The floor is the one below
+// which a solver gives the skeleton the stiffness at floor_Pa: held to nothing there, an
+// unconfined surface point would shed all the deviator it stiffens into at every step.
 Eigen::Matrix3d within_peak_strength(const CriticalStateParams& params, const Eigen::Matrix3d& effective_stress,
-                                     double void_ratio, double fines_content);
+                                     double void_ratio, double fines_content, double floor_Pa);
 
 // eta / M_p = q / (M_p p'): the share of the peak strength a stress mobilises (1 at the peak),
 // with p' and M_p at max(p', floor_Pa) (a cohesionless soil near p' = 0 has next to none).
