@@ -14,8 +14,10 @@
 #include "chart.hpp"
 #include "commands.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/block_mesh.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
+#include "suffusion/fem/element_geometry.hpp"
 #include "suffusion/fem/erosion_model.hpp"
 #include "suffusion/fem/xdmf_output.hpp"
 #include "suffusion/predictor/conventions.hpp"
@@ -145,10 +147,41 @@ int nearest_corner(const fem::Mesh& mesh, int node) {
   return best;
 }
 
+// A Gauss point and the area it stands for (its weight times det J in the reference mesh).
+struct SoilPoint {
+  int element;
+  int g;
+  double area_m2;
+};
+
+// The Gauss points within radius_m of x, or the nearest one if none is.
+std::vector<SoilPoint> soil_near(const fem::Mesh& mesh, const Eigen::Vector2d& x, double radius_m) {
+  const std::vector<fem::QuadraturePoint>& points = fem::gauss_square(3);
+  std::vector<SoilPoint> near;
+  SoilPoint nearest{-1, 0, 0.0};
+  double nearest_m = HUGE_VAL;
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    const fem::NodeCoordinates xe = fem::element_coordinates(mesh, static_cast<int>(e));
+    for (std::size_t g = 0; g < points.size(); ++g) {
+      const double distance_m = (fem::mapped_position(xe, points[g].xi) - x).norm();
+      const SoilPoint p{static_cast<int>(e), static_cast<int>(g),
+                        points[g].weight * fem::point_geometry(xe, points[g].xi).det_J};
+      if (distance_m <= radius_m) near.push_back(p);
+      if (distance_m < nearest_m) {
+        nearest_m = distance_m;
+        nearest = p;
+      }
+    }
+  }
+  if (near.empty()) near.push_back(nearest);
+  return near;
+}
+
 std::vector<SeriesSpec> fem_series() {
   std::vector<SeriesSpec> series;
   for (const char* key : watched_keys) {
-    series.push_back({std::string("fines_content_") + key, "-", std::string("f_c at the ") + key});
+    series.push_back({std::string("fines_content_") + key, "-",
+                      std::string("f_c at the ") + key + ": its mean within output.watch_radius"});
     series.push_back({std::string("settlement_") + key, "m", std::string("downward displacement at the ") + key +
                                                               " since the undrained start"});
   }
@@ -174,7 +207,11 @@ class FemRun {
         sites_(corner_sites(model_.mesh())),
         writer_(open_writer()) {
     set_up_dam(scene_, model_);
-    for (const char* point : watched_points) watched_.push_back(nearest_corner(model_.mesh(), model_.mesh().node_group(point).front()));
+    for (const char* point : watched_points) {
+      watched_.push_back(nearest_corner(model_.mesh(), model_.mesh().node_group(point).front()));
+      watched_soil_.push_back(soil_near(model_.mesh(), model_.mesh().nodes_m[static_cast<std::size_t>(watched_.back())],
+                                        scene_.watch_radius_m));
+    }
   }
 
   void run() {
@@ -290,6 +327,14 @@ class FemRun {
     const NodeSite& site = sites_[static_cast<std::size_t>(node)];
     return model_.point_fields(site.element, site.xi).fines_content;
   }
+  double mean_fines_content(const std::vector<SoilPoint>& soil) const {
+    double sum = 0.0, area = 0.0;
+    for (const SoilPoint& p : soil) {
+      sum += p.area_m2 * model_.point_fields(p.element, fem::gauss_square(3)[static_cast<std::size_t>(p.g)].xi).fines_content;
+      area += p.area_m2;
+    }
+    return sum / area;
+  }
   double settlement_m(int node) const {
     const int dof = model_.dofs().displacement(node, 1);
     return -(model_.unknowns()[dof] - reference_[dof]);
@@ -298,9 +343,9 @@ class FemRun {
   void append_row(double dt, const fem::ErosionStepReport& report, double step_wall_s) {
     ++step_;
     std::vector<double> row;
-    for (const int node : watched_) {
-      row.push_back(fines_content(node));
-      row.push_back(settlement_m(node));
+    for (std::size_t k = 0; k < watched_.size(); ++k) {
+      row.push_back(mean_fines_content(watched_soil_[k]));
+      row.push_back(settlement_m(watched_[k]));
     }
     const fem::FinesBudget b = model_.fines();
     row.push_back(1.0 - b.attached_m2 / b.initial_m2);
@@ -570,6 +615,7 @@ class FemRun {
   std::vector<NodeSite> sites_;
   RunWriter writer_;
   std::vector<int> watched_;
+  std::vector<std::vector<SoilPoint>> watched_soil_;  // per watched node, the soil its f_c averages
   Eigen::VectorXd reference_;  // the unknowns after the undrained start
   std::vector<double> last_fines_, last_plastic_shear_;  // of the last output day
   std::chrono::steady_clock::time_point step_start_, last_iteration_note_;

@@ -92,6 +92,10 @@ std::vector<KeySpec> fem_keys() {
       {"time.max_step", K::real, "d", day, 2.0, false, left_open(0.0, 1e5), {}, "largest step"},
       {"output.times", K::real_list, "d", day, std::vector<double>{150.0, 250.0, 300.0, 350.0}, false,
        closed(0.0, 1e5), {}, "days at which the fields are written (thesis Figs 7.3-7.6)"},
+      {"output.watch_radius", K::real, "m", 1.0, 0.5, false, left_open(0.0, 100.0), {},
+       "the series' f_c at a watched node (slope crest, toe, seepage point) is the mean over the soil within this "
+       "distance of it (at least its nearest Gauss point): the value at a corner of the outline is its element's "
+       "least accurate"},
       {"output.checkpoint_steps", K::integer, "-", 1.0, std::int64_t{20}, false, closed(1, 1e9), {},
        "commit the run file (series and restart state) every this many steps"},
       {"output.file", K::text, "-", 1.0, std::string(), false, {}, {}, "run file (default runs/<name>.h5)"},
@@ -169,6 +173,7 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   s.min_step_s = t.real("time.min_step");
   s.max_step_s = t.real("time.max_step");
   s.output_times_s = t.reals("output.times");
+  s.watch_radius_m = t.real("output.watch_radius");
   s.checkpoint_steps = t.integer("output.checkpoint_steps");
   s.scene_toml = t.text();
   s.run_file = t.text("output.file").empty() ? "runs/" + s.name + ".h5" : t.text("output.file");

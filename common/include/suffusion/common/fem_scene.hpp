@@ -51,6 +51,7 @@ struct FemScene {
   double duration_s = 0.0;
   double initial_step_s = 0.0, min_step_s = 0.0, max_step_s = 0.0;
   std::vector<double> output_times_s;  // fields written at these times
+  double watch_radius_m = 0.0;         // the watched nodes' f_c: mean within this distance
 
   std::int64_t checkpoint_steps = 0;  // commit the run file every this many steps
   std::string run_file;
