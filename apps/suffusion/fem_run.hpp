@@ -2,8 +2,9 @@
 // then adaptive backward-Euler steps of the five-field erosion model to the scene's duration.
 // Outputs: the run file (series at the slope crest, slope toe and seepage point, the fines
 // budget, Newton's effort; checkpoints every output.checkpoint_steps steps, so that a killed
-// run resumes), one XDMF + HDF5 pair of fields per output time beside it, and PNG charts of
-// the node series and of the final fines content.
+// run resumes), one XDMF + HDF5 pair of fields per output time beside it (and of the last
+// converged state when a step cannot be taken), and PNG charts of the node series and of the
+// final fines content and plastic shear strain.
 #pragma once
 
 #include <iosfwd>
