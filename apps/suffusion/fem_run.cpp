@@ -554,7 +554,8 @@ class FemRun {
                           "fines out through the seepage point at the end, over the initial fines");
     writer_.write_summary("fines_budget_error", b.relative_error(), "-", "relative error of the fines budget");
     writer_.write_summary("failed_points", static_cast<double>(model_.failed_points()), "-",
-                          "Gauss-point updates whose suffusion strain was not applied: stress ratio at the peak strength");
+                          "Gauss-point updates at or beyond the peak strength: no suffusion strain applied, and with "
+                          "the critical-state skeleton the stress held to the strength");
     writer_.write_summary("elements", static_cast<double>(model_.mesh().element_count()), "-", "mesh elements");
     writer_.write_summary("equations", model_.dofs().equations(), "-", "free equations");
     writer_.write_summary("wall_seconds_stepping", wall_s, "s", "wall time of the time steps of this process");
