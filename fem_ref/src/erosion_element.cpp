@@ -289,10 +289,8 @@ Eigen::Vector3d erosion_point_strain_increment(const NodeCoordinates& x_m, const
   return strain_matrix(geo.displacement_gradients) * (now.head<16>() - old.head<16>());
 }
 
-PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
-                                      const SkeletonPoint& start, int g) {
-  const Eigen::Vector3d strain = erosion_point_strain_increment(x_m, now, old, g) - start.suffusion_strain_increment;
-  const Eigen::Vector4d change = start.tangent_Pa * strain;
+PointStressState erosion_point_stress(const Eigen::Vector3d& strain_increment, const SkeletonPoint& start) {
+  const Eigen::Vector4d change = start.tangent_Pa * (strain_increment - start.suffusion_strain_increment);
   return {start.effective_stress_Pa + change.head<3>(), start.out_of_plane_stress_Pa + change[3]};
 }
 

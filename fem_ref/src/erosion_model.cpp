@@ -387,7 +387,8 @@ void ErosionModel::update_skeleton() {
     for (std::size_t g = 0; g < points.size(); ++g) {
       SkeletonPoint& point = skeleton_[k][g];
       const ErosionPointFields f = erosion_point_fields(x, material_, values, points[g].xi, point);
-      const PointStressState stress = erosion_point_stress(x, values, start, point, static_cast<int>(g));
+      const Eigen::Vector3d strain = erosion_point_strain_increment(x, values, start, static_cast<int>(g));
+      const PointStressState stress = erosion_point_stress(strain, point);
       const PointStressState stress_start{point.effective_stress_Pa, point.out_of_plane_stress_Pa};
       point.effective_stress_Pa = stress.in_plane_Pa;
       point.out_of_plane_stress_Pa = stress.out_of_plane_Pa;
@@ -409,8 +410,7 @@ void ErosionModel::update_skeleton() {
       if (beyond_strength) ++failed;
       const PointStressState stress_change{point.effective_stress_Pa - stress_start.in_plane_Pa,
                                            point.out_of_plane_stress_Pa - stress_start.out_of_plane_Pa};
-      h.plastic_shear_strain += plastic_shear_increment(
-          erosion_point_strain_increment(x, values, start, static_cast<int>(g)), stress_change, point);
+      h.plastic_shear_strain += plastic_shear_increment(strain, stress_change, point);
       if (skeleton_params_) set_tangent(point, f);
     }
   }

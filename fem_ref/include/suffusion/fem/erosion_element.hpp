@@ -115,8 +115,8 @@ struct PointStressState {
   Eigen::Vector3d in_plane_Pa;
   double out_of_plane_Pa;
 };
-PointStressState erosion_point_stress(const NodeCoordinates& x_m, const ErosionVector& now, const ErosionVector& old,
-                                      const SkeletonPoint& start, int gauss_point);
+// From the step's in-plane strain increment at the point (erosion_point_strain_increment).
+PointStressState erosion_point_stress(const Eigen::Vector3d& strain_increment, const SkeletonPoint& start);
 // The in-plane strain increment B (u - u_start) over the step at Gauss point g.
 Eigen::Vector3d erosion_point_strain_increment(const NodeCoordinates& x_m, const ErosionVector& now,
                                                const ErosionVector& old, int gauss_point);
