@@ -49,6 +49,15 @@ void NeighborList::renumber(const std::vector<std::size_t>& new_index, std::size
     }
   }
   row_start_ = std::move(start);
+  index_owners();
+}
+
+void NeighborList::index_owners() {
+  owner_.resize(partner_.size());
+  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
+    std::fill(owner_.begin() + static_cast<std::ptrdiff_t>(row_start_[i]),
+              owner_.begin() + static_cast<std::ptrdiff_t>(row_start_[i + 1]), i);
+  }
 }
 
 void NeighborList::moved(double largest_squared_displacement_m2) {
@@ -257,6 +266,7 @@ void NeighborList::build(const Particles& p, int threads) {
     std::copy_n(block_history[row_thread[i]].begin() + from, length, history_.begin() + to);
     std::copy_n(block_touched[row_thread[i]].begin() + from, length, touched_.begin() + to);
   }
+  index_owners();
   largest_displacement_m_ = 0.0;
   ++builds_;
 }

@@ -62,16 +62,10 @@ struct NearestImage {
       half[a] = box.periodic[a] ? 0.5 * length[a] : std::numeric_limits<double>::infinity();
     }
   }
+  // Branch-free: the force loop takes it for every listed pair.
   Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
-    Eigen::Vector3d d = xi - xj;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] > half[a]) {
-        d[a] -= length[a];
-      } else if (d[a] < -half[a]) {
-        d[a] += length[a];
-      }
-    }
-    return d;
+    const Eigen::Array3d d = (xi - xj).array();
+    return (d - length * ((d > half).cast<double>() - (d < -half).cast<double>())).matrix();
   }
 };
 
@@ -165,29 +159,40 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
   pairs.clear();
   walls.clear();
   const NearestImage separation(settings_.periodic);
-  for (std::size_t i = first; i < last; ++i) {
-    for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
-      const std::size_t j = neighbors_.partner(k);
-      const Eigen::Vector3d d = separation(p.position_m[i], p.position_m[j]);
-      const double touch = p.radius_m[i] + p.radius_m[j];
-      const double squared = d.squaredNorm();
-      std::uint8_t& touched = neighbors_.touched(k);
-      if (squared >= touch * touch) {
-        if (touched) neighbors_.history(k) = ContactHistory{};
-        touched = 0;
-        continue;
-      }
-      touched = 1;
-      const double distance = std::sqrt(squared);
-      const double overlap = touch - distance;
-      const Eigen::Vector3d normal = d / distance;
-      const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
-      const ContactForce f =
-          hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
-      const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-      pairs.push_back({i, j, f.force_N, -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
-                       -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
+  // The distance check of every listed pair is the hot loop: one flat loop over the pairs
+  // (rows of fines are short, and a loop per row would mispredict at each), its arrays held
+  // in locals, which the byte stores into `touched` cannot alias.
+  const Eigen::Vector3d* const position = p.position_m.data();
+  const double* const radius = p.radius_m.data();
+  const std::size_t* const owner = neighbors_.owner_data();
+  const std::size_t* const partner = neighbors_.partner_data();
+  std::uint8_t* const touched_flag = neighbors_.touched_data();
+  const std::size_t pairs_end = neighbors_.begin(last);
+  for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
+    const std::size_t i = owner[k];
+    const std::size_t j = partner[k];
+    const Eigen::Vector3d d = separation(position[i], position[j]);
+    const double touch = radius[i] + radius[j];
+    const double squared = d.squaredNorm();
+    std::uint8_t& touched = touched_flag[k];
+    if (squared >= touch * touch) {
+      if (touched) neighbors_.history(k) = ContactHistory{};
+      touched = 0;
+      continue;
     }
+    touched = 1;
+    const double distance = std::sqrt(squared);
+    const double overlap = touch - distance;
+    const Eigen::Vector3d normal = d / distance;
+    const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
+    const ContactForce f =
+        hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
+    const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
+    pairs.push_back({i, j, f.force_N, -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
+                     -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
+  }
+  if (walls_.empty()) return;
+  for (std::size_t i = first; i < last; ++i) {
     // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
     // velocity and not turning.
     for (std::size_t w = 0; w < walls_.size(); ++w) {

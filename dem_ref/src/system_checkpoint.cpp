@@ -380,6 +380,7 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   NeighborList& list = s.neighbors_;
   list.row_start_ = std::move(row_start);
   list.partner_ = std::move(partners);
+  list.index_owners();
   list.history_ = std::move(histories);
   list.touched_.assign(pairs, 1);  // "may have a history": the next evaluation resets the parted
   list.largest_displacement_m_ = largest_displacement;

@@ -6,7 +6,7 @@
 //
 // Run:   build/release/tests/dem_bench PACKING.data [STEPS] [THREADS ...]
 // Prints, per thread count: steps, wall seconds, particle-steps per second and per core,
-// neighbour-list builds and contacts per sphere.
+// neighbour-list builds, listed pairs and contacts per sphere.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   const Packing packing = read_packing(argv[1], 0.98);
   suffusion::dem::Material material;  // E 1e8, nu 0.3, mu 0.5, e 0.3, mu_r 0.1
   std::printf("spheres %zu, box %.4g m, %ld steps\n", packing.particles.size(), packing.box_m, steps);
-  std::printf("threads  wall_s  particle_steps_per_s  per_core  list_builds  contacts_per_sphere\n");
+  std::printf("threads  wall_s  particle_steps_per_s  per_core  list_builds  pairs_per_sphere  contacts_per_sphere\n");
   for (int threads : thread_counts) {
     suffusion::dem::DemSettings settings;
     settings.time_step_s = 2e-7;
@@ -97,9 +97,10 @@ int main(int argc, char** argv) {
     system.run(steps);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rate = static_cast<double>(packing.particles.size()) * static_cast<double>(steps) / wall;
-    std::printf("%7d  %6.2f  %20.4g  %8.4g  %11ld  %19.2f\n", threads, wall, rate, rate / threads,
-                system.neighbors().builds(), 2.0 * static_cast<double>(system.contacts()) /
-                                                 static_cast<double>(packing.particles.size()));
+    const double spheres = static_cast<double>(packing.particles.size());
+    std::printf("%7d  %6.2f  %20.4g  %8.4g  %11ld  %15.2f  %19.2f\n", threads, wall, rate, rate / threads,
+                system.neighbors().builds(), static_cast<double>(system.neighbors().pairs()) / spheres,
+                2.0 * static_cast<double>(system.contacts()) / spheres);
   }
   return 0;
 }

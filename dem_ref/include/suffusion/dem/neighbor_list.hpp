@@ -7,7 +7,8 @@
 // more than half the skin; contact histories move with their pairs across rebuilds.
 //
 // Storage: compressed rows, one row per owner (the larger sphere of its pairs), partners in
-// ascending order; the history of pair k is histories[k], and touched(k) says whether the pair
+// ascending order, and the owner of each pair beside it (the force loop runs over the pairs
+// flat); the history of pair k is histories[k], and touched(k) says whether the pair
 // touched at its last evaluation (only then can its history be nonzero: the force loop resets
 // a history when its pair parts, and a flag spares it rewriting the histories of the many
 // listed pairs that do not touch).
@@ -78,22 +79,28 @@ class NeighborList {
   std::vector<std::size_t> locality_order(const Particles& particles) const;
 
   std::size_t owners() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
-  std::size_t begin(std::size_t owner) const { return row_start_[owner]; }
+  std::size_t begin(std::size_t owner) const { return row_start_[owner]; }  // owner <= owners()
   std::size_t end(std::size_t owner) const { return row_start_[owner + 1]; }
   std::size_t partner(std::size_t pair) const { return partner_[pair]; }
   ContactHistory& history(std::size_t pair) { return history_[pair]; }
   const ContactHistory& history(std::size_t pair) const { return history_[pair]; }
   std::uint8_t& touched(std::size_t pair) { return touched_[pair]; }
+  // The partners and touched flags of all pairs, for the force loop.
+  const std::size_t* partner_data() const { return partner_.data(); }
+  const std::size_t* owner_data() const { return owner_.data(); }
+  std::uint8_t* touched_data() { return touched_.data(); }
   std::size_t pairs() const { return partner_.size(); }
   long builds() const { return builds_; }
   double skin_m() const { return skin_m_; }
 
  private:
   friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
+  void index_owners();
   double skin_m_;
   PeriodicBox box_;
   std::vector<std::size_t> row_start_;
   std::vector<std::size_t> partner_;
+  std::vector<std::size_t> owner_;  // per pair: its row, derived from row_start_
   std::vector<ContactHistory> history_;
   std::vector<std::uint8_t> touched_;  // per pair, 0 or 1
   double largest_displacement_m_ = 0.0;    // bound since the last build
