@@ -255,6 +255,7 @@ void NeighborList::build(const Particles& p, int threads) {
   }
   for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
   partner_.resize(row_start_[n]);
+  owner_.resize(row_start_[n]);
   history_.resize(row_start_[n]);
   touched_.resize(row_start_[n]);
 #pragma omp parallel for num_threads(threads) schedule(static, 64)
@@ -263,10 +264,10 @@ void NeighborList::build(const Particles& p, int threads) {
     const auto from = static_cast<std::ptrdiff_t>(row_offset[i]);
     const auto to = static_cast<std::ptrdiff_t>(row_start_[i]);
     std::copy_n(block_partner[row_thread[i]].begin() + from, length, partner_.begin() + to);
+    std::fill_n(owner_.begin() + to, length, i);
     std::copy_n(block_history[row_thread[i]].begin() + from, length, history_.begin() + to);
     std::copy_n(block_touched[row_thread[i]].begin() + from, length, touched_.begin() + to);
   }
-  index_owners();
   largest_displacement_m_ = 0.0;
   ++builds_;
 }

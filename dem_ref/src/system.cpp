@@ -171,6 +171,11 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
   for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
     const std::size_t i = owner[k];
     const std::size_t j = partner[k];
+    // The partners are scattered in memory (a coarse grain's reach many cells): fetch ahead.
+    if (k + 16 < pairs_end) {
+      __builtin_prefetch(&position[partner[k + 16]]);
+      __builtin_prefetch(&radius[partner[k + 16]]);
+    }
     const Eigen::Vector3d d = separation(position[i], position[j]);
     const double touch = radius[i] + radius[j];
     const double squared = d.squaredNorm();
