@@ -198,20 +198,35 @@ void NeighborList::build(const Particles& p, int threads) {
     std::vector<std::uint8_t>& touched = block_touched[t];
     std::vector<std::size_t> row;
     std::array<std::vector<int>, 3> axis_cells;
-    // The cells of one axis within `reach` of cell c: clamped on open axes; wrapped, each
-    // once, on periodic ones.
-    const auto fill_axis = [&](int d, int c, int reach) {
+    // Per listed cell, the squared gap along the axis between the sphere's centre and the cell
+    // (0 where the cells wrap onto themselves): a cell whose gaps sum beyond the sphere's reach
+    // holds no partner, which spares the coarse grains about half of their wide block.
+    std::array<std::vector<double>, 3> axis_gap;
+    // The cells of one axis within `reach` cells of cell c, the one of centre coordinate x:
+    // clamped on open axes; wrapped, each once, on periodic ones.
+    const auto fill_axis = [&](int d, int c, int reach, double x) {
       std::vector<int>& cells = axis_cells[static_cast<std::size_t>(d)];
+      std::vector<double>& gaps = axis_gap[static_cast<std::size_t>(d)];
       cells.clear();
+      gaps.clear();
       const int count = grid.dims[d];
+      const auto list = [&](int k, int cell) {
+        const double lower = grid.origin[d] + k * grid.width[d];
+        const double gap = std::max({0.0, lower - x, x - (lower + grid.width[d])});
+        cells.push_back(cell);
+        gaps.push_back(gap * gap);
+      };
       if (box_.periodic[d]) {
         if (2 * reach + 1 >= count) {
-          for (int k = 0; k < count; ++k) cells.push_back(k);
+          for (int k = 0; k < count; ++k) {
+            cells.push_back(k);
+            gaps.push_back(0.0);
+          }
         } else {
-          for (int k = c - reach; k <= c + reach; ++k) cells.push_back(((k % count) + count) % count);
+          for (int k = c - reach; k <= c + reach; ++k) list(k, ((k % count) + count) % count);
         }
       } else {
-        for (int k = std::max(0, c - reach); k <= std::min(count - 1, c + reach); ++k) cells.push_back(k);
+        for (int k = std::max(0, c - reach); k <= std::min(count - 1, c + reach); ++k) list(k, k);
       }
     };
 #pragma omp for schedule(static, 64)
@@ -220,14 +235,20 @@ void NeighborList::build(const Particles& p, int threads) {
       row_offset[i] = partners.size();
       const double r_i = p.radius_m[i];
       const Eigen::Vector3i c = grid.cell_of(p.position_m[i]);
+      const double reach_m = 2.0 * r_i + skin_m_;  // to the farthest partner it can own
       for (int d = 0; d < 3; ++d) {
-        fill_axis(d, c[d], static_cast<int>(std::ceil((2.0 * r_i + skin_m_) / grid.width[d])));
+        fill_axis(d, c[d], static_cast<int>(std::ceil(reach_m / grid.width[d])), p.position_m[i][d]);
       }
+      // A margin for the rounding of the cell coordinates.
+      const double reach_squared = std::pow(reach_m + 1e-9 * grid.cell, 2);
       row.clear();
-      for (int z : axis_cells[2]) {
-        for (int y : axis_cells[1]) {
-          for (int x : axis_cells[0]) {
-            const std::size_t cell = grid.index({x, y, z});
+      for (std::size_t kz = 0; kz < axis_cells[2].size(); ++kz) {
+        for (std::size_t ky = 0; ky < axis_cells[1].size(); ++ky) {
+          const double gap_zy = axis_gap[2][kz] + axis_gap[1][ky];
+          if (gap_zy > reach_squared) continue;
+          for (std::size_t kx = 0; kx < axis_cells[0].size(); ++kx) {
+            if (gap_zy + axis_gap[0][kx] > reach_squared) continue;
+            const std::size_t cell = grid.index({axis_cells[0][kx], axis_cells[1][ky], axis_cells[2][kz]});
             for (std::size_t k = grid.start[cell]; k < grid.start[cell + 1]; ++k) {
               const std::size_t j = grid.members[k];
               if (!owns(p, i, j)) continue;
