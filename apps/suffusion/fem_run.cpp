@@ -147,10 +147,11 @@ int nearest_corner(const fem::Mesh& mesh, int node) {
   return best;
 }
 
-// A Gauss point and the area it stands for (its weight times det J in the reference mesh).
+// A Gauss point (element, reference coordinates) and the area it stands for (its weight
+// times det J in the reference mesh).
 struct SoilPoint {
   int element;
-  int g;
+  Eigen::Vector2d xi;
   double area_m2;
 };
 
@@ -158,14 +159,13 @@ struct SoilPoint {
 std::vector<SoilPoint> soil_near(const fem::Mesh& mesh, const Eigen::Vector2d& x, double radius_m) {
   const std::vector<fem::QuadraturePoint>& points = fem::gauss_square(3);
   std::vector<SoilPoint> near;
-  SoilPoint nearest{-1, 0, 0.0};
+  SoilPoint nearest{-1, Eigen::Vector2d::Zero(), 0.0};
   double nearest_m = HUGE_VAL;
   for (std::size_t e = 0; e < mesh.element_count(); ++e) {
     const fem::NodeCoordinates xe = fem::element_coordinates(mesh, static_cast<int>(e));
     for (std::size_t g = 0; g < points.size(); ++g) {
       const double distance_m = (fem::mapped_position(xe, points[g].xi) - x).norm();
-      const SoilPoint p{static_cast<int>(e), static_cast<int>(g),
-                        points[g].weight * fem::point_geometry(xe, points[g].xi).det_J};
+      const SoilPoint p{static_cast<int>(e), points[g].xi, points[g].weight * fem::point_geometry(xe, points[g].xi).det_J};
       if (distance_m <= radius_m) near.push_back(p);
       if (distance_m < nearest_m) {
         nearest_m = distance_m;
@@ -330,7 +330,7 @@ class FemRun {
   double mean_fines_content(const std::vector<SoilPoint>& soil) const {
     double sum = 0.0, area = 0.0;
     for (const SoilPoint& p : soil) {
-      sum += p.area_m2 * model_.point_fields(p.element, fem::gauss_square(3)[static_cast<std::size_t>(p.g)].xi).fines_content;
+      sum += p.area_m2 * model_.point_fields(p.element, p.xi).fines_content;
       area += p.area_m2;
     }
     return sum / area;

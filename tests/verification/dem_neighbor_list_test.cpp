@@ -4,7 +4,6 @@
 // larger sphere, or the lower id), and no other pair. Exact: the list is a set, compared whole.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>

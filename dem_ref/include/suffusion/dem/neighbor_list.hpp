@@ -85,7 +85,7 @@ class NeighborList {
   ContactHistory& history(std::size_t pair) { return history_[pair]; }
   const ContactHistory& history(std::size_t pair) const { return history_[pair]; }
   std::uint8_t& touched(std::size_t pair) { return touched_[pair]; }
-  // The partners and touched flags of all pairs, for the force loop.
+  // The partners, owners and touched flags of all pairs, for the force loop.
   const std::size_t* partner_data() const { return partner_.data(); }
   const std::size_t* owner_data() const { return owner_.data(); }
   std::uint8_t* touched_data() { return touched_.data(); }
