@@ -77,6 +77,20 @@ DemSettings with_default_skin(DemSettings settings, const Particles& particles) 
   return settings;
 }
 
+// A pair is the nearest images of its spheres: every periodic length must exceed twice the
+// reach of the largest pair, or a sphere would touch two images of another.
+void check_periodic_cell(const PeriodicBox& box, const Particles& p, double skin_m) {
+  const double reach_m = 2.0 * *std::max_element(p.radius_m.begin(), p.radius_m.end()) + skin_m;
+  for (int a = 0; a < 3; ++a) {
+    const double length = box.upper_m[a] - box.lower_m[a];
+    if (box.periodic[a] && !(length > 2.0 * reach_m)) {
+      throw std::invalid_argument("DEM system: the periodic length along axis " + std::to_string(a) + ", " +
+                                  text(length) + " m, must exceed twice the largest diameter plus the skin, " +
+                                  text(2.0 * reach_m) + " m");
+    }
+  }
+}
+
 }  // namespace
 
 double DemSystem::stable_time_step_s(const Particles& p, const Material& m, double fraction) {
@@ -101,6 +115,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
   if (!(settings_.threads >= 1)) throw std::invalid_argument("DEM system: threads must be >= 1");
+  check_periodic_cell(settings_.periodic, particles_, settings_.skin_m);
   const double stable = stable_time_step_s(particles_, particle_material, settings_.rayleigh_fraction);
   if (settings_.time_step_s > stable && !settings_.allow_unstable_time_step) {
     throw UnstableTimeStep("DEM time step " + text(settings_.time_step_s) + " s is above the stability limit " +
@@ -367,6 +382,29 @@ void DemSystem::remove_passed_grains() {
   for (auto& history : wall_history_) history = gathered(history, kept_spheres);
   neighbors_.renumber(new_index, kept);
   neighbors_.build(p, settings_.threads);
+}
+
+void DemSystem::scale_periodic_cell(double factor) {
+  const PeriodicBox& box = settings_.periodic;
+  if (!box.any()) throw std::invalid_argument("scale_periodic_cell: the system has no periodic axis");
+  if (!walls_.empty()) throw std::invalid_argument("scale_periodic_cell: the system has walls; accepted: none");
+  if (!(factor >= 0.9 && factor <= 1.1)) {
+    throw std::invalid_argument("scale_periodic_cell: factor " + text(factor) + " outside the accepted [0.9, 1.1]");
+  }
+  PeriodicBox scaled = box;
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic[a]) scaled.upper_m[a] = box.lower_m[a] + factor * (box.upper_m[a] - box.lower_m[a]);
+  }
+  check_periodic_cell(scaled, particles_, settings_.skin_m);
+  for (Eigen::Vector3d& x : particles_.position_m) {
+    for (int a = 0; a < 3; ++a) {
+      if (box.periodic[a]) x[a] = box.lower_m[a] + factor * (x[a] - box.lower_m[a]);
+    }
+  }
+  settings_.periodic = scaled;
+  neighbors_.set_box(scaled);
+  rebuild_neighbors();
+  compute_forces(0.0, 0.0);
 }
 
 void DemSystem::run(long steps) {

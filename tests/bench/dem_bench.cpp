@@ -1,22 +1,26 @@
-// DEM throughput on a dense gap-graded packing, the same case as the LIGGGHTS baseline
-// (tests/bench/liggghts/in.gapgraded): the periodic packing of tests/bench/packing/
-// make_packing, shrunk affinely by 0.98 so that pairs overlap, the same pseudo-random
-// velocities (Weyl sequences of the sphere id, amplitude 0.05 m/s), E 1e8 Pa, nu 0.3, mu 0.5,
-// e 0.3, rolling 0.1, dt 2e-7 s, skin 0.1 mm, no gravity.
+// DEM throughput on a gap-graded periodic packing, the same case as the LIGGGHTS baseline
+// (tests/bench/liggghts/in.gapgraded): E 1e8 Pa, nu 0.3, mu 0.5, e 0.3, rolling 0.1,
+// dt 2e-7 s, skin 0.1 mm, no gravity. Two states:
+//  - collisional (the default): the random sequential packing of make_packing, shrunk
+//    affinely by 0.98 so that pairs overlap, with the input's pseudo-random velocities (Weyl
+//    sequences of the sphere id, amplitude 0.05 m/s); it expands into a state of ~0.1
+//    contacts per sphere;
+//  - jammed (`--shrink 1 --v0 0` on a compress_packing output): at rest under its contact
+//    network's stress.
 //
-// Run:   build/release/tests/dem_bench PACKING.data [STEPS] [THREADS ...]
+// Run:   build/ci/tests/dem_bench PACKING.data [STEPS] [THREADS ...] [--shrink S] [--v0 V]
 // Prints, per thread count: steps, wall seconds, particle-steps per second and per core,
 // neighbour-list builds, listed pairs and contacts per sphere.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
+#include "packing/lammps_data.hpp"
 #include "suffusion/dem/system.hpp"
 
 namespace {
@@ -29,41 +33,18 @@ struct Packing {
   double box_m = 0.0;
 };
 
-// LAMMPS data file, atom_style sphere: `id type diameter density x y z` under "Atoms", a cube
-// from 0 to xhi.
-Packing read_packing(const std::string& file, double shrink) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("dem_bench: cannot open " + file);
+// The packing shrunk affinely by `shrink`, with the velocities of the LIGGGHTS input:
+// v0 (2 frac(id phi) - 1) per component, phi a different irrational per axis.
+Packing read_packing(const std::string& file, double shrink, double v0_m_s) {
+  const suffusion::bench::PackingFile data = suffusion::bench::read_packing_file(file);
   Packing packing;
-  std::string line;
-  std::size_t atoms = 0;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    double lo = 0.0, hi = 0.0;
-    std::string a, b;
-    if (line.find("atoms") != std::string::npos) atoms = std::stoul(line);
-    if (line.find("xlo xhi") != std::string::npos && (words >> lo >> hi)) packing.box_m = hi * shrink;
-    if (line.rfind("Atoms", 0) == 0) break;
-  }
-  struct Row {
-    long id;
-    int type;
-    double diameter, density, x, y, z;
-  };
-  std::vector<Row> rows;
-  while (rows.size() < atoms && std::getline(in, line)) {
-    std::istringstream words(line);
-    Row r{};
-    if (words >> r.id >> r.type >> r.diameter >> r.density >> r.x >> r.y >> r.z) rows.push_back(r);
-  }
-  if (rows.size() != atoms || packing.box_m <= 0.0) throw std::runtime_error("dem_bench: bad data file " + file);
-  for (const Row& r : rows) {
-    // The velocities of the LIGGGHTS input: v0 (2 frac(id phi) - 1) per component.
+  packing.box_m = data.box_m * shrink;
+  for (const suffusion::bench::SphereRow& r : data.spheres) {
     const auto weyl = [&](double phi) {
       const double f = static_cast<double>(r.id) * phi;
-      return 0.05 * (2.0 * (f - std::floor(f)) - 1.0);
+      return v0_m_s * (2.0 * (f - std::floor(f)) - 1.0);
     };
-    packing.particles.add({r.x * shrink, r.y * shrink, r.z * shrink}, 0.5 * r.diameter, r.density,
+    packing.particles.add(shrink * r.position_m, 0.5 * r.diameter_m, r.density_kg_m3,
                           r.type == 1 ? Grain::coarse : Grain::fine,
                           {weyl(0.6180339887498949), weyl(0.4142135623730950), weyl(0.7320508075688772)});
   }
@@ -72,16 +53,28 @@ Packing read_packing(const std::string& file, double shrink) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: dem_bench PACKING.data [STEPS] [THREADS ...]\n");
+int main(int argc, char** argv) try {
+  double shrink = 0.98, v0_m_s = 0.05;
+  std::vector<const char*> args;
+  for (int a = 1; a < argc; ++a) {
+    if (a + 1 < argc && std::strcmp(argv[a], "--shrink") == 0) {
+      shrink = std::atof(argv[++a]);
+    } else if (a + 1 < argc && std::strcmp(argv[a], "--v0") == 0) {
+      v0_m_s = std::atof(argv[++a]);
+    } else {
+      args.push_back(argv[a]);
+    }
+  }
+  if (args.empty() || !(shrink > 0.0 && shrink <= 1.0) || !(v0_m_s >= 0.0)) {
+    std::fprintf(stderr, "usage: dem_bench PACKING.data [STEPS] [THREADS ...] [--shrink S in (0, 1], 0.98] "
+                         "[--v0 M_PER_S >= 0, 0.05]\n");
     return 2;
   }
-  const long steps = argc > 2 ? std::atol(argv[2]) : 1000;
+  const long steps = args.size() > 1 ? std::atol(args[1]) : 1000;
   std::vector<int> thread_counts;
-  for (int a = 3; a < argc; ++a) thread_counts.push_back(std::atoi(argv[a]));
+  for (std::size_t a = 2; a < args.size(); ++a) thread_counts.push_back(std::atoi(args[a]));
   if (thread_counts.empty()) thread_counts = {1, 2};
-  const Packing packing = read_packing(argv[1], 0.98);
+  const Packing packing = read_packing(args[0], shrink, v0_m_s);
   suffusion::dem::Material material;  // E 1e8, nu 0.3, mu 0.5, e 0.3, mu_r 0.1
   std::printf("spheres %zu, box %.4g m, %ld steps\n", packing.particles.size(), packing.box_m, steps);
   std::printf("threads  wall_s  particle_steps_per_s  per_core  list_builds  pairs_per_sphere  contacts_per_sphere\n");
@@ -103,4 +96,7 @@ int main(int argc, char** argv) {
                 2.0 * static_cast<double>(system.contacts()) / spheres);
   }
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "dem_bench: %s\n", e.what());
+  return 1;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "suffusion/dem/analysis.hpp"
 #include "suffusion/dem/system.hpp"
 
 namespace suffusion::dem {
@@ -174,6 +175,98 @@ TEST(DemVerification, HertzImpactAcrossAPeriodicBoundary) {
   EXPECT_GT(touching_s, 0.0);
   EXPECT_GE(q.position_m[0].x(), 0.0);  // positions stay in the box
   EXPECT_LT(q.position_m[0].x(), length);
+}
+
+// Three spheres at rest in a row along x in a periodic cell 6 R wide: each touches the next,
+// the last the first's image.
+DemSystem periodic_row(const Eigen::Vector3d& shear_m_s) {
+  const Material m = elastic();
+  Particles p;
+  for (int k = 0; k < 3; ++k) {
+    p.add({(1.0 + 2.0 * k) * radius, 3.0 * radius, 3.0 * radius}, radius, density, Grain::coarse,
+          (k - 1.0) * shear_m_s);
+  }
+  DemSettings s;
+  s.time_step_s = 1e-7;
+  s.skin_m = 0.1 * radius;
+  s.periodic.upper_m = Eigen::Vector3d::Constant(6.0 * radius);
+  s.periodic.periodic = {true, true, true};
+  return DemSystem(p, {}, m, m, s);
+}
+
+// Compressing the periodic cell by s = 0.99: the centres and the cell scale about the lower
+// corner, each of the three contacts overlaps by 2 R (1 - s) and pushes with Hertz'
+// 4/3 E* sqrt(R*) delta^(3/2), and the contact stress is 3 F (2 R s) / V along x, 0 across.
+// Tolerance 1e-9 relative (rounding only).
+TEST(DemPeriodicCell, ScalingCompressesContactsAsHertzPredicts) {
+  constexpr double s = 0.99;
+  DemSystem system = periodic_row(Eigen::Vector3d::Zero());
+  system.scale_periodic_cell(s);
+  EXPECT_NEAR(system.box().upper_m.x(), 6.0 * radius * s, 1e-15);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t k = system.particles().id[i];
+    EXPECT_NEAR(system.particles().position_m[i].x(), (1.0 + 2.0 * static_cast<double>(k)) * radius * s, 1e-15);
+  }
+  const ContactList contacts = system.contact_list();
+  ASSERT_EQ(contacts.spheres.size(), 3u);
+  const double overlap = 2.0 * radius * (1.0 - s);
+  const Material m = elastic();
+  const PairConstants c = pair_constants(material_pair(m, m), radius, system.particles().mass_kg[0], radius,
+                                         system.particles().mass_kg[0]);
+  const double hertz_N = 4.0 / 3.0 * c.effective_modulus_Pa * std::sqrt(c.effective_radius_m) * std::pow(overlap, 1.5);
+  for (const SphereContact& contact : contacts.spheres) {
+    EXPECT_NEAR(contact.overlap_m, overlap, 1e-9 * overlap);
+    EXPECT_NEAR(contact.normal_force_N, hertz_N, 1e-9 * hertz_N);
+  }
+  const Eigen::Matrix3d stress = contact_stress_Pa(contacts, std::pow(6.0 * radius * s, 3));
+  const double expected_Pa = 3.0 * hertz_N * 2.0 * radius * s / std::pow(6.0 * radius * s, 3);
+  EXPECT_NEAR(stress(0, 0), expected_Pa, 1e-9 * expected_Pa);
+  EXPECT_NEAR(stress(1, 1), 0.0, 1e-9 * expected_Pa);
+}
+
+// The contacts' tangential history survives a scaling: sheared for 200 steps, each touching
+// pair's tangential displacement is the same within 1 % after (the normals turn a little as
+// the cell shrinks; a reset would give 0). Bad factors are refused with a message.
+TEST(DemPeriodicCell, ScalingKeepsTheContactHistories) {
+  DemSystem system = periodic_row({0, 1e-3, 0});
+  system.scale_periodic_cell(0.999);
+  system.run(200);
+  const auto displacements = [&] {
+    std::vector<Eigen::Vector3d> out;
+    const NeighborList& list = system.neighbors();
+    for (std::size_t k = 0; k < list.pairs(); ++k) out.push_back(list.history(k).tangential_displacement_m);
+    return out;
+  };
+  const std::vector<Eigen::Vector3d> before = displacements();
+  ASSERT_EQ(before.size(), 3u);
+  system.scale_periodic_cell(0.9995);
+  const std::vector<Eigen::Vector3d> after = displacements();
+  ASSERT_EQ(after.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_GT(before[k].norm(), 1e-9);
+    EXPECT_LT((after[k] - before[k]).norm(), 0.01 * before[k].norm()) << "pair " << k;
+  }
+  EXPECT_THROW(system.scale_periodic_cell(0.5), std::invalid_argument);
+  EXPECT_THROW(system.scale_periodic_cell(std::nan("")), std::invalid_argument);
+}
+
+// A periodic cell no longer than twice a pair's reach (2 R + skin) would let a sphere touch two
+// images of another, which one pair cannot hold: refused at construction and when scaling.
+TEST(DemPeriodicCell, ACellTooShortForOnePairPerNeighbourIsRefused) {
+  DemSettings s;
+  s.time_step_s = 1e-7;
+  s.skin_m = 0.1 * radius;
+  s.periodic.upper_m = {4.0 * radius, 6.0 * radius, 6.0 * radius};
+  s.periodic.periodic = {true, true, true};
+  Particles p;
+  p.add({radius, radius, radius}, radius, density, Grain::coarse);
+  p.add({3.0 * radius, radius, radius}, radius, density, Grain::coarse);
+  EXPECT_THROW(DemSystem(p, {}, elastic(), elastic(), s), std::invalid_argument);
+  DemSystem row = periodic_row(Eigen::Vector3d::Zero());
+  for (int k = 0; k < 3; ++k) row.scale_periodic_cell(0.9);  // 4.37 R
+  const Eigen::Vector3d before = row.particles().position_m[0];
+  EXPECT_THROW(row.scale_periodic_cell(0.9), std::invalid_argument);  // 3.94 R < 2 (2 R + 0.1 R)
+  EXPECT_EQ(row.particles().position_m[0], before);                   // and nothing changed
 }
 
 // One sphere resting on a plane wall under gravity, at its static overlap.

@@ -12,7 +12,9 @@
 #           taskset to core PIN1; >1 via mpirun, which binds each process to
 #           a core by default (Open MPI, np <= 2).
 # environment:
-#   LIGGGHTS=liggghts  MPIRUN=mpirun  SEED=1  SHRINK=0.98  REPEATS=1
+#   LIGGGHTS=liggghts  MPIRUN=mpirun  SEED=1  SHRINK=0.98  V0=0.05  REPEATS=1
+#   PACKINGS=a.data,b.data  existing packings, one per N, instead of make_packing's
+#            (the jammed ones of compress_packing: with SHRINK=1 V0=0)
 #   ROLLING=epsd2 (rolling_friction model; off/cdt only for comparisons)
 #   PIN1=0   core for 1-process runs (empty: no pinning). Unpinned 20k
 #            1-process runs were 15-50 % slower and noisy on the 2-core VM.
@@ -39,6 +41,8 @@ LIGGGHTS="${LIGGGHTS:-liggghts}"
 MPIRUN="${MPIRUN:-mpirun}"
 SEED="${SEED:-1}"
 SHRINK="${SHRINK:-0.98}"
+V0="${V0:-0.05}"
+IFS=, read -r -a packings <<< "${PACKINGS:-}"
 ROLLING="${ROLLING:-epsd2}"
 PIN1="${PIN1-0}"
 REPEATS="${REPEATS:-1}"
@@ -88,7 +92,7 @@ if [[ $have_mpirun -eq 1 ]]; then
 else
   echo "# mpirun: not found, 1-process runs only"
 fi
-echo "# seed=$SEED shrink=$SHRINK rolling=$ROLLING pin1=${PIN1:-none} repeats=$REPEATS workdir=$work"
+echo "# seed=$SEED shrink=$SHRINK v0=$V0 rolling=$ROLLING pin1=${PIN1:-none} repeats=$REPEATS workdir=$work"
 
 g++ -O2 -std=c++17 "$gen_src" -o "$work/make_packing"
 
@@ -125,16 +129,23 @@ for idx in "${!sizes[@]}"; do
   n="${sizes[$idx]}"
   steps="${steps_list[$idx]:-${steps_list[0]:-}}"
   [[ -z "$steps" ]] && steps=$(( 400000000 / n < 100 ? 100 : 400000000 / n ))
-  data="$work/packing_$n.data"
-  echo "# --- make_packing $n $data $SEED"
-  "$work/make_packing" "$n" "$data" "$SEED" | sed 's/^/#   /'
+  data="${packings[$idx]:-}"
+  if [[ -z "$data" ]]; then
+    data="$work/packing_$n.data"
+    echo "# --- make_packing $n $data $SEED"
+    "$work/make_packing" "$n" "$data" "$SEED" | sed 's/^/#   /'
+  elif [[ ! -r "$data" ]]; then
+    echo "error: packing '$data' not readable" >&2; exit 1
+  else
+    echo "# --- packing $data"
+  fi
   for np in "${nprocs[@]}"; do
     if [[ "$np" -gt 1 && $have_mpirun -eq 0 ]]; then
       echo "# skipping np=$np: no mpirun" >&2; continue
     fi
     for rep in $(seq 1 "$REPEATS"); do
       log="$work/log.n${n}.np${np}.r${rep}"
-      args=(-in "$input" -var data "$data" -var nsteps "$steps" -var shrink "$SHRINK" -var rolling "$ROLLING" -log "$log" -screen none)
+      args=(-in "$input" -var data "$data" -var nsteps "$steps" -var shrink "$SHRINK" -var v0 "$V0" -var rolling "$ROLLING" -log "$log" -screen none)
       if [[ "$np" -eq 1 ]]; then
         cmd=("$LIGGGHTS" "${args[@]}")
         if [[ -n "$PIN1" ]] && command -v taskset > /dev/null; then cmd=(taskset -c "$PIN1" "${cmd[@]}"); fi

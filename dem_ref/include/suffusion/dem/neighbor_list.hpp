@@ -69,6 +69,8 @@ class NeighborList {
   void moved(double largest_squared_displacement_m2);
   bool due() const;
   void build(const Particles& particles, int threads = 1);
+  // The periodic cell changed (DemSystem::scale_periodic_cell): it counts from the next build.
+  void set_box(const PeriodicBox& box) { box_ = box; }
   // Spheres were removed or reordered: sphere i is now new_index[i] (removed_sphere for a
   // removed one). Keeps the surviving pairs' histories for the next build.
   static constexpr std::size_t removed_sphere = static_cast<std::size_t>(-1);

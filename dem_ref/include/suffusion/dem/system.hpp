@@ -80,6 +80,13 @@ class DemSystem {
   void set_sphere_friction(double friction) { sphere_pair_.friction = friction; }
   double sphere_friction() const { return sphere_pair_.friction; }
   EnergyBudget energy() const;
+  // Shrinks (factor < 1) or stretches the periodic cell affinely about its lower corner along
+  // its periodic axes, as LIGGGHTS' `change_box ... remap` does: positions and the cell scale,
+  // velocities and contact histories stay, the list is rebuilt and the forces evaluated anew
+  // (no history advanced). For compressing a periodic sample a small strain at a time; a
+  // checkpoint then records the new cell. Throws std::invalid_argument without periodic axes,
+  // with walls, or for a factor outside [0.9, 1.1].
+  void scale_periodic_cell(double factor);
   // Every touching sphere-sphere pair and sphere-wall contact of the current state, with the
   // forces of the contact law on the current positions and velocities, evaluated as the force
   // loop does but on copies of the histories with dt = 0: the system does not change
