@@ -13,7 +13,6 @@ add_library(suffusion_dem
   src/equilibrium.cpp
   src/erosion_measures.cpp
   src/grain_dispersal.cpp
-  src/hertz_mindlin.cpp
   src/material.cpp
   src/neighbor_list.cpp
   src/particles.cpp

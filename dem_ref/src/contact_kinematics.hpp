@@ -13,9 +13,9 @@
 namespace suffusion::dem::detail {
 
 // The relative motion of sphere i against a partner j at contact normal n (from j to i), with
-// the contact radii c = R - delta/2 of LIGGGHTS.
-inline ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j, const Eigen::Vector3d& n,
-                                    double overlap) {
+// the contact radii c = R - delta/2 of LIGGGHTS. Inlined into the force loop.
+[[gnu::always_inline]] inline ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j,
+                                                          const Eigen::Vector3d& n, double overlap) {
   const Eigen::Vector3d spin = (p.radius_m[i] - 0.5 * overlap) * p.angular_velocity_rad_s[i] +
                                (p.radius_m[j] - 0.5 * overlap) * p.angular_velocity_rad_s[j];
   return {n, overlap, p.velocity_m_s[i] - p.velocity_m_s[j] - spin.cross(n),
@@ -32,7 +32,8 @@ struct WallTouch {
 
 // The contact of sphere i with the plane, or with the solid part of a sieve or plate nearest
 // its centre; none when they do not touch (or the centre is behind an infinite plain wall).
-inline std::optional<WallTouch> wall_touch(const PlaneWall& wall, const Particles& p, std::size_t i) {
+inline std::optional<WallTouch> wall_touch(const PlaneWall& wall, const Particles& p,
+                                           std::size_t i) {
   const double height = wall.distance(p.position_m[i]);
   const bool nearest_point = wall.touched_at_nearest_point();
   if (height >= p.radius_m[i] || (!nearest_point && height <= 0.0)) return std::nullopt;
@@ -52,7 +53,8 @@ inline std::optional<WallTouch> wall_touch(const PlaneWall& wall, const Particle
 inline ContactKinematics wall_kinematics(const PlaneWall& wall, const Particles& p, std::size_t i,
                                          const WallTouch& touch) {
   return {touch.normal, touch.overlap_m,
-          p.velocity_m_s[i] - wall.velocity_m_s - (touch.arm_m * p.angular_velocity_rad_s[i]).cross(touch.normal),
+          p.velocity_m_s[i] - wall.velocity_m_s -
+              (touch.arm_m * p.angular_velocity_rad_s[i]).cross(touch.normal),
           p.angular_velocity_rad_s[i]};
 }
 

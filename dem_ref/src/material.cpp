@@ -7,7 +7,6 @@ namespace suffusion::dem {
 
 namespace {
 constexpr double pi = 3.141592653589793238462643383279502884;
-double inverse(double x) { return std::isinf(x) ? 0.0 : 1.0 / x; }
 }  // namespace
 
 MaterialPair material_pair(const Material& a, const Material& b) {
@@ -22,17 +21,6 @@ MaterialPair material_pair(const Material& a, const Material& b) {
   return {1.0 / (modulus_term(a) + modulus_term(b)), 1.0 / (shear_term(a) + shear_term(b)),
           std::min(a.friction, b.friction), std::min(a.rolling_friction, b.rolling_friction),
           e >= 1.0 ? 0.0 : log_e / std::sqrt(log_e * log_e + pi * pi)};
-}
-
-PairConstants pair_constants(const MaterialPair& m, double radius_a, double mass_a, double radius_b,
-                             double mass_b) {
-  return {m.effective_modulus_Pa,
-          m.effective_shear_Pa,
-          1.0 / (inverse(radius_a) + inverse(radius_b)),
-          1.0 / (inverse(mass_a) + inverse(mass_b)),
-          m.friction,
-          m.rolling_friction,
-          m.damping_ratio};
 }
 
 double hertz_contact_duration_s(const PairConstants& p, double v) {

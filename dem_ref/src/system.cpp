@@ -65,7 +65,7 @@ struct NearestImage {
   // Branch-free: the force loop takes it for every listed pair.
   Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
     const Eigen::Array3d d = (xi - xj).array();
-    return (d - length * ((d > half).cast<double>() - (d < -half).cast<double>())).matrix();
+    return (d > half).select(d - length, (d < -half).select(d + length, d)).matrix();
   }
 };
 
@@ -179,6 +179,7 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
   // in locals, which the byte stores into `touched` cannot alias.
   const Eigen::Vector3d* const position = p.position_m.data();
   const double* const radius = p.radius_m.data();
+  const double* const mass = p.mass_kg.data();
   const std::size_t* const owner = neighbors_.owner_data();
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
@@ -204,12 +205,12 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
     const double distance = std::sqrt(squared);
     const double overlap = touch - distance;
     const Eigen::Vector3d normal = d / distance;
-    const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
+    const PairConstants pair = pair_constants(sphere_pair_, radius[i], mass[i], radius[j], mass[j]);
     const ContactForce f =
         hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
     const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-    pairs.push_back({i, j, f.force_N, -(p.radius_m[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
-                     -(p.radius_m[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
+    pairs.push_back({i, j, f.force_N, -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
+                     -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
   }
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {

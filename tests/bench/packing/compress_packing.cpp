@@ -7,8 +7,8 @@
 // contacts, as a sample does after preparation (thesis §3.2.2).
 //
 // Usage:  build/ci/tests/compress_packing IN.data OUT.data [TARGET_kPa=50] [THREADS=2]
-// Material and time step of the benchmark: E 1e8 Pa, nu 0.3, mu 0.5, e 0.3, rolling 0.1,
-// dt 2e-7 s, skin 0.1 mm, no gravity. Prints one line per relaxation.
+// Material and time step of the benchmark but without friction (below): E 1e8 Pa, nu 0.3,
+// e 0.3, dt 2e-7 s, skin 0.1 mm, no gravity. Prints every tenth relaxation and the last ones.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,8 +26,7 @@ using suffusion::bench::PackingFile;
 using suffusion::dem::Particles;
 
 constexpr long steps_per_relaxation = 500;  // about 25 collision times of two fines
-constexpr double fast_strain = 1e-3;        // per relaxation, far below the target stress
-constexpr double fine_strain = 5e-4;        // per relaxation, times the relative stress error
+constexpr double max_strain = 1e-3;         // per relaxation, below half the target stress
 constexpr double tolerance = 0.05;          // relative, on the mean stress
 constexpr int settled_relaxations = 3;      // in a row within the tolerance
 constexpr int max_relaxations = 3000;
@@ -48,7 +47,12 @@ suffusion::dem::DemSystem periodic_system(const Particles& particles, double box
   settings.threads = threads;
   settings.periodic.upper_m = Eigen::Vector3d::Constant(box_m);
   settings.periodic.periodic = {true, true, true};
-  const suffusion::dem::Material material;  // E 1e8, nu 0.3, mu 0.5, e 0.3, mu_r 0.1
+  // Frictionless: the packing's equilibrium then needs no tangential force, so it is still an
+  // equilibrium when the benchmark loads it with friction and empty contact histories (a
+  // frictional packing, reloaded without its histories, slips and loses its contacts).
+  suffusion::dem::Material material;  // E 1e8, nu 0.3, e 0.3
+  material.friction = 0.0;
+  material.rolling_friction = 0.0;
   return suffusion::dem::DemSystem(particles, {}, material, material, settings);
 }
 
@@ -97,9 +101,10 @@ int main(int argc, char** argv) try {
                   1e-3 * stress_Pa, 2.0 * static_cast<double>(contacts.spheres.size()) / static_cast<double>(p.size()));
       std::fflush(stdout);
     }
-    if (settled > 0) continue;
-    // Shrink fast while far below the target, then by a strain that follows the error.
-    const double strain = stress_Pa < 0.5 * target_Pa ? fast_strain : fine_strain * std::clamp(-error, -1.0, 1.0);
+    if (settled == settled_relaxations) break;
+    // Shrink at the largest strain below half the target, then by a strain that follows the
+    // error (a 1 % higher stress for a strain of about 1e-4 near the target: no overshoot).
+    const double strain = max_strain * std::clamp(-2.0 * error, -1.0, 1.0);
     system.scale_periodic_cell(1.0 - strain);
   }
   const Particles& particles = system.particles();

@@ -4,16 +4,17 @@
 // Di Maio 2004, and Tsuji et al. 1992 for the damping). SI units throughout.
 #pragma once
 
+#include <cmath>
 #include <limits>
 
 namespace suffusion::dem {
 
 struct Material {
-  double young_modulus_Pa = 1e8;     // E (Table 3.2: 1e8; text: 1e9)
-  double poisson_ratio = 0.3;        // nu
-  double friction = 0.5;             // mu, Coulomb, sliding
-  double restitution = 0.3;          // e, normal coefficient of restitution, 0 < e <= 1
-  double rolling_friction = 0.1;     // mu_r (r_c of Tables 5.2/6.1), 0 for none
+  double young_modulus_Pa = 1e8;  // E (Table 3.2: 1e8; text: 1e9)
+  double poisson_ratio = 0.3;     // nu
+  double friction = 0.5;          // mu, Coulomb, sliding
+  double restitution = 0.3;       // e, normal coefficient of restitution, 0 < e <= 1
+  double rolling_friction = 0.1;  // mu_r (r_c of Tables 5.2/6.1), 0 for none
 };
 
 // A wall: infinite radius and mass.
@@ -22,28 +23,38 @@ inline constexpr double infinite = std::numeric_limits<double>::infinity();
 // What two materials in contact share: 1/E* = sum (1 - nu^2)/E, 1/G* = sum 2 (2 - nu)(1 + nu)/E,
 // the smaller friction coefficients, and beta of the smaller restitution.
 struct MaterialPair {
-  double effective_modulus_Pa;   // E*
-  double effective_shear_Pa;     // G*
-  double friction;               // mu
-  double rolling_friction;       // mu_r
-  double damping_ratio;          // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
+  double effective_modulus_Pa;  // E*
+  double effective_shear_Pa;    // G*
+  double friction;              // mu
+  double rolling_friction;      // mu_r
+  double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
 };
 MaterialPair material_pair(const Material& a, const Material& b);
 
 // What a pair of bodies in contact shares: their materials' constants and 1/R* = sum 1/R,
 // 1/m* = sum 1/m (a wall has R = m = infinite).
 struct PairConstants {
-  double effective_modulus_Pa;   // E*
-  double effective_shear_Pa;     // G*
-  double effective_radius_m;     // R*
-  double effective_mass_kg;      // m*
-  double friction;               // mu (the smaller of the two)
-  double rolling_friction;       // mu_r (the smaller of the two)
-  double damping_ratio;          // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
+  double effective_modulus_Pa;  // E*
+  double effective_shear_Pa;    // G*
+  double effective_radius_m;    // R*
+  double effective_mass_kg;     // m*
+  double friction;              // mu (the smaller of the two)
+  double rolling_friction;      // mu_r (the smaller of the two)
+  double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
 };
 
-PairConstants pair_constants(const MaterialPair& materials, double radius_a_m, double mass_a_kg,
-                             double radius_b_m, double mass_b_kg);
+// Inline: the force loop calls it for every contact. Body a is a sphere; b may be a wall.
+inline PairConstants pair_constants(const MaterialPair& m, double radius_a_m, double mass_a_kg,
+                                    double radius_b_m, double mass_b_kg) {
+  const auto inverse = [](double x) { return std::isinf(x) ? 0.0 : 1.0 / x; };
+  return {m.effective_modulus_Pa,
+          m.effective_shear_Pa,
+          1.0 / (1.0 / radius_a_m + inverse(radius_b_m)),
+          1.0 / (1.0 / mass_a_kg + inverse(mass_b_kg)),
+          m.friction,
+          m.rolling_friction,
+          m.damping_ratio};
+}
 
 // The duration of a head-on Hertz impact without damping at approach speed v:
 // 2.87 (m*^2 / (R* E*^2 v))^(1/5) (Johnson 1985, with E* as defined above).
