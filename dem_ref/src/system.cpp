@@ -125,6 +125,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
   pair_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
+  crossing_records_.assign(static_cast<std::size_t>(settings_.threads), {});
   wall_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
@@ -132,19 +133,16 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
 }
 
 void DemSystem::compute_forces(double history_dt, double kick_dt) {
-  const std::size_t n = particles_.size();
 #pragma omp parallel num_threads(settings_.threads)
   {
     const int t = thread_id();
     const int threads = thread_count();
-    std::vector<PairForce>& pairs = pair_forces_[static_cast<std::size_t>(t)];
-    std::vector<WallForce>& walls = wall_forces_[static_cast<std::size_t>(t)];
-    record_contacts(owner_split(t, threads), owner_split(t + 1, threads), history_dt, pairs, walls);
+    const std::size_t first = owner_split(t, threads), last = owner_split(t + 1, threads);
+    record_contacts(t, first, last, history_dt);
 #pragma omp barrier
-    const auto share = [&](int part) { return n * static_cast<std::size_t>(part) / static_cast<std::size_t>(threads); };
-    sum_contacts(share(t), share(t + 1), kick_dt);
+    sum_contacts(t, threads, first, last, kick_dt);
 #pragma omp single nowait
-    total_contacts();
+    total_contacts(threads);
   }
 }
 
@@ -168,10 +166,13 @@ std::size_t DemSystem::owner_split(int part, int parts) const {
 
 // The contacts of owners [first, last): a record for each touching pair and sphere-wall
 // contact, in owner order; a pair that parted gets its history reset.
-void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, std::vector<PairForce>& pairs,
-                                std::vector<WallForce>& walls) {
+void DemSystem::record_contacts(int part, std::size_t first, std::size_t last, double dt) {
   Particles& p = particles_;
+  std::vector<PairForce>& pairs = pair_forces_[static_cast<std::size_t>(part)];
+  std::vector<std::size_t>& crossing = crossing_records_[static_cast<std::size_t>(part)];
+  std::vector<WallForce>& walls = wall_forces_[static_cast<std::size_t>(part)];
   pairs.clear();
+  crossing.clear();
   walls.clear();
   const NearestImage separation(settings_.periodic);
   // The distance check of every listed pair is the hot loop: one flat loop over the pairs
@@ -211,6 +212,7 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
     const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
     pairs.push_back({i, j, f.force_N, -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
                      -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
+    if (j < first || j >= last) crossing.push_back(pairs.size() - 1);
   }
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {
@@ -235,34 +237,40 @@ void DemSystem::record_contacts(std::size_t first, std::size_t last, double dt, 
   }
 }
 
-// Force and torque of spheres [first, last): gravity, then every record that concerns them in
-// record order (the threads' records joined in thread order are in owner order whatever the
-// thread count), then the half kick.
-void DemSystem::sum_contacts(std::size_t first, std::size_t last, double kick_dt) {
+// Force and torque of spheres [first, last), the owners of part `part`: gravity, then every
+// record that concerns them in record order, then the half kick. The parts' records joined in
+// part order are in owner order whatever the thread count, and so is this sum: the records of
+// the other parts concern these spheres only as partners, and those are listed as crossing
+// records; this part's own records all concern them as owners. Each thread reads its own
+// records and the few crossing ones, not all.
+void DemSystem::sum_contacts(int part, int parts, std::size_t first, std::size_t last, double kick_dt) {
   Particles& p = particles_;
   for (std::size_t i = first; i < last; ++i) {
     p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
     p.torque_Nm[i].setZero();
   }
   const auto mine = [&](std::size_t i) { return i >= first && i < last; };
-  for (const std::vector<PairForce>& records : pair_forces_) {
+  const auto add_to_partner = [&](const PairForce& r) {
+    p.force_N[r.j] -= r.force_N;
+    p.torque_Nm[r.j] += r.torque_j_Nm;
+  };
+  for (int other = 0; other < parts; ++other) {
+    const std::vector<PairForce>& records = pair_forces_[static_cast<std::size_t>(other)];
+    if (other != part) {
+      for (std::size_t k : crossing_records_[static_cast<std::size_t>(other)]) {
+        if (mine(records[k].j)) add_to_partner(records[k]);
+      }
+      continue;
+    }
     for (const PairForce& r : records) {
-      if (mine(r.i)) {
-        p.force_N[r.i] += r.force_N;
-        p.torque_Nm[r.i] += r.torque_i_Nm;
-      }
-      if (mine(r.j)) {
-        p.force_N[r.j] -= r.force_N;
-        p.torque_Nm[r.j] += r.torque_j_Nm;
-      }
+      p.force_N[r.i] += r.force_N;
+      p.torque_Nm[r.i] += r.torque_i_Nm;
+      if (mine(r.j)) add_to_partner(r);
     }
   }
-  for (const std::vector<WallForce>& records : wall_forces_) {
-    for (const WallForce& r : records) {
-      if (!mine(r.sphere)) continue;
-      p.force_N[r.sphere] += r.force_N;
-      p.torque_Nm[r.sphere] += r.torque_Nm;
-    }
+  for (const WallForce& r : wall_forces_[static_cast<std::size_t>(part)]) {
+    p.force_N[r.sphere] += r.force_N;
+    p.torque_Nm[r.sphere] += r.torque_Nm;
   }
   if (kick_dt > 0.0) {
     for (std::size_t i = first; i < last; ++i) kick(p, i, kick_dt);
@@ -270,10 +278,11 @@ void DemSystem::sum_contacts(std::size_t first, std::size_t last, double kick_dt
 }
 
 // The contact count and force sum, and the walls' forces, summed in record order.
-void DemSystem::total_contacts() {
+void DemSystem::total_contacts(int parts) {
   contacts_ = 0;
   contact_force_sum_N_ = 0.0;
-  for (const std::vector<PairForce>& records : pair_forces_) {
+  for (int part = 0; part < parts; ++part) {
+    const std::vector<PairForce>& records = pair_forces_[static_cast<std::size_t>(part)];
     contacts_ += records.size();
     for (const PairForce& r : records) contact_force_sum_N_ += r.force_N.norm();
   }
@@ -282,8 +291,8 @@ void DemSystem::total_contacts() {
     wall.contact_stiffness_N_m = 0.0;
     wall.elastic_normal_force_N = 0.0;
   }
-  for (const std::vector<WallForce>& records : wall_forces_) {
-    for (const WallForce& r : records) {
+  for (int part = 0; part < parts; ++part) {
+    for (const WallForce& r : wall_forces_[static_cast<std::size_t>(part)]) {
       PlaneWall& wall = walls_[r.wall];
       wall.force_on_wall_N -= r.force_N;
       wall.contact_stiffness_N_m += r.stiffness_N_m;

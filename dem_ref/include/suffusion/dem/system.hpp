@@ -116,10 +116,11 @@ class DemSystem {
   // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
   // half kick of velocity Verlet.
   void compute_forces(double history_dt, double kick_dt);
-  void record_contacts(std::size_t first, std::size_t last, double dt, std::vector<PairForce>& pairs,
-                       std::vector<WallForce>& walls);
-  void sum_contacts(std::size_t first, std::size_t last, double kick_dt);
-  void total_contacts();
+  // Part `part` of `parts` (a thread) records the contacts of owners [first, last) and then
+  // sums the forces of those spheres.
+  void record_contacts(int part, std::size_t first, std::size_t last, double dt);
+  void sum_contacts(int part, int parts, std::size_t first, std::size_t last, double kick_dt);
+  void total_contacts(int parts);
   std::size_t owner_split(int part, int parts) const;
   void rebuild_neighbors();
   void move_walls(double dt);
@@ -133,6 +134,8 @@ class DemSystem {
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
   std::vector<std::vector<PairForce>> pair_forces_;  // per thread
+  // Per thread, the indices of its records whose partner j another thread sums.
+  std::vector<std::vector<std::size_t>> crossing_records_;
   std::vector<std::vector<WallForce>> wall_forces_;  // per thread
   double time_s_ = 0.0;
   long steps_ = 0;
