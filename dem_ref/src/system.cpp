@@ -62,7 +62,7 @@ struct NearestImage {
       half[a] = box.periodic[a] ? 0.5 * length[a] : std::numeric_limits<double>::infinity();
     }
   }
-  // Branch-free: the force loop takes it for every listed pair.
+  // A select per axis, no casts: the force loop takes it for every listed pair.
   Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
     const Eigen::Array3d d = (xi - xj).array();
     return (d > half).select(d - length, (d < -half).select(d + length, d)).matrix();

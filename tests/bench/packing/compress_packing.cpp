@@ -3,8 +3,9 @@
 // network (its spheres fly apart into the gaps once the box is shrunk a little); this tool
 // shrinks the periodic cube affinely (DemSystem::scale_periodic_cell), a small strain at a
 // time, and lets our DEM engine relax the spheres between (velocities zeroed after each
-// relaxation: a quench), until the mean stress of the contacts holds at the target. The result carries a load on a network of
-// contacts, as a sample does after preparation (thesis §3.2.2).
+// relaxation: a quench), until the mean stress of the contacts holds at the target. The
+// result carries a load on a network of contacts, as a sample does after preparation
+// (thesis §3.2.2).
 //
 // Usage:  build/ci/tests/compress_packing IN.data OUT.data [TARGET_kPa=50] [THREADS=2]
 // Material and time step of the benchmark but without friction (below): E 1e8 Pa, nu 0.3,

@@ -37,7 +37,10 @@ inline PackingFile read_packing_file(const std::string& path) {
     std::istringstream words(line);
     double lo = 0.0, hi = 0.0;
     if (line.find("atoms") != std::string::npos) atoms = std::stoul(line);
-    if (line.find("xlo xhi") != std::string::npos && (words >> lo >> hi)) packing.box_m = hi - lo;
+    if (line.find("xlo xhi") != std::string::npos && (words >> lo >> hi)) {
+      if (lo != 0.0) throw std::runtime_error("bad packing " + path + ": xlo must be 0 (a cube from 0 to L)");
+      packing.box_m = hi;
+    }
     if (line.rfind("Atoms", 0) == 0) break;
   }
   while (packing.spheres.size() < atoms && std::getline(in, line)) {

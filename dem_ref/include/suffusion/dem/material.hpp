@@ -4,7 +4,6 @@
 // Di Maio 2004, and Tsuji et al. 1992 for the damping). SI units throughout.
 #pragma once
 
-#include <cmath>
 #include <limits>
 
 namespace suffusion::dem {
@@ -43,14 +42,13 @@ struct PairConstants {
   double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
 };
 
-// Inline: the force loop calls it for every contact. Body a is a sphere; b may be a wall.
+// Inline: the force loop calls it for every contact. A wall's 1/infinite is 0 (IEEE 754).
 inline PairConstants pair_constants(const MaterialPair& m, double radius_a_m, double mass_a_kg,
                                     double radius_b_m, double mass_b_kg) {
-  const auto inverse = [](double x) { return std::isinf(x) ? 0.0 : 1.0 / x; };
   return {m.effective_modulus_Pa,
           m.effective_shear_Pa,
-          1.0 / (1.0 / radius_a_m + inverse(radius_b_m)),
-          1.0 / (1.0 / mass_a_kg + inverse(mass_b_kg)),
+          1.0 / (1.0 / radius_a_m + 1.0 / radius_b_m),
+          1.0 / (1.0 / mass_a_kg + 1.0 / mass_b_kg),
           m.friction,
           m.rolling_friction,
           m.damping_ratio};
