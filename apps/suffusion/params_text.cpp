@@ -1,5 +1,6 @@
 #include "params_text.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -70,6 +71,12 @@ std::string utc_now() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return text;
+}
+
+const char* undetermined_because(bool at_bound, double standard_error) {
+  if (at_bound) return "at its bound";
+  if (!std::isfinite(standard_error)) return "without a finite standard error";
+  return nullptr;
 }
 
 bool may_write_fit(bool converged, bool determined, bool accept_bounds) {

@@ -18,6 +18,9 @@ std::string critical_state_table(const CriticalStateParams& params);    // [crit
 // "NAME (CHECKSUM), ...": the run files a set was fitted to, each named by its FNV-1a checksum.
 std::string files_with_checksums(const std::vector<std::filesystem::path>& files);
 std::string utc_now();  // ISO 8601
+// Why the data leave a fitted parameter undetermined ("at its bound", "without a finite
+// standard error"), or nullptr where they determine it.
+const char* undetermined_because(bool at_bound, double standard_error);
 // Whether a fit may be written: not when it did not converge, nor when a parameter is at its
 // bound or without a finite standard error (`determined` false) unless `accept_bounds`; says
 // why on stderr when not.

@@ -56,7 +56,10 @@ void write_params(const TrainFitOptions& o, const FitRecord& r) {
   const ThesisErosionParams& p = r.calibration.params;
   std::string notes;
   for (const training::FittedParameter& f : r.calibration.fitted) {
-    if (f.at_bound) notes += std::string(notes.empty() ? "" : "; ") + training::parameter_name(f.parameter) + " at its bound, not determined by the data";
+    if (const char* why = undetermined_because(f.at_bound, f.standard_error)) {
+      notes += std::string(notes.empty() ? "" : "; ") + training::parameter_name(f.parameter) + " " + why +
+               ", not determined by the data";
+    }
   }
   std::string text = "# Erosion law fitted by `suffusion train fit`; keys and units: configs/README.md.\n"
                      "kind = \"element_params\"\nname = \"" + fs::path(o.out).stem().string() +
@@ -163,7 +166,7 @@ int train_fit(const TrainFitOptions& o) {
     }
     std::printf("%-16s %12.5g %10.3g %25s  %s%s\n", training::parameter_name(f.parameter), f.value, f.standard_error,
                 interval, training::parameter_unit(f.parameter), f.at_bound ? "  AT ITS BOUND" : "");
-    usable = usable && !f.at_bound && std::isfinite(f.standard_error);
+    usable = usable && !undetermined_because(f.at_bound, f.standard_error);
   }
   record.cases_fitted = fit_cases.size();
   record.cases_held_out = held_cases.size();

@@ -150,10 +150,12 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
   for (const training::FittedCriticalStateParameter& f : fit.fitted) {
     std::printf("%-9s %12.5g +- %-10.3g %-4s bounds [%g, %g]%s\n", training::parameter_name(f.parameter), f.value,
                 f.standard_error, training::parameter_unit(f.parameter), f.lower, f.upper, f.at_bound ? "  AT ITS BOUND" : "");
-    usable = usable && !f.at_bound && std::isfinite(f.standard_error);
-    char entry[120];
-    std::snprintf(entry, sizeof entry, " %s %.3g %s%s;", training::parameter_name(f.parameter), f.standard_error,
-                  training::parameter_unit(f.parameter), f.at_bound ? " (at its bound, not determined by the data)" : "");
+    const char* why = undetermined_because(f.at_bound, f.standard_error);
+    usable = usable && !why;
+    char entry[160];
+    std::snprintf(entry, sizeof entry, " %s %.3g %s%s%s%s;", training::parameter_name(f.parameter), f.standard_error,
+                  training::parameter_unit(f.parameter), why ? " (" : "", why ? why : "",
+                  why ? ", not determined by the data)" : "");
     notes += entry;
   }
   std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);

@@ -12,6 +12,11 @@
 
 namespace suffusion::dem::detail {
 
+// The unit normal d / |d| from the partner to this body (one division, then products).
+[[gnu::always_inline]] inline Eigen::Vector3d unit_normal(const Eigen::Vector3d& d, double distance) {
+  return (1.0 / distance) * d;
+}
+
 // The relative motion of sphere i against a partner j at contact normal n (from j to i), with
 // the contact radii c = R - delta/2 of LIGGGHTS. Inlined into the force loop.
 [[gnu::always_inline]] inline ContactKinematics kinematics(const Particles& p, std::size_t i, std::size_t j,

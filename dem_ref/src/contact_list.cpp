@@ -28,7 +28,7 @@ ContactList DemSystem::contact_list() const {
       c.i = i;
       c.j = j;
       c.overlap_m = touch - distance;
-      c.normal = d / distance;
+      c.normal = detail::unit_normal(d, distance);
       c.branch_m = d;
       const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
       ContactHistory history = neighbors_.history(k);
@@ -43,7 +43,7 @@ ContactList DemSystem::contact_list() const {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const std::optional<detail::WallTouch> touch = detail::wall_touch(wall, p, i);
       if (!touch) continue;
-      const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
+      const PairConstants pair = wall_constants(wall_pair_, p.radius_m[i], p.mass_kg[i]);
       ContactHistory history = wall_history_[w][i];
       const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(wall, p, i, *touch), 0.0, history);
       WallContact c;

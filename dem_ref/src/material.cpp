@@ -18,9 +18,10 @@ MaterialPair material_pair(const Material& a, const Material& b) {
   };
   const double e = std::min(a.restitution, b.restitution);
   const double log_e = std::log(e);
-  return {1.0 / (modulus_term(a) + modulus_term(b)), 1.0 / (shear_term(a) + shear_term(b)),
-          std::min(a.friction, b.friction), std::min(a.rolling_friction, b.rolling_friction),
-          e >= 1.0 ? 0.0 : log_e / std::sqrt(log_e * log_e + pi * pi)};
+  const double modulus = 1.0 / (modulus_term(a) + modulus_term(b));
+  const double shear = 1.0 / (shear_term(a) + shear_term(b));
+  return {modulus, shear, std::min(a.friction, b.friction), std::min(a.rolling_friction, b.rolling_friction),
+          e >= 1.0 ? 0.0 : log_e / std::sqrt(log_e * log_e + pi * pi), std::sqrt(4.0 * shear / modulus)};
 }
 
 double hertz_contact_duration_s(const PairConstants& p, double v) {

@@ -124,56 +124,81 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
                            " s");
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
-  pair_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
-  crossing_records_.assign(static_cast<std::size_t>(settings_.threads), {});
-  wall_forces_.assign(static_cast<std::size_t>(settings_.threads), {});
+  const std::size_t parts = static_cast<std::size_t>(settings_.threads);
+  crossing_forces_.assign(parts, {});
+  late_forces_.assign(parts, {});
+  wall_forces_.assign(parts, {});
+  part_totals_.assign(parts, {});
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
 }
 
+// The sum of a sphere's forces is in pair order (the pairs' order in the list, by owner), the
+// same for any thread count: gravity and the external force, then each touching pair's
+// force, then its walls'. A part evaluates its pairs in that order and adds each force on one
+// of its spheres at once; a force on another part's sphere it keeps (crossing), to be added by
+// that part after the pass. A sphere that a lower part's pair touches is late: those forces
+// come first in pair order, so its own part keeps its forces too and adds them after the lower
+// parts' crossing ones, and before the higher parts'. With one thread nothing is kept.
 void DemSystem::compute_forces(double history_dt, double kick_dt) {
-#pragma omp parallel num_threads(settings_.threads)
+  const int parts = settings_.threads;
+#pragma omp parallel num_threads(parts)
   {
-    const int t = thread_id();
-    const int threads = thread_count();
-    const std::size_t first = owner_split(t, threads), last = owner_split(t + 1, threads);
-    record_contacts(t, first, last, history_dt);
+    // Fewer threads than asked (a nested region): each takes several parts.
+    const int t = thread_id(), threads = thread_count();
+    for (int part = t; part < parts; part += threads) force_pass(part, history_dt);
 #pragma omp barrier
-    sum_contacts(t, threads, first, last, kick_dt);
-#pragma omp single nowait
-    total_contacts(threads);
+    for (int part = t; part < parts; part += threads) add_kept_forces(part, kick_dt);
   }
+  total_contacts();
 }
 
-// Owners [owner_split(t), owner_split(t + 1)) are part t: the parts cut the work, one unit per
-// owner and one per listed pair, evenly (the coarse owners' rows are long).
-std::size_t DemSystem::owner_split(int part, int parts) const {
-  const std::size_t n = particles_.size();
+// Part t owns [part_start_[t], part_start_[t + 1]): the parts cut the work, one unit per owner
+// and one per listed pair, evenly (the coarse owners' rows are long).
+void DemSystem::split_parts() {
+  const std::size_t n = particles_.size(), parts = static_cast<std::size_t>(settings_.threads);
   const std::size_t work = n + neighbors_.pairs();
-  const std::size_t goal = work * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
-  std::size_t lo = 0, hi = n;  // the first owner whose work before it reaches the goal
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (neighbors_.begin(mid) + mid < goal) {
-      lo = mid + 1;
-    } else {
-      hi = mid;
+  part_start_.assign(parts + 1, n);
+  for (std::size_t part = 0; part < parts; ++part) {
+    const std::size_t goal = work * part / parts;
+    std::size_t lo = 0, hi = n;  // the first owner whose work before it reaches the goal
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (neighbors_.begin(mid) + mid < goal) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    part_start_[part] = lo;
+  }
+  late_.assign(n, 0);
+  for (std::size_t part = 0; part + 1 < parts; ++part) {
+    const std::size_t next = part_start_[part + 1];
+    for (std::size_t k = neighbors_.begin(part_start_[part]); k < neighbors_.begin(next); ++k) {
+      if (neighbors_.partner(k) >= next) late_[neighbors_.partner(k)] = 1;
     }
   }
-  return lo;
 }
 
-// The contacts of owners [first, last): a record for each touching pair and sphere-wall
-// contact, in owner order; a pair that parted gets its history reset.
-void DemSystem::record_contacts(int part, std::size_t first, std::size_t last, double dt) {
+// The contacts of owners [first, last): each touching pair's force and torques added to its
+// spheres or kept (compute_forces), each sphere-wall contact recorded; a pair that parted gets
+// its history reset.
+void DemSystem::force_pass(int part, double dt) {
   Particles& p = particles_;
-  std::vector<PairForce>& pairs = pair_forces_[static_cast<std::size_t>(part)];
-  std::vector<std::size_t>& crossing = crossing_records_[static_cast<std::size_t>(part)];
+  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
+  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+  std::vector<SphereForce>& crossing = crossing_forces_[static_cast<std::size_t>(part)];
+  std::vector<SphereForce>& late = late_forces_[static_cast<std::size_t>(part)];
   std::vector<WallForce>& walls = wall_forces_[static_cast<std::size_t>(part)];
-  pairs.clear();
   crossing.clear();
+  late.clear();
   walls.clear();
+  for (std::size_t i = first; i < last; ++i) {
+    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
+    p.torque_Nm[i].setZero();
+  }
   const NearestImage separation(settings_.periodic);
   // The distance check of every listed pair is the hot loop: one flat loop over the pairs
   // (rows of fines are short, and a loop per row would mispredict at each), its arrays held
@@ -181,9 +206,21 @@ void DemSystem::record_contacts(int part, std::size_t first, std::size_t last, d
   const Eigen::Vector3d* const position = p.position_m.data();
   const double* const radius = p.radius_m.data();
   const double* const mass = p.mass_kg.data();
+  Eigen::Vector3d* const force = p.force_N.data();
+  Eigen::Vector3d* const torque = p.torque_Nm.data();
+  const std::uint8_t* const is_late = late_.data();
   const std::size_t* const owner = neighbors_.owner_data();
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
+  const auto add = [&](std::size_t sphere, const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
+    if (is_late[sphere]) {
+      late.push_back({sphere, f, m});
+    } else {
+      force[sphere] += f;
+      torque[sphere] += m;
+    }
+  };
+  PartTotals totals;
   const std::size_t pairs_end = neighbors_.begin(last);
   for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
     const std::size_t i = owner[k];
@@ -205,15 +242,22 @@ void DemSystem::record_contacts(int part, std::size_t first, std::size_t last, d
     touched = 1;
     const double distance = std::sqrt(squared);
     const double overlap = touch - distance;
-    const Eigen::Vector3d normal = d / distance;
+    const Eigen::Vector3d normal = detail::unit_normal(d, distance);
     const PairConstants pair = pair_constants(sphere_pair_, radius[i], mass[i], radius[j], mass[j]);
     const ContactForce f =
         hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
     const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-    pairs.push_back({i, j, f.force_N, -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm,
-                     -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm});
-    if (j < first || j >= last) crossing.push_back(pairs.size() - 1);
+    ++totals.contacts;
+    totals.force_sum_N += f.force_N.norm();
+    add(i, f.force_N, -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm);
+    const Eigen::Vector3d torque_j = -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
+    if (j >= first && j < last) {
+      add(j, -f.force_N, torque_j);
+    } else {
+      crossing.push_back({j, -f.force_N, torque_j});
+    }
   }
+  part_totals_[static_cast<std::size_t>(part)] = totals;
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {
     // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
@@ -226,48 +270,39 @@ void DemSystem::record_contacts(int part, std::size_t first, std::size_t last, d
         history = ContactHistory{};
         continue;
       }
-      const PairConstants pair = pair_constants(wall_pair_, p.radius_m[i], p.mass_kg[i], infinite, infinite);
+      const PairConstants pair = wall_constants(wall_pair_, p.radius_m[i], p.mass_kg[i]);
       const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(walls_[w], p, i, *touch), dt, history);
+      // The spring along the contact normal, seen along the wall's normal (a sieve's bar
+      // edges push at a slant: cosine < 1).
       const double sqrt_r_delta = std::sqrt(pair.effective_radius_m * touch->overlap_m);
+      const double cosine = touch->normal.dot(walls_[w].normal);
       walls.push_back({i, w, f.force_N,
                        -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm,
-                       2.0 * pair.effective_modulus_Pa * sqrt_r_delta,
-                       4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m});
+                       2.0 * pair.effective_modulus_Pa * sqrt_r_delta * cosine * cosine,
+                       4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m * cosine});
     }
   }
 }
 
-// Force and torque of spheres [first, last), the owners of part `part`: gravity, then every
-// record that concerns them in record order, then the half kick. The parts' records joined in
-// part order are in owner order whatever the thread count, and so is this sum: the records of
-// the other parts concern these spheres only as partners, and those are listed as crossing
-// records; this part's own records all concern them as owners. Each thread reads its own
-// records and the few crossing ones, not all.
-void DemSystem::sum_contacts(int part, int parts, std::size_t first, std::size_t last, double kick_dt) {
+// After every part's pass, what part `part`'s spheres still lack, in pair order
+// (compute_forces): the lower parts' crossing forces, its own late spheres' forces, the higher
+// parts' crossing forces; then the sphere-wall forces and the half kick.
+void DemSystem::add_kept_forces(int part, double kick_dt) {
   Particles& p = particles_;
-  for (std::size_t i = first; i < last; ++i) {
-    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
-    p.torque_Nm[i].setZero();
-  }
-  const auto mine = [&](std::size_t i) { return i >= first && i < last; };
-  const auto add_to_partner = [&](const PairForce& r) {
-    p.force_N[r.j] -= r.force_N;
-    p.torque_Nm[r.j] += r.torque_j_Nm;
+  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
+  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+  const auto add = [&](const SphereForce& r) {
+    p.force_N[r.sphere] += r.force_N;
+    p.torque_Nm[r.sphere] += r.torque_Nm;
   };
-  for (int other = 0; other < parts; ++other) {
-    const std::vector<PairForce>& records = pair_forces_[static_cast<std::size_t>(other)];
-    if (other != part) {
-      for (std::size_t k : crossing_records_[static_cast<std::size_t>(other)]) {
-        if (mine(records[k].j)) add_to_partner(records[k]);
-      }
-      continue;
+  const auto add_crossing = [&](int from) {
+    for (const SphereForce& r : crossing_forces_[static_cast<std::size_t>(from)]) {
+      if (r.sphere >= first && r.sphere < last) add(r);
     }
-    for (const PairForce& r : records) {
-      p.force_N[r.i] += r.force_N;
-      p.torque_Nm[r.i] += r.torque_i_Nm;
-      if (mine(r.j)) add_to_partner(r);
-    }
-  }
+  };
+  for (int lower = 0; lower < part; ++lower) add_crossing(lower);
+  for (const SphereForce& r : late_forces_[static_cast<std::size_t>(part)]) add(r);
+  for (int higher = part + 1; higher < settings_.threads; ++higher) add_crossing(higher);
   for (const WallForce& r : wall_forces_[static_cast<std::size_t>(part)]) {
     p.force_N[r.sphere] += r.force_N;
     p.torque_Nm[r.sphere] += r.torque_Nm;
@@ -277,22 +312,21 @@ void DemSystem::sum_contacts(int part, int parts, std::size_t first, std::size_t
   }
 }
 
-// The contact count and force sum, and the walls' forces, summed in record order.
-void DemSystem::total_contacts(int parts) {
+// The contact count and force sum, and the walls' forces, summed in part order.
+void DemSystem::total_contacts() {
   contacts_ = 0;
   contact_force_sum_N_ = 0.0;
-  for (int part = 0; part < parts; ++part) {
-    const std::vector<PairForce>& records = pair_forces_[static_cast<std::size_t>(part)];
-    contacts_ += records.size();
-    for (const PairForce& r : records) contact_force_sum_N_ += r.force_N.norm();
+  for (const PartTotals& totals : part_totals_) {
+    contacts_ += totals.contacts;
+    contact_force_sum_N_ += totals.force_sum_N;
   }
   for (PlaneWall& wall : walls_) {
     wall.force_on_wall_N.setZero();
     wall.contact_stiffness_N_m = 0.0;
     wall.elastic_normal_force_N = 0.0;
   }
-  for (int part = 0; part < parts; ++part) {
-    for (const WallForce& r : wall_forces_[static_cast<std::size_t>(part)]) {
+  for (const std::vector<WallForce>& records : wall_forces_) {
+    for (const WallForce& r : records) {
       PlaneWall& wall = walls_[r.wall];
       wall.force_on_wall_N -= r.force_N;
       wall.contact_stiffness_N_m += r.stiffness_N_m;
@@ -316,6 +350,7 @@ void DemSystem::rebuild_neighbors() {
     neighbors_.renumber(new_index, n);
   }
   neighbors_.build(particles_, settings_.threads);
+  split_parts();
 }
 
 void DemSystem::move_walls(double dt) {
@@ -392,6 +427,7 @@ void DemSystem::remove_passed_grains() {
   for (auto& history : wall_history_) history = gathered(history, kept_spheres);
   neighbors_.renumber(new_index, kept);
   neighbors_.build(p, settings_.threads);
+  split_parts();
 }
 
 void DemSystem::scale_periodic_cell(double factor) {

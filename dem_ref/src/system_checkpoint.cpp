@@ -385,6 +385,7 @@ void StateAccess::load(DemSystem& s, const Checkpoint& c) {
   list.touched_.assign(pairs, 1);  // "may have a history": the next evaluation resets the parted
   list.largest_displacement_m_ = largest_displacement;
   list.builds_ = builds;
+  s.split_parts();
   s.settings_.gravity_m_s2 = {gravity[0], gravity[1], gravity[2]};
   s.watched_energy_J_ = watched_energy;
   s.contact_force_sum_N_ = contact_force_sum;

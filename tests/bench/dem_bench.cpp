@@ -30,7 +30,7 @@ using suffusion::dem::Particles;
 
 struct Packing {
   Particles particles;
-  double box_m = 0.0;
+  Eigen::Vector3d box_m = Eigen::Vector3d::Zero();
 };
 
 // The packing shrunk affinely by `shrink`, with the velocities of the LIGGGHTS input:
@@ -76,14 +76,15 @@ int main(int argc, char** argv) try {
   if (thread_counts.empty()) thread_counts = {1, 2};
   const Packing packing = read_packing(args[0], shrink, v0_m_s);
   suffusion::dem::Material material;  // E 1e8, nu 0.3, mu 0.5, e 0.3, mu_r 0.1
-  std::printf("spheres %zu, box %.4g m, %ld steps\n", packing.particles.size(), packing.box_m, steps);
+  std::printf("spheres %zu, box %.4g x %.4g x %.4g m, %ld steps\n", packing.particles.size(), packing.box_m.x(),
+              packing.box_m.y(), packing.box_m.z(), steps);
   std::printf("threads  wall_s  particle_steps_per_s  per_core  list_builds  pairs_per_sphere  contacts_per_sphere\n");
   for (int threads : thread_counts) {
     suffusion::dem::DemSettings settings;
     settings.time_step_s = 2e-7;
     settings.skin_m = 1e-4;
     settings.threads = threads;
-    settings.periodic.upper_m = Eigen::Vector3d::Constant(packing.box_m);
+    settings.periodic.upper_m = packing.box_m;
     settings.periodic.periodic = {true, true, true};
     suffusion::dem::DemSystem system(packing.particles, {}, material, material, settings);
     const auto start = std::chrono::steady_clock::now();

@@ -159,9 +159,9 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
 
 // The small suffusion scene (configs/scenes/rve/suffusion-small.toml): only fines pass the
 // sieve and every grain is accounted for (remaining + eroded = prepared, exactly), the mass
-// loss never falls, erosion opens the sample (e rises), the walls hold the axial stress (5 %:
-// the upward seepage force loads the top wall and unloads the bottom one, and the servos of the
-// two settle apart), and the critical gradient of the thesis rule lies inside the schedule.
+// loss never falls, erosion opens the sample (e rises), the walls hold the axial stress (on
+// average within 1 %, each row within 5 %: the servos take a moment to settle after the sieve
+// replaces the top plate), and the critical gradient of the thesis rule lies inside the schedule.
 TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   testing::TempDir dir;
   const auto file = dir / "s.h5";
@@ -175,6 +175,8 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
                             e = run.series("void_ratio").values, k = run.series("permeability").values,
                             sz = run.series("stress_z").values;
   std::size_t first = phase.size(), last = 0;
+  double sz_sum = 0.0;
+  std::size_t rows = 0;
   for (std::size_t r = 0; r < phase.size(); ++r) {
     if (phase[r] != 4.0) continue;
     first = std::min(first, r);
@@ -182,9 +184,12 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
       EXPECT_GE(loss[r], loss[r - 1]) << "row " << r;
     }
     EXPECT_NEAR(sz[r], 50e3, 0.05 * 50e3) << "row " << r;
+    sz_sum += sz[r];
+    ++rows;
     last = r;
   }
   ASSERT_LT(first, last);
+  EXPECT_NEAR(sz_sum / static_cast<double>(rows), 50e3, 0.01 * 50e3);
   EXPECT_NEAR(summary.at("final_mass_loss_ratio"), loss[last], 1e-15);
   EXPECT_GT(e[last], e[first]);
   EXPECT_GT(k[last], 0.0);  // k = q / (A i) falls with i here: the Forchheimer drag grows with Re_p
@@ -282,7 +287,8 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   EXPECT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--hold-out", "no-such-scene", "-o",
                             (dir / "fit.toml").string()})),
             2);
-  // Told to accept it, the fit writes the set with the undetermined parameters named, and the
+  // Told to accept it, the fit writes the set with the undetermined parameters named (at a
+  // bound or without a finite standard error: which, depends on the runs' last bits), and the
   // report scores it on the run held out.
   ASSERT_EQ(wait_for(start({"train", "fit", (out / "short.csv").string(), "--method", "joint", "--bootstrap", "0",
                             "--no-cross-validation", "--hold-out", "short-b", "--accept-bounds", "-o",
@@ -290,7 +296,7 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
             0);
   std::ifstream params(dir / "fit.toml");
   const std::string text((std::istreambuf_iterator<char>(params)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("at its bound, not determined by the data"), std::string::npos) << text;
+  EXPECT_NE(text.find(", not determined by the data"), std::string::npos) << text;
   EXPECT_NE(text.find("cases_held_out = 1"), std::string::npos) << text;
   const auto report = dir / "report";
   ASSERT_EQ(wait_for(start({"train", "report", (dir / "fit.toml").string(), (out / "short.csv").string(), "--out-dir",

@@ -60,7 +60,7 @@ Impact impact(const Material& material, double v, bool on_wall) {
   }
   const double mass = p.mass_kg[0];
   const MaterialPair pair = material_pair(material, material);
-  const PairConstants c = on_wall ? pair_constants(pair, radius, mass, infinite, infinite)
+  const PairConstants c = on_wall ? wall_constants(pair, radius, mass)
                                   : pair_constants(pair, radius, mass, radius, mass);
   DemSettings settings;
   settings.time_step_s = hertz_contact_duration_s(c, v) / 4000.0;
@@ -139,7 +139,7 @@ TEST(DemVerification, HertzImpactOfASphereOnAWall) {
   const double v = 0.3;
   const Material m = elastic();
   const double mass = density * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
-  const PairConstants c = pair_constants(material_pair(m, m), radius, mass, infinite, infinite);
+  const PairConstants c = wall_constants(material_pair(m, m), radius, mass);
   const Impact r = impact(m, v, true);
   EXPECT_NEAR(r.duration_s / hertz_contact_duration_s(c, v), 1.0, 0.01);
   EXPECT_NEAR(r.peak_overlap_m / hertz_peak_overlap_m(c, v), 1.0, 0.01);
@@ -274,7 +274,7 @@ DemSystem sphere_on_plane(const Material& m, const Eigen::Vector3d& velocity, co
                           double dt) {
   Particles p;
   const double mass = density * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
-  const PairConstants c = pair_constants(material_pair(m, m), radius, mass, infinite, infinite);
+  const PairConstants c = wall_constants(material_pair(m, m), radius, mass);
   const double overlap = std::pow(mass * g / (4.0 / 3.0 * c.effective_modulus_Pa * std::sqrt(radius)), 2.0 / 3.0);
   p.add({0, 0, radius - overlap}, radius, density, Grain::coarse, velocity);
   p.angular_velocity_rad_s[0] = spin;
@@ -452,6 +452,34 @@ TEST(DemVerification, SieveWallPassesFinesAndHoldsCoarse) {
   EXPECT_EQ(coarse.particles().size(), 16u);
   EXPECT_LT(coarse.energy().kinetic_J, 1e-9);
   EXPECT_NEAR(coarse.walls()[0].normal_force_N / weight, 1.0, 0.01);
+}
+
+// A sphere at rest pressed on a sieve's bar edge (0.2 mm beside it, over the opening): the
+// contact normal is slanted, cosine c to the wall normal, and what a servo measures, the
+// spring's force along the wall normal, is the Hertz force 4/3 E* sqrt(R) delta^(3/2) times c,
+// which at rest is the wall's normal force; the stiffness along the normal is 2 E* sqrt(R delta)
+// c^2 (to 1e-12).
+TEST(DemVerification, SieveEdgeContactMeasuresTheForceAlongTheWallNormal) {
+  const double r = 0.3e-3, beside = 0.2e-3, height = 0.2e-3;
+  PlaneWall sieve;
+  sieve.sieve = SieveOpenings{1.0e-3, 1.1e-3};
+  const auto [u, v] = sieve.in_plane_axes();  // the openings span [0, 1 mm) along both
+  Particles p;
+  p.add(beside * u + 0.5e-3 * v + height * sieve.normal, r, density, Grain::fine);
+  Material m;
+  DemSettings s;
+  s.time_step_s = 1e-7;
+  const DemSystem system(p, {sieve}, m, m, s);
+  const Eigen::Vector3d x = p.position_m[0];
+  const Eigen::Vector3d gap = x - system.walls()[0].nearest_solid_point(x);
+  ASSERT_NEAR(gap.norm(), std::hypot(beside, height), 1e-15);  // the edge, not a bar's top
+  const double overlap = r - gap.norm(), cosine = height / gap.norm();
+  const double modulus = material_pair(m, m).effective_modulus_Pa;
+  const double spring_N = 4.0 / 3.0 * modulus * std::sqrt(r) * std::pow(overlap, 1.5);
+  const PlaneWall& w = system.walls()[0];
+  EXPECT_NEAR(w.elastic_normal_force_N / (spring_N * cosine), 1.0, 1e-12);
+  EXPECT_NEAR(w.normal_force_N / w.elastic_normal_force_N, 1.0, 1e-12);
+  EXPECT_NEAR(w.contact_stiffness_N_m / (2.0 * modulus * std::sqrt(r * overlap) * cosine * cosine), 1.0, 1e-12);
 }
 
 // A finite plate (a 4 x 4 mm square, normal +z) under gravity: a sphere dropped over it comes to

@@ -41,12 +41,12 @@ Particles spheres_of(const PackingFile& packing) {
   return p;
 }
 
-suffusion::dem::DemSystem periodic_system(const Particles& particles, double box_m, int threads) {
+suffusion::dem::DemSystem periodic_system(const Particles& particles, const Eigen::Vector3d& box_m, int threads) {
   suffusion::dem::DemSettings settings;
   settings.time_step_s = 2e-7;
   settings.skin_m = 1e-4;
   settings.threads = threads;
-  settings.periodic.upper_m = Eigen::Vector3d::Constant(box_m);
+  settings.periodic.upper_m = box_m;
   settings.periodic.periodic = {true, true, true};
   // Frictionless: the packing's equilibrium then needs no tangential force, so it is still an
   // equilibrium when the benchmark loads it with friction and empty contact histories (a
@@ -57,10 +57,10 @@ suffusion::dem::DemSystem periodic_system(const Particles& particles, double box
   return suffusion::dem::DemSystem(particles, {}, material, material, settings);
 }
 
-double solid_fraction(const Particles& p, double box_m) {
+double solid_fraction(const Particles& p, const Eigen::Vector3d& box_m) {
   double volume = 0.0;
   for (double r : p.radius_m) volume += 4.0 / 3.0 * 3.141592653589793 * r * r * r;
-  return volume / std::pow(box_m, 3);
+  return volume / box_m.prod();
 }
 
 }  // namespace
@@ -92,13 +92,13 @@ int main(int argc, char** argv) try {
       p.velocity_m_s[i].setZero();
       p.angular_velocity_rad_s[i].setZero();
     }
-    const double box_m = system.box().upper_m.x();
+    const Eigen::Vector3d box_m = system.box().upper_m;
     const suffusion::dem::ContactList contacts = system.contact_list();
-    const double stress_Pa = suffusion::dem::contact_stress_Pa(contacts, std::pow(box_m, 3)).trace() / 3.0;
+    const double stress_Pa = suffusion::dem::contact_stress_Pa(contacts, box_m.prod()).trace() / 3.0;
     const double error = stress_Pa / target_Pa - 1.0;
     settled = std::fabs(error) < tolerance ? settled + 1 : 0;
     if (k % 10 == 0 || settled > 0) {
-      std::printf("%10d  %6.4f  %14.4f  %15.2f  %12.2f\n", k, 1e3 * box_m, solid_fraction(p, box_m),
+      std::printf("%10d  %6.4f  %14.4f  %15.2f  %12.2f\n", k, 1e3 * box_m.x(), solid_fraction(p, box_m),
                   1e-3 * stress_Pa, 2.0 * static_cast<double>(contacts.spheres.size()) / static_cast<double>(p.size()));
       std::fflush(stdout);
     }
@@ -109,14 +109,13 @@ int main(int argc, char** argv) try {
     system.scale_periodic_cell(1.0 - strain);
   }
   const Particles& particles = system.particles();
-  const double box_m = system.box().upper_m.x();
-  packing.box_m = box_m;
+  packing.box_m = system.box().upper_m;
   for (std::size_t k = 0; k < particles.size(); ++k) packing.spheres[particles.id[k]].position_m = particles.position_m[k];
   char title[160];
   std::snprintf(title, sizeof title, "jammed gap-graded packing, mean stress %.1f kPa (compress_packing %s)",
                 1e-3 * target_Pa, argv[1]);
   suffusion::bench::write_packing_file(argv[2], packing, title);
-  std::printf("wrote %s: %zu spheres, box %.6f mm\n", argv[2], particles.size(), 1e3 * box_m);
+  std::printf("wrote %s: %zu spheres, box x %.6f mm\n", argv[2], particles.size(), 1e3 * packing.box_m.x());
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "compress_packing: %s\n", e.what());

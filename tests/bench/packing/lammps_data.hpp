@@ -1,7 +1,8 @@
 // The packings of the DEM throughput benchmark as LAMMPS/LIGGGHTS data files (atom_style
-// sphere/granular): a periodic cube from 0 to L, and under "Atoms" one row per sphere,
-// `id type diameter density x y z`, SI units, type 1 coarse and 2 fine: the format
-// make_packing writes. Read by dem_bench, read and written by compress_packing.
+// sphere/granular): a periodic box from 0 to L along each axis, and under "Atoms" one row per
+// sphere, `id type diameter density x y z`, SI units, type 1 coarse and 2 fine: the format
+// make_packing writes (a cube). Read by dem_bench, read and written by compress_packing and
+// tile_packing.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,7 +24,7 @@ struct SphereRow {
 };
 
 struct PackingFile {
-  double box_m = 0.0;  // edge of the periodic cube [0, box_m)^3
+  Eigen::Vector3d box_m = Eigen::Vector3d::Zero();  // the periodic box [0, box_m.x) x [0, box_m.y) x ...
   std::vector<SphereRow> spheres;
 };
 
@@ -37,9 +38,12 @@ inline PackingFile read_packing_file(const std::string& path) {
     std::istringstream words(line);
     double lo = 0.0, hi = 0.0;
     if (line.find("atoms") != std::string::npos) atoms = std::stoul(line);
-    if (line.find("xlo xhi") != std::string::npos && (words >> lo >> hi)) {
-      if (lo != 0.0) throw std::runtime_error("bad packing " + path + ": xlo must be 0 (a cube from 0 to L)");
-      packing.box_m = hi;
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis(1, "xyz"[a]);
+      if (line.find(axis + "lo " + axis + "hi") != std::string::npos && (words >> lo >> hi)) {
+        if (lo != 0.0) throw std::runtime_error("bad packing " + path + ": " + axis + "lo must be 0 (a box from 0 to L)");
+        packing.box_m[a] = hi;
+      }
     }
     if (line.rfind("Atoms", 0) == 0) break;
   }
@@ -51,8 +55,8 @@ inline PackingFile read_packing_file(const std::string& path) {
       packing.spheres.push_back(r);
     }
   }
-  if (atoms == 0 || packing.spheres.size() != atoms || !(packing.box_m > 0.0)) {
-    throw std::runtime_error("bad packing " + path + ": expected a cube (xlo xhi) and " + std::to_string(atoms) +
+  if (atoms == 0 || packing.spheres.size() != atoms || !(packing.box_m.minCoeff() > 0.0)) {
+    throw std::runtime_error("bad packing " + path + ": expected a box (xlo xhi, ylo yhi, zlo zhi) and " + std::to_string(atoms) +
                              " rows `id type diameter density x y z` under Atoms");
   }
   return packing;
@@ -64,9 +68,7 @@ inline void write_packing_file(const std::string& path, const PackingFile& packi
   std::FILE* out = std::fopen(part.c_str(), "w");
   if (!out) throw std::runtime_error("cannot write " + part);
   std::fprintf(out, "%s\n\n%zu atoms\n2 atom types\n\n", title.c_str(), packing.spheres.size());
-  for (const char* axis : {"x", "y", "z"}) {
-    std::fprintf(out, "0 %.17g %slo %shi\n", packing.box_m, axis, axis);
-  }
+  for (int a = 0; a < 3; ++a) std::fprintf(out, "0 %.17g %clo %chi\n", packing.box_m[a], "xyz"[a], "xyz"[a]);
   std::fprintf(out, "\nAtoms\n\n");
   for (const SphereRow& r : packing.spheres) {
     std::fprintf(out, "%ld %d %.17g %.17g %.17g %.17g %.17g\n", r.id, r.type, r.diameter_m, r.density_kg_m3,

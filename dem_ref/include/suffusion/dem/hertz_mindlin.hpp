@@ -60,7 +60,7 @@ struct ContactForce {
   const double s_t = 8.0 * p.effective_shear_Pa * root;
   const double k_n = 2.0 / 3.0 * s_n;  // 4/3 E* sqrt(R* delta)
   const double gamma_n = damping_factor * p.damping_ratio * std::sqrt(s_n * p.effective_mass_kg);
-  const double gamma_t = damping_factor * p.damping_ratio * std::sqrt(s_t * p.effective_mass_kg);
+  const double gamma_t = p.shear_damping_scale * gamma_n;  // sqrt(S_t m*) = sqrt(S_t / S_n) sqrt(S_n m*)
 
   const double v_n = c.velocity_m_s.dot(n);
   const Eigen::Vector3d v_t = c.velocity_m_s - v_n * n;
@@ -72,12 +72,13 @@ struct ContactForce {
   xi += v_t * dt;
   xi -= xi.dot(n) * n;
   Eigen::Vector3d f_t = -s_t * xi;
+  // The square roots only where a cap acts (most contacts stick).
   const double cap = p.friction * std::fabs(out.normal_force_N);
-  const double spring = f_t.norm();
-  out.sliding = spring > cap;
+  const double spring_squared = f_t.squaredNorm();
+  out.sliding = spring_squared > cap * cap;
   if (out.sliding) {
     // Coulomb on the spring part; the history shrinks to what the cap allows, no damping.
-    f_t *= cap / spring;
+    f_t *= cap / std::sqrt(spring_squared);
     xi = -f_t / s_t;
   } else {
     f_t -= gamma_t * v_t;
@@ -92,8 +93,8 @@ struct ContactForce {
     const Eigen::Vector3d rolling = c.rolling_rate_rad_s - c.rolling_rate_rad_s.dot(n) * n;
     m_r += s_t * p.effective_radius_m * p.effective_radius_m * dt * rolling;
     const double limit = p.rolling_friction * std::fabs(out.normal_force_N) * p.effective_radius_m;
-    const double size = m_r.norm();
-    if (size > limit) m_r *= limit / size;
+    const double size_squared = m_r.squaredNorm();
+    if (size_squared > limit * limit) m_r *= limit / std::sqrt(size_squared);
   }
   out.rolling_torque_Nm = -m_r;
   return out;

@@ -4,8 +4,6 @@
 // Di Maio 2004, and Tsuji et al. 1992 for the damping). SI units throughout.
 #pragma once
 
-#include <limits>
-
 namespace suffusion::dem {
 
 struct Material {
@@ -16,9 +14,6 @@ struct Material {
   double rolling_friction = 0.1;  // mu_r (r_c of Tables 5.2/6.1), 0 for none
 };
 
-// A wall: infinite radius and mass.
-inline constexpr double infinite = std::numeric_limits<double>::infinity();
-
 // What two materials in contact share: 1/E* = sum (1 - nu^2)/E, 1/G* = sum 2 (2 - nu)(1 + nu)/E,
 // the smaller friction coefficients, and beta of the smaller restitution.
 struct MaterialPair {
@@ -27,11 +22,12 @@ struct MaterialPair {
   double friction;              // mu
   double rolling_friction;      // mu_r
   double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
+  double shear_damping_scale;   // sqrt(4 G* / E*) = sqrt(S_t / S_n): gamma_t = gamma_n times this
 };
 MaterialPair material_pair(const Material& a, const Material& b);
 
-// What a pair of bodies in contact shares: their materials' constants and 1/R* = sum 1/R,
-// 1/m* = sum 1/m (a wall has R = m = infinite).
+// What a pair of bodies in contact shares: their materials' constants, the effective radius R*
+// (1/R* = sum 1/R) and mass m* (1/m* = sum 1/m; a wall has R = m = infinite).
 struct PairConstants {
   double effective_modulus_Pa;  // E*
   double effective_shear_Pa;    // G*
@@ -40,18 +36,22 @@ struct PairConstants {
   double friction;              // mu (the smaller of the two)
   double rolling_friction;      // mu_r (the smaller of the two)
   double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
+  double shear_damping_scale;   // sqrt(4 G* / E*)
 };
 
-// Inline: the force loop calls it for every contact. A wall's 1/infinite is 0 (IEEE 754).
+// Two spheres (finite radii and masses): R* = R_a R_b / (R_a + R_b), m* likewise. Inline: the
+// force loop calls it for every contact.
 inline PairConstants pair_constants(const MaterialPair& m, double radius_a_m, double mass_a_kg,
                                     double radius_b_m, double mass_b_kg) {
-  return {m.effective_modulus_Pa,
-          m.effective_shear_Pa,
-          1.0 / (1.0 / radius_a_m + 1.0 / radius_b_m),
-          1.0 / (1.0 / mass_a_kg + 1.0 / mass_b_kg),
-          m.friction,
-          m.rolling_friction,
-          m.damping_ratio};
+  return {m.effective_modulus_Pa, m.effective_shear_Pa,
+          radius_a_m * radius_b_m / (radius_a_m + radius_b_m), mass_a_kg * mass_b_kg / (mass_a_kg + mass_b_kg),
+          m.friction, m.rolling_friction, m.damping_ratio, m.shear_damping_scale};
+}
+
+// A sphere on a wall, a body of infinite radius and mass: R* = R, m* = m.
+inline PairConstants wall_constants(const MaterialPair& m, double radius_m, double mass_kg) {
+  return {m.effective_modulus_Pa, m.effective_shear_Pa, radius_m, mass_kg,
+          m.friction, m.rolling_friction, m.damping_ratio, m.shear_damping_scale};
 }
 
 // The duration of a head-on Hertz impact without damping at approach speed v:

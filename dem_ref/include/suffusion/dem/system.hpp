@@ -1,13 +1,14 @@
 // A DEM system: spheres, plane walls and the contact law, advanced by velocity Verlet
 // (translation and rotation, second order; LIGGGHTS `fix nve/sphere` does the same: half
 // kick, drift, forces, half kick). Forces are computed over the Verlet list in parallel with
-// OpenMP: threads take contiguous ranges of owners with equal work and record each touching
-// pair's force; each sphere then sums its records in owner order, so results do not depend on
-// the thread count except through the wall servos' sums. Large systems are sorted along a
+// OpenMP: the threads take contiguous ranges of owners with equal work and add each touching
+// pair's force to its spheres in pair order, so that results do not depend on the thread count
+// except through the wall servos' sums (system.cpp says how). Large systems are sorted along a
 // Morton curve at neighbour-list builds (Particles::id names a sphere through that).
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -101,27 +102,31 @@ class DemSystem {
 
  private:
   friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
-  // A touching pair's force on its owner i and the torques on both, or a sphere-wall
-  // contact's force and torque on the sphere: recorded by the force pass, in owner order, and
-  // summed per sphere in that order.
-  struct PairForce {
-    std::size_t i, j;
-    Eigen::Vector3d force_N, torque_i_Nm, torque_j_Nm;
+  // A contact's force and torque on one sphere, kept to be added after the force pass.
+  struct SphereForce {
+    std::size_t sphere;
+    Eigen::Vector3d force_N, torque_Nm;
   };
   struct WallForce {
     std::size_t sphere, wall;
     Eigen::Vector3d force_N, torque_Nm;
     double stiffness_N_m, elastic_normal_force_N;
   };
+  // What a part's force pass counted: touching sphere pairs and the sum of their force magnitudes.
+  struct PartTotals {
+    std::size_t contacts = 0;
+    double force_sum_N = 0.0;
+  };
   // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
   // half kick of velocity Verlet.
   void compute_forces(double history_dt, double kick_dt);
-  // Part `part` of `parts` (a thread) records the contacts of owners [first, last) and then
-  // sums the forces of those spheres.
-  void record_contacts(int part, std::size_t first, std::size_t last, double dt);
-  void sum_contacts(int part, int parts, std::size_t first, std::size_t last, double kick_dt);
-  void total_contacts(int parts);
-  std::size_t owner_split(int part, int parts) const;
+  // Part `part` (owners [part_start_[part], part_start_[part + 1])) evaluates its pairs and
+  // sphere-wall contacts; add_kept_forces then adds what was kept for its spheres.
+  void force_pass(int part, double dt);
+  void add_kept_forces(int part, double kick_dt);
+  void total_contacts();
+  // Cuts the owners into the parts and marks the late spheres: after every change of the list.
+  void split_parts();
   void rebuild_neighbors();
   void move_walls(double dt);
   void remove_passed_grains();
@@ -133,10 +138,15 @@ class DemSystem {
   DemSettings settings_;
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
-  std::vector<std::vector<PairForce>> pair_forces_;  // per thread
-  // Per thread, the indices of its records whose partner j another thread sums.
-  std::vector<std::vector<std::size_t>> crossing_records_;
-  std::vector<std::vector<WallForce>> wall_forces_;  // per thread
+  // The parts' owner ranges (settings_.threads parts), and per sphere whether a pair of a
+  // lower part adds to it (late: its own part then keeps its forces to add them after those).
+  std::vector<std::size_t> part_start_;
+  std::vector<std::uint8_t> late_;
+  // Per part: forces on other parts' spheres, forces on its own late spheres, in pair order;
+  // its sphere-wall contacts and its totals.
+  std::vector<std::vector<SphereForce>> crossing_forces_, late_forces_;
+  std::vector<std::vector<WallForce>> wall_forces_;
+  std::vector<PartTotals> part_totals_;
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;

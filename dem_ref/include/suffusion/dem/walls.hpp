@@ -52,12 +52,13 @@ struct PlaneWall {
   // component against the normal (compression positive).
   Eigen::Vector3d force_on_wall_N = Eigen::Vector3d::Zero();
   double normal_force_N = 0.0;
-  // The springs' part of normal_force_N (4/3 E* sqrt(R*) delta^(3/2) summed), which the servo
-  // measures: the damping part responds at once to the wall's own speed and would make the
-  // servo loop unstable. Equal to normal_force_N at rest.
+  // The normal springs' part of normal_force_N (4/3 E* sqrt(R*) delta^(3/2) times c, the
+  // cosine between contact and wall normals, < 1 on a sieve's bar edges, summed), which the
+  // servo measures: the damping part responds at once to the wall's own speed and would make
+  // the servo loop unstable. Equal to normal_force_N at rest without friction.
   double elastic_normal_force_N = 0.0;
-  // Sum of the normal contact stiffnesses dF_n/d(delta) = 2 E* sqrt(R* delta) of its contacts:
-  // what a servo needs for a stable gain.
+  // Sum of the contact stiffnesses along the wall normal, 2 E* sqrt(R* delta) c^2: what a servo
+  // needs for a stable gain.
   double contact_stiffness_N_m = 0.0;
 
   // Signed distance of a point from the plane (positive on the domain side).
