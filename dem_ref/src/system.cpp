@@ -212,7 +212,8 @@ void DemSystem::force_pass(int part, double dt) {
   const std::size_t* const owner = neighbors_.owner_data();
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
-  const auto add = [&](std::size_t sphere, const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
+  const auto add = [&](std::size_t sphere, const Eigen::Vector3d& f, const Eigen::Vector3d& m)
+                       __attribute__((always_inline)) {
     if (is_late[sphere]) {
       late.push_back({sphere, f, m});
     } else {
@@ -227,8 +228,11 @@ void DemSystem::force_pass(int part, double dt) {
     const std::size_t j = partner[k];
     // The partners are scattered in memory (a coarse grain's reach many cells): fetch ahead.
     if (k + 16 < pairs_end) {
-      __builtin_prefetch(&position[partner[k + 16]]);
-      __builtin_prefetch(&radius[partner[k + 16]]);
+      const std::size_t ahead = partner[k + 16];
+      __builtin_prefetch(&position[ahead]);
+      __builtin_prefetch(&radius[ahead]);
+      __builtin_prefetch(&force[ahead], 1);
+      __builtin_prefetch(&torque[ahead], 1);
     }
     const Eigen::Vector3d d = separation(position[i], position[j]);
     const double touch = radius[i] + radius[j];
