@@ -125,10 +125,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
   const std::size_t parts = static_cast<std::size_t>(settings_.threads);
-  crossing_forces_.assign(parts, {});
-  late_forces_.assign(parts, {});
-  wall_forces_.assign(parts, {});
-  part_totals_.assign(parts, {});
+  part_forces_.resize(parts);
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
@@ -189,9 +186,10 @@ void DemSystem::force_pass(int part, double dt) {
   Particles& p = particles_;
   const std::size_t first = part_start_[static_cast<std::size_t>(part)];
   const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
-  std::vector<SphereForce>& crossing = crossing_forces_[static_cast<std::size_t>(part)];
-  std::vector<SphereForce>& late = late_forces_[static_cast<std::size_t>(part)];
-  std::vector<WallForce>& walls = wall_forces_[static_cast<std::size_t>(part)];
+  PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
+  std::vector<SphereForce>& crossing = kept.crossing;
+  std::vector<SphereForce>& late = kept.late;
+  std::vector<WallForce>& walls = kept.walls;
   crossing.clear();
   late.clear();
   walls.clear();
@@ -212,16 +210,8 @@ void DemSystem::force_pass(int part, double dt) {
   const std::size_t* const owner = neighbors_.owner_data();
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
-  const auto add = [&](std::size_t sphere, const Eigen::Vector3d& f, const Eigen::Vector3d& m)
-                       __attribute__((always_inline)) {
-    if (is_late[sphere]) {
-      late.push_back({sphere, f, m});
-    } else {
-      force[sphere] += f;
-      torque[sphere] += m;
-    }
-  };
-  PartTotals totals;
+  std::size_t contacts = 0;
+  double force_sum_N = 0.0;
   const std::size_t pairs_end = neighbors_.begin(last);
   for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
     const std::size_t i = owner[k];
@@ -251,17 +241,27 @@ void DemSystem::force_pass(int part, double dt) {
     const ContactForce f =
         hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
     const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-    ++totals.contacts;
-    totals.force_sum_N += f.force_N.norm();
-    add(i, f.force_N, -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm);
+    ++contacts;
+    force_sum_N += f.force_N.norm();
+    // Added now, or kept (compute_forces); i is this part's, j may be another's.
+    const Eigen::Vector3d torque_i = -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
     const Eigen::Vector3d torque_j = -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
-    if (j >= first && j < last) {
-      add(j, -f.force_N, torque_j);
+    if (!is_late[i]) {
+      force[i] += f.force_N;
+      torque[i] += torque_i;
     } else {
-      crossing.push_back({j, -f.force_N, torque_j});
+      late.push_back({i, f.force_N, torque_i});
+    }
+    const bool own = j >= first && j < last;
+    if (own && !is_late[j]) {
+      force[j] -= f.force_N;  // the same bits as adding -F
+      torque[j] += torque_j;
+    } else {
+      (own ? late : crossing).push_back({j, -f.force_N, torque_j});
     }
   }
-  part_totals_[static_cast<std::size_t>(part)] = totals;
+  kept.contacts = contacts;
+  kept.force_sum_N = force_sum_N;
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {
     // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
@@ -300,14 +300,15 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
     p.torque_Nm[r.sphere] += r.torque_Nm;
   };
   const auto add_crossing = [&](int from) {
-    for (const SphereForce& r : crossing_forces_[static_cast<std::size_t>(from)]) {
+    for (const SphereForce& r : part_forces_[static_cast<std::size_t>(from)].crossing) {
       if (r.sphere >= first && r.sphere < last) add(r);
     }
   };
   for (int lower = 0; lower < part; ++lower) add_crossing(lower);
-  for (const SphereForce& r : late_forces_[static_cast<std::size_t>(part)]) add(r);
+  const PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
+  for (const SphereForce& r : kept.late) add(r);
   for (int higher = part + 1; higher < settings_.threads; ++higher) add_crossing(higher);
-  for (const WallForce& r : wall_forces_[static_cast<std::size_t>(part)]) {
+  for (const WallForce& r : kept.walls) {
     p.force_N[r.sphere] += r.force_N;
     p.torque_Nm[r.sphere] += r.torque_Nm;
   }
@@ -320,17 +321,17 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
 void DemSystem::total_contacts() {
   contacts_ = 0;
   contact_force_sum_N_ = 0.0;
-  for (const PartTotals& totals : part_totals_) {
-    contacts_ += totals.contacts;
-    contact_force_sum_N_ += totals.force_sum_N;
+  for (const PartForces& part : part_forces_) {
+    contacts_ += part.contacts;
+    contact_force_sum_N_ += part.force_sum_N;
   }
   for (PlaneWall& wall : walls_) {
     wall.force_on_wall_N.setZero();
     wall.contact_stiffness_N_m = 0.0;
     wall.elastic_normal_force_N = 0.0;
   }
-  for (const std::vector<WallForce>& records : wall_forces_) {
-    for (const WallForce& r : records) {
+  for (const PartForces& part : part_forces_) {
+    for (const WallForce& r : part.walls) {
       PlaneWall& wall = walls_[r.wall];
       wall.force_on_wall_N -= r.force_N;
       wall.contact_stiffness_N_m += r.stiffness_N_m;

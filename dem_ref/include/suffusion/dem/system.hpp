@@ -112,8 +112,13 @@ class DemSystem {
     Eigen::Vector3d force_N, torque_Nm;
     double stiffness_N_m, elastic_normal_force_N;
   };
-  // What a part's force pass counted: touching sphere pairs and the sum of their force magnitudes.
-  struct PartTotals {
+  // What a part's force pass keeps and counts: forces on other parts' spheres (crossing) and
+  // on its own late spheres, in pair order; its sphere-wall contacts; its touching sphere
+  // pairs and the sum of their force magnitudes. Aligned to cache lines: the vectors' ends
+  // move at every push, and two parts' sharing a line would bounce it between the cores.
+  struct alignas(64) PartForces {
+    std::vector<SphereForce> crossing, late;
+    std::vector<WallForce> walls;
     std::size_t contacts = 0;
     double force_sum_N = 0.0;
   };
@@ -142,11 +147,7 @@ class DemSystem {
   // lower part adds to it (late: its own part then keeps its forces to add them after those).
   std::vector<std::size_t> part_start_;
   std::vector<std::uint8_t> late_;
-  // Per part: forces on other parts' spheres, forces on its own late spheres, in pair order;
-  // its sphere-wall contacts and its totals.
-  std::vector<std::vector<SphereForce>> crossing_forces_, late_forces_;
-  std::vector<std::vector<WallForce>> wall_forces_;
-  std::vector<PartTotals> part_totals_;
+  std::vector<PartForces> part_forces_;
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;
