@@ -221,8 +221,10 @@ void DemSystem::force_pass(int part, double dt) {
       const std::size_t ahead = partner[k + 16];
       __builtin_prefetch(&position[ahead]);
       __builtin_prefetch(&radius[ahead]);
-      __builtin_prefetch(&force[ahead], 1);
-      __builtin_prefetch(&torque[ahead], 1);
+      if (ahead >= first && ahead < last) {  // another part's: its thread is writing them
+        __builtin_prefetch(&force[ahead], 1);
+        __builtin_prefetch(&torque[ahead], 1);
+      }
     }
     const Eigen::Vector3d d = separation(position[i], position[j]);
     const double touch = radius[i] + radius[j];
