@@ -204,6 +204,8 @@ void DemSystem::force_pass(int part, double dt) {
   const Eigen::Vector3d* const position = p.position_m.data();
   const double* const radius = p.radius_m.data();
   const double* const mass = p.mass_kg.data();
+  const Eigen::Vector3d* const velocity = p.velocity_m_s.data();
+  const Eigen::Vector3d* const spin = p.angular_velocity_rad_s.data();
   Eigen::Vector3d* const force = p.force_N.data();
   Eigen::Vector3d* const torque = p.torque_Nm.data();
   const std::uint8_t* const is_late = late_.data();
@@ -221,9 +223,12 @@ void DemSystem::force_pass(int part, double dt) {
       const std::size_t ahead = partner[k + 16];
       __builtin_prefetch(&position[ahead]);
       __builtin_prefetch(&radius[ahead]);
-      if (ahead >= first && ahead < last) {  // another part's: its thread is writing them
+      if (ahead >= first && ahead < last) {
         __builtin_prefetch(&force[ahead], 1);
         __builtin_prefetch(&torque[ahead], 1);
+      } else {  // another part's: its thread is writing its forces, and wrote its velocities
+        __builtin_prefetch(&velocity[ahead]);
+        __builtin_prefetch(&spin[ahead]);
       }
     }
     const Eigen::Vector3d d = separation(position[i], position[j]);
