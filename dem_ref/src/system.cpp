@@ -171,6 +171,7 @@ void DemSystem::split_parts() {
     part_start_[part] = lo;
   }
   late_.assign(n, 0);
+  owner_force_sum_N_.assign(n, 0.0);
   for (std::size_t part = 0; part + 1 < parts; ++part) {
     const std::size_t next = part_start_[part + 1];
     for (std::size_t k = neighbors_.begin(part_start_[part]); k < neighbors_.begin(next); ++k) {
@@ -213,7 +214,8 @@ void DemSystem::force_pass(int part, double dt) {
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
   std::size_t contacts = 0;
-  double force_sum_N = 0.0;
+  double* const owner_force_sum = owner_force_sum_N_.data();
+  std::fill(owner_force_sum + first, owner_force_sum + last, 0.0);
   const std::size_t pairs_end = neighbors_.begin(last);
   for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
     const std::size_t i = owner[k];
@@ -249,7 +251,7 @@ void DemSystem::force_pass(int part, double dt) {
         hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
     const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
     ++contacts;
-    force_sum_N += f.force_N.norm();
+    owner_force_sum[i] += f.force_N.norm();
     // Added now, or kept (compute_forces); i is this part's, j may be another's.
     const Eigen::Vector3d torque_i = -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
     const Eigen::Vector3d torque_j = -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
@@ -268,7 +270,6 @@ void DemSystem::force_pass(int part, double dt) {
     }
   }
   kept.contacts = contacts;
-  kept.force_sum_N = force_sum_N;
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {
     // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its
@@ -324,14 +325,13 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
   }
 }
 
-// The contact count and force sum, and the walls' forces, summed in part order.
+// The contact count, the contact force sum (in owner order) and the walls' forces (in part
+// order, which is sphere order): the same for any thread count.
 void DemSystem::total_contacts() {
   contacts_ = 0;
   contact_force_sum_N_ = 0.0;
-  for (const PartForces& part : part_forces_) {
-    contacts_ += part.contacts;
-    contact_force_sum_N_ += part.force_sum_N;
-  }
+  for (const PartForces& part : part_forces_) contacts_ += part.contacts;
+  for (const double sum : owner_force_sum_N_) contact_force_sum_N_ += sum;
   for (PlaneWall& wall : walls_) {
     wall.force_on_wall_N.setZero();
     wall.contact_stiffness_N_m = 0.0;

@@ -15,9 +15,8 @@ constexpr double radius = 1e-3;
 constexpr double density = 2650.0;
 constexpr double g = 9.81;
 
-// Two threads, twice: the same bits.
 // A loose cloud of coarse and fine grains (size ratio 6) falling onto a plane, 500 steps;
-// the positions by sphere id.
+// the positions by sphere id, and last the mean contact force and the floor's force (in x).
 std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_spheres) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -40,6 +39,7 @@ std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_sph
   const Particles& q = system.particles();
   std::vector<Eigen::Vector3d> by_id(q.size());
   for (std::size_t i = 0; i < q.size(); ++i) by_id.at(q.id[i]) = q.position_m[i];
+  by_id.emplace_back(system.mean_contact_force_N(), system.walls()[0].normal_force_N, 0.0);
   return by_id;
 }
 

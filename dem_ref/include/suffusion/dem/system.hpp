@@ -114,13 +114,12 @@ class DemSystem {
   };
   // What a part's force pass keeps and counts: forces on other parts' spheres (crossing) and
   // on its own late spheres, in pair order; its sphere-wall contacts; its touching sphere
-  // pairs and the sum of their force magnitudes. Aligned to cache lines: the vectors' ends
-  // move at every push, and two parts' sharing a line would bounce it between the cores.
+  // pairs. Aligned to cache lines: the vectors' ends move at every push, and two parts'
+  // sharing a line would bounce it between the cores.
   struct alignas(64) PartForces {
     std::vector<SphereForce> crossing, late;
     std::vector<WallForce> walls;
     std::size_t contacts = 0;
-    double force_sum_N = 0.0;
   };
   // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
   // half kick of velocity Verlet.
@@ -148,6 +147,9 @@ class DemSystem {
   std::vector<std::size_t> part_start_;
   std::vector<std::uint8_t> late_;
   std::vector<PartForces> part_forces_;
+  // Per owner, the force magnitudes of its touching pairs summed in row order: their sum in
+  // owner order is the contact force sum, the same for any thread count.
+  std::vector<double> owner_force_sum_N_;
   double time_s_ = 0.0;
   long steps_ = 0;
   std::size_t contacts_ = 0;
