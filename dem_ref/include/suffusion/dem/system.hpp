@@ -107,6 +107,7 @@ class DemSystem {
     std::size_t sphere;
     Eigen::Vector3d force_N, torque_Nm;
   };
+  // A sphere-wall contact's force and torque on the sphere, and what the wall's servo reads.
   struct WallForce {
     std::size_t sphere, wall;
     Eigen::Vector3d force_N, torque_Nm;
