@@ -18,7 +18,7 @@ include(Dependencies)
 include(GitDescribe)
 
 # Eigen's SSE packets for objects not 16-byte aligned (Vector3d, Matrix3d) cost more in
-# shuffles and broadcasts than they save: the DEM force loop, all 3-vectors, runs 15 % faster
+# shuffles and broadcasts than they save: the DEM force loop, all 3-vectors, runs 27 % faster
 # in scalar code (docs/dem.md). Aligned and dynamic-size objects keep their packets. Set for
 # every target alike, as Eigen's inline code must not differ between translation units.
 add_compile_definitions(EIGEN_UNALIGNED_VECTORIZE=0)

@@ -124,8 +124,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
                            " s");
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
-  const std::size_t parts = static_cast<std::size_t>(settings_.threads);
-  part_forces_.resize(parts);
+  part_forces_.resize(static_cast<std::size_t>(settings_.threads));
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
@@ -303,7 +302,7 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
   Particles& p = particles_;
   const std::size_t first = part_start_[static_cast<std::size_t>(part)];
   const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
-  const auto add = [&](const SphereForce& r) {
+  const auto add = [&](const auto& r) {  // a SphereForce or a WallForce
     p.force_N[r.sphere] += r.force_N;
     p.torque_Nm[r.sphere] += r.torque_Nm;
   };
@@ -316,10 +315,7 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
   const PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
   for (const SphereForce& r : kept.late) add(r);
   for (int higher = part + 1; higher < settings_.threads; ++higher) add_crossing(higher);
-  for (const WallForce& r : kept.walls) {
-    p.force_N[r.sphere] += r.force_N;
-    p.torque_Nm[r.sphere] += r.torque_Nm;
-  }
+  for (const WallForce& r : kept.walls) add(r);
   if (kick_dt > 0.0) {
     for (std::size_t i = first; i < last; ++i) kick(p, i, kick_dt);
   }

@@ -3,8 +3,8 @@
 // equilibrium: every sphere keeps the same neighbours at the same distances, the copies'
 // boundaries being the old periodic ones. The 100,000-sphere jammed benchmark packing is five
 // copies of the 20,000-sphere one along x (tests/bench/liggghts/README.md): jamming 100,000
-// spheres afresh takes compress_packing more than an hour on two cores, and the throughput depends on the
-// contacts per sphere and the memory footprint, which the tiling gives.
+// spheres afresh takes compress_packing more than an hour on two cores, and the throughput
+// depends on the contacts per sphere and the memory footprint, which the tiling gives.
 //
 // Usage:  build/ci/tests/tile_packing IN.data OUT.data NX NY NZ
 #include <cstdio>
