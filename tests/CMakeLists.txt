@@ -55,6 +55,8 @@ target_link_libraries(thesis_cases_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(dem_contact_test verification verification/dem_contact_test.cpp)
 target_link_libraries(dem_contact_test PRIVATE suffusion::dem)
+suffusion_test(dem_lanes_test verification verification/dem_lanes_test.cpp)
+target_link_libraries(dem_lanes_test PRIVATE suffusion::dem)
 suffusion_test(dem_neighbor_list_test verification verification/dem_neighbor_list_test.cpp)
 target_link_libraries(dem_neighbor_list_test PRIVATE suffusion::dem)
 suffusion_test(dem_analysis_test verification verification/dem_analysis_test.cpp)

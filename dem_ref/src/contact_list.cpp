@@ -1,9 +1,9 @@
 // DemSystem::contact_list(): the contacts of the current state for analysis. The geometry is
 // that of the force loop (system.cpp): a pair touches when |x_i - x_j| < r_i + r_j, x_i - x_j
-// to the nearest periodic image; the kinematics and the wall contacts come from the same
-// helpers (contact_kinematics.hpp), and the law is hertz_mindlin() on a copy of each history
-// with dt = 0, which projects the stored tangential displacement onto the current tangent
-// plane and caps it, without advancing it.
+// to the nearest periodic image; the pair and wall contacts come from the same helpers
+// (contact_kinematics.hpp), with the law on a copy of each history and dt = 0, which projects
+// the stored tangential displacement onto the current tangent plane and caps it, without
+// advancing it.
 #include <cmath>
 
 #include "contact_kinematics.hpp"
@@ -23,18 +23,18 @@ ContactList DemSystem::contact_list() const {
       const double touch = p.radius_m[i] + p.radius_m[j];
       const double squared = d.squaredNorm();
       if (squared >= touch * touch) continue;
-      const double distance = std::sqrt(squared);
+      LawHistory<double> history{vec3(neighbors_.history(k).tangential_displacement_m),
+                                 vec3(neighbors_.history(k).rolling_torque_Nm)};
+      const detail::PairContact<double> contact =
+          detail::sphere_pair_contact(sphere_pair_, detail::pair_input(p, i, j, d, squared), 0.0, history);
       SphereContact c;
       c.i = i;
       c.j = j;
-      c.overlap_m = touch - distance;
-      c.normal = detail::unit_normal(d, distance);
+      c.overlap_m = contact.overlap_m;
+      c.normal = eigen(contact.normal);
       c.branch_m = d;
-      const PairConstants pair = pair_constants(sphere_pair_, p.radius_m[i], p.mass_kg[i], p.radius_m[j], p.mass_kg[j]);
-      ContactHistory history = neighbors_.history(k);
-      const ContactForce f = hertz_mindlin(pair, detail::kinematics(p, i, j, c.normal, c.overlap_m), 0.0, history);
-      c.normal_force_N = f.normal_force_N;
-      c.tangential_force_N = f.tangential_force_N;
+      c.normal_force_N = contact.law.normal_force_N;
+      c.tangential_force_N = eigen(contact.law.tangential_force_N);
       out.spheres.push_back(c);
     }
   }

@@ -63,7 +63,7 @@ struct NearestImage {
     }
   }
   // A select per axis, no casts: the force loop takes it for every listed pair.
-  Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
+  [[gnu::always_inline]] Eigen::Vector3d operator()(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) const {
     const Eigen::Array3d d = (xi - xj).array();
     return (d > half).select(d - length, (d < -half).select(d + length, d)).matrix();
   }
@@ -91,6 +91,24 @@ void check_periodic_cell(const PeriodicBox& box, const Particles& p, double skin
   }
 }
 
+// The lanes asked for, or the most this processor runs; refused: a width it cannot run.
+int resolved_lanes(int asked) {
+#if defined(__x86_64__)
+  const int widest = __builtin_cpu_supports("avx2") ? 4 : 2;
+#else
+  const int widest = 2;
+#endif
+  if (asked == 0) return widest;
+  if (asked != 1 && asked != 2 && asked != 4) {
+    throw std::invalid_argument("DEM system: contact lanes " + std::to_string(asked) +
+                                "; accepted: 0 (the most this processor runs), 1, 2, 4");
+  }
+  if (asked > widest) {
+    throw std::invalid_argument("DEM system: contact lanes 4 need AVX2, which this processor lacks; accepted: 0, 1, 2");
+  }
+  return asked;
+}
+
 }  // namespace
 
 double DemSystem::stable_time_step_s(const Particles& p, const Material& m, double fraction) {
@@ -111,6 +129,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
       sphere_pair_(material_pair(particle_material, particle_material)),
       wall_pair_(material_pair(particle_material, wall_material)),
       settings_(with_default_skin(settings, particles_)),
+      lanes_(resolved_lanes(settings.contact_lanes)),
       neighbors_(settings_.skin_m, settings_.periodic) {
   if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
@@ -179,31 +198,20 @@ void DemSystem::split_parts() {
   }
 }
 
-// The contacts of owners [first, last): each touching pair's force and torques added to its
-// spheres or kept (compute_forces), each sphere-wall contact recorded; a pair that parted gets
-// its history reset.
-void DemSystem::force_pass(int part, double dt) {
+// The sphere pairs of owners [first, last), the touching ones W at a time (W = 1: one at a
+// time on double).
+template <int W>
+[[gnu::always_inline]] inline void DemSystem::sphere_pairs(std::size_t first, std::size_t last, double dt,
+                                                           PartForces& kept) {
   Particles& p = particles_;
-  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
-  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
-  PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
   std::vector<SphereForce>& crossing = kept.crossing;
   std::vector<SphereForce>& late = kept.late;
-  std::vector<WallForce>& walls = kept.walls;
-  crossing.clear();
-  late.clear();
-  walls.clear();
-  for (std::size_t i = first; i < last; ++i) {
-    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
-    p.torque_Nm[i].setZero();
-  }
   const NearestImage separation(settings_.periodic);
   // The distance check of every listed pair is the hot loop: one flat loop over the pairs
   // (rows of fines are short, and a loop per row would mispredict at each), its arrays held
   // in locals, which the byte stores into `touched` cannot alias.
   const Eigen::Vector3d* const position = p.position_m.data();
   const double* const radius = p.radius_m.data();
-  const double* const mass = p.mass_kg.data();
   const Eigen::Vector3d* const velocity = p.velocity_m_s.data();
   const Eigen::Vector3d* const spin = p.angular_velocity_rad_s.data();
   Eigen::Vector3d* const force = p.force_N.data();
@@ -215,6 +223,41 @@ void DemSystem::force_pass(int part, double dt) {
   std::size_t contacts = 0;
   double* const owner_force_sum = owner_force_sum_N_.data();
   std::fill(owner_force_sum + first, owner_force_sum + last, 0.0);
+  // A touching pair's force and torques added to its spheres, or kept (compute_forces); i is
+  // this part's, j may be another's.
+  const auto add = [&](std::size_t i, std::size_t j, const Eigen::Vector3d& force_N, const Eigen::Vector3d& torque_i,
+                       const Eigen::Vector3d& torque_j) __attribute__((always_inline)) {
+    ++contacts;
+    owner_force_sum[i] += force_N.norm();
+    if (!is_late[i]) {
+      force[i] += force_N;
+      torque[i] += torque_i;
+    } else {
+      late.push_back({i, force_N, torque_i});
+    }
+    const bool own = j >= first && j < last;
+    if (own && !is_late[j]) {
+      force[j] -= force_N;  // the same bits as adding -F
+      torque[j] += torque_j;
+    } else {
+      (own ? late : crossing).push_back({j, -force_N, torque_j});
+    }
+  };
+  // Touching pairs wait in groups of W, and the law runs on them at once (W lanes, lanes.hpp);
+  // their forces are then added in pair order, with the bits one at a time would give.
+  std::size_t waiting = 0;
+  std::size_t pair_k[W], pair_i[W], pair_j[W];
+  Eigen::Vector3d pair_d[W];
+  double pair_squared[W];
+  // The law on double for waiting pair l.
+  const auto one_at_a_time = [&](std::size_t l) {
+    ContactHistory& stored = neighbors_.history(pair_k[l]);
+    LawHistory<double> history{vec3(stored.tangential_displacement_m), vec3(stored.rolling_torque_Nm)};
+    const detail::PairContact<double> c = detail::sphere_pair_contact(
+        sphere_pair_, detail::pair_input(p, pair_i[l], pair_j[l], pair_d[l], pair_squared[l]), dt, history);
+    stored = {eigen(history.tangential_displacement_m), eigen(history.rolling_torque_Nm)};
+    add(pair_i[l], pair_j[l], eigen(c.law.force_N), eigen(c.torque_i_Nm), eigen(c.torque_j_Nm));
+  };
   const std::size_t pairs_end = neighbors_.begin(last);
   for (std::size_t k = neighbors_.begin(first); k < pairs_end; ++k) {
     const std::size_t i = owner[k];
@@ -242,33 +285,76 @@ void DemSystem::force_pass(int part, double dt) {
       continue;
     }
     touched = 1;
-    const double distance = std::sqrt(squared);
-    const double overlap = touch - distance;
-    const Eigen::Vector3d normal = detail::unit_normal(d, distance);
-    const PairConstants pair = pair_constants(sphere_pair_, radius[i], mass[i], radius[j], mass[j]);
-    const ContactForce f =
-        hertz_mindlin(pair, detail::kinematics(p, i, j, normal, overlap), dt, neighbors_.history(k));
-    const Eigen::Vector3d shear_torque = normal.cross(f.tangential_force_N);
-    ++contacts;
-    owner_force_sum[i] += f.force_N.norm();
-    // Added now, or kept (compute_forces); i is this part's, j may be another's.
-    const Eigen::Vector3d torque_i = -(radius[i] - 0.5 * overlap) * shear_torque + f.rolling_torque_Nm;
-    const Eigen::Vector3d torque_j = -(radius[j] - 0.5 * overlap) * shear_torque - f.rolling_torque_Nm;
-    if (!is_late[i]) {
-      force[i] += f.force_N;
-      torque[i] += torque_i;
+    pair_k[waiting] = k;
+    pair_i[waiting] = i;
+    pair_j[waiting] = j;
+    pair_d[waiting] = d;
+    pair_squared[waiting] = squared;
+    if (++waiting < W) continue;
+    waiting = 0;
+    if constexpr (W == 1) {
+      one_at_a_time(0);
     } else {
-      late.push_back({i, f.force_N, torque_i});
-    }
-    const bool own = j >= first && j < last;
-    if (own && !is_late[j]) {
-      force[j] -= f.force_N;  // the same bits as adding -F
-      torque[j] += torque_j;
-    } else {
-      (own ? late : crossing).push_back({j, -f.force_N, torque_j});
+      const auto stored = [&](int l) -> ContactHistory& { return neighbors_.history(pair_k[l]); };
+      LawHistory<Lanes<W>> history{
+          lanes_of<W>([&](int l) -> const Eigen::Vector3d& { return stored(l).tangential_displacement_m; }),
+          lanes_of<W>([&](int l) -> const Eigen::Vector3d& { return stored(l).rolling_torque_Nm; })};
+      const detail::PairContact<Lanes<W>> c = detail::sphere_pair_contact(
+          sphere_pair_, detail::pair_input<W>(p, pair_i, pair_j, pair_d, pair_squared), dt, history);
+      for (int l = 0; l < W; ++l) {
+        stored(l) = {lane(history.tangential_displacement_m, l), lane(history.rolling_torque_Nm, l)};
+        add(pair_i[l], pair_j[l], lane(c.law.force_N, l), lane(c.torque_i_Nm, l), lane(c.torque_j_Nm, l));
+      }
     }
   }
+  for (std::size_t l = 0; l < waiting; ++l) one_at_a_time(l);  // the last touching pairs
   kept.contacts = contacts;
+}
+
+// The lane widths of the pair pass, each compiled for its instruction set: four lanes with
+// AVX2's (chosen at run time where the processor has it), two with SSE2's, every x86-64's.
+struct SpherePairs {
+#if defined(__x86_64__)
+  [[gnu::target("avx2")]] static void four_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt,
+                                                  DemSystem::PartForces& kept) {
+    s.sphere_pairs<4>(first, last, dt, kept);
+  }
+#else
+  static void four_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt, DemSystem::PartForces& kept) {
+    s.sphere_pairs<2>(first, last, dt, kept);
+  }
+#endif
+  static void two_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt, DemSystem::PartForces& kept) {
+    s.sphere_pairs<2>(first, last, dt, kept);
+  }
+};
+
+// The contacts of owners [first, last): each touching pair's force and torques added to its
+// spheres or kept (compute_forces), each sphere-wall contact recorded; a pair that parted gets
+// its history reset.
+void DemSystem::force_pass(int part, double dt) {
+  Particles& p = particles_;
+  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
+  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+  PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
+  std::vector<WallForce>& walls = kept.walls;
+  kept.crossing.clear();
+  kept.late.clear();
+  walls.clear();
+  for (std::size_t i = first; i < last; ++i) {
+    p.force_N[i] = p.mass_kg[i] * settings_.gravity_m_s2 + p.external_force_N[i];
+    p.torque_Nm[i].setZero();
+  }
+  switch (lanes_) {
+    case 4:
+      SpherePairs::four_lanes(*this, first, last, dt, kept);
+      break;
+    case 2:
+      SpherePairs::two_lanes(*this, first, last, dt, kept);
+      break;
+    default:
+      sphere_pairs<1>(first, last, dt, kept);
+  }
   if (walls_.empty()) return;
   for (std::size_t i = first; i < last; ++i) {
     // Sphere-wall contacts: the wall is a body of infinite radius and mass moving with its

@@ -8,13 +8,16 @@
 //  - jammed (`--shrink 1 --v0 0` on a compress_packing output): at rest under its contact
 //    network's stress.
 //
-// Run:   build/ci/tests/dem_bench PACKING.data [STEPS] [THREADS ...] [--shrink S] [--v0 V]
+// Run:   build/ci/tests/dem_bench PACKING.data [STEPS] [THREADS ...] [--shrink S] [--v0 V] [--lanes L]
+// (--lanes: the touching pairs the contact law takes at once, DemSettings::contact_lanes)
 // Prints, per thread count: steps, wall seconds, particle-steps per second and per core,
-// neighbour-list builds, listed pairs and contacts per sphere.
+// neighbour-list builds, listed pairs and contacts per sphere, and a hash of the final state
+// (equal hashes: a change to the force loop kept every bit).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -51,23 +54,43 @@ Packing read_packing(const std::string& file, double shrink, double v0_m_s) {
   return packing;
 }
 
+// FNV-1a over the bits of every sphere's position, velocity and angular velocity, in id order.
+std::uint64_t state_hash(const Particles& p) {
+  std::vector<std::size_t> by_id(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const std::size_t i : by_id) {
+    for (const Eigen::Vector3d* v : {&p.position_m[i], &p.velocity_m_s[i], &p.angular_velocity_rad_s[i]}) {
+      for (int a = 0; a < 3; ++a) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &(*v)[a], sizeof bits);
+        for (int byte = 0; byte < 8; ++byte) hash = (hash ^ ((bits >> (8 * byte)) & 0xff)) * 1099511628211ull;
+      }
+    }
+  }
+  return hash;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   double shrink = 0.98, v0_m_s = 0.05;
+  int lanes = 0;
   std::vector<const char*> args;
   for (int a = 1; a < argc; ++a) {
     if (a + 1 < argc && std::strcmp(argv[a], "--shrink") == 0) {
       shrink = std::atof(argv[++a]);
     } else if (a + 1 < argc && std::strcmp(argv[a], "--v0") == 0) {
       v0_m_s = std::atof(argv[++a]);
+    } else if (a + 1 < argc && std::strcmp(argv[a], "--lanes") == 0) {
+      lanes = std::atoi(argv[++a]);
     } else {
       args.push_back(argv[a]);
     }
   }
   if (args.empty() || !(shrink > 0.0 && shrink <= 1.0) || !(v0_m_s >= 0.0)) {
     std::fprintf(stderr, "usage: dem_bench PACKING.data [STEPS] [THREADS ...] [--shrink S in (0, 1], 0.98] "
-                         "[--v0 M_PER_S >= 0, 0.05]\n");
+                         "[--v0 M_PER_S >= 0, 0.05] [--lanes 0|1|2|4, 0]\n");
     return 2;
   }
   const long steps = args.size() > 1 ? std::atol(args[1]) : 1000;
@@ -78,12 +101,13 @@ int main(int argc, char** argv) try {
   suffusion::dem::Material material;  // E 1e8, nu 0.3, mu 0.5, e 0.3, mu_r 0.1
   std::printf("spheres %zu, box %.4g x %.4g x %.4g m, %ld steps\n", packing.particles.size(), packing.box_m.x(),
               packing.box_m.y(), packing.box_m.z(), steps);
-  std::printf("threads  wall_s  particle_steps_per_s  per_core  list_builds  pairs_per_sphere  contacts_per_sphere\n");
+  std::printf("threads  lanes  wall_s  particle_steps_per_s  per_core  list_builds  pairs_per_sphere  contacts_per_sphere  state_hash\n");
   for (int threads : thread_counts) {
     suffusion::dem::DemSettings settings;
     settings.time_step_s = 2e-7;
     settings.skin_m = 1e-4;
     settings.threads = threads;
+    settings.contact_lanes = lanes;
     settings.periodic.upper_m = packing.box_m;
     settings.periodic.periodic = {true, true, true};
     suffusion::dem::DemSystem system(packing.particles, {}, material, material, settings);
@@ -92,9 +116,12 @@ int main(int argc, char** argv) try {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rate = static_cast<double>(packing.particles.size()) * static_cast<double>(steps) / wall;
     const double spheres = static_cast<double>(packing.particles.size());
-    std::printf("%7d  %6.2f  %20.4g  %8.4g  %11ld  %15.2f  %19.2f\n", threads, wall, rate, rate / threads,
-                system.neighbors().builds(), static_cast<double>(system.neighbors().pairs()) / spheres,
-                2.0 * static_cast<double>(system.contacts()) / spheres);
+    std::printf("%7d  %5d  %6.2f  %20.4g  %8.4g  %11ld  %15.2f  %19.2f  %016llx\n", threads,
+                system.contact_lanes(), wall, rate,
+                rate / threads, system.neighbors().builds(),
+                static_cast<double>(system.neighbors().pairs()) / spheres,
+                2.0 * static_cast<double>(system.contacts()) / spheres,
+                static_cast<unsigned long long>(state_hash(system.particles())));
   }
   return 0;
 } catch (const std::exception& e) {

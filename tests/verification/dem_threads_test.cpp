@@ -1,6 +1,7 @@
 // OpenMP is deterministic: two threads, twice, give the same bits, and so do one thread and
 // two (each sphere sums its contacts in owner order whatever the thread count), with the
-// spheres sorted along a space-filling curve at the list builds too.
+// spheres sorted along a space-filling curve at the list builds too, and so does the contact
+// law on one, two or four pairs at once.
 // Its own binary, run alone (RUN_SERIAL): two threads beside another test on two cores spin.
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ constexpr double g = 9.81;
 
 // A loose cloud of coarse and fine grains (size ratio 6) falling onto a plane, 500 steps;
 // the positions by sphere id, and last the mean contact force and the floor's force (in x).
-std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_spheres) {
+std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_spheres, int lanes = 0) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Particles p;
@@ -32,6 +33,7 @@ std::vector<Eigen::Vector3d> falling_cloud(int threads, std::size_t sort_min_sph
   s.time_step_s = 1e-7;
   s.threads = threads;
   s.sort_min_spheres = sort_min_spheres;
+  s.contact_lanes = lanes;
   s.gravity_m_s2 = {0, 0, -g};
   DemSystem system(p, {PlaneWall{}}, m, m, s);
   system.run(500);
@@ -55,6 +57,13 @@ TEST(DemThreads, AFixedThreadCountGivesBitIdenticalResults) {
 TEST(DemThreads, OneAndTwoThreadsGiveBitIdenticalResults) {
   expect_same_bits(falling_cloud(1, 0), falling_cloud(2, 0));
   expect_same_bits(falling_cloud(1, 1000), falling_cloud(2, 1000));  // unsorted
+}
+
+// The contact law on 1, 2 and (where the processor runs it) 4 touching pairs at once.
+TEST(DemThreads, EveryContactLaneWidthGivesBitIdenticalResults) {
+  const std::vector<Eigen::Vector3d> one_at_a_time = falling_cloud(1, 0, 1);
+  expect_same_bits(one_at_a_time, falling_cloud(1, 0, 2));
+  expect_same_bits(one_at_a_time, falling_cloud(2, 0, 0));  // the widest, on two threads
 }
 
 }  // namespace

@@ -23,7 +23,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "suffusion/dem/lanes.hpp"
 #include "suffusion/dem/material.hpp"
+#include "suffusion/dem/vec3.hpp"
 
 namespace suffusion::dem {
 
@@ -49,55 +51,88 @@ struct ContactForce {
   bool sliding;                       // Coulomb cap active
 };
 
-// Inline: the force loop calls it for every contact of every step.
-[[gnu::always_inline]] inline ContactForce hertz_mindlin(const PairConstants& p,
-                                                         const ContactKinematics& c, double dt,
-                                                         ContactHistory& h) {
-  const double damping_factor = -2.0 * std::sqrt(5.0 / 6.0);
-  const Eigen::Vector3d& n = c.normal;
-  const double root = std::sqrt(p.effective_radius_m * c.overlap_m);
-  const double s_n = 2.0 * p.effective_modulus_Pa * root;
-  const double s_t = 8.0 * p.effective_shear_Pa * root;
-  const double k_n = 2.0 / 3.0 * s_n;  // 4/3 E* sqrt(R* delta)
-  const double gamma_n = damping_factor * p.damping_ratio * std::sqrt(s_n * p.effective_mass_kg);
-  const double gamma_t = p.shear_damping_scale * gamma_n;  // sqrt(S_t m*) = sqrt(S_t / S_n) sqrt(S_n m*)
+// The law on a number type T: double for one contact, Lanes2 for two at once (lanes.hpp);
+// each lane of a Lanes2 evaluation has the bits of the double one. R* and m* are T's, the
+// materials' constants are shared by the lanes. Both branches of the caps are evaluated and
+// one selected, so that the lanes may differ in which acts.
+template <class T>
+struct LawKinematics {
+  Vec3<T> normal;
+  T overlap_m;
+  Vec3<T> velocity_m_s;
+  Vec3<T> rolling_rate_rad_s;
+};
+template <class T>
+struct LawHistory {
+  Vec3<T> tangential_displacement_m, rolling_torque_Nm;
+};
+template <class T>
+struct LawForce {
+  Vec3<T> force_N;
+  T normal_force_N;
+  Vec3<T> tangential_force_N;
+  Vec3<T> rolling_torque_Nm;
+  decltype(T() > T()) sliding;
+};
 
-  const double v_n = c.velocity_m_s.dot(n);
-  const Eigen::Vector3d v_t = c.velocity_m_s - v_n * n;
-  ContactForce out;
+// Inline: the force loop calls it for every contact of every step.
+template <class T>
+[[gnu::always_inline]] inline LawForce<T> hertz_mindlin_law(const MaterialPair& p, const T& effective_radius_m,
+                                                             const T& effective_mass_kg, const LawKinematics<T>& c,
+                                                             double dt, LawHistory<T>& h) {
+  const double damping_factor = -2.0 * std::sqrt(5.0 / 6.0);
+  const Vec3<T>& n = c.normal;
+  const T root = sqrt(effective_radius_m * c.overlap_m);
+  const T s_n = T(2.0 * p.effective_modulus_Pa) * root;
+  const T s_t = T(8.0 * p.effective_shear_Pa) * root;
+  const T k_n = T(2.0 / 3.0) * s_n;  // 4/3 E* sqrt(R* delta)
+  const T gamma_n = T(damping_factor * p.damping_ratio) * sqrt(s_n * effective_mass_kg);
+  const T gamma_t = T(p.shear_damping_scale) * gamma_n;  // sqrt(S_t m*) = sqrt(S_t / S_n) sqrt(S_n m*)
+
+  const T v_n = dot(c.velocity_m_s, n);
+  const Vec3<T> v_t = c.velocity_m_s - v_n * n;
+  LawForce<T> out;
   out.normal_force_N = k_n * c.overlap_m - gamma_n * v_n;
 
   // Tangential history, projected onto the current tangent plane.
-  Eigen::Vector3d& xi = h.tangential_displacement_m;
-  xi += v_t * dt;
-  xi -= xi.dot(n) * n;
-  Eigen::Vector3d f_t = -s_t * xi;
-  // The square roots only where a cap acts (most contacts stick).
-  const double cap = p.friction * std::fabs(out.normal_force_N);
-  const double spring_squared = f_t.squaredNorm();
+  Vec3<T> xi = h.tangential_displacement_m + T(dt) * v_t;
+  xi = xi - dot(xi, n) * n;
+  const Vec3<T> spring = (-s_t) * xi;
+  const T cap = T(p.friction) * abs(out.normal_force_N);
+  const T spring_squared = squared_norm(spring);
   out.sliding = spring_squared > cap * cap;
-  if (out.sliding) {
-    // Coulomb on the spring part; the history shrinks to what the cap allows, no damping.
-    f_t *= cap / std::sqrt(spring_squared);
-    xi = -f_t / s_t;
-  } else {
-    f_t -= gamma_t * v_t;
-  }
-  out.tangential_force_N = f_t;
-  out.force_N = out.normal_force_N * n + f_t;
+  // Sliding: Coulomb on the spring part, the history cut back to what the cap allows, no
+  // damping. Sticking: the spring and its damper.
+  const Vec3<T> capped = (cap / sqrt(spring_squared)) * spring;
+  out.tangential_force_N = select(out.sliding, capped, spring - gamma_t * v_t);
+  h.tangential_displacement_m = select(out.sliding, (-capped) / s_t, xi);
+  out.force_N = out.normal_force_N * n + out.tangential_force_N;
 
   // Rolling (epsd2): a spring k_r = k_t R*^2 on the rolling part of the relative rotation,
   // capped at mu_r |F_n| R*; this body gets -M.
-  Eigen::Vector3d& m_r = h.rolling_torque_Nm;
+  Vec3<T>& m_r = h.rolling_torque_Nm;
   if (p.rolling_friction > 0.0) {
-    const Eigen::Vector3d rolling = c.rolling_rate_rad_s - c.rolling_rate_rad_s.dot(n) * n;
-    m_r += s_t * p.effective_radius_m * p.effective_radius_m * dt * rolling;
-    const double limit = p.rolling_friction * std::fabs(out.normal_force_N) * p.effective_radius_m;
-    const double size_squared = m_r.squaredNorm();
-    if (size_squared > limit * limit) m_r *= limit / std::sqrt(size_squared);
+    const Vec3<T> rolling = c.rolling_rate_rad_s - dot(c.rolling_rate_rad_s, n) * n;
+    m_r = m_r + (s_t * effective_radius_m * effective_radius_m * T(dt)) * rolling;
+    const T limit = T(p.rolling_friction) * abs(out.normal_force_N) * effective_radius_m;
+    const T size_squared = squared_norm(m_r);
+    m_r = select(size_squared > limit * limit, (limit / sqrt(size_squared)) * m_r, m_r);
   }
   out.rolling_torque_Nm = -m_r;
   return out;
+}
+
+// The law on one contact, in Eigen's vectors.
+inline ContactForce hertz_mindlin(const PairConstants& p, const ContactKinematics& c, double dt,
+                                  ContactHistory& h) {
+  LawHistory<double> history{vec3(h.tangential_displacement_m), vec3(h.rolling_torque_Nm)};
+  const MaterialPair materials{p.effective_modulus_Pa, p.effective_shear_Pa, p.friction,
+                               p.rolling_friction,    p.damping_ratio,      p.shear_damping_scale};
+  const LawForce<double> f = hertz_mindlin_law<double>(
+      materials, p.effective_radius_m, p.effective_mass_kg,
+      {vec3(c.normal), c.overlap_m, vec3(c.velocity_m_s), vec3(c.rolling_rate_rad_s)}, dt, history);
+  h = {eigen(history.tangential_displacement_m), eigen(history.rolling_torque_Nm)};
+  return {eigen(f.force_N), f.normal_force_N, eigen(f.tangential_force_N), eigen(f.rolling_torque_Nm), f.sliding};
 }
 
 }  // namespace suffusion::dem

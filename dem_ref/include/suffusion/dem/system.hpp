@@ -36,6 +36,9 @@ struct DemSettings {
   // fourth neighbour-list build, for memory locality; smaller ones keep their order (their
   // arrays sit in cache, and sorting would gain nothing).
   std::size_t sort_min_spheres = 4096;
+  // Touching pairs evaluated at once by the contact law: 0, the most this processor runs (4
+  // with AVX2, else 2); 1, 2 or 4 to choose. Results are the same bits for every choice.
+  int contact_lanes = 0;
 };
 
 // Thrown for a time step above the stability limit (unless allowed) and for a run whose
@@ -68,6 +71,7 @@ class DemSystem {
   double time_s() const { return time_s_; }
   long steps() const { return steps_; }
   double time_step_s() const { return settings_.time_step_s; }
+  int contact_lanes() const { return lanes_; }  // the touching pairs the law takes at once
   const NeighborList& neighbors() const { return neighbors_; }
   const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
@@ -102,6 +106,7 @@ class DemSystem {
 
  private:
   friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
+  friend struct SpherePairs;  // the pair pass per instruction set (system.cpp)
   // A contact's force and torque on one sphere, kept to be added after the force pass.
   struct SphereForce {
     std::size_t sphere;
@@ -128,6 +133,8 @@ class DemSystem {
   // Part `part` (owners [part_start_[part], part_start_[part + 1])) evaluates its pairs and
   // sphere-wall contacts; add_kept_forces then adds what was kept for its spheres.
   void force_pass(int part, double dt);
+  template <int W>
+  void sphere_pairs(std::size_t first, std::size_t last, double dt, PartForces& kept);
   void add_kept_forces(int part, double kick_dt);
   void total_contacts();
   // Cuts the owners into the parts and marks the late spheres: after every change of the list.
@@ -141,6 +148,7 @@ class DemSystem {
   MaterialPair sphere_pair_;
   MaterialPair wall_pair_;
   DemSettings settings_;
+  int lanes_;  // settings_.contact_lanes resolved: 1, 2 or 4
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
   // The parts' owner ranges (settings_.threads parts), and per sphere whether a pair of a
