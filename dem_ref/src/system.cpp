@@ -319,10 +319,6 @@ struct SpherePairs {
                                                   DemSystem::PartForces& kept) {
     s.sphere_pairs<4>(first, last, dt, kept);
   }
-#else
-  static void four_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt, DemSystem::PartForces& kept) {
-    s.sphere_pairs<2>(first, last, dt, kept);
-  }
 #endif
   static void two_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt, DemSystem::PartForces& kept) {
     s.sphere_pairs<2>(first, last, dt, kept);
@@ -346,9 +342,11 @@ void DemSystem::force_pass(int part, double dt) {
     p.torque_Nm[i].setZero();
   }
   switch (lanes_) {
+#if defined(__x86_64__)
     case 4:
       SpherePairs::four_lanes(*this, first, last, dt, kept);
       break;
+#endif
     case 2:
       SpherePairs::two_lanes(*this, first, last, dt, kept);
       break;
