@@ -19,6 +19,8 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
@@ -216,27 +218,38 @@ TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
   EXPECT_GT(summary.at("erosion_wall_time_per_simulated_time"), 0.0);
 }
 
-// Thesis §6.2.2: mass loss rises with the hydraulic gradient. Table 6.2 cases 1 and 5 (i = 2 and
-// 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the same sample under both
-// gradients: on each of two samples the loss at i = 12 exceeds 1.2 times the loss at i = 2
-// (measured 2.1 and 1.5 times). The levelling-off, the stress and anisotropy trends are within
-// the seed scatter at this fidelity: `suffusion report trends` measures them over seeds.
-TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
+// Thesis §6.2.2: mass loss rises with the hydraulic gradient and levels off. Table 6.2 cases 1,
+// 3 and 5 (i = 2, 4 and 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the
+// same sample under the three gradients. On each of two samples: the loss at i = 12 exceeds 1.2
+// times the loss at i = 2 (measured 1.8 and 1.75 times), and the rise per unit gradient from
+// i = 2 to 4 exceeds that from 4 to 12 (measured about 1.5 times it on both). The stress and
+// anisotropy trends are within the seed scatter at this fidelity: `suffusion report trends`
+// measures them over seeds.
+TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
   testing::TempDir dir;
+  auto summary = [](const std::filesystem::path& file) {
+    std::map<std::string, double> values;
+    for (const SummaryValue& v : RunReader(file).summary()) values[v.name] = v.value;
+    return values;
+  };
   for (const char* seed : {"1", "2"}) {
-    const auto low = dir / ("i2-" + std::string(seed) + ".h5"), high = dir / ("i12-" + std::string(seed) + ".h5");
-    const pid_t a = start({"dem", "configs/scenes/rve/hk-table6-2-01.toml", "--seed", seed, "--out", low.string()});
-    const pid_t b = start({"dem", "configs/scenes/rve/hk-table6-2-05.toml", "--seed", seed, "--out", high.string()});
-    ASSERT_EQ(wait_for(a), 0);
-    ASSERT_EQ(wait_for(b), 0);
-    auto summary = [](const std::filesystem::path& file) {
-      std::map<std::string, double> values;
-      for (const SummaryValue& v : RunReader(file).summary()) values[v.name] = v.value;
-      return values;
-    };
-    const std::map<std::string, double> at_2 = summary(low), at_12 = summary(high);
-    EXPECT_EQ(at_2.at("prepared_void_ratio"), at_12.at("prepared_void_ratio")) << "the same sample, seed " << seed;
-    EXPECT_GT(at_12.at("final_mass_loss_ratio"), 1.2 * at_2.at("final_mass_loss_ratio")) << "seed " << seed;
+    std::map<int, std::map<std::string, double>> at;  // by gradient
+    std::vector<std::pair<int, pid_t>> runs;
+    for (const auto& [gradient, scene] : {std::pair{2, "01"}, std::pair{4, "03"}, std::pair{12, "05"}}) {
+      const auto file = dir / ("i" + std::to_string(gradient) + "-" + seed + ".h5");
+      runs.emplace_back(gradient, start({"dem", "configs/scenes/rve/hk-table6-2-" + std::string(scene) + ".toml",
+                                         "--seed", seed, "--out", file.string()}));
+    }
+    for (const auto& [gradient, pid] : runs) {
+      ASSERT_EQ(wait_for(pid), 0) << "i = " << gradient << ", seed " << seed;
+      at[gradient] = summary(dir / ("i" + std::to_string(gradient) + "-" + seed + ".h5"));
+    }
+    EXPECT_EQ(at[2].at("prepared_void_ratio"), at[12].at("prepared_void_ratio")) << "the same sample, seed " << seed;
+    EXPECT_EQ(at[4].at("prepared_void_ratio"), at[12].at("prepared_void_ratio")) << "the same sample, seed " << seed;
+    const double loss_2 = at[2].at("final_mass_loss_ratio"), loss_4 = at[4].at("final_mass_loss_ratio"),
+                 loss_12 = at[12].at("final_mass_loss_ratio");
+    EXPECT_GT(loss_12, 1.2 * loss_2) << "seed " << seed;
+    EXPECT_GT((loss_4 - loss_2) / 2.0, (loss_12 - loss_4) / 8.0) << "levelling off, seed " << seed;
   }
 }
 
