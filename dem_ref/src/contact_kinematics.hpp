@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 #include <optional>
-#include <vector>
 
 #include "suffusion/dem/hertz_mindlin.hpp"
 #include "suffusion/dem/lanes.hpp"
@@ -18,7 +17,7 @@ namespace suffusion::dem::detail {
 
 // What the force loop reads for a touching sphere pair (i, j): x_i - x_j (to the nearest
 // image), its squared length, and both spheres' radii, masses and motion. On double one pair,
-// on Lanes2 two (pair_input).
+// on Lanes<W> W (pair_input).
 template <class T>
 struct PairInput {
   Vec3<T> separation_m;
@@ -71,10 +70,10 @@ template <int W>
           lanes_of<W>([&](int l) -> const Eigen::Vector3d& { return p.angular_velocity_rad_s[j[l]]; })};
 }
 
-// The contact of a touching pair: the normal as d times one reciprocal; R* = R_i R_j/(R_i + R_j)
-// and m* likewise (as pair_constants); the relative velocity of the contact points with the
-// contact radii c = R - delta/2 of LIGGGHTS; the law; the torques -c n x F_t -+ M. Inlined into
-// the force loop.
+// The contact of a touching pair: the normal as d times one reciprocal; R* and m* in series
+// (as pair_constants); the relative velocity of the contact points with the contact radii
+// c = R - delta/2 of LIGGGHTS; the law; the torques -c n x F_t -+ M. Inlined into the force
+// loop.
 template <class T>
 [[gnu::always_inline]] inline PairContact<T> sphere_pair_contact(const MaterialPair& m, const PairInput<T>& in,
                                                                  double dt, LawHistory<T>& history) {
@@ -88,9 +87,8 @@ template <class T>
   const LawKinematics<T> kinematics{c.normal, c.overlap_m,
                                     (in.velocity_i_m_s - in.velocity_j_m_s) - cross(spin, c.normal),
                                     in.spin_i_rad_s - in.spin_j_rad_s};
-  const T effective_radius = in.radius_i_m * in.radius_j_m / (in.radius_i_m + in.radius_j_m);
-  const T effective_mass = in.mass_i_kg * in.mass_j_kg / (in.mass_i_kg + in.mass_j_kg);
-  c.law = hertz_mindlin_law(m, effective_radius, effective_mass, kinematics, dt, history);
+  c.law = hertz_mindlin_law(m, in_series(in.radius_i_m, in.radius_j_m), in_series(in.mass_i_kg, in.mass_j_kg),
+                            kinematics, dt, history);
   const Vec3<T> shear_torque = cross(c.normal, c.law.tangential_force_N);
   c.torque_i_Nm = (-arm_i) * shear_torque + c.law.rolling_torque_Nm;
   c.torque_j_Nm = (-arm_j) * shear_torque - c.law.rolling_torque_Nm;

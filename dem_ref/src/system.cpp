@@ -311,19 +311,16 @@ template <int W>
   kept.contacts = contacts;
 }
 
-// The lane widths of the pair pass, each compiled for its instruction set: four lanes with
-// AVX2's (chosen at run time where the processor has it), two with SSE2's, every x86-64's.
-struct SpherePairs {
 #if defined(__x86_64__)
+// The four-lane pair pass, compiled for AVX2 (chosen at run time where the processor has it);
+// the others are compiled for the build's baseline (SSE2 on every x86-64).
+struct SpherePairs {
   [[gnu::target("avx2")]] static void four_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt,
                                                   DemSystem::PartForces& kept) {
     s.sphere_pairs<4>(first, last, dt, kept);
   }
-#endif
-  static void two_lanes(DemSystem& s, std::size_t first, std::size_t last, double dt, DemSystem::PartForces& kept) {
-    s.sphere_pairs<2>(first, last, dt, kept);
-  }
 };
+#endif
 
 // The contacts of owners [first, last): each touching pair's force and torques added to its
 // spheres or kept (compute_forces), each sphere-wall contact recorded; a pair that parted gets
@@ -348,7 +345,7 @@ void DemSystem::force_pass(int part, double dt) {
       break;
 #endif
     case 2:
-      SpherePairs::two_lanes(*this, first, last, dt, kept);
+      sphere_pairs<2>(first, last, dt, kept);
       break;
     default:
       sphere_pairs<1>(first, last, dt, kept);

@@ -51,8 +51,8 @@ struct ContactForce {
   bool sliding;                       // Coulomb cap active
 };
 
-// The law on a number type T: double for one contact, Lanes2 for two at once (lanes.hpp);
-// each lane of a Lanes2 evaluation has the bits of the double one. R* and m* are T's, the
+// The law on a number type T: double for one contact, Lanes<W> for W at once (lanes.hpp);
+// each lane of a Lanes evaluation has the bits of the double one. R* and m* are T's, the
 // materials' constants are shared by the lanes. Both branches of the caps are evaluated and
 // one selected, so that the lanes may differ in which acts.
 template <class T>
@@ -126,10 +126,8 @@ template <class T>
 inline ContactForce hertz_mindlin(const PairConstants& p, const ContactKinematics& c, double dt,
                                   ContactHistory& h) {
   LawHistory<double> history{vec3(h.tangential_displacement_m), vec3(h.rolling_torque_Nm)};
-  const MaterialPair materials{p.effective_modulus_Pa, p.effective_shear_Pa, p.friction,
-                               p.rolling_friction,    p.damping_ratio,      p.shear_damping_scale};
   const LawForce<double> f = hertz_mindlin_law<double>(
-      materials, p.effective_radius_m, p.effective_mass_kg,
+      p, p.effective_radius_m, p.effective_mass_kg,
       {vec3(c.normal), c.overlap_m, vec3(c.velocity_m_s), vec3(c.rolling_rate_rad_s)}, dt, history);
   h = {eigen(history.tangential_displacement_m), eigen(history.rolling_torque_Nm)};
   return {eigen(f.force_N), f.normal_force_N, eigen(f.tangential_force_N), eigen(f.rolling_torque_Nm), f.sliding};

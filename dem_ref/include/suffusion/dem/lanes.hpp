@@ -2,7 +2,7 @@
 // contacts at once in one vector register (GCC/Clang vector extensions: W = 2 fills SSE2's
 // 128 bits, on every x86-64; W = 4 AVX's 256). Each lane's operations are those of double
 // (IEEE +, -, *, /, sqrt, negation and |x| as sign-bit operations, no fused multiply-add), so
-// each contact of a Lanes evaluation has the bits of its double evaluation; dem_contact_test
+// each contact of a Lanes evaluation has the bits of its double evaluation; dem_lanes_test
 // checks that.
 #pragma once
 

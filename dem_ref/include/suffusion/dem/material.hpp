@@ -28,30 +28,27 @@ MaterialPair material_pair(const Material& a, const Material& b);
 
 // What a pair of bodies in contact shares: their materials' constants, the effective radius R*
 // (1/R* = sum 1/R) and mass m* (1/m* = sum 1/m; a wall has R = m = infinite).
-struct PairConstants {
-  double effective_modulus_Pa;  // E*
-  double effective_shear_Pa;    // G*
-  double effective_radius_m;    // R*
-  double effective_mass_kg;     // m*
-  double friction;              // mu (the smaller of the two)
-  double rolling_friction;      // mu_r (the smaller of the two)
-  double damping_ratio;         // beta = ln e / sqrt(ln^2 e + pi^2) <= 0 (0: elastic)
-  double shear_damping_scale;   // sqrt(4 G* / E*)
+struct PairConstants : MaterialPair {
+  double effective_radius_m;  // R*
+  double effective_mass_kg;   // m*
 };
 
-// Two spheres (finite radii and masses): R* = R_a R_b / (R_a + R_b), m* likewise. Inline: the
-// force loop calls it for every contact.
+// Two values in series, 1/x = 1/a + 1/b, as a b / (a + b): R* and m* of two spheres. On any
+// number type the contact law runs on (lanes.hpp).
+template <class T>
+inline T in_series(const T& a, const T& b) {
+  return a * b / (a + b);
+}
+
+// Two spheres (finite radii and masses). Inline: the force loop calls it for every contact.
 inline PairConstants pair_constants(const MaterialPair& m, double radius_a_m, double mass_a_kg,
                                     double radius_b_m, double mass_b_kg) {
-  return {m.effective_modulus_Pa, m.effective_shear_Pa,
-          radius_a_m * radius_b_m / (radius_a_m + radius_b_m), mass_a_kg * mass_b_kg / (mass_a_kg + mass_b_kg),
-          m.friction, m.rolling_friction, m.damping_ratio, m.shear_damping_scale};
+  return {m, in_series(radius_a_m, radius_b_m), in_series(mass_a_kg, mass_b_kg)};
 }
 
 // A sphere on a wall, a body of infinite radius and mass: R* = R, m* = m.
 inline PairConstants wall_constants(const MaterialPair& m, double radius_m, double mass_kg) {
-  return {m.effective_modulus_Pa, m.effective_shear_Pa, radius_m, mass_kg,
-          m.friction, m.rolling_friction, m.damping_ratio, m.shear_damping_scale};
+  return {m, radius_m, mass_kg};
 }
 
 // The duration of a head-on Hertz impact without damping at approach speed v:

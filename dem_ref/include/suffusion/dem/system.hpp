@@ -106,7 +106,7 @@ class DemSystem {
 
  private:
   friend struct StateAccess;  // checkpoint and restore (system_checkpoint.cpp)
-  friend struct SpherePairs;  // the pair pass per instruction set (system.cpp)
+  friend struct SpherePairs;  // the AVX2 pair pass (system.cpp)
   // A contact's force and torque on one sphere, kept to be added after the force pass.
   struct SphereForce {
     std::size_t sphere;
