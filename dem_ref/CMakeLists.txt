@@ -28,3 +28,8 @@ add_library(suffusion::dem ALIAS suffusion_dem)
 target_include_directories(suffusion_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(suffusion_dem PUBLIC Eigen3::Eigen suffusion::common PRIVATE OpenMP::OpenMP_CXX)
 suffusion_warnings(suffusion_dem)
+# The contact law gives each lane of a several-contacts evaluation the bits of its evaluation
+# on double (lanes.hpp), and every lane width the same results, only if no multiply and add
+# is fused: a build for a processor with FMA (-march=native) would otherwise contract them
+# differently in the two forms. PUBLIC: the law's headers compile in their users too.
+target_compile_options(suffusion_dem PUBLIC -ffp-contract=off)
