@@ -10,6 +10,7 @@
 #include <string>
 
 #include "contact_kinematics.hpp"
+#include "write_prefetch.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -43,6 +44,14 @@ int thread_count() {
   return omp_get_num_threads();
 #else
   return 1;
+#endif
+}
+
+double wall_time_s() {
+#ifdef _OPENMP
+  return omp_get_wtime();
+#else
+  return 0.0;
 #endif
 }
 
@@ -130,6 +139,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
       wall_pair_(material_pair(particle_material, wall_material)),
       settings_(with_default_skin(settings, particles_)),
       lanes_(resolved_lanes(settings.contact_lanes)),
+      write_prefetch_(settings_.threads > 1 && detail::processor_prefetches_for_write()),
       neighbors_(settings_.skin_m, settings_.periodic) {
   if (particles_.size() == 0) throw std::invalid_argument("DEM system: no spheres");
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("DEM system: time step must be > 0 s");
@@ -143,7 +153,12 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
                            " s");
   }
   wall_history_.assign(walls_.size(), std::vector<ContactHistory>(particles_.size()));
+  if (settings_.rebalance_every_steps < 0) {
+    throw std::invalid_argument("DEM system: rebalance_every_steps " + std::to_string(settings_.rebalance_every_steps) +
+                                "; accepted: 0 (never) or a count of steps >= 1");
+  }
   part_forces_.resize(static_cast<std::size_t>(settings_.threads));
+  part_share_.assign(static_cast<std::size_t>(settings_.threads), 1.0 / settings_.threads);
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
@@ -162,21 +177,31 @@ void DemSystem::compute_forces(double history_dt, double kick_dt) {
   {
     // Fewer threads than asked (a nested region): each takes several parts.
     const int t = thread_id(), threads = thread_count();
-    for (int part = t; part < parts; part += threads) force_pass(part, history_dt);
+    for (int part = t; part < parts; part += threads) {
+      const double start_s = wall_time_s();
+      force_pass(part, history_dt);
+      part_forces_[static_cast<std::size_t>(part)].busy_s += wall_time_s() - start_s;
+    }
 #pragma omp barrier
-    for (int part = t; part < parts; part += threads) add_kept_forces(part, kick_dt);
+    for (int part = t; part < parts; part += threads) {
+      const double start_s = wall_time_s();
+      add_kept_forces(part, kick_dt);
+      part_forces_[static_cast<std::size_t>(part)].busy_s += wall_time_s() - start_s;
+    }
   }
   total_contacts();
 }
 
 // Part t owns [part_start_[t], part_start_[t + 1]): the parts cut the work, one unit per owner
-// and one per listed pair, evenly (the coarse owners' rows are long).
+// and one per listed pair (the coarse owners' rows are long), by their shares.
 void DemSystem::split_parts() {
   const std::size_t n = particles_.size(), parts = static_cast<std::size_t>(settings_.threads);
-  const std::size_t work = n + neighbors_.pairs();
+  const double work = static_cast<double>(n + neighbors_.pairs());
   part_start_.assign(parts + 1, n);
+  double share_before = 0.0;
   for (std::size_t part = 0; part < parts; ++part) {
-    const std::size_t goal = work * part / parts;
+    const auto goal = static_cast<std::size_t>(work * share_before);
+    share_before += part_share_[part];
     std::size_t lo = 0, hi = n;  // the first owner whose work before it reaches the goal
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
@@ -188,6 +213,8 @@ void DemSystem::split_parts() {
     }
     part_start_[part] = lo;
   }
+  for (PartForces& part : part_forces_) part.busy_s = 0.0;
+  steps_since_cut_ = 0;
   late_.assign(n, 0);
   owner_force_sum_N_.assign(n, 0.0);
   for (std::size_t part = 0; part + 1 < parts; ++part) {
@@ -196,6 +223,29 @@ void DemSystem::split_parts() {
       if (neighbors_.partner(k) >= next) late_[neighbors_.partner(k)] = 1;
     }
   }
+}
+
+// A part that took longer per unit of work than the others gets less: the new shares are
+// the parts' measured rates (work units per second), normalised, averaged with the old ones
+// against oscillation. The late spheres follow the cut, so the rates change with it.
+void DemSystem::rebalance_parts() {
+  const std::size_t parts = part_share_.size();
+  std::vector<double> rate(parts);
+  double rate_sum = 0.0;
+  for (std::size_t part = 0; part < parts; ++part) {
+    const double busy_s = part_forces_[part].busy_s;
+    if (!(busy_s > 0.0)) return;  // a part without work: keep the cut
+    rate[part] = part_share_[part] / busy_s;
+    rate_sum += rate[part];
+  }
+  for (std::size_t part = 0; part < parts; ++part) {
+    // At least a quarter of an even share: a part slowed by a passing disturbance recovers.
+    part_share_[part] = std::max(0.25 / static_cast<double>(parts), 0.5 * (part_share_[part] + rate[part] / rate_sum));
+  }
+  double share_sum = 0.0;
+  for (const double share : part_share_) share_sum += share;
+  for (double& share : part_share_) share /= share_sum;
+  split_parts();
 }
 
 // The sphere pairs of owners [first, last), the touching ones W at a time (W = 1: one at a
@@ -240,6 +290,9 @@ template <int W>
       force[j] -= force_N;  // the same bits as adding -F
       torque[j] += torque_j;
     } else {
+      if (!own && write_prefetch_ && crossing.size() + 8 < crossing.capacity()) {
+        detail::prefetch_for_write(crossing.data() + crossing.size() + 8);
+      }
       (own ? late : crossing).push_back({j, -force_N, torque_j});
     }
   };
@@ -398,7 +451,13 @@ void DemSystem::add_kept_forces(int part, double kick_dt) {
   for (int higher = part + 1; higher < settings_.threads; ++higher) add_crossing(higher);
   for (const WallForce& r : kept.walls) add(r);
   if (kick_dt > 0.0) {
-    for (std::size_t i = first; i < last; ++i) kick(p, i, kick_dt);
+    for (std::size_t i = first; i < last; ++i) {
+      if (write_prefetch_ && i + write_prefetch_ahead < last) {
+        detail::prefetch_for_write(&p.velocity_m_s[i + write_prefetch_ahead]);
+        detail::prefetch_for_write(&p.angular_velocity_rad_s[i + write_prefetch_ahead]);
+      }
+      kick(p, i, kick_dt);
+    }
   }
 }
 
@@ -458,15 +517,24 @@ void DemSystem::move_walls(double dt) {
 void DemSystem::step() {
   Particles& p = particles_;
   const double dt = settings_.time_step_s;
-  const std::size_t n = p.size();
   double largest_step = 0.0;  // squared
   const bool periodic = settings_.periodic.any();
-#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(max : largest_step)
-  for (std::size_t i = 0; i < n; ++i) {
-    kick(p, i, dt);
-    largest_step = std::max(largest_step, p.velocity_m_s[i].squaredNorm());
-    p.position_m[i] += dt * p.velocity_m_s[i];
-    if (periodic) settings_.periodic.wrap(p.position_m[i]);
+  // Each part its own spheres, whose velocities its thread wrote last (the closing kick).
+#pragma omp parallel num_threads(settings_.threads) reduction(max : largest_step)
+  {
+    const int t = thread_id(), threads = thread_count();
+    for (int part = t; part < settings_.threads; part += threads) {
+      const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+      for (std::size_t i = part_start_[static_cast<std::size_t>(part)]; i < last; ++i) {
+        if (write_prefetch_ && i + write_prefetch_ahead < last) {
+          detail::prefetch_for_write(&p.position_m[i + write_prefetch_ahead]);
+        }
+        kick(p, i, dt);
+        largest_step = std::max(largest_step, p.velocity_m_s[i].squaredNorm());
+        p.position_m[i] += dt * p.velocity_m_s[i];
+        if (periodic) settings_.periodic.wrap(p.position_m[i]);
+      }
+    }
   }
   move_walls(dt);
   neighbors_.moved(largest_step * dt * dt);
@@ -474,6 +542,10 @@ void DemSystem::step() {
   compute_forces(dt, dt);
   time_s_ += dt;
   ++steps_;
+  if (settings_.threads > 1 && settings_.rebalance_every_steps > 0 &&
+      ++steps_since_cut_ >= settings_.rebalance_every_steps) {
+    rebalance_parts();
+  }
   remove_passed_grains();
   if (watched_energy_J_ >= 0.0 && steps_ % 100 == 0) {
     const bool walls_still = std::all_of(walls_.begin(), walls_.end(), [](const PlaneWall& w) {

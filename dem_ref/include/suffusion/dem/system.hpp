@@ -39,6 +39,10 @@ struct DemSettings {
   // Touching pairs evaluated at once by the contact law: 0, the most this processor runs (4
   // with AVX2, else 2); 1, 2 or 4 to choose. Results are the same bits for every choice.
   int contact_lanes = 0;
+  // With several threads: every this many steps the spheres are cut anew among the threads
+  // by the threads' measured force times, so that they finish together (0: cut by the count
+  // of spheres and listed pairs alone). Results are the same bits for any cut.
+  int rebalance_every_steps = 50;
 };
 
 // Thrown for a time step above the stability limit (unless allowed) and for a run whose
@@ -72,6 +76,8 @@ class DemSystem {
   long steps() const { return steps_; }
   double time_step_s() const { return settings_.time_step_s; }
   int contact_lanes() const { return lanes_; }  // the touching pairs the law takes at once
+  // The first sphere of each thread's part, and the sphere count last: the current cut.
+  const std::vector<std::size_t>& part_starts() const { return part_start_; }
   const NeighborList& neighbors() const { return neighbors_; }
   const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
@@ -126,6 +132,7 @@ class DemSystem {
     std::vector<SphereForce> crossing, late;
     std::vector<WallForce> walls;
     std::size_t contacts = 0;
+    double busy_s = 0.0;  // in the force pass and the kept forces since the last cut
   };
   // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
   // half kick of velocity Verlet.
@@ -137,8 +144,11 @@ class DemSystem {
   void sphere_pairs(std::size_t first, std::size_t last, double dt, PartForces& kept);
   void add_kept_forces(int part, double kick_dt);
   void total_contacts();
-  // Cuts the owners into the parts and marks the late spheres: after every change of the list.
+  // Cuts the owners into the parts by part_share_ and marks the late spheres: after every
+  // change of the list, and at each rebalancing.
   void split_parts();
+  // New shares from the parts' measured busy times since the last cut, then split_parts.
+  void rebalance_parts();
   void rebuild_neighbors();
   void move_walls(double dt);
   void remove_passed_grains();
@@ -149,12 +159,18 @@ class DemSystem {
   MaterialPair wall_pair_;
   DemSettings settings_;
   int lanes_;  // settings_.contact_lanes resolved: 1, 2 or 4
+  // The kicks take their spheres' lines for writing this many spheres ahead, where the
+  // processor can and another thread may share the lines (write_prefetch.hpp).
+  bool write_prefetch_;
+  static constexpr std::size_t write_prefetch_ahead = 48;
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
   // The parts' owner ranges (settings_.threads parts), and per sphere whether a pair of a
   // lower part adds to it (late: its own part then keeps its forces to add them after those).
   std::vector<std::size_t> part_start_;
   std::vector<std::uint8_t> late_;
+  std::vector<double> part_share_;  // of the work units: an owner or a listed pair each
+  long steps_since_cut_ = 0;
   std::vector<PartForces> part_forces_;
   // Per owner, the force magnitudes of its touching pairs summed in row order: their sum in
   // owner order is the contact force sum, the same for any thread count.
