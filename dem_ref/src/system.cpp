@@ -177,17 +177,15 @@ void DemSystem::compute_forces(double history_dt, double kick_dt) {
   {
     // Fewer threads than asked (a nested region): each takes several parts.
     const int t = thread_id(), threads = thread_count();
-    for (int part = t; part < parts; part += threads) {
+    // Each part's busy time, which the next cut follows (rebalance_parts).
+    const auto timed = [&](int part, const auto& work) {
       const double start_s = wall_time_s();
-      force_pass(part, history_dt);
+      work();
       part_forces_[static_cast<std::size_t>(part)].busy_s += wall_time_s() - start_s;
-    }
+    };
+    for (int part = t; part < parts; part += threads) timed(part, [&] { force_pass(part, history_dt); });
 #pragma omp barrier
-    for (int part = t; part < parts; part += threads) {
-      const double start_s = wall_time_s();
-      add_kept_forces(part, kick_dt);
-      part_forces_[static_cast<std::size_t>(part)].busy_s += wall_time_s() - start_s;
-    }
+    for (int part = t; part < parts; part += threads) timed(part, [&] { add_kept_forces(part, kick_dt); });
   }
   total_contacts();
 }

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -234,15 +235,16 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
   };
   for (const char* seed : {"1", "2"}) {
     std::map<int, std::map<std::string, double>> at;  // by gradient
-    std::vector<std::pair<int, pid_t>> runs;
+    std::vector<std::tuple<int, std::filesystem::path, pid_t>> runs;
     for (const auto& [gradient, scene] : {std::pair{2, "01"}, std::pair{4, "03"}, std::pair{12, "05"}}) {
       const auto file = dir / ("i" + std::to_string(gradient) + "-" + seed + ".h5");
-      runs.emplace_back(gradient, start({"dem", "configs/scenes/rve/hk-table6-2-" + std::string(scene) + ".toml",
-                                         "--seed", seed, "--out", file.string()}));
+      runs.emplace_back(gradient, file,
+                        start({"dem", "configs/scenes/rve/hk-table6-2-" + std::string(scene) + ".toml", "--seed",
+                               seed, "--out", file.string()}));
     }
-    for (const auto& [gradient, pid] : runs) {
+    for (const auto& [gradient, file, pid] : runs) {
       ASSERT_EQ(wait_for(pid), 0) << "i = " << gradient << ", seed " << seed;
-      at[gradient] = summary(dir / ("i" + std::to_string(gradient) + "-" + seed + ".h5"));
+      at[gradient] = summary(file);
     }
     EXPECT_EQ(at[2].at("prepared_void_ratio"), at[12].at("prepared_void_ratio")) << "the same sample, seed " << seed;
     EXPECT_EQ(at[4].at("prepared_void_ratio"), at[12].at("prepared_void_ratio")) << "the same sample, seed " << seed;
