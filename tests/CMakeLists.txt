@@ -114,6 +114,16 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
 endif()
 add_dependencies(dem_cli_test suffusion)
 
+# The long checks (label long: `ctest --preset long`, scripts/run-long-checks.sh), outside the
+# test suite: each runs minutes of reference runs. The final mass loss of T1 settles between
+# fidelities 4 and 8 (2 seeds each) to 2 % absolute; `report fidelity` exits 1 beyond it.
+add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
+         COMMAND suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2
+                 --tolerance 0.02 --processes 2
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
+                     PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2)
+
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)
 target_link_libraries(run_file_bench PRIVATE suffusion::common hdf5::hdf5 benchmark::benchmark)

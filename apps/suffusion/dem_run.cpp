@@ -1,5 +1,6 @@
 #include "dem_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,13 +26,17 @@ namespace {
 using namespace suffusion::dem;
 
 // The run's phases, as stored in the `phase` series and the checkpoint: the preparation
-// stages 1-3 (PreparationStage), the test, done.
-constexpr int test_phase = 4;
-constexpr int done_phase = 5;
+// stages 1-4 (PreparationStage), the test, done. Checkpoints carry the numbering's version:
+// those of the three-stage preparation (test phase 4) are refused rather than misread.
+constexpr int test_phase = 5;
+constexpr int done_phase = 6;
+constexpr std::int64_t phase_numbering = 2;
 
 const std::vector<SeriesSpec>& dem_series() {
   static const std::vector<SeriesSpec> specs{
-      {"phase", "-", "1 precompression, 2 consolidation, 3 gravity balance, 4 the test (triaxial or suffusion)"},
+      {"phase", "-",
+       "1 precompression, 2 isotropic consolidation, 3 loading to the target stresses, 4 gravity balance, "
+       "5 the test (triaxial or suffusion)"},
       {"stress_x", "Pa", "normal stress on the x walls, compression positive"},
       {"stress_y", "Pa", "normal stress on the y walls"},
       {"stress_z", "Pa", "normal stress on the z walls (axial)"},
@@ -142,6 +147,12 @@ class DemRun {
   }
 
   void resume_from(const Checkpoint& checkpoint) {
+    const auto numbering = checkpoint.integers.find("run.phase_numbering");
+    if (numbering == checkpoint.integers.end() || numbering->second.at(0) != phase_numbering) {
+      throw BadInput("run file " + file_ +
+                     ": its checkpoint numbers the run's phases otherwise (written before the preparation had "
+                     "its loading stage); run the scene afresh, without --resume");
+    }
     phase_ = static_cast<int>(checkpoint.integers.at("run.phase").at(0));
     // The friction of the checkpoint's phase, so that restore() checks it against the scene.
     system_.set_sphere_friction(phase_ < test_phase ? scene_.preparation_friction : scene_.friction);
@@ -164,6 +175,7 @@ class DemRun {
   void commit() {
     Checkpoint c = checkpoint(system_);
     c.integers["run.phase"] = {phase_};
+    c.integers["run.phase_numbering"] = {phase_numbering};
     c.reals["run.phase_start_s"] = {phase_start_s_};
     c.reals["run.triaxial_reference"] = {reference_.initial_height_m, reference_.initial_volume_m3,
                                          reference_.start_time_s};
@@ -250,8 +262,10 @@ class DemRun {
     append(row);
     if (check.met()) {
       vtk_.add(system_);
-      if (static_cast<int>(stage) < last_stage()) {
-        phase_ = static_cast<int>(stage) + 1;
+      const std::vector<PreparationStage> stages = preparation_stages(preparation_settings(scene_));
+      const auto next = std::find(stages.begin(), stages.end(), stage) + 1;
+      if (next < stages.end()) {
+        phase_ = static_cast<int>(*next);
         phase_start_s_ = system_.time_s();
         commit();
       }
@@ -267,11 +281,6 @@ class DemRun {
                     check.met() ? " (reached)" : "");
       std::fputs(line, stderr);
     }
-  }
-
-  int last_stage() const {
-    return static_cast<int>(scene_.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance
-                                                       : PreparationStage::consolidation);
   }
 
   void run_triaxial() {
@@ -392,7 +401,7 @@ class DemRun {
   RunWriter writer_;
   ParaViewSeries vtk_;
   ProgressStyle progress_style_;
-  int phase_ = 0;                   // 0 not started, 1-3 preparation, 4 triaxial, 5 done
+  int phase_ = 0;                   // 0 not started, 1-4 preparation, 5 the test, 6 done
   double phase_start_s_ = 0.0;
   TriaxialReference reference_;
   double next_snapshot_at_ = 0.0;    // axial strain (triaxial) or test time (suffusion)

@@ -33,6 +33,7 @@ PreparationSettings preparation_settings(const DemScene& s) {
   p.precompression_stress_Pa = s.precompression_stress_Pa;
   p.axial_stress_Pa = s.axial_stress_Pa;
   p.radial_stress_Pa = s.radial_stress_Pa;
+  p.isotropic_stress_Pa = s.isotropic_stress_Pa;
   p.gravity_m_s2 = s.gravity_m_s2;
   p.gravity_balance_min_time_s = s.gravity_balance_min_time_s;
   p.servo_max_speed_m_s = s.servo_max_speed_m_s;

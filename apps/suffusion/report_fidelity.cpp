@@ -1,4 +1,4 @@
-// `suffusion report fidelity SCENE [--fidelities A,B] [--seeds N] [--tolerance T]`: does the
+// `suffusion report fidelity SCENE [--fidelities A,B] [--seeds N] [--tolerance T] [--processes P]`: does the
 // scene's final mass loss hold when it runs larger? Runs SCENE at two fidelities (A and B times
 // its coarse grains), N seeds each, and compares the mean final mass loss: exit 0 when the
 // change is within T (absolute, mass-loss ratio), 1 when it is not. A long check, not a test:
@@ -20,6 +20,7 @@ struct FidelityOptions {
   std::vector<std::int64_t> fidelities{2, 4};
   int seeds = 2;
   double tolerance = 0.02;
+  std::int64_t processes = 1;
 };
 
 int report_fidelity(const FidelityOptions& o) {
@@ -29,13 +30,14 @@ int report_fidelity(const FidelityOptions& o) {
   std::vector<Spread> loss;
   char line[256];
   for (const std::int64_t fidelity : o.fidelities) {
+    std::vector<RveRun> list;
+    for (int seed = 1; seed <= o.seeds; ++seed) list.push_back({o.scene_file, seed});
     std::vector<double> values;
     double grains = 0.0;
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      const RveOutcome r = run_rve(o.scene_file, seed, fidelity, runs);
+    for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, "fidelity" + std::to_string(fidelity))) {
       values.push_back(r.mass_loss);
       grains = r.grains;
-      std::cerr << "report fidelity: " << r.scene << " fidelity " << fidelity << " seed " << seed << ": mass loss "
+      std::cerr << "report fidelity: " << r.scene << " fidelity " << fidelity << " seed " << r.seed << ": mass loss "
                 << r.mass_loss << " (" << r.grains << " grains, " << r.wall_s << " s)\n";
     }
     loss.push_back(spread(values));
@@ -66,7 +68,10 @@ void add_report_fidelity(CLI::App& report, int& exit_code) {
   command->add_option("--seeds", options->seeds, "runs per fidelity, seeds 1..N (default 2)")->check(CLI::Range(1, 100));
   command->add_option("--tolerance", options->tolerance, "accepted change of the mean final mass loss (default 0.02)")
       ->check(CLI::Range(0.0, 1.0));
-  command->footer("Example: suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2");
+  command->add_option("--processes", options->processes, "runs at a time, one core each (default 1)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{256}));
+  command->footer(
+      "Example: suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2 --processes 2");
   command->callback([options, &exit_code] { exit_code = report_fidelity(*options); });
 }
 

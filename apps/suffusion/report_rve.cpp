@@ -1,4 +1,4 @@
-// `suffusion report rve [--seeds N] [--fidelity F] [--out-dir DIR]`: the scaled suffusion scenes of thesis
+// `suffusion report rve [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`: the scaled suffusion scenes of thesis
 // Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds, in a Markdown table and a CSV
 // beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
 // prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6) and wall time.
@@ -42,15 +42,12 @@ void report_rve(const EnsembleOptions& options) {
   if (scenes.empty()) throw BadInput("report rve: no scenes configs/scenes/rve/t*.toml (run from the repository root)");
   const std::string runs = "runs/rve";
   std::filesystem::create_directories(runs);
-  std::vector<RveOutcome> outcomes;
+  std::vector<RveRun> list;
   for (const std::string& file : scenes) {
-    for (int seed = 1; seed <= seeds; ++seed) {
-      outcomes.push_back(run_rve(file, seed, fidelity, runs));
-      const RveOutcome& o = outcomes.back();
-      std::cerr << "report rve: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
-                << o.critical << " (" << o.wall_s << " s)\n";
-    }
+    for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
   }
+  const std::vector<RveOutcome> outcomes =
+      run_rves(list, fidelity, runs, options.processes, "rve-fidelity" + std::to_string(fidelity));
   const std::string base = out_dir + "/rve-table3-1" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   std::ofstream csv(base + ".csv");
   csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s,"
@@ -94,7 +91,7 @@ void add_report_rve(CLI::App& report, int& exit_code) {
   auto options = std::make_shared<EnsembleOptions>();
   add_ensemble_options(*rve, *options, "runs/rve");
   rve->footer("Example: suffusion report rve --seeds 3\n"
-              "         suffusion report rve --seeds 2 --fidelity 4   (writes rve-table3-1-fidelity4.md)");
+              "         suffusion report rve --seeds 2 --fidelity 4 --processes 2   (writes rve-table3-1-fidelity4.md)");
   rve->callback([options, &exit_code] {
     report_rve(*options);
     exit_code = exit_ok;

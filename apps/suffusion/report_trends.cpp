@@ -1,11 +1,15 @@
-// `suffusion report trends [--seeds N] [--fidelity F] [--out-dir DIR]`: the trends the CFD-DEM
+// `suffusion report trends [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`: the trends the CFD-DEM
 // reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled scenes, N seeds each:
 // 1. mass loss rises with the hydraulic gradient (Table 6.2 cases 1, 3, 5: i = 2, 4, 12 at
 //    p = 50 kPa, eta = 0) and levels off (its rise per unit gradient from 4 to 12 below that
 //    from 2 to 4); one seed prepares the same sample for the three, so these are paired;
 // 2. mass loss falls as the mean stress rises (cases 3, 7: p = 50, 150 kPa);
-// 3. anisotropic stress erodes more (cases 3, 11: eta = 0, 0.75; Table 3.1 T1 and T2: eta = 0, 0.43);
+// 3. anisotropic stress erodes more (cases 3, 11: eta = 0, 0.75; Table 3.1 T1 and T2, T4:
+//    eta = 0, 0.43, -0.27);
 // 4. the critical gradient rises with the confining stress (Table 3.1 T1, T11: 50, 150 kPa).
+// Trends 1-3 are paired: the Table 6.2 cases are all consolidated to 50 kPa and T1, T2, T4 to
+// sigma_r = 50 kPa before their loading stage, so one seed gives them one sample. T11 is
+// consolidated to its own 150 kPa (thesis §3.2.1), so trend 4 compares samples.
 // A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
 // the per-seed differences when paired, else the two means' errors combined); it is
 // contradicted when it exceeds it the other way, and unresolved otherwise.
@@ -36,7 +40,8 @@ const std::vector<Scene>& scenes() {
       {"hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},  {"hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
       {"hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"}, {"hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
       {"hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"}, {"t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
-      {"t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},  {"t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
+      {"t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},  {"t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27"},
+      {"t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
   };
   return list;
 }
@@ -66,8 +71,10 @@ Difference unpaired(const std::vector<double>& a, const std::vector<double>& b) 
   return {sb.mean - sa.mean, std::hypot(sa.standard_error, sb.standard_error)};
 }
 
-// The mean of per-seed values.
-Difference paired(const std::vector<double>& differences) {
+// b - a seed by seed (the same sample under two loads).
+Difference paired(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> differences;
+  for (std::size_t s = 0; s < a.size(); ++s) differences.push_back(b[s] - a[s]);
   const Spread s = spread(differences);
   return {s.mean, s.standard_error};
 }
@@ -81,27 +88,28 @@ struct Trend {
 const std::vector<Trend>& trends() {
   static const std::vector<Trend> list{
       {"mass loss rises with the gradient (i = 2 -> 12)", "m_e(i=12) - m_e(i=2), paired",
-       [](const Outcomes& o) {
-         const std::vector<double> low = mass_loss(o, "hk-table6-2-01"), high = mass_loss(o, "hk-table6-2-05");
-         std::vector<double> d;
-         for (std::size_t s = 0; s < low.size(); ++s) d.push_back(high[s] - low[s]);
-         return paired(d);
-       }},
+       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-01"), mass_loss(o, "hk-table6-2-05")); }},
       {"and levels off (rise per unit i, 2 -> 4 above 4 -> 12)", "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired",
        [](const Outcomes& o) {
          const std::vector<double> i2 = mass_loss(o, "hk-table6-2-01"), i4 = mass_loss(o, "hk-table6-2-03"),
                                    i12 = mass_loss(o, "hk-table6-2-05");
-         std::vector<double> d;
-         for (std::size_t s = 0; s < i2.size(); ++s) d.push_back((i4[s] - i2[s]) / 2.0 - (i12[s] - i4[s]) / 8.0);
-         return paired(d);
+         std::vector<double> rise_2_to_4, rise_4_to_12;  // per unit gradient
+         for (std::size_t s = 0; s < i2.size(); ++s) {
+           rise_2_to_4.push_back((i4[s] - i2[s]) / 2.0);
+           rise_4_to_12.push_back((i12[s] - i4[s]) / 8.0);
+         }
+         return paired(rise_4_to_12, rise_2_to_4);
        }},
-      {"mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa)",
-       [](const Outcomes& o) { return unpaired(mass_loss(o, "hk-table6-2-07"), mass_loss(o, "hk-table6-2-03")); }},
-      {"anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0)",
-       [](const Outcomes& o) { return unpaired(mass_loss(o, "hk-table6-2-03"), mass_loss(o, "hk-table6-2-11")); }},
+      {"mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa), paired",
+       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-07"), mass_loss(o, "hk-table6-2-03")); }},
+      {"anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0), paired",
+       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-03"), mass_loss(o, "hk-table6-2-11")); }},
       {"anisotropic stress erodes more (Table 3.1 T1 -> T2, eta = 0 -> 0.43; thesis 4.1 % -> 6.9 %)",
-       "m_e(T2) - m_e(T1)",
-       [](const Outcomes& o) { return unpaired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t2-d1-cp50-1")); }},
+       "m_e(T2) - m_e(T1), paired",
+       [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t2-d1-cp50-1")); }},
+      {"anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
+       "m_e(T4) - m_e(T1), paired",
+       [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t4-d3-cp50-1")); }},
       {"the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)", "i_c(T11) - i_c(T1)",
        [](const Outcomes& o) {
          return unpaired(critical_gradient(o, "t1-d0-cp50"), critical_gradient(o, "t11-d0-cp150"));
@@ -123,16 +131,15 @@ void report_trends(const EnsembleOptions& options) {
   const std::string& out_dir = options.out_dir;
   const std::string runs = "runs/trends";
   std::filesystem::create_directories(runs);
-  Outcomes outcomes;
+  std::vector<RveRun> list;
   for (const Scene& scene : scenes()) {
     const std::string file = std::string(scene_dir) + scene.file + ".toml";
     if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
-    for (int seed = 1; seed <= seeds; ++seed) {
-      outcomes[scene.file].push_back(run_rve(file, seed, fidelity, runs));
-      const RveOutcome& o = outcomes[scene.file].back();
-      std::cerr << "report trends: " << o.scene << " seed " << seed << ": mass loss " << o.mass_loss << ", critical i "
-                << o.critical << " (" << o.wall_s << " s)\n";
-    }
+    for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
+  }
+  Outcomes outcomes;
+  for (const RveOutcome& o : run_rves(list, fidelity, runs, options.processes, "trends-fidelity" + std::to_string(fidelity))) {
+    outcomes[o.scene].push_back(o);
   }
   const std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   std::ofstream csv(base + ".csv");
@@ -174,7 +181,7 @@ void add_report_trends(CLI::App& report, int& exit_code) {
   auto options = std::make_shared<EnsembleOptions>();
   add_ensemble_options(*command, *options, "runs/trends");
   command->footer("Example: suffusion report trends --seeds 3\n"
-                  "         suffusion report trends --seeds 2 --fidelity 2   (writes trends-fidelity2.md)");
+                  "         suffusion report trends --seeds 2 --fidelity 4 --processes 2   (writes trends-fidelity4.md)");
   command->callback([options, &exit_code] {
     report_trends(*options);
     exit_code = exit_ok;

@@ -1,30 +1,30 @@
 #include "rve_runs.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <map>
-#include <ostream>
+#include <stdexcept>
 
+#include "commands.hpp"
 #include "dem_run.hpp"
+#include "sweep_cases.hpp"
 #include "suffusion/common/run_file.hpp"
 
 namespace suffusion::cli {
 
-RveOutcome run_rve(const std::string& file, std::int64_t seed, std::int64_t fidelity, const std::string& run_dir) {
-  DemScene scene = at_fidelity(load_dem_scene(file), fidelity);
-  scene.seed = seed;
-  DemRunOptions options;
-  options.run_file =
-      run_dir + "/" + scene.name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(seed) + ".h5";
-  options.progress = ProgressStyle::quiet;
-  const auto start = std::chrono::steady_clock::now();
-  std::ostream quiet(nullptr);
-  run_dem_scene(scene, options, quiet);
-  RveOutcome o{scene.name, seed};
-  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+namespace {
+
+std::string rve_run_file(const std::string& run_dir, const std::string& name, std::int64_t fidelity, std::int64_t seed) {
+  return run_dir + "/" + name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(seed) + ".h5";
+}
+
+RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std::int64_t seed) {
+  const RunReader run(run_file);
+  RveOutcome o{scene, seed};
+  o.wall_s = run.real_attribute("wall_seconds");
   std::map<std::string, double> s;
-  for (const SummaryValue& v : RunReader(options.run_file).summary()) s[v.name] = v.value;
+  for (const SummaryValue& v : run.summary()) s[v.name] = v.value;
   o.grains = s.at("prepared_grains");
   o.void_ratio = s.at("prepared_void_ratio");
   o.mass_loss = s.at("final_mass_loss_ratio");
@@ -32,6 +32,32 @@ RveOutcome run_rve(const std::string& file, std::int64_t seed, std::int64_t fide
   o.lambda = s.at("erosion_constant");
   o.erosion_wall_per_simulated = s.at("erosion_wall_time_per_simulated_time");
   return o;
+}
+
+}  // namespace
+
+std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
+                                 std::int64_t processes, const std::string& name) {
+  const SweepFile pool{name, "", 0, fidelity, run_dir, processes};
+  std::vector<SweepCase> cases;
+  for (const RveRun& r : runs) {
+    SweepCase c;
+    c.scene_file = r.scene_file;
+    c.seed = r.seed;
+    c.run_file = rve_run_file(run_dir, load_dem_scene(r.scene_file).name, fidelity, r.seed);
+    std::filesystem::remove(c.run_file);  // afresh: no result of an earlier build is kept
+    cases.push_back(c);
+  }
+  if (run_in_pool(pool, cases, processes) != exit_ok) {
+    throw std::runtime_error(name + ": " + std::to_string(count(cases, "failed")) + " of " +
+                             std::to_string(cases.size()) + " runs failed (their logs beside the run files in " +
+                             run_dir + ")");
+  }
+  std::vector<RveOutcome> outcomes;
+  for (const SweepCase& c : cases) {
+    outcomes.push_back(outcome_of(c.run_file.string(), load_dem_scene(c.scene_file).name, c.seed));
+  }
+  return outcomes;
 }
 
 Spread spread(const std::vector<double>& values) {
@@ -53,6 +79,8 @@ void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std
   command.add_option("--seeds", options.seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
   command.add_option("--fidelity", options.fidelity, "run the scenes with F times their coarse grains (default 1)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000}));
+  command.add_option("--processes", options.processes, "runs at a time, one core each (default 1)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{256}));
   command.add_option("--out-dir", options.out_dir,
                      "where the table and CSV go (default: docs/figures; the run files go to " + run_dir + ")");
 }

@@ -1,5 +1,5 @@
-// Runs of the scaled suffusion scenes for the reports (`report rve`, `report trends`): one run
-// of a scene at a seed and fidelity, its summary values, and statistics over seeds.
+// Runs of the scaled suffusion scenes for the reports (`report rve`, `report trends`, `report
+// fidelity`): runs of scenes at seeds and a fidelity, their summary values, statistics over seeds.
 #pragma once
 
 #include <cstdint>
@@ -17,8 +17,16 @@ struct RveOutcome {
   double erosion_wall_per_simulated = 0.0;  // s/s
 };
 
-// Runs `file` quietly, its run file in `run_dir` (named by scene, fidelity and seed).
-RveOutcome run_rve(const std::string& file, std::int64_t seed, std::int64_t fidelity, const std::string& run_dir);
+// Runs every (scene file, seed) afresh at `fidelity` as `suffusion dem` processes, `processes` at
+// a time, with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files
+// named by scene, fidelity and seed; the outcomes in the order given. Throws
+// std::runtime_error when a run fails.
+struct RveRun {
+  std::string scene_file;
+  std::int64_t seed = 1;
+};
+std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
+                                 std::int64_t processes, const std::string& name);
 
 // Mean, range and standard error of the mean (0 for one value) of `values`.
 struct Spread {
@@ -30,6 +38,7 @@ Spread spread(const std::vector<double>& values);
 struct EnsembleOptions {
   int seeds = 3;
   std::int64_t fidelity = 1;
+  std::int64_t processes = 1;
   std::string out_dir = "docs/figures";
 };
 void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir);

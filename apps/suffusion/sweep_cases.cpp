@@ -7,8 +7,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "commands.hpp"
@@ -153,6 +157,53 @@ void write_catalogue(const SweepFile& sweep, const std::vector<SweepCase>& cases
     out << csv.str();
     if (!out.flush()) throw std::runtime_error("train sweep: cannot write " + temporary.string());
   });
+}
+
+std::size_t count(const std::vector<SweepCase>& cases, const char* status) {
+  std::size_t n = 0;
+  for (const SweepCase& c : cases) n += c.status == status ? 1 : 0;
+  return n;
+}
+
+int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes) {
+  std::cerr << "sweep " << sweep.name << ": " << cases.size() << " cases, " << count(cases, "complete")
+            << " complete already, " << processes << " at a time\n";
+  using Clock = std::chrono::steady_clock;
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::size_t next = 0, done = 0;
+  double finished_wall = 0.0;
+  while (true) {
+    while (static_cast<std::int64_t>(running.size()) < processes && next < cases.size()) {
+      SweepCase& c = cases[next];
+      if (c.status == "pending") {
+        running[launch(c, sweep.fidelity)] = {next, Clock::now()};
+        c.status = "running";
+        c.worker = "pool";
+      }
+      ++next;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    SweepCase& c = cases[it->second.first];
+    finish(c, status, std::chrono::duration<double>(Clock::now() - it->second.second).count());
+    running.erase(it);
+    if (c.status == "complete") {
+      ++done;
+      finished_wall += c.wall_s;
+    }
+    write_catalogue(sweep, cases);
+    const std::size_t left = count(cases, "pending");
+    const double eta = done > 0 ? finished_wall / static_cast<double>(done) *
+                                      std::ceil(static_cast<double>(left + running.size()) / static_cast<double>(processes))
+                                : NAN;
+    std::fprintf(stderr, "sweep %s: %zu done, %zu running, %zu failed, %zu to start; ETA %.0f s\n",
+                 sweep.name.c_str(), count(cases, "complete"), running.size(), count(cases, "failed"), left, eta);
+  }
+  write_catalogue(sweep, cases);
+  return count(cases, "failed") == 0 ? exit_ok : exit_run_failed;
 }
 
 }  // namespace suffusion::cli

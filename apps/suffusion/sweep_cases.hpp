@@ -39,6 +39,11 @@ pid_t launch(const SweepCase& c, std::int64_t fidelity);
 // stderr with its log).
 void finish(SweepCase& c, int wait_status, double wall_s);
 
+// The cases still pending, `processes` at a time; rewrites the catalogue as each ends, with
+// progress on stderr (done, running, failed, ETA). exit_ok when none failed, else exit_run_failed.
+int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes);
+std::size_t count(const std::vector<SweepCase>& cases, const char* status);
+
 std::filesystem::path catalogue_path(const SweepFile& sweep);
 void write_catalogue(const SweepFile& sweep, const std::vector<SweepCase>& cases);
 

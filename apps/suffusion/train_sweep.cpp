@@ -5,13 +5,7 @@
 // checkpoint (or restarts when it has none). The pool rewrites the catalogue as each case ends;
 // progress on stderr: cases done, running, failed, and the ETA. Exit 0 when every case is
 // complete, 1 otherwise.
-#include <sys/wait.h>
-
-#include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <iostream>
-#include <map>
 
 #include "commands.hpp"
 #include "sweep_cases.hpp"
@@ -20,53 +14,6 @@
 namespace suffusion::cli {
 
 namespace {
-
-std::size_t count(const std::vector<SweepCase>& cases, const char* status) {
-  std::size_t n = 0;
-  for (const SweepCase& c : cases) n += c.status == status ? 1 : 0;
-  return n;
-}
-
-int sweep_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes) {
-  std::cerr << "train sweep " << sweep.name << ": " << cases.size() << " cases, " << count(cases, "complete")
-            << " complete already, " << processes << " at a time\n";
-  using Clock = std::chrono::steady_clock;
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  std::size_t next = 0, done = 0;
-  double finished_wall = 0.0;
-  while (true) {
-    while (static_cast<std::int64_t>(running.size()) < processes && next < cases.size()) {
-      SweepCase& c = cases[next];
-      if (c.status == "pending") {
-        running[launch(c, sweep.fidelity)] = {next, Clock::now()};
-        c.status = "running";
-        c.worker = "pool";
-      }
-      ++next;
-    }
-    if (running.empty()) break;
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    SweepCase& c = cases[it->second.first];
-    finish(c, status, std::chrono::duration<double>(Clock::now() - it->second.second).count());
-    running.erase(it);
-    if (c.status == "complete") {
-      ++done;
-      finished_wall += c.wall_s;
-    }
-    write_catalogue(sweep, cases);
-    const std::size_t left = count(cases, "pending");
-    const double eta = done > 0 ? finished_wall / static_cast<double>(done) *
-                                      std::ceil(static_cast<double>(left + running.size()) / static_cast<double>(processes))
-                                : NAN;
-    std::fprintf(stderr, "train sweep %s: %zu done, %zu running, %zu failed, %zu to start; ETA %.0f s\n",
-                 sweep.name.c_str(), count(cases, "complete"), running.size(), count(cases, "failed"), left, eta);
-  }
-  write_catalogue(sweep, cases);
-  return count(cases, "failed") == 0 ? exit_ok : exit_run_failed;
-}
 
 int train_sweep(const std::string& file, std::int64_t processes_option) {
   const SweepFile sweep = make_sweep(load_kind(file, "sweep"));
@@ -84,7 +31,7 @@ int train_sweep(const std::string& file, std::int64_t processes_option) {
                    "libopenmpi-dev); run it without mpirun for the process pool, or rebuild with MPI");
 #endif
   } else {
-    result = sweep_in_pool(sweep, cases, processes_option > 0 ? processes_option : sweep.processes);
+    result = run_in_pool(sweep, cases, processes_option > 0 ? processes_option : sweep.processes);
   }
   std::cout << "catalogue    " << catalogue_path(sweep).string() << " (" << count(cases, "complete") << " complete, "
             << count(cases, "failed") << " failed)\n";

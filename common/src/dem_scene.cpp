@@ -75,6 +75,10 @@ std::vector<KeySpec> dem_keys() {
        "target axial stress sigma_a (z, the flow axis; thesis Table 3.1)"},
       {"stress.radial", K::real, "kPa", kilopascal, 50.0, false, left_open(0.0, 1e5), {},
        "target radial stress sigma_r (x and y; thesis Table 3.1)"},
+      {"stress.isotropic", K::real, "kPa", kilopascal, {}, false, left_open(0.0, 1e5), {},
+       "isotropic stress the sample is consolidated to before it is loaded to the axial and radial "
+       "stresses (default: stress.radial, as thesis §3.2.1: sigma_r held while sigma_a is raised or "
+       "lowered); scenes of one seed and one isotropic stress share the sample up to that loading"},
 
       {"preparation.precompression_stress", K::real, "kPa", kilopascal, 10.0, false, left_open(0.0, 1e5), {},
        "axial stress of the first compression, lateral walls still (thesis §3.2.2: 10 kPa)"},
@@ -248,6 +252,7 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.rayleigh_fraction = t.real("time.rayleigh_fraction");
   s.axial_stress_Pa = t.real("stress.axial");
   s.radial_stress_Pa = t.real("stress.radial");
+  if (t.given("stress.isotropic")) s.isotropic_stress_Pa = t.real("stress.isotropic");
   s.precompression_stress_Pa = t.real("preparation.precompression_stress");
   s.preparation_friction =
       t.given("preparation.friction") ? t.real("preparation.friction") : s.friction;

@@ -20,12 +20,17 @@ std::string why_not(const EquilibriumCheck& c, const EquilibriumCriteria& criter
   return text;
 }
 
+double isotropic_stress_Pa(const PreparationSettings& s) { return s.isotropic_stress_Pa.value_or(s.radial_stress_Pa); }
+
 StageTarget target_of(PreparationStage stage, const PreparationSettings& s) {
   StageTarget target;
   target.servo_max_speed_m_s = s.servo_max_speed_m_s;
   if (stage == PreparationStage::precompression) {
     target.stress_Pa = {0.0, 0.0, s.precompression_stress_Pa};
     target.servoed = {false, false, true};
+  } else if (stage == PreparationStage::consolidation) {
+    target.stress_Pa.setConstant(isotropic_stress_Pa(s));
+    target.servoed.setConstant(true);
   } else {
     target.stress_Pa = {s.radial_stress_Pa, s.radial_stress_Pa, s.axial_stress_Pa};
     target.servoed.setConstant(true);
@@ -39,18 +44,28 @@ const char* stage_name(PreparationStage stage) {
   switch (stage) {
     case PreparationStage::precompression: return "precompression";
     case PreparationStage::consolidation: return "consolidation";
+    case PreparationStage::loading: return "loading";
     case PreparationStage::gravity_balance: return "gravity balance";
   }
   return "?";
+}
+
+std::vector<PreparationStage> preparation_stages(const PreparationSettings& settings) {
+  std::vector<PreparationStage> stages{PreparationStage::precompression, PreparationStage::consolidation};
+  const double isotropic = isotropic_stress_Pa(settings);
+  if (settings.radial_stress_Pa != isotropic || settings.axial_stress_Pa != isotropic) {
+    stages.push_back(PreparationStage::loading);
+  }
+  if (settings.gravity_m_s2 > 0.0) stages.push_back(PreparationStage::gravity_balance);
+  return stages;
 }
 
 std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSettings& settings, PreparationStage first,
                                      const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe,
                                      double first_stage_start_s) {
   std::vector<StageEnd> ends;
-  const auto last = settings.gravity_m_s2 > 0.0 ? PreparationStage::gravity_balance : PreparationStage::consolidation;
-  for (int k = static_cast<int>(first); k <= static_cast<int>(last); ++k) {
-    const auto stage = static_cast<PreparationStage>(k);
+  for (const PreparationStage stage : preparation_stages(settings)) {
+    if (stage < first) continue;
     if (settings.grain_friction) system.set_sphere_friction(*settings.grain_friction);
     system.set_gravity(stage == PreparationStage::gravity_balance ? Eigen::Vector3d(0.0, 0.0, -settings.gravity_m_s2)
                                                                   : Eigen::Vector3d::Zero());
@@ -61,7 +76,7 @@ std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSetting
         [&](const EquilibriumCheck& check) {
           if (observe) observe(stage, check);
         },
-        k == static_cast<int>(first) ? first_stage_start_s : -1.0);
+        ends.empty() ? first_stage_start_s : -1.0);
     if (!end.met()) {
       throw std::runtime_error(std::string("sample preparation: the ") + stage_name(stage) +
                                " stage did not reach equilibrium within " +

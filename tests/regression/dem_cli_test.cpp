@@ -12,11 +12,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -109,7 +110,7 @@ TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
   ASSERT_TRUE(kill_when(first, resumed, [&](const Checkpoint& c) { return phase(c) >= 2; }));
   const pid_t second = start({"dem", scene, "--out", resumed, "--resume"});
   ASSERT_TRUE(kill_when(second, resumed, [&](const Checkpoint& c) {
-    return phase(c) == 4 && c.integers.at("run.test_started").at(0) == 1;
+    return phase(c) == 5 && c.integers.at("run.test_started").at(0) == 1;
   }));
   ASSERT_EQ(wait_for(start({"dem", scene, "--out", resumed, "--resume"})), 0);
 
@@ -140,7 +141,7 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
   const RunReader run(file);
   EXPECT_EQ(run.text_attribute("solver"), "dem_ref");
   const std::vector<double> phases = run.series("phase").values;
-  for (const double p : {1.0, 2.0, 3.0, 4.0}) {
+  for (const double p : {1.0, 2.0, 3.0, 4.0, 5.0}) {
     EXPECT_NE(std::find(phases.begin(), phases.end(), p), phases.end()) << "phase " << p;
   }
   std::map<std::string, double> summary;
@@ -181,7 +182,7 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   double sz_sum = 0.0;
   std::size_t rows = 0;
   for (std::size_t r = 0; r < phase.size(); ++r) {
-    if (phase[r] != 4.0) continue;
+    if (phase[r] != 5.0) continue;  // the test's rows
     first = std::min(first, r);
     if (r > first) {
       EXPECT_GE(loss[r], loss[r - 1]) << "row " << r;
@@ -214,7 +215,7 @@ TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
   for (const SummaryValue& v : run.summary()) summary[v.name] = v.value;
   EXPECT_EQ(summary.at("final_grains") + summary.at("eroded_fines"), summary.at("prepared_grains"));
   const std::vector<double> phase = run.series("phase").values, q = run.series("superficial_velocity").values;
-  ASSERT_EQ(phase.back(), 4.0);
+  ASSERT_EQ(phase.back(), 5.0);  // the test
   EXPECT_GT(q.back(), 0.0);
   EXPECT_GT(summary.at("erosion_wall_time_per_simulated_time"), 0.0);
 }
@@ -223,9 +224,9 @@ TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
 // 3 and 5 (i = 2, 4 and 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the
 // same sample under the three gradients. On each of two samples: the loss at i = 12 exceeds 1.2
 // times the loss at i = 2 (measured 1.8 and 1.75 times), and the rise per unit gradient from
-// i = 2 to 4 exceeds that from 4 to 12 (measured about 1.5 times it on both). The stress and
-// anisotropy trends are within the seed scatter at this fidelity: `suffusion report trends`
-// measures them over seeds.
+// i = 2 to 4 exceeds that from 4 to 12 (measured about 1.5 times it on both). The other stress
+// trends are within the scatter of the paired differences at this fidelity: `suffusion report
+// trends` measures them over seeds.
 TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
   testing::TempDir dir;
   auto summary = [](const std::filesystem::path& file) {
@@ -252,6 +253,42 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
                  loss_12 = at[12].at("final_mass_loss_ratio");
     EXPECT_GT(loss_12, 1.2 * loss_2) << "seed " << seed;
     EXPECT_GT((loss_4 - loss_2) / 2.0, (loss_12 - loss_4) / 8.0) << "levelling off, seed " << seed;
+  }
+}
+
+// Thesis §3.3.1: stress anisotropy erodes more (T4-D3-CP50-1, triaxial extension eta = -0.27,
+// 8.1 % against the isotropic T1-D0-CP50's 4.1 %). T1 and T4 are consolidated to the same
+// sigma_r = 50 kPa before T4's loading stage, so one seed tests one sample under both stress
+// states: every series row up to the end of the consolidation is bit for bit the same, and on
+// each of two samples T4 loses more fines than T1 (measured 24.3 % against 18.7 % on seed 1,
+// 10.2 % against 7.7 % on seed 2; seed 3 of `report trends`: 9.8 % against 8.6 %).
+TEST(DemCli, TriaxialExtensionErodesMoreThanIsotropicStressOnTheSameSample) {
+  testing::TempDir dir;
+  for (const char* seed : {"1", "2"}) {
+    const auto isotropic = dir / (std::string("t1-") + seed + ".h5"), extension = dir / (std::string("t4-") + seed + ".h5");
+    const pid_t a = start({"dem", "configs/scenes/rve/t1-d0-cp50.toml", "--seed", seed, "--out", isotropic.string()});
+    const pid_t b = start({"dem", "configs/scenes/rve/t4-d3-cp50-1.toml", "--seed", seed, "--out", extension.string()});
+    ASSERT_EQ(wait_for(a), 0) << "T1, seed " << seed;
+    ASSERT_EQ(wait_for(b), 0) << "T4, seed " << seed;
+    const RunReader t1(isotropic), t4(extension);
+    const std::vector<double> phase_t1 = t1.series("phase").values, phase_t4 = t4.series("phase").values;
+    std::size_t shared = 0;  // rows of precompression and consolidation
+    while (shared < phase_t1.size() && phase_t1[shared] <= 2.0) ++shared;
+    ASSERT_GT(shared, 2u);
+    ASSERT_GT(phase_t4.size(), shared);
+    EXPECT_EQ(phase_t4[shared], 3.0) << "T4's loading stage follows the consolidation";
+    for (const char* name : {"t", "stress_x", "stress_y", "stress_z", "void_ratio", "coordination_number"}) {
+      const std::vector<double> x = t1.series(name).values, y = t4.series(name).values;
+      for (std::size_t r = 0; r < shared; ++r) ASSERT_EQ(x[r], y[r]) << name << " row " << r << ", seed " << seed;
+    }
+    const auto loss = [](const RunReader& run) {
+      double value = NAN;
+      for (const SummaryValue& v : run.summary()) {
+        if (v.name == "final_mass_loss_ratio") value = v.value;
+      }
+      return value;
+    };
+    EXPECT_GT(loss(t4), loss(t1)) << "seed " << seed;
   }
 }
 

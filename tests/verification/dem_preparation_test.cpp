@@ -6,6 +6,9 @@
 // - each stage ends with its servoed stresses within 2 % of their targets and the sample at
 //   rest (unbalanced-force ratio <= 0.01, kinetic / elastic energy <= 1e-3), checked on the
 //   final state independently of the stage loop;
+// - the consolidation is isotropic at sigma_r and the loading follows it (thesis §3.2.1): a
+//   preparation to (sigma_r, sigma_a) and one to sigma_r alone hold the same grains, bit for
+//   bit, when their consolidation ends (the paired design of the stress-state scenes);
 // - a stage that cannot converge stops with a message naming it;
 // - frictionless grains during the preparation pack a clearly denser sample;
 // - triaxial: the lateral stress held within 5 % of sigma_r, the drained path
@@ -97,19 +100,31 @@ class PreparedSample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     system_ = std::make_unique<DemSystem>(dispersed_system());
-    ends_ = prepare_sample(*system_, preparation());
+    ends_ = prepare_sample(*system_, preparation(), PreparationStage::precompression,
+                           [](PreparationStage stage, const EquilibriumCheck& check) {
+                             if (stage == PreparationStage::consolidation && check.met()) {
+                               consolidated_positions_ = system_->particles().position_m;
+                             }
+                           });
   }
   static void TearDownTestSuite() { system_.reset(); }
   static std::unique_ptr<DemSystem> system_;
   static std::vector<StageEnd> ends_;
+  static std::vector<Eigen::Vector3d> consolidated_positions_;  // at the end of the consolidation
 };
 std::unique_ptr<DemSystem> PreparedSample::system_;
 std::vector<StageEnd> PreparedSample::ends_;
+std::vector<Eigen::Vector3d> PreparedSample::consolidated_positions_;
 
 TEST_F(PreparedSample, EveryStageEndsOnTargetAndAtRest) {
-  ASSERT_EQ(ends_.size(), 3u);
+  ASSERT_EQ(ends_.size(), 4u);
   EXPECT_EQ(ends_[0].stage, PreparationStage::precompression);
   EXPECT_NEAR(ends_[0].check.stress_Pa.z(), 10e3, 0.02 * 10e3);
+  EXPECT_EQ(ends_[1].stage, PreparationStage::consolidation);  // isotropic at sigma_r
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(ends_[1].check.stress_Pa[axis], 50e3, 0.02 * 50e3) << axis;
+  EXPECT_EQ(ends_[2].stage, PreparationStage::loading);
+  EXPECT_NEAR(ends_[2].check.stress_Pa.z(), 75e3, 0.02 * 75e3);
+  EXPECT_EQ(ends_[3].stage, PreparationStage::gravity_balance);
   for (const StageEnd& end : ends_) {
     EXPECT_TRUE(end.check.met()) << stage_name(end.stage);
     EXPECT_LE(end.check.unbalanced_force_ratio, 0.01);
@@ -167,6 +182,32 @@ TEST_F(PreparedSample, AFrictionlessPreparationPacksADenserSample) {
   EXPECT_EQ(system.sphere_friction(), 0.0);           // the stages' friction until the caller's test
   EXPECT_EQ(system_->sphere_friction(), Material{}.friction);  // none given: the system's own
   EXPECT_LT(cuboid_void_ratio(system), cuboid_void_ratio(*system_) - 0.05);
+}
+
+// The isotropic preparation to sigma_r, without gravity, runs precompression and consolidation
+// only; it ends where the anisotropic one's consolidation ended, bit for bit.
+TEST_F(PreparedSample, ItsConsolidationIsTheIsotropicSampleOfTheSameSeed) {
+  DemSystem system = dispersed_system();
+  PreparationSettings isotropic = preparation();
+  isotropic.axial_stress_Pa = isotropic.radial_stress_Pa;
+  isotropic.gravity_m_s2 = 0.0;
+  ASSERT_EQ(preparation_stages(isotropic),
+            (std::vector<PreparationStage>{PreparationStage::precompression, PreparationStage::consolidation}));
+  prepare_sample(system, isotropic);
+  ASSERT_FALSE(consolidated_positions_.empty());
+  EXPECT_EQ(system.particles().position_m, consolidated_positions_);
+}
+
+TEST(SamplePreparation, TheLoadingStageRunsWhereTheTargetsDifferFromTheIsotropicStress) {
+  PreparationSettings s = preparation();  // sigma_a 75 kPa, sigma_r 50 kPa
+  using Stage = PreparationStage;
+  EXPECT_EQ(preparation_stages(s),
+            (std::vector<Stage>{Stage::precompression, Stage::consolidation, Stage::loading, Stage::gravity_balance}));
+  s.axial_stress_Pa = 50e3;
+  EXPECT_EQ(preparation_stages(s), (std::vector<Stage>{Stage::precompression, Stage::consolidation, Stage::gravity_balance}));
+  s.isotropic_stress_Pa = 40e3;  // consolidated below the targets, then loaded to them
+  EXPECT_EQ(preparation_stages(s),
+            (std::vector<Stage>{Stage::precompression, Stage::consolidation, Stage::loading, Stage::gravity_balance}));
 }
 
 TEST(SamplePreparation, AStageThatCannotConvergeStopsWithItsName) {

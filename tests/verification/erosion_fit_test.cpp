@@ -78,8 +78,8 @@ TEST(ErosionFit, ReportsAFitThatDidNotConverge) {
   EXPECT_TRUE(fit_erosion_law(cases, ErosionFitTarget::final_losses, testing::far_start(truth)).converged);
 }
 
-// A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 3),
-// then the test (phase 4) at a gradient; read back as a case.
+// A run file laid out as `suffusion dem` writes a suffusion test: preparation rows (phase 4,
+// the gradient NaN), then the test (phase 5) at a gradient; read back as a case.
 std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std::string& name,
                                          const std::vector<double>& gradients, double fidelity = 1.0,
                                          bool complete = true) {
@@ -94,10 +94,10 @@ std::filesystem::path suffusion_run_file(const testing::TempDir& dir, const std:
     series.push_back({s, "-", s});
   }
   RunWriter writer(file, info, series);
-  writer.append(0.0, std::vector<double>{3.0, NAN, NAN, NAN, 50e3, 0.0});
+  writer.append(0.0, std::vector<double>{4.0, NAN, NAN, NAN, 50e3, 0.0});
   for (std::size_t k = 0; k < gradients.size(); ++k) {
     const double t = 0.1 + 0.01 * static_cast<double>(k);
-    writer.append(t, std::vector<double>{4.0, 0.01 * static_cast<double>(k), 0.004 + 0.001 * static_cast<double>(k % 2),
+    writer.append(t, std::vector<double>{5.0, 0.01 * static_cast<double>(k), 0.004 + 0.001 * static_cast<double>(k % 2),
                                          gradients[k], 60e3, 12e3});
   }
   writer.write_summary("fidelity", fidelity, "-", "sample fidelity");

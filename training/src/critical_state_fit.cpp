@@ -172,14 +172,14 @@ CriticalStateFit fit_critical_state(const std::vector<TriaxialCase>& cases, cons
 
 TriaxialCase triaxial_case_from_run(const std::filesystem::path& file) {
   const std::unique_ptr<RunReader> run = open_dem_run(file, "the critical-state fit needs dem_ref drained triaxial runs");
-  const std::vector<double> phase = run->series("phase").values, axial = run->series("axial_strain").values,
+  const std::vector<double> axial = run->series("axial_strain").values,
                             volumetric = run->series("volumetric_strain").values, e = run->series("void_ratio").values,
                             p = run->series("mean_stress").values, q = run->series("deviatoric_stress").values;
   TriaxialCase c;
   c.name = run->text_attribute("scene");
   c.initial.fines_content = summary_value(*run, "prepared_fines_content");
-  for (std::size_t r = 0; r < phase.size(); ++r) {
-    if (phase[r] != dem_test_phase || std::isnan(axial[r])) continue;
+  for (std::size_t r = 0; r < axial.size(); ++r) {
+    if (std::isnan(axial[r])) continue;  // the axial strain is NaN outside the triaxial test
     if (c.axial_strain.empty()) {
       c.initial.void_ratio = e[r];
       c.initial.mean_stress_Pa = p[r];

@@ -16,7 +16,7 @@ constexpr const char* erosion_runs_needed = "the erosion fit needs dem_ref suffu
 
 ErosionCase erosion_case(const RunReader& run, double peak_stress_ratio) {
   const std::string name = run.path().string();
-  const std::vector<double> phase = run.series("phase").values, time = run.series("t").values;
+  const std::vector<double> time = run.series("t").values;
   const std::vector<double> loss = run.series("mass_loss_ratio").values,
                             velocity = run.series("superficial_velocity").values,
                             gradient = run.series("hydraulic_gradient").values,
@@ -24,8 +24,8 @@ ErosionCase erosion_case(const RunReader& run, double peak_stress_ratio) {
   ErosionCase c;
   c.name = run.text_attribute("scene");
   double v_sum = 0.0, p_sum = 0.0, q_sum = 0.0, lowest = INFINITY, highest = -INFINITY, start = NAN;
-  for (std::size_t r = 0; r < phase.size(); ++r) {
-    if (phase[r] != dem_test_phase || std::isnan(gradient[r])) continue;
+  for (std::size_t r = 0; r < time.size(); ++r) {
+    if (std::isnan(gradient[r])) continue;  // the gradient is NaN outside the suffusion test
     if (std::isnan(start)) start = time[r];
     c.time_s.push_back(time[r] - start);
     c.mass_loss.push_back(loss[r]);

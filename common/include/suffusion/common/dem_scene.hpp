@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "suffusion/common/config.hpp"
@@ -38,6 +39,7 @@ struct DemScene {
 
   double axial_stress_Pa = 0.0;          // sigma_a (z), compression positive
   double radial_stress_Pa = 0.0;         // sigma_r (x, y)
+  std::optional<double> isotropic_stress_Pa;  // of the consolidation before the loading; none: sigma_r
 
   double precompression_stress_Pa = 0.0;
   double preparation_friction = 0.0;     // grain-grain, during the preparation stages

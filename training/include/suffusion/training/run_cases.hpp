@@ -16,8 +16,6 @@
 
 namespace suffusion::training {
 
-inline constexpr double dem_test_phase = 4.0;  // a dem_ref run file's phase of the test
-
 // Opens a run file written by dem_ref. Throws std::invalid_argument naming the file when it
 // cannot be read, or when another solver wrote it: "...; " + `needed` (what the caller fits,
 // e.g. "the erosion fit needs dem_ref suffusion runs").
