@@ -1,10 +1,8 @@
 #!/usr/bin/env bash
 # The long checks: installs what is missing, builds the ci preset and runs the tests labelled
-# long (reference runs of minutes each, outside the test suite; about 10 minutes on 2 cores).
-# Extra arguments go to ctest, e.g. `scripts/run-long-checks.sh -V`.
+# long (reference runs of minutes each, outside the test suite). Extra arguments go to ctest,
+# e.g. `scripts/run-long-checks.sh -V`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-cmake --preset ci >/dev/null
-cmake --build --preset ci
+scripts/build-ci.sh
 ctest --preset long "$@"

@@ -4,7 +4,5 @@
 # e.g. `scripts/run-tests.sh -L unit`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-cmake --preset ci >/dev/null
-cmake --build --preset ci
+scripts/build-ci.sh
 ctest --preset ci "$@"
