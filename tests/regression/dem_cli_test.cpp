@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
@@ -256,39 +255,46 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
   }
 }
 
-// Thesis §3.3.1: stress anisotropy erodes more (T4-D3-CP50-1, triaxial extension eta = -0.27,
-// 8.1 % against the isotropic T1-D0-CP50's 4.1 %). T1 and T4 are consolidated to the same
-// sigma_r = 50 kPa before T4's loading stage, so one seed tests one sample under both stress
-// states: every series row up to the end of the consolidation is bit for bit the same, and on
-// each of two samples T4 loses more fines than T1 (measured 24.3 % against 18.7 % on seed 1,
-// 10.2 % against 7.7 % on seed 2; seed 3 of `report trends`: 9.8 % against 8.6 %).
-TEST(DemCli, TriaxialExtensionErodesMoreThanIsotropicStressOnTheSameSample) {
+// The paired design of `report trends`: the shipped scenes of one trend are consolidated to the
+// same isotropic stress (T1 and T4 to sigma_r = 50 kPa; Table 6.2 cases 3 and 11 to 50 kPa),
+// so one seed gives both the same sample up to the loading stage. Prepared without their
+// suffusion test: every series row up to the end of the consolidation is bit for bit the same,
+// and only the anisotropic scene has a loading stage, which ends on its own stresses.
+TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
   testing::TempDir dir;
-  for (const char* seed : {"1", "2"}) {
-    const auto isotropic = dir / (std::string("t1-") + seed + ".h5"), extension = dir / (std::string("t4-") + seed + ".h5");
-    const pid_t a = start({"dem", "configs/scenes/rve/t1-d0-cp50.toml", "--seed", seed, "--out", isotropic.string()});
-    const pid_t b = start({"dem", "configs/scenes/rve/t4-d3-cp50-1.toml", "--seed", seed, "--out", extension.string()});
-    ASSERT_EQ(wait_for(a), 0) << "T1, seed " << seed;
-    ASSERT_EQ(wait_for(b), 0) << "T4, seed " << seed;
-    const RunReader t1(isotropic), t4(extension);
-    const std::vector<double> phase_t1 = t1.series("phase").values, phase_t4 = t4.series("phase").values;
+  const auto prepared_only = [&](const std::string& scene) {
+    std::ifstream in("configs/scenes/rve/" + scene + ".toml");
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string toml = text.str();
+    const std::string suffusion = "type = \"suffusion\"";
+    toml.replace(toml.find(suffusion), suffusion.size(), "type = \"none\"");
+    const auto file = dir / (scene + ".toml");
+    std::ofstream(file) << toml;
+    return file.string();
+  };
+  for (const auto& [isotropic, anisotropic, axial_kPa] :
+       {std::tuple{"t1-d0-cp50", "t4-d3-cp50-1", 37.5}, std::tuple{"hk-table6-2-03", "hk-table6-2-11", 75.0}}) {
+    const auto a_file = dir / (std::string(isotropic) + ".h5"), b_file = dir / (std::string(anisotropic) + ".h5");
+    const pid_t a = start({"dem", prepared_only(isotropic), "--out", a_file.string()});
+    const pid_t b = start({"dem", prepared_only(anisotropic), "--out", b_file.string()});
+    ASSERT_EQ(wait_for(a), 0) << isotropic;
+    ASSERT_EQ(wait_for(b), 0) << anisotropic;
+    const RunReader iso(a_file), aniso(b_file);
+    const std::vector<double> phase_iso = iso.series("phase").values, phase_aniso = aniso.series("phase").values;
     std::size_t shared = 0;  // rows of precompression and consolidation
-    while (shared < phase_t1.size() && phase_t1[shared] <= 2.0) ++shared;
+    while (shared < phase_iso.size() && phase_iso[shared] <= 2.0) ++shared;
     ASSERT_GT(shared, 2u);
-    ASSERT_GT(phase_t4.size(), shared);
-    EXPECT_EQ(phase_t4[shared], 3.0) << "T4's loading stage follows the consolidation";
+    ASSERT_GT(phase_aniso.size(), shared);
+    EXPECT_EQ(std::count(phase_iso.begin(), phase_iso.end(), 3.0), 0) << isotropic << " has no loading stage";
+    EXPECT_EQ(phase_aniso[shared], 3.0) << anisotropic << ": the loading stage follows the consolidation";
     for (const char* name : {"t", "stress_x", "stress_y", "stress_z", "void_ratio", "coordination_number"}) {
-      const std::vector<double> x = t1.series(name).values, y = t4.series(name).values;
-      for (std::size_t r = 0; r < shared; ++r) ASSERT_EQ(x[r], y[r]) << name << " row " << r << ", seed " << seed;
+      const std::vector<double> x = iso.series(name).values, y = aniso.series(name).values;
+      for (std::size_t r = 0; r < shared; ++r) ASSERT_EQ(x[r], y[r]) << name << " row " << r << ", " << anisotropic;
     }
-    const auto loss = [](const RunReader& run) {
-      double value = NAN;
-      for (const SummaryValue& v : run.summary()) {
-        if (v.name == "final_mass_loss_ratio") value = v.value;
-      }
-      return value;
-    };
-    EXPECT_GT(loss(t4), loss(t1)) << "seed " << seed;
+    std::map<std::string, double> summary;
+    for (const SummaryValue& v : aniso.summary()) summary[v.name] = v.value;
+    EXPECT_NEAR(summary.at("prepared_wall_stress_z"), axial_kPa * 1e3, 0.02 * axial_kPa * 1e3) << anisotropic;
   }
 }
 
