@@ -133,6 +133,29 @@ TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
   }
 }
 
+// A checkpoint of the numbering before the loading stage (no run.phase_numbering; the test was
+// phase 4 then) is refused by --resume as bad input (exit 2), not resumed as another phase.
+TEST(DemCli, ACheckpointOfTheEarlierPhaseNumberingIsRefused) {
+  testing::TempDir dir;
+  const std::string scene = scene_with_frequent_checkpoints(dir).string();
+  const auto file = dir / "earlier.h5";
+  ASSERT_TRUE(kill_when(start({"dem", scene, "--out", file.string()}), file, [](const Checkpoint&) { return true; }));
+  {
+    std::vector<SeriesSpec> series;
+    for (const std::string& name : RunReader(file).series_names()) {
+      if (name != "t") series.push_back({name, "-", name});
+    }
+    RunInfo info;
+    info.solver = "dem_ref";
+    RunWriter writer(file, info, series, RunWriter::ResumeAtCheckpoint{});
+    Checkpoint earlier = *writer.checkpoint();
+    ASSERT_EQ(earlier.integers.erase("run.phase_numbering"), 1u);
+    writer.commit(std::move(earlier));
+  }  // left incomplete, as a killed run
+  EXPECT_EQ(wait_for(start({"dem", scene, "--out", file.string(), "--resume"})), 2);
+  EXPECT_FALSE(RunReader(file).complete());
+}
+
 TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
   testing::TempDir dir;
   const auto file = dir / "rve.h5";
