@@ -91,6 +91,7 @@ class DemRun {
       : scene_(scene),
         out_(out),
         file_(options.run_file.empty() ? scene.run_file : options.run_file),
+        preparation_(preparation_settings(scene)),
         system_(initial_system(scene)),
         writer_(open_writer(options.resume)),
         vtk_(std::filesystem::path(file_).replace_extension(".vtk"), scene.name, 0.0),
@@ -99,7 +100,6 @@ class DemRun {
   }
 
   void run() {
-    const PreparationSettings preparation = preparation_settings(scene_);
     if (phase_ < test_phase) {
       if (phase_ == 0) {
         out_ << "grains       " << system_.particles().size() << " dispersed (fidelity " << scene_.fidelity << ")"
@@ -108,7 +108,7 @@ class DemRun {
         phase_start_s_ = system_.time_s();
       }
       prepare_sample(
-          system_, preparation, static_cast<PreparationStage>(phase_),
+          system_, preparation_, static_cast<PreparationStage>(phase_),
           [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
       system_.set_sphere_friction(scene_.friction);  // the test's
       write_analysis(writer_, "prepared_", system_);
@@ -262,7 +262,7 @@ class DemRun {
     append(row);
     if (check.met()) {
       vtk_.add(system_);
-      const std::vector<PreparationStage> stages = preparation_stages(preparation_settings(scene_));
+      const std::vector<PreparationStage> stages = preparation_stages(preparation_);
       const auto next = std::find(stages.begin(), stages.end(), stage) + 1;
       if (next < stages.end()) {
         phase_ = static_cast<int>(*next);
@@ -397,6 +397,7 @@ class DemRun {
   const DemScene& scene_;
   std::ostream& out_;
   std::string file_;
+  const PreparationSettings preparation_;
   DemSystem system_;
   RunWriter writer_;
   ParaViewSeries vtk_;

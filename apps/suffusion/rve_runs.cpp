@@ -40,11 +40,13 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
                                  std::int64_t processes, const std::string& name) {
   const SweepFile pool{name, "", 0, fidelity, run_dir, processes};
   std::vector<SweepCase> cases;
+  std::vector<std::string> names;  // of the scenes, as the outcomes carry them
   for (const RveRun& r : runs) {
+    names.push_back(load_dem_scene(r.scene_file).name);
     SweepCase c;
     c.scene_file = r.scene_file;
     c.seed = r.seed;
-    c.run_file = rve_run_file(run_dir, load_dem_scene(r.scene_file).name, fidelity, r.seed);
+    c.run_file = rve_run_file(run_dir, names.back(), fidelity, r.seed);
     std::filesystem::remove(c.run_file);  // afresh: no result of an earlier build is kept
     cases.push_back(c);
   }
@@ -54,8 +56,8 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
                              run_dir + ")");
   }
   std::vector<RveOutcome> outcomes;
-  for (const SweepCase& c : cases) {
-    outcomes.push_back(outcome_of(c.run_file.string(), load_dem_scene(c.scene_file).name, c.seed));
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    outcomes.push_back(outcome_of(cases[k].run_file.string(), names[k], cases[k].seed));
   }
   return outcomes;
 }

@@ -20,7 +20,7 @@ std::string why_not(const EquilibriumCheck& c, const EquilibriumCriteria& criter
   return text;
 }
 
-double isotropic_stress_Pa(const PreparationSettings& s) { return s.isotropic_stress_Pa.value_or(s.radial_stress_Pa); }
+double consolidation_stress_Pa(const PreparationSettings& s) { return s.isotropic_stress_Pa.value_or(s.radial_stress_Pa); }
 
 StageTarget target_of(PreparationStage stage, const PreparationSettings& s) {
   StageTarget target;
@@ -29,7 +29,7 @@ StageTarget target_of(PreparationStage stage, const PreparationSettings& s) {
     target.stress_Pa = {0.0, 0.0, s.precompression_stress_Pa};
     target.servoed = {false, false, true};
   } else if (stage == PreparationStage::consolidation) {
-    target.stress_Pa.setConstant(isotropic_stress_Pa(s));
+    target.stress_Pa.setConstant(consolidation_stress_Pa(s));
     target.servoed.setConstant(true);
   } else {
     target.stress_Pa = {s.radial_stress_Pa, s.radial_stress_Pa, s.axial_stress_Pa};
@@ -52,7 +52,7 @@ const char* stage_name(PreparationStage stage) {
 
 std::vector<PreparationStage> preparation_stages(const PreparationSettings& settings) {
   std::vector<PreparationStage> stages{PreparationStage::precompression, PreparationStage::consolidation};
-  const double isotropic = isotropic_stress_Pa(settings);
+  const double isotropic = consolidation_stress_Pa(settings);
   if (settings.radial_stress_Pa != isotropic || settings.axial_stress_Pa != isotropic) {
     stages.push_back(PreparationStage::loading);
   }

@@ -29,13 +29,17 @@
 namespace suffusion {
 namespace {
 
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // The shipped scene with checkpoints every 0.2 s of wall-clock time, prepared with a lower
 // grain friction than its test's (a resumed preparation must take the stages' friction).
 std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& dir) {
-  std::ifstream in("configs/scenes/dem/rve-small.toml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
+  std::string scene = file_text("configs/scenes/dem/rve-small.toml");
   const std::string output = "[output]\n";
   scene.insert(scene.find(output) + output.size(), "checkpoint_interval = 0.2\n");
   scene += "\n[preparation]\nfriction = 0.2\n";
@@ -177,10 +181,8 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
   EXPECT_NEAR(summary.at("prepared_wall_stress_x"), 50e3, 0.02 * 50e3);
   EXPECT_NEAR(summary.at("prepared_fines_content"), 0.25, 0.01);
   EXPECT_GT(summary.at("peak_deviatoric_stress"), 25e3);
-  std::ifstream pvd(dir / "rve.vtk" / "rve-small.pvd");
-  std::ostringstream text;
-  text << pvd.rdbuf();
-  EXPECT_NE(text.str().find("<DataSet timestep="), std::string::npos) << text.str();
+  const std::string pvd = file_text(dir / "rve.vtk" / "rve-small.pvd");
+  EXPECT_NE(pvd.find("<DataSet timestep="), std::string::npos) << pvd;
 }
 
 // The small suffusion scene (configs/scenes/rve/suffusion-small.toml): only fines pass the
@@ -286,10 +288,7 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
 TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
   testing::TempDir dir;
   const auto prepared_only = [&](const std::string& scene) {
-    std::ifstream in("configs/scenes/rve/" + scene + ".toml");
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::string toml = text.str();
+    std::string toml = file_text("configs/scenes/rve/" + scene + ".toml");
     const std::string suffusion = "type = \"suffusion\"";
     toml.replace(toml.find(suffusion), suffusion.size(), "type = \"none\"");
     const auto file = dir / (scene + ".toml");
