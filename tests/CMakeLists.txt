@@ -115,14 +115,28 @@ endif()
 add_dependencies(dem_cli_test suffusion)
 
 # The long checks (label long: `ctest --preset long`, scripts/run-long-checks.sh), outside the
-# test suite: each runs minutes of reference runs. The final mass loss of T1 settles between
-# fidelities 4 and 8 (2 seeds each) to 2 % absolute; `report fidelity` exits 1 beyond it.
+# test suite: each runs minutes of reference runs at fidelity 4, the lowest at which the mass loss
+# settles. The final mass loss of T1 settles between fidelities 4 and 8 (2 seeds each) to 2 %
+# absolute; `report fidelity` exits 1 beyond it.
 add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
          COMMAND suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2
                  --tolerance 0.02 --processes 2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Two of the thesis' trends (§6.2.2, §3.3.3) on 3 seeds: each holds when its difference in the
+# thesis' direction exceeds its standard error; `report trends --check` exits 1 otherwise. (The
+# stress-state trends are not reproduced at fidelity 4: docs/cfd.md, "The thesis' trends".)
+add_test(NAME long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4
+         COMMAND suffusion report trends --trend gradient --trend levels-off --fidelity 4 --seeds 3 --processes 2
+                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks/gradient
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
+         COMMAND suffusion report trends --trend critical-gradient --fidelity 4 --seeds 3 --processes 2
+                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks/critical-gradient
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
-                     PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2)
+                     long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4
+                     long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
+                     PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2 RUN_SERIAL TRUE)
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)

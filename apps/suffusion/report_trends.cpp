@@ -1,18 +1,22 @@
-// `suffusion report trends [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`: the trends the CFD-DEM
-// reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled scenes, N seeds each:
-// 1. mass loss rises with the hydraulic gradient (Table 6.2 cases 1, 3, 5: i = 2, 4, 12 at
-//    p = 50 kPa, eta = 0) and levels off (its rise per unit gradient from 4 to 12 below that
-//    from 2 to 4); one seed prepares the same sample for the three, so these are paired;
-// 2. mass loss falls as the mean stress rises (cases 3, 7: p = 50, 150 kPa);
-// 3. anisotropic stress erodes more (cases 3, 11: eta = 0, 0.75; Table 3.1 T1 and T2, T4:
-//    eta = 0, 0.43, -0.27);
-// 4. the critical gradient rises with the confining stress (Table 3.1 T1, T11: 50, 150 kPa).
+// `suffusion report trends [--trend KEY]... [--check] [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`:
+// the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled scenes, N seeds
+// each (all of them, or those named by --trend, with only the scenes they need):
+// 1. mass loss rises with the hydraulic gradient (`gradient`; Table 6.2 cases 1, 3, 5: i = 2, 4, 12
+//    at p = 50 kPa, eta = 0) and levels off (`levels-off`: its rise per unit gradient from 4 to 12
+//    below that from 2 to 4); one seed prepares the same sample for the three, so these are paired;
+// 2. mass loss falls as the mean stress rises (`mean-stress`; cases 3, 7: p = 50, 150 kPa);
+// 3. anisotropic stress erodes more (`eta`: cases 3, 11, eta = 0, 0.75; `t2`, `t4`: Table 3.1 T1
+//    against T2, T4, eta = 0, 0.43, -0.27);
+// 4. the critical gradient rises with the confining stress (`critical-gradient`; Table 3.1 T1, T11:
+//    50, 150 kPa).
 // Trends 1-3 are paired: the Table 6.2 cases are all consolidated to 50 kPa and T1, T2, T4 to
 // sigma_r = 50 kPa before their loading stage, so one seed gives them one sample. T11 is
 // consolidated to its own 150 kPa (thesis §3.2.1), so trend 4 compares samples.
 // A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
 // the per-seed differences when paired, else the two means' errors combined); it is
-// contradicted when it exceeds it the other way, and unresolved otherwise.
+// contradicted when it exceeds it the other way, and unresolved otherwise. With --check the command
+// exits 1 unless every trend it reports holds (the long checks use it).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,16 +84,20 @@ Difference paired(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 struct Trend {
+  const char* key;        // its name on the command line
   const char* statement;  // as the thesis finds it, with the difference's sign it implies
   const char* measure;
+  std::vector<std::string> scenes;  // the runs it compares
   std::function<Difference(const Outcomes&)> difference;  // > 0 where the thesis' trend holds
 };
 
 const std::vector<Trend>& trends() {
   static const std::vector<Trend> list{
-      {"mass loss rises with the gradient (i = 2 -> 12)", "m_e(i=12) - m_e(i=2), paired",
+      {"gradient", "mass loss rises with the gradient (i = 2 -> 12)", "m_e(i=12) - m_e(i=2), paired",
+       {"hk-table6-2-01", "hk-table6-2-05"},
        [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-01"), mass_loss(o, "hk-table6-2-05")); }},
-      {"and levels off (rise per unit i, 2 -> 4 above 4 -> 12)", "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired",
+      {"levels-off", "and levels off (rise per unit i, 2 -> 4 above 4 -> 12)",
+       "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired", {"hk-table6-2-01", "hk-table6-2-03", "hk-table6-2-05"},
        [](const Outcomes& o) {
          const std::vector<double> i2 = mass_loss(o, "hk-table6-2-01"), i4 = mass_loss(o, "hk-table6-2-03"),
                                    i12 = mass_loss(o, "hk-table6-2-05");
@@ -100,17 +108,20 @@ const std::vector<Trend>& trends() {
          }
          return paired(rise_4_to_12, rise_2_to_4);
        }},
-      {"mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa), paired",
+      {"mean-stress", "mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa), paired",
+       {"hk-table6-2-03", "hk-table6-2-07"},
        [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-07"), mass_loss(o, "hk-table6-2-03")); }},
-      {"anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0), paired",
+      {"eta", "anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0), paired",
+       {"hk-table6-2-03", "hk-table6-2-11"},
        [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-03"), mass_loss(o, "hk-table6-2-11")); }},
-      {"anisotropic stress erodes more (Table 3.1 T1 -> T2, eta = 0 -> 0.43; thesis 4.1 % -> 6.9 %)",
-       "m_e(T2) - m_e(T1), paired",
+      {"t2", "anisotropic stress erodes more (Table 3.1 T1 -> T2, eta = 0 -> 0.43; thesis 4.1 % -> 6.9 %)",
+       "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50", "t2-d1-cp50-1"},
        [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t2-d1-cp50-1")); }},
-      {"anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
-       "m_e(T4) - m_e(T1), paired",
+      {"t4", "anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
+       "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50", "t4-d3-cp50-1"},
        [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t4-d3-cp50-1")); }},
-      {"the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)", "i_c(T11) - i_c(T1)",
+      {"critical-gradient", "the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)",
+       "i_c(T11) - i_c(T1)", {"t1-d0-cp50", "t11-d0-cp150"},
        [](const Outcomes& o) {
          return unpaired(critical_gradient(o, "t1-d0-cp50"), critical_gradient(o, "t11-d0-cp150"));
        }},
@@ -125,22 +136,49 @@ const char* verdict(const Difference& d) {
   return "unresolved";
 }
 
-void report_trends(const EnsembleOptions& options) {
-  const int seeds = options.seeds;
-  const std::int64_t fidelity = options.fidelity;
-  const std::string& out_dir = options.out_dir;
+struct TrendsOptions {
+  EnsembleOptions ensemble;
+  std::vector<std::string> keys;  // the trends to report; empty: all
+  bool check = false;             // exit 1 unless every reported trend holds
+};
+
+// The trends named by `keys` (all when empty), in the list's order.
+std::vector<const Trend*> selected_trends(const std::vector<std::string>& keys) {
+  std::vector<const Trend*> chosen;
+  for (const Trend& t : trends()) {
+    if (keys.empty() || std::find(keys.begin(), keys.end(), t.key) != keys.end()) chosen.push_back(&t);
+  }
+  return chosen;
+}
+
+bool needed(const std::vector<const Trend*>& chosen, const std::string& scene) {
+  return std::any_of(chosen.begin(), chosen.end(), [&](const Trend* t) {
+    return std::find(t->scenes.begin(), t->scenes.end(), scene) != t->scenes.end();
+  });
+}
+
+int report_trends(const TrendsOptions& options) {
+  const int seeds = options.ensemble.seeds;
+  const std::int64_t fidelity = options.ensemble.fidelity;
+  const std::string& out_dir = options.ensemble.out_dir;
+  const std::vector<const Trend*> chosen = selected_trends(options.keys);
   const std::string runs = "runs/trends";
   std::filesystem::create_directories(runs);
   std::vector<RveRun> list;
+  std::vector<const Scene*> used;
   for (const Scene& scene : scenes()) {
+    if (!needed(chosen, scene.file)) continue;
+    used.push_back(&scene);
     const std::string file = std::string(scene_dir) + scene.file + ".toml";
     if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
     for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
   }
   Outcomes outcomes;
-  for (const RveOutcome& o : run_rves(list, fidelity, runs, options.processes, "trends-fidelity" + std::to_string(fidelity))) {
+  for (const RveOutcome& o :
+       run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity))) {
     outcomes[o.scene].push_back(o);
   }
+  std::filesystem::create_directories(out_dir);
   const std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   std::ofstream csv(base + ".csv");
   csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,wall_s\n";
@@ -150,27 +188,33 @@ void report_trends(const EnsembleOptions& options) {
      << "| scene | design | grains | e prepared | final mass loss, mean (range) | critical gradient, mean (range) |\n"
      << "|---|---|---|---|---|---|\n";
   char line[512];
-  for (const Scene& scene : scenes()) {
-    for (const RveOutcome& o : outcomes.at(scene.file)) {
+  for (const Scene* scene : used) {
+    for (const RveOutcome& o : outcomes.at(scene->file)) {
       csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
           << o.critical << ',' << o.wall_s << '\n';
     }
-    const double e = spread(per_seed(outcomes, scene.file, &RveOutcome::void_ratio)).mean;
-    const Spread m = spread(mass_loss(outcomes, scene.file)), c = spread(critical_gradient(outcomes, scene.file));
-    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene.file,
-                  scene.what, outcomes.at(scene.file).front().grains, e, 100 * m.mean, 100 * m.low,
+    const double e = spread(per_seed(outcomes, scene->file, &RveOutcome::void_ratio)).mean;
+    const Spread m = spread(mass_loss(outcomes, scene->file)), c = spread(critical_gradient(outcomes, scene->file));
+    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->file,
+                  scene->what, outcomes.at(scene->file).front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
     md << line;
   }
   md << "\n| trend (thesis) | measured | difference +- standard error | verdict |\n|---|---|---|---|\n";
-  for (const Trend& t : trends()) {
-    const Difference d = t.difference(outcomes);
-    std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s |\n", t.statement, t.measure, d.value, d.standard_error,
-                  verdict(d));
+  bool all_hold = true;
+  for (const Trend* t : chosen) {
+    const Difference d = t->difference(outcomes);
+    const std::string v = verdict(d);
+    all_hold = all_hold && v == "holds";
+    std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s |\n", t->statement, t->measure, d.value,
+                  d.standard_error, v.c_str());
     md << line;
-    std::cout << t.statement << ": " << d.value << " +- " << d.standard_error << ", " << verdict(d) << '\n';
+    std::cout << t->statement << ": " << d.value << " +- " << d.standard_error << ", " << v << '\n';
   }
   std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";
+  if (!options.check) return exit_ok;
+  std::cout << (all_hold ? "check passed: every trend reported holds\n" : "check failed: not every trend reported holds\n");
+  return all_hold ? exit_ok : exit_run_failed;
 }
 
 }  // namespace
@@ -178,14 +222,17 @@ void report_trends(const EnsembleOptions& options) {
 void add_report_trends(CLI::App& report, int& exit_code) {
   auto* command = report.add_subcommand(
       "trends", "the trends of thesis §6.2.2 and §3.3.3 (gradient, mean stress, anisotropy) on the scaled scenes");
-  auto options = std::make_shared<EnsembleOptions>();
-  add_ensemble_options(*command, *options, "runs/trends");
+  auto options = std::make_shared<TrendsOptions>();
+  add_ensemble_options(*command, options->ensemble, "runs/trends");
+  std::vector<std::string> keys;
+  for (const Trend& t : trends()) keys.push_back(t.key);
+  command->add_option("--trend", options->keys, "report only these trends (repeatable; default all), running only their scenes")
+      ->check(CLI::IsMember(keys));
+  command->add_flag("--check", options->check, "exit 1 unless every trend reported holds");
   command->footer("Example: suffusion report trends --seeds 3\n"
-                  "         suffusion report trends --seeds 2 --fidelity 4 --processes 2   (writes trends-fidelity4.md)");
-  command->callback([options, &exit_code] {
-    report_trends(*options);
-    exit_code = exit_ok;
-  });
+                  "         suffusion report trends --seeds 2 --fidelity 4 --processes 2   (writes trends-fidelity4.md)\n"
+                  "         suffusion report trends --trend critical-gradient --seeds 2 --fidelity 4 --check");
+  command->callback([options, &exit_code] { exit_code = report_trends(*options); });
 }
 
 }  // namespace suffusion::cli
