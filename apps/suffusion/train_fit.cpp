@@ -1,6 +1,6 @@
 // `suffusion train fit CATALOGUE.csv|RUN.h5... --out PARAMS.toml [--hold-out SCENE,...]
 // [--method staged|joint] [--bootstrap N] [--no-cross-validation] [--peak-stress-ratio M_p]
-// [--seed N] [--accept-bounds]`: fits the thesis erosion law (Eqs 6.1-6.2) to constant-gradient
+// [--seed N] [--starts K] [--accept-bounds]`: fits the thesis erosion law (Eqs 6.1-6.2) to constant-gradient
 // suffusion runs of dem_ref (training/erosion_calibration.hpp), given as sweep catalogues
 // (their complete runs) or run files. Reports each parameter with its standard error and
 // bootstrap interval, the error of every fitted and held-out run, and the leave-one-scene-out
@@ -38,6 +38,7 @@ struct TrainFitOptions {
   bool cross_validation = true;
   double peak_stress_ratio = 0.85;  // HK-CDG's DEM peak stress ratio (thesis §6.2.3)
   unsigned seed = 1;
+  int starts = 4;  // global searches of the erosion law's box, seeds seed .. seed + starts - 1
   bool accept_bounds = false;
 };
 
@@ -78,7 +79,8 @@ void write_params(const TrainFitOptions& o, const FitRecord& r) {
   optional("r2_held_out", r.held_out.r_squared);
   optional("rms_cross_validation", r.cross_validation.rms);
   text += "peak_stress_ratio = " + toml_number(o.peak_stress_ratio) + "\n";
-  text += "bootstrap_resamples = " + std::to_string(r.bootstrap.resamples) + "\n\n[uncertainty]\n";
+  text += "bootstrap_resamples = " + std::to_string(r.bootstrap.resamples) + "\nseed = " + std::to_string(o.seed) +
+          "\nglobal_starts = " + std::to_string(o.starts) + "\n\n[uncertainty]\n";
   for (std::size_t i = 0; i < r.calibration.fitted.size(); ++i) {
     const training::FittedParameter& f = r.calibration.fitted[i];
     const double lower = i < r.bootstrap.intervals.size() ? r.bootstrap.intervals[i].lower : NAN;
@@ -124,6 +126,7 @@ int train_fit(const TrainFitOptions& o) {
   }
   training::LeastSquaresSettings settings;
   settings.seed = o.seed;
+  settings.global_starts = o.starts;
   const ThesisErosionParams start = thesis_table_6_3_cfd_dem();  // p_ref held at 50 kPa
   std::vector<training::HeldOutScene> cross;
   Clock::time_point clock = Clock::now();
@@ -226,6 +229,10 @@ void add_train_fit(CLI::App& train, int& exit_code) {
   fit->add_option("--peak-stress-ratio", o->peak_stress_ratio, "M_p of Eq 6.2 (default 0.85, HK-CDG)")
       ->check(CLI::Range(0.01, 10.0));
   fit->add_option("--seed", o->seed, "of the global search and the bootstrap (default 1)");
+  fit->add_option("--starts", o->starts,
+                  "erosion law: global searches, from seeds seed, seed + 1, ..., each polished locally; the lowest "
+                  "sum of squares is kept (default 4)")
+      ->check(CLI::Range(1, 100));
   fit->add_flag("--accept-bounds", o->accept_bounds,
                 "write the parameter file even when a parameter ends at its bound (noted in the file)");
   fit->footer("Example: suffusion train fit runs/sweeps/table6-2-fidelity4/table6-2-fidelity4.csv "

@@ -73,21 +73,33 @@ LeastSquaresResult solve_least_squares(const LeastSquaresProblem& p, const std::
     throw std::invalid_argument("least squares: " + std::to_string(p.residual_count) + " residuals for " +
                                 std::to_string(n) + " variables; need more residuals than variables");
   }
+  if (s.global_starts < 1) throw std::invalid_argument("least squares: global_starts must be at least 1");
   Objective o{&p, std::vector<double>(p.residual_count), std::vector<double>(p.residual_count * n)};
-  std::vector<double> x = start;
-  if (objective(static_cast<unsigned>(n), x.data(), nullptr, &o) == std::numeric_limits<double>::max()) {
+  const double at_start = objective(static_cast<unsigned>(n), start.data(), nullptr, &o);
+  if (at_start == std::numeric_limits<double>::max()) {
     throw std::invalid_argument("least squares: the residuals are not finite at the start");
   }
-  nlopt_srand(s.seed);
-  if (s.global_evaluations > 0) minimise(NLOPT_GN_CRS2_LM, p, o, x, s.global_evaluations, 0.0);
-  const nlopt_result local = minimise(NLOPT_LD_SLSQP, p, o, x, s.local_evaluations, s.relative_tolerance);
-
   LeastSquaresResult result;
-  result.converged = local != NLOPT_MAXEVAL_REACHED && local != NLOPT_MAXTIME_REACHED;
-  result.x = x;
+  result.x = start;
+  result.sum_of_squares = 2.0 * at_start;
+  const int starts = s.global_evaluations > 0 ? s.global_starts : 1;  // the local method alone is deterministic
+  for (int k = 0; k < starts; ++k) {
+    std::vector<double> x = start;
+    if (s.global_evaluations > 0) {
+      nlopt_srand(s.seed + static_cast<unsigned>(k));
+      minimise(NLOPT_GN_CRS2_LM, p, o, x, s.global_evaluations, 0.0);
+    }
+    const nlopt_result local = minimise(NLOPT_LD_SLSQP, p, o, x, s.local_evaluations, s.relative_tolerance);
+    const double sum_of_squares = 2.0 * objective(static_cast<unsigned>(n), x.data(), nullptr, &o);
+    if (sum_of_squares < result.sum_of_squares) {
+      result.sum_of_squares = sum_of_squares;
+      result.x = x;
+      result.converged = local != NLOPT_MAXEVAL_REACHED && local != NLOPT_MAXTIME_REACHED;
+    }
+  }
+  const std::vector<double>& x = result.x;
   result.evaluations = o.evaluations;
   p.evaluate(x, o.residuals, &o.jacobian);
-  for (const double r : o.residuals) result.sum_of_squares += r * r;
   const std::size_t m = p.residual_count;
   gsl_matrix* jacobian = gsl_matrix_alloc(m, n);
   gsl_matrix* covariance = gsl_matrix_alloc(n, n);

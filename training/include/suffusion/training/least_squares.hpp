@@ -1,7 +1,10 @@
 // Bounded nonlinear least squares for the calibrations: minimise 1/2 sum_j r_j(x)^2 over the box
 // [lower, upper], first by a seeded global search (NLopt's controlled random search with local
 // mutation, GN_CRS2_LM: the fits of Eqs 6.1-6.2 have several valleys), then by a local
-// gradient method from its best point (NLopt's SLSQP with the analytic gradient J^T r).
+// gradient method from its best point (NLopt's SLSQP with the analytic gradient J^T r). The
+// global search may run from several seeds, each polished locally, keeping the lowest sum of
+// squares: one search of the erosion law's box can settle in a poor valley, and which one
+// depends on its seed.
 // Standard errors from the Jacobian at the optimum: cov = s^2 (J^T J)^-1 with
 // s^2 = sum r^2 / (m - n) (GSL gsl_multifit_covar).
 #pragma once
@@ -23,7 +26,8 @@ struct LeastSquaresProblem {
 
 struct LeastSquaresSettings {
   unsigned seed = 1;              // of the global search: the fit is reproducible
-  int global_evaluations = 4000;     // 0: the local method only, from the start
+  int global_evaluations = 4000;     // per start; 0: the local method only, from the start
+  int global_starts = 1;             // global searches (seeds seed, seed + 1, ...), the best kept
   int local_evaluations = 4000;
   double relative_tolerance = 1e-12;  // of the objective, local stage
 };
