@@ -129,11 +129,11 @@ add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
 # stress-state trends are not reproduced at fidelity 4: docs/cfd.md, "The thesis' trends".)
 add_test(NAME long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4
          COMMAND suffusion report trends --trend gradient --trend levels-off --fidelity 4 --seeds 3 --processes 2
-                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks/gradient
+                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
          COMMAND suffusion report trends --trend critical-gradient --fidelity 4 --seeds 3 --processes 2
-                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks/critical-gradient
+                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
                      long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4

@@ -15,7 +15,8 @@
 // A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
 // the per-seed differences when paired, else the two means' errors combined); it is
 // contradicted when it exceeds it the other way, and unresolved otherwise. With --check the command
-// exits 1 unless every trend it reports holds (the long checks use it).
+// exits 1 unless every trend it reports holds (the long checks use it). Writes OUT_DIR/trends[-fidelityF].md
+// and .csv, named also by the keys given with --trend.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -179,7 +180,9 @@ int report_trends(const TrendsOptions& options) {
     outcomes[o.scene].push_back(o);
   }
   std::filesystem::create_directories(out_dir);
-  const std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
+  // A report of some trends is named by them, so that it never overwrites the full report.
+  std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
+  for (const std::string& key : options.keys) base += "-" + key;
   std::ofstream csv(base + ".csv");
   csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,wall_s\n";
   csv.precision(17);
@@ -226,7 +229,9 @@ void add_report_trends(CLI::App& report, int& exit_code) {
   add_ensemble_options(*command, options->ensemble, "runs/trends");
   std::vector<std::string> keys;
   for (const Trend& t : trends()) keys.push_back(t.key);
-  command->add_option("--trend", options->keys, "report only these trends (repeatable; default all), running only their scenes")
+  command->add_option("--trend", options->keys,
+                      "report only these trends (repeatable; default all), running only their scenes; the files "
+                      "are named by them (trends-KEY.md)")
       ->check(CLI::IsMember(keys));
   command->add_flag("--check", options->check, "exit 1 unless every trend reported holds");
   command->footer("Example: suffusion report trends --seeds 3\n"

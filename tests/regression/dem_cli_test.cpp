@@ -321,21 +321,23 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
 }
 
 // `report trends --trend KEY` runs only the scenes of the trends named (here T1 and T11 for the
-// critical gradient), and `--check` exits 1 when a trend does not hold: on one seed no trend has
-// a verdict. An unknown trend is refused with the list of the known ones (exit 2).
+// critical gradient) and names its files by them, and `--check` exits 1 when a trend does not
+// hold: on one seed no trend has a verdict. An unknown trend is refused with the list of the
+// known ones (exit 2).
 TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   testing::TempDir dir;
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()})), 2);
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--processes", "2",
                             "--check", "--out-dir", dir.path().string()})),
             1);
-  std::ifstream csv(dir / "trends.csv");
+  std::ifstream csv(dir / "trends-critical-gradient.csv");  // named by the trend, apart from a full report
   std::string header, line;
   std::getline(csv, header);
   std::vector<std::string> scenes;
   while (std::getline(csv, line)) scenes.push_back(line.substr(0, line.find(',')));
   EXPECT_EQ(scenes, (std::vector<std::string>{"t1-d0-cp50", "t11-d0-cp150"}));
-  EXPECT_NE(file_text(dir / "trends.md").find("| one seed: no verdict |"), std::string::npos);
+  EXPECT_NE(file_text(dir / "trends-critical-gradient.md").find("| one seed: no verdict |"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "trends.md"));
 }
 
 // DIR/sweep.toml over two short suffusion scenes (short-a, short-b) at i = 4, two processes;
