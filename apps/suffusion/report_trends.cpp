@@ -59,12 +59,6 @@ std::vector<double> per_seed(const Outcomes& o, const std::string& scene, double
   for (const RveOutcome& r : o.at(scene)) v.push_back(r.*measure);
   return v;
 }
-std::vector<double> mass_loss(const Outcomes& o, const std::string& scene) {
-  return per_seed(o, scene, &RveOutcome::mass_loss);
-}
-std::vector<double> critical_gradient(const Outcomes& o, const std::string& scene) {
-  return per_seed(o, scene, &RveOutcome::critical);
-}
 
 struct Difference {
   double value = 0.0, standard_error = 0.0;
@@ -84,25 +78,37 @@ Difference paired(const std::vector<double>& a, const std::vector<double>& b) {
   return {s.mean, s.standard_error};
 }
 
+using BySeed = std::vector<double>;
+
 struct Trend {
   const char* key;        // its name on the command line
   const char* statement;  // as the thesis finds it, with the difference's sign it implies
   const char* measure;
   std::vector<std::string> scenes;  // the runs it compares
-  std::function<Difference(const Outcomes&)> difference;  // > 0 where the thesis' trend holds
+  double RveOutcome::*quantity;     // what it compares of them
+  // > 0 where the thesis' trend holds; given the quantity of each scene, in the order listed.
+  std::function<Difference(const std::vector<BySeed>&)> difference;
+
+  Difference of(const Outcomes& o) const {
+    std::vector<BySeed> values;
+    for (const std::string& scene : scenes) values.push_back(per_seed(o, scene, quantity));
+    return difference(values);
+  }
 };
 
+Difference paired_second_minus_first(const std::vector<BySeed>& v) { return paired(v[0], v[1]); }
+
 const std::vector<Trend>& trends() {
+  constexpr auto loss = &RveOutcome::mass_loss;
   static const std::vector<Trend> list{
       {"gradient", "mass loss rises with the gradient (i = 2 -> 12)", "m_e(i=12) - m_e(i=2), paired",
-       {"hk-table6-2-01", "hk-table6-2-05"},
-       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-01"), mass_loss(o, "hk-table6-2-05")); }},
+       {"hk-table6-2-01", "hk-table6-2-05"}, loss, paired_second_minus_first},
       {"levels-off", "and levels off (rise per unit i, 2 -> 4 above 4 -> 12)",
        "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired", {"hk-table6-2-01", "hk-table6-2-03", "hk-table6-2-05"},
-       [](const Outcomes& o) {
-         const std::vector<double> i2 = mass_loss(o, "hk-table6-2-01"), i4 = mass_loss(o, "hk-table6-2-03"),
-                                   i12 = mass_loss(o, "hk-table6-2-05");
-         std::vector<double> rise_2_to_4, rise_4_to_12;  // per unit gradient
+       loss,
+       [](const std::vector<BySeed>& v) {
+         const BySeed &i2 = v[0], &i4 = v[1], &i12 = v[2];
+         BySeed rise_2_to_4, rise_4_to_12;  // per unit gradient
          for (std::size_t s = 0; s < i2.size(); ++s) {
            rise_2_to_4.push_back((i4[s] - i2[s]) / 2.0);
            rise_4_to_12.push_back((i12[s] - i4[s]) / 8.0);
@@ -110,22 +116,16 @@ const std::vector<Trend>& trends() {
          return paired(rise_4_to_12, rise_2_to_4);
        }},
       {"mean-stress", "mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa), paired",
-       {"hk-table6-2-03", "hk-table6-2-07"},
-       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-07"), mass_loss(o, "hk-table6-2-03")); }},
+       {"hk-table6-2-07", "hk-table6-2-03"}, loss, paired_second_minus_first},
       {"eta", "anisotropic stress erodes more (eta = 0 -> 0.75)", "m_e(0.75) - m_e(0), paired",
-       {"hk-table6-2-03", "hk-table6-2-11"},
-       [](const Outcomes& o) { return paired(mass_loss(o, "hk-table6-2-03"), mass_loss(o, "hk-table6-2-11")); }},
+       {"hk-table6-2-03", "hk-table6-2-11"}, loss, paired_second_minus_first},
       {"t2", "anisotropic stress erodes more (Table 3.1 T1 -> T2, eta = 0 -> 0.43; thesis 4.1 % -> 6.9 %)",
-       "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50", "t2-d1-cp50-1"},
-       [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t2-d1-cp50-1")); }},
+       "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50", "t2-d1-cp50-1"}, loss, paired_second_minus_first},
       {"t4", "anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
-       "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50", "t4-d3-cp50-1"},
-       [](const Outcomes& o) { return paired(mass_loss(o, "t1-d0-cp50"), mass_loss(o, "t4-d3-cp50-1")); }},
+       "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50", "t4-d3-cp50-1"}, loss, paired_second_minus_first},
       {"critical-gradient", "the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)",
-       "i_c(T11) - i_c(T1)", {"t1-d0-cp50", "t11-d0-cp150"},
-       [](const Outcomes& o) {
-         return unpaired(critical_gradient(o, "t1-d0-cp50"), critical_gradient(o, "t11-d0-cp150"));
-       }},
+       "i_c(T11) - i_c(T1)", {"t1-d0-cp50", "t11-d0-cp150"}, &RveOutcome::critical,
+       [](const std::vector<BySeed>& v) { return unpaired(v[0], v[1]); }},
   };
   return list;
 }
@@ -197,7 +197,8 @@ int report_trends(const TrendsOptions& options) {
           << o.critical << ',' << o.wall_s << '\n';
     }
     const double e = spread(per_seed(outcomes, scene->file, &RveOutcome::void_ratio)).mean;
-    const Spread m = spread(mass_loss(outcomes, scene->file)), c = spread(critical_gradient(outcomes, scene->file));
+    const Spread m = spread(per_seed(outcomes, scene->file, &RveOutcome::mass_loss)),
+                 c = spread(per_seed(outcomes, scene->file, &RveOutcome::critical));
     std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->file,
                   scene->what, outcomes.at(scene->file).front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
@@ -206,7 +207,7 @@ int report_trends(const TrendsOptions& options) {
   md << "\n| trend (thesis) | measured | difference +- standard error | verdict |\n|---|---|---|---|\n";
   bool all_hold = true;
   for (const Trend* t : chosen) {
-    const Difference d = t->difference(outcomes);
+    const Difference d = t->of(outcomes);
     const std::string v = verdict(d);
     all_hold = all_hold && v == "holds";
     std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s |\n", t->statement, t->measure, d.value,
