@@ -6,10 +6,10 @@
 //    below that from 2 to 4); one seed prepares the same sample for the three, so these are paired;
 // 2. mass loss falls as the mean stress rises (`mean-stress`; cases 3, 7: p = 50, 150 kPa);
 // 3. anisotropic stress erodes more (`eta`: cases 3, 11, eta = 0, 0.75; `t2`, `t4`: Table 3.1 T1
-//    against T2, T4, eta = 0, 0.43, -0.27);
+//    against T2, T4, eta = 0, 0.43, -0.27; `t2-r6`, `t4-r6`: the same at the thesis' size ratio 6);
 // 4. the critical gradient rises with the confining stress (`critical-gradient`; Table 3.1 T1, T11:
 //    50, 150 kPa).
-// Trends 1-3 are paired: the Table 6.2 cases are all consolidated to 50 kPa and T1, T2, T4 to
+// Trends 1-3 are paired: the Table 6.2 cases are all consolidated to 50 kPa and T1, T2, T4 (both sizes) to
 // sigma_r = 50 kPa before their loading stage, so one seed gives them one sample. T11 is
 // consolidated to its own 150 kPa (thesis §3.2.1), so trend 4 compares samples.
 // A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
@@ -36,17 +36,25 @@ namespace {
 constexpr const char* scene_dir = "configs/scenes/rve/";
 
 struct Scene {
-  const char* file;
+  const char* name;  // as the trends and the tables name it
+  const char* file;  // below scene_dir, without .toml
   const char* what;  // its place in the design
 };
 
 const std::vector<Scene>& scenes() {
   static const std::vector<Scene> list{
-      {"hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},  {"hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
-      {"hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"}, {"hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
-      {"hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"}, {"t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
-      {"t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},  {"t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27"},
-      {"t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
+      {"hk-table6-2-01", "hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},
+      {"hk-table6-2-03", "hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
+      {"hk-table6-2-05", "hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"},
+      {"hk-table6-2-07", "hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
+      {"hk-table6-2-11", "hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"},
+      {"t1-d0-cp50", "t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
+      {"t2-d1-cp50-1", "t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},
+      {"t4-d3-cp50-1", "t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27"},
+      {"t11-d0-cp150", "t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
+      {"t1-d0-cp50-r6", "size-ratio-6/t1-d0-cp50", "staged i, 50 kPa, eta = 0, size ratio 6"},
+      {"t2-d1-cp50-1-r6", "size-ratio-6/t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43, size ratio 6"},
+      {"t4-d3-cp50-1-r6", "size-ratio-6/t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27, size ratio 6"},
   };
   return list;
 }
@@ -123,6 +131,10 @@ const std::vector<Trend>& trends() {
        "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50", "t2-d1-cp50-1"}, loss, paired_second_minus_first},
       {"t4", "anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
        "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50", "t4-d3-cp50-1"}, loss, paired_second_minus_first},
+      {"t2-r6", "anisotropic stress erodes more (T1 -> T2 at the thesis' size ratio 6, fines 0.30-0.33 mm)",
+       "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50-r6", "t2-d1-cp50-1-r6"}, loss, paired_second_minus_first},
+      {"t4-r6", "anisotropic stress erodes more (T1 -> T4 at the thesis' size ratio 6, fines 0.30-0.33 mm)",
+       "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50-r6", "t4-d3-cp50-1-r6"}, loss, paired_second_minus_first},
       {"critical-gradient", "the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)",
        "i_c(T11) - i_c(T1)", {"t1-d0-cp50", "t11-d0-cp150"}, &RveOutcome::critical,
        [](const std::vector<BySeed>& v) { return unpaired(v[0], v[1]); }},
@@ -168,17 +180,17 @@ int report_trends(const TrendsOptions& options) {
   std::vector<RveRun> list;
   std::vector<const Scene*> used;
   for (const Scene& scene : scenes()) {
-    if (!needed(chosen, scene.file)) continue;
+    if (!needed(chosen, scene.name)) continue;
     used.push_back(&scene);
     const std::string file = std::string(scene_dir) + scene.file + ".toml";
     if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
     for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
   }
+  // run_rves keeps the order given: `seeds` outcomes per scene used.
+  const std::vector<RveOutcome> ran =
+      run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity));
   Outcomes outcomes;
-  for (const RveOutcome& o :
-       run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity))) {
-    outcomes[o.scene].push_back(o);
-  }
+  for (std::size_t k = 0; k < ran.size(); ++k) outcomes[used[k / seeds]->name].push_back(ran[k]);
   std::filesystem::create_directories(out_dir);
   // A report of some trends is named by them, so that it never overwrites the full report.
   std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
@@ -192,15 +204,15 @@ int report_trends(const TrendsOptions& options) {
      << "|---|---|---|---|---|---|\n";
   char line[512];
   for (const Scene* scene : used) {
-    for (const RveOutcome& o : outcomes.at(scene->file)) {
+    for (const RveOutcome& o : outcomes.at(scene->name)) {
       csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
           << o.critical << ',' << o.wall_s << '\n';
     }
-    const double e = spread(per_seed(outcomes, scene->file, &RveOutcome::void_ratio)).mean;
-    const Spread m = spread(per_seed(outcomes, scene->file, &RveOutcome::mass_loss)),
-                 c = spread(per_seed(outcomes, scene->file, &RveOutcome::critical));
-    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->file,
-                  scene->what, outcomes.at(scene->file).front().grains, e, 100 * m.mean, 100 * m.low,
+    const double e = spread(per_seed(outcomes, scene->name, &RveOutcome::void_ratio)).mean;
+    const Spread m = spread(per_seed(outcomes, scene->name, &RveOutcome::mass_loss)),
+                 c = spread(per_seed(outcomes, scene->name, &RveOutcome::critical));
+    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->name,
+                  scene->what, outcomes.at(scene->name).front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
     md << line;
   }

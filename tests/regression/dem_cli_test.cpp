@@ -281,23 +281,29 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
 }
 
 // The paired design of `report trends`: the shipped scenes of one trend are consolidated to the
-// same isotropic stress (T1 and T4 to sigma_r = 50 kPa; Table 6.2 cases 3 and 11 to 50 kPa),
-// so one seed gives both the same sample up to the loading stage. Prepared without their
-// suffusion test: every series row up to the end of the consolidation is bit for bit the same,
+// same isotropic stress (T1 and T4 to sigma_r = 50 kPa, at both size ratios; Table 6.2 cases 3
+// and 11 to 50 kPa), so one seed gives both the same sample up to the loading stage. Prepared
+// without their suffusion test: every series row up to the end of the consolidation is bit for bit the same,
 // and only the anisotropic scene has a loading stage, which ends on its own stresses.
 TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
   testing::TempDir dir;
+  const auto stem = [](std::string scene) {  // distinct for the two size ratios
+    std::replace(scene.begin(), scene.end(), '/', '-');
+    return scene;
+  };
   const auto prepared_only = [&](const std::string& scene) {
     std::string toml = file_text("configs/scenes/rve/" + scene + ".toml");
     const std::string suffusion = "type = \"suffusion\"";
     toml.replace(toml.find(suffusion), suffusion.size(), "type = \"none\"");
-    const auto file = dir / (scene + ".toml");
+    const auto file = dir / (stem(scene) + ".toml");
     std::ofstream(file) << toml;
     return file.string();
   };
+  const auto run_file = [&](const std::string& scene) { return dir / (stem(scene) + ".h5"); };
   for (const auto& [isotropic, anisotropic, axial_kPa] :
-       {std::tuple{"t1-d0-cp50", "t4-d3-cp50-1", 37.5}, std::tuple{"hk-table6-2-03", "hk-table6-2-11", 75.0}}) {
-    const auto a_file = dir / (std::string(isotropic) + ".h5"), b_file = dir / (std::string(anisotropic) + ".h5");
+       {std::tuple{"t1-d0-cp50", "t4-d3-cp50-1", 37.5}, std::tuple{"hk-table6-2-03", "hk-table6-2-11", 75.0},
+        std::tuple{"size-ratio-6/t1-d0-cp50", "size-ratio-6/t4-d3-cp50-1", 37.5}}) {
+    const auto a_file = run_file(isotropic), b_file = run_file(anisotropic);
     const pid_t a = start({"dem", prepared_only(isotropic), "--out", a_file.string()});
     const pid_t b = start({"dem", prepared_only(anisotropic), "--out", b_file.string()});
     ASSERT_EQ(wait_for(a), 0) << isotropic;
