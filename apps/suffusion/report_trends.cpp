@@ -36,25 +36,20 @@ namespace {
 constexpr const char* scene_dir = "configs/scenes/rve/";
 
 struct Scene {
-  const char* name;  // as the trends and the tables name it
-  const char* file;  // below scene_dir, without .toml
+  const char* file;  // below scene_dir, without .toml; the trends and the tables name it so
   const char* what;  // its place in the design
 };
 
 const std::vector<Scene>& scenes() {
   static const std::vector<Scene> list{
-      {"hk-table6-2-01", "hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},
-      {"hk-table6-2-03", "hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
-      {"hk-table6-2-05", "hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"},
-      {"hk-table6-2-07", "hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
-      {"hk-table6-2-11", "hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"},
-      {"t1-d0-cp50", "t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
-      {"t2-d1-cp50-1", "t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},
-      {"t4-d3-cp50-1", "t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27"},
-      {"t11-d0-cp150", "t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
-      {"t1-d0-cp50-r6", "size-ratio-6/t1-d0-cp50", "staged i, 50 kPa, eta = 0, size ratio 6"},
-      {"t2-d1-cp50-1-r6", "size-ratio-6/t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43, size ratio 6"},
-      {"t4-d3-cp50-1-r6", "size-ratio-6/t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27, size ratio 6"},
+      {"hk-table6-2-01", "i = 2, p = 50 kPa, eta = 0"},  {"hk-table6-2-03", "i = 4, p = 50 kPa, eta = 0"},
+      {"hk-table6-2-05", "i = 12, p = 50 kPa, eta = 0"}, {"hk-table6-2-07", "i = 4, p = 150 kPa, eta = 0"},
+      {"hk-table6-2-11", "i = 4, p = 50 kPa, eta = 0.75"}, {"t1-d0-cp50", "staged i, 50 kPa, eta = 0"},
+      {"t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43"},  {"t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27"},
+      {"t11-d0-cp150", "staged i, 150 kPa, eta = 0"},
+      {"size-ratio-6/t1-d0-cp50", "staged i, 50 kPa, eta = 0, size ratio 6"},
+      {"size-ratio-6/t2-d1-cp50-1", "staged i, 50 kPa, eta = 0.43, size ratio 6"},
+      {"size-ratio-6/t4-d3-cp50-1", "staged i, 50 kPa, eta = -0.27, size ratio 6"},
   };
   return list;
 }
@@ -132,9 +127,9 @@ const std::vector<Trend>& trends() {
       {"t4", "anisotropic stress erodes more (Table 3.1 T1 -> T4, eta = 0 -> -0.27; thesis 4.1 % -> 8.1 %)",
        "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50", "t4-d3-cp50-1"}, loss, paired_second_minus_first},
       {"t2-r6", "anisotropic stress erodes more (T1 -> T2 at the thesis' size ratio 6, fines 0.30-0.33 mm)",
-       "m_e(T2) - m_e(T1), paired", {"t1-d0-cp50-r6", "t2-d1-cp50-1-r6"}, loss, paired_second_minus_first},
+       "m_e(T2) - m_e(T1), paired", {"size-ratio-6/t1-d0-cp50", "size-ratio-6/t2-d1-cp50-1"}, loss, paired_second_minus_first},
       {"t4-r6", "anisotropic stress erodes more (T1 -> T4 at the thesis' size ratio 6, fines 0.30-0.33 mm)",
-       "m_e(T4) - m_e(T1), paired", {"t1-d0-cp50-r6", "t4-d3-cp50-1-r6"}, loss, paired_second_minus_first},
+       "m_e(T4) - m_e(T1), paired", {"size-ratio-6/t1-d0-cp50", "size-ratio-6/t4-d3-cp50-1"}, loss, paired_second_minus_first},
       {"critical-gradient", "the critical gradient rises with the confining stress (T1 -> T11; thesis 0.45 -> 0.70)",
        "i_c(T11) - i_c(T1)", {"t1-d0-cp50", "t11-d0-cp150"}, &RveOutcome::critical,
        [](const std::vector<BySeed>& v) { return unpaired(v[0], v[1]); }},
@@ -180,7 +175,7 @@ int report_trends(const TrendsOptions& options) {
   std::vector<RveRun> list;
   std::vector<const Scene*> used;
   for (const Scene& scene : scenes()) {
-    if (!needed(chosen, scene.name)) continue;
+    if (!needed(chosen, scene.file)) continue;
     used.push_back(&scene);
     const std::string file = std::string(scene_dir) + scene.file + ".toml";
     if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
@@ -190,7 +185,7 @@ int report_trends(const TrendsOptions& options) {
   const std::vector<RveOutcome> ran =
       run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity));
   Outcomes outcomes;
-  for (std::size_t k = 0; k < ran.size(); ++k) outcomes[used[k / seeds]->name].push_back(ran[k]);
+  for (std::size_t k = 0; k < ran.size(); ++k) outcomes[used[k / seeds]->file].push_back(ran[k]);
   std::filesystem::create_directories(out_dir);
   // A report of some trends is named by them, so that it never overwrites the full report.
   std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
@@ -204,15 +199,15 @@ int report_trends(const TrendsOptions& options) {
      << "|---|---|---|---|---|---|\n";
   char line[512];
   for (const Scene* scene : used) {
-    for (const RveOutcome& o : outcomes.at(scene->name)) {
+    for (const RveOutcome& o : outcomes.at(scene->file)) {
       csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
           << o.critical << ',' << o.wall_s << '\n';
     }
-    const double e = spread(per_seed(outcomes, scene->name, &RveOutcome::void_ratio)).mean;
-    const Spread m = spread(per_seed(outcomes, scene->name, &RveOutcome::mass_loss)),
-                 c = spread(per_seed(outcomes, scene->name, &RveOutcome::critical));
-    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->name,
-                  scene->what, outcomes.at(scene->name).front().grains, e, 100 * m.mean, 100 * m.low,
+    const double e = spread(per_seed(outcomes, scene->file, &RveOutcome::void_ratio)).mean;
+    const Spread m = spread(per_seed(outcomes, scene->file, &RveOutcome::mass_loss)),
+                 c = spread(per_seed(outcomes, scene->file, &RveOutcome::critical));
+    std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->file,
+                  scene->what, outcomes.at(scene->file).front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
     md << line;
   }

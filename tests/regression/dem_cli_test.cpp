@@ -283,8 +283,8 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
 // The paired design of `report trends`: the shipped scenes of one trend are consolidated to the
 // same isotropic stress (T1 and T4 to sigma_r = 50 kPa, at both size ratios; Table 6.2 cases 3
 // and 11 to 50 kPa), so one seed gives both the same sample up to the loading stage. Prepared
-// without their suffusion test: every series row up to the end of the consolidation is bit for bit the same,
-// and only the anisotropic scene has a loading stage, which ends on its own stresses.
+// without their suffusion test: every series row up to the end of the consolidation is bit for
+// bit the same, and only the anisotropic scene has a loading stage, which ends on its own stresses.
 TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
   testing::TempDir dir;
   const auto stem = [](std::string scene) {  // distinct for the two size ratios
