@@ -80,11 +80,6 @@ struct Row {
   double gradient = NAN, mass_loss = NAN, superficial = NAN, permeability = NAN, surface = NAN, drag = NAN;
 };
 
-// Z = 2C/N from the last step's count of touching pairs (cheap: no contact list).
-double coordination(const DemSystem& system) {
-  return 2.0 * static_cast<double>(system.contacts()) / static_cast<double>(system.particles().size());
-}
-
 class DemRun {
  public:
   DemRun(const DemScene& scene, const DemRunOptions& options, std::ostream& out)
@@ -109,7 +104,8 @@ class DemRun {
       }
       prepare_sample(
           system_, preparation_, static_cast<PreparationStage>(phase_),
-          [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_);
+          [&](PreparationStage stage, const EquilibriumCheck& check) { observe_stage(stage, check); }, phase_start_s_,
+          settling_);
       system_.set_sphere_friction(scene_.friction);  // the test's
       write_analysis(writer_, "prepared_", system_);
       writer_.write_summary("prepared_time", system_.time_s(), "s", "simulated time at the end of the preparation");
@@ -168,6 +164,10 @@ class DemRun {
     const std::vector<double>& e = checkpoint.reals.at("run.erosion_reference");
     erosion_reference_ = {e.at(0), e.at(1), e.at(2), static_cast<std::size_t>(e.at(3))};
     test_started_ = checkpoint.integers.at("run.test_started").at(0) != 0;
+    const auto settling = checkpoint.reals.find("run.settling");  // absent before the settling criterion
+    if (settling != checkpoint.reals.end()) {
+      settling_ = {settling->second.at(0), settling->second.at(1), settling->second.at(2)};
+    }
     resumed_row_pending_ = test_started_;
     out_ << "resumed      at t = " << system_.time_s() << " s, phase " << phase_ << '\n';
   }
@@ -185,6 +185,7 @@ class DemRun {
                                         erosion_reference_.solids_mass_kg,
                                         static_cast<double>(erosion_reference_.passed_before)};
     c.integers["run.test_started"] = {test_started_ ? 1 : 0};
+    c.reals["run.settling"] = {settling_.sampled_at_s, settling_.coordination, settling_.relative_change};
     writer_.commit(std::move(c));
     last_commit_ = std::chrono::steady_clock::now();
   }
@@ -222,7 +223,7 @@ class DemRun {
                                   cuboid_void_ratio(system_),
                                   std::isnan(r.ufr) ? unbalanced_force_ratio(system_) : r.ufr,
                                   r.ke,
-                                  coordination(system_),
+                                  mean_coordination(system_),
                                   r.axial,
                                   r.volumetric,
                                   (stress.z() + 2.0 * radial) / 3.0,
@@ -260,8 +261,10 @@ class DemRun {
     row.ufr = check.unbalanced_force_ratio;
     row.ke = check.kinetic_energy_ratio;
     append(row);
+    settling_ = check.settling;
     if (check.met()) {
       vtk_.add(system_);
+      settling_ = {};  // the next stage samples its own
       const std::vector<PreparationStage> stages = preparation_stages(preparation_);
       const auto next = std::find(stages.begin(), stages.end(), stage) + 1;
       if (next < stages.end()) {
@@ -273,11 +276,20 @@ class DemRun {
       commit();
     }
     if (progress_style_ != ProgressStyle::quiet && (check.met() || report_due())) {
-      char line[240];
+      char settling[80] = "";
+      if (stage == PreparationStage::gravity_balance && preparation_.gravity_balance_settling_window_s > 0.0) {
+        if (std::isnan(check.settling.relative_change)) {
+          std::snprintf(settling, sizeof settling, ", Z %.3f (first settling window under way)", check.coordination);
+        } else {
+          std::snprintf(settling, sizeof settling, ", Z %.3f (%.2g %% over the last window)", check.coordination,
+                        100.0 * check.settling.relative_change);
+        }
+      }
+      char line[320];
       std::snprintf(line, sizeof line,
-                    "%-15s t = %.4f s: stresses (%.2f, %.2f, %.2f) kPa, UFR %.3g, KE ratio %.3g%s\n",
+                    "%-15s t = %.4f s: stresses (%.2f, %.2f, %.2f) kPa, UFR %.3g, KE ratio %.3g%s%s\n",
                     stage_name(stage), system_.time_s(), check.stress_Pa.x() / 1e3, check.stress_Pa.y() / 1e3,
-                    check.stress_Pa.z() / 1e3, check.unbalanced_force_ratio, check.kinetic_energy_ratio,
+                    check.stress_Pa.z() / 1e3, check.unbalanced_force_ratio, check.kinetic_energy_ratio, settling,
                     check.met() ? " (reached)" : "");
       std::fputs(line, stderr);
     }
@@ -410,6 +422,7 @@ class DemRun {
   ErosionReference erosion_reference_;
   bool test_started_ = false;        // the test's first row is written
   bool resumed_row_pending_ = false; // resumed inside it: its first observation is the checkpoint's row
+  Settling settling_;                // of the preparation stage under way, as its last check left it
   std::chrono::steady_clock::time_point last_commit_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
 };

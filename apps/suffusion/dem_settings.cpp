@@ -36,6 +36,8 @@ PreparationSettings preparation_settings(const DemScene& s) {
   p.isotropic_stress_Pa = s.isotropic_stress_Pa;
   p.gravity_m_s2 = s.gravity_m_s2;
   p.gravity_balance_min_time_s = s.gravity_balance_min_time_s;
+  p.gravity_balance_settling_window_s = s.settling_window_s;
+  p.criteria.settling_tolerance = s.settling_tolerance;
   p.servo_max_speed_m_s = s.servo_max_speed_m_s;
   p.grain_friction = s.preparation_friction;
   p.criteria.stress_tolerance = s.stress_tolerance;

@@ -92,6 +92,12 @@ std::vector<KeySpec> dem_keys() {
       {"preparation.gravity_balance_min_time", K::real, "s", second, 0.01, false, closed(0.0, 1e3), {},
        "the gravity balance lasts at least this long, so that fines loose in the pores settle "
        "(a free fall through a 0.5 mm pore takes 0.01 s; the thesis ran 4 s)"},
+      {"preparation.settling_window", K::real, "s", second, 0.05, false, closed(0.0, 1e3), {},
+       "... and until the coordination number changed by at most preparation.settling_tolerance over "
+       "the last window this long: fines still finding their places raise it after the skeleton is at "
+       "rest (0: not judged)"},
+      {"preparation.settling_tolerance", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
+       "relative change of the coordination number over a settling window at which the fines count as settled"},
       {"preparation.stress_tolerance", K::real, "-", 1.0, 0.02, false, open(0.0, 1.0), {},
        "a stage ends with every servoed stress within this fraction of its target"},
       {"preparation.unbalanced_force_ratio", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
@@ -259,6 +265,8 @@ DemScene make_dem_scene(const config::SceneTable& t) {
   s.servo_max_speed_m_s = t.real("preparation.servo_max_speed");
   s.gravity_m_s2 = t.real("preparation.gravity");
   s.gravity_balance_min_time_s = t.real("preparation.gravity_balance_min_time");
+  s.settling_window_s = t.real("preparation.settling_window");
+  s.settling_tolerance = t.real("preparation.settling_tolerance");
   s.stress_tolerance = t.real("preparation.stress_tolerance");
   s.unbalanced_force_ratio = t.real("preparation.unbalanced_force_ratio");
   s.kinetic_energy_ratio = t.real("preparation.kinetic_energy_ratio");

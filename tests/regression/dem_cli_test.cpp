@@ -1,6 +1,7 @@
 // `suffusion dem` end to end on the small RVE scenes (configs/scenes/dem/rve-small.toml,
 // configs/scenes/rve/suffusion-small.toml): the run file holds every phase, the analysis and a
-// ParaView series; a run killed twice (in the preparation and in the triaxial test) and resumed
+// ParaView series; a run killed twice (in the gravity balance while its fines settle, and in the
+// triaxial test) and resumed
 // with --resume ends with a run file whose series and summary are bit-identical to an
 // uninterrupted run's; the suffusion test erodes fines only and loses no grain.
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cmath>
 
 #include <algorithm>
 #include <chrono>
@@ -110,7 +113,10 @@ TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
 
   const auto phase = [](const Checkpoint& c) { return c.integers.at("run.phase").at(0); };
   const pid_t first = start({"dem", scene, "--out", resumed});
-  ASSERT_TRUE(kill_when(first, resumed, [&](const Checkpoint& c) { return phase(c) >= 2; }));
+  // Inside the gravity balance, a settling window judged: the resumed stage must carry it on.
+  ASSERT_TRUE(kill_when(first, resumed, [&](const Checkpoint& c) {
+    return phase(c) == 4 && !std::isnan(c.reals.at("run.settling").at(2));
+  }));
   const pid_t second = start({"dem", scene, "--out", resumed, "--resume"});
   ASSERT_TRUE(kill_when(second, resumed, [&](const Checkpoint& c) {
     return phase(c) == 5 && c.integers.at("run.test_started").at(0) == 1;

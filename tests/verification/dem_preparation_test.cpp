@@ -10,6 +10,10 @@
 //   preparation to (sigma_r, sigma_a) and one to sigma_r alone hold the same grains, bit for
 //   bit, when their consolidation ends (the paired design of the stress-state scenes);
 // - a stage that cannot converge stops with a message naming it;
+// - the gravity balance ends once the fines have settled: continued for one more settling
+//   window, the coordination number of its end changes by at most the tolerance (1 %), where
+//   the same balance judged without the settling ends with the fines still finding their places
+//   (the coordination number rising by more than that in one more window);
 // - frictionless grains during the preparation pack a clearly denser sample;
 // - triaxial: the lateral stress held within 5 % of sigma_r, the drained path
 //   p' = sigma_r + q / 3 (exact from the wall stresses, to 1e-9), the void ratio consistent with
@@ -105,14 +109,22 @@ class PreparedSample : public ::testing::Test {
                              if (stage == PreparationStage::consolidation && check.met()) {
                                consolidated_positions_ = system_->particles().position_m;
                              }
+                             if (stage == PreparationStage::loading && check.met()) {
+                               loaded_ = std::make_unique<DemSystem>(*system_);
+                             }
                            });
   }
-  static void TearDownTestSuite() { system_.reset(); }
+  static void TearDownTestSuite() {
+    system_.reset();
+    loaded_.reset();
+  }
   static std::unique_ptr<DemSystem> system_;
+  static std::unique_ptr<DemSystem> loaded_;  // at the end of the loading, before the gravity balance
   static std::vector<StageEnd> ends_;
   static std::vector<Eigen::Vector3d> consolidated_positions_;  // at the end of the consolidation
 };
 std::unique_ptr<DemSystem> PreparedSample::system_;
+std::unique_ptr<DemSystem> PreparedSample::loaded_;
 std::vector<StageEnd> PreparedSample::ends_;
 std::vector<Eigen::Vector3d> PreparedSample::consolidated_positions_;
 
@@ -168,6 +180,44 @@ TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
   // Loaded from sigma_a = 75 kPa: q starts near 25 kPa and the sample stiffens against it.
   EXPECT_NEAR(path.front().deviatoric_stress_Pa, 25e3, 1.5e3);
   EXPECT_GT(path.back().deviatoric_stress_Pa, path.front().deviatoric_stress_Pa + 10e3);
+}
+
+// How much the coordination number changes when the system runs on for `duration_s` under
+// gravity, the walls holding the targets (an independent look, not the stage's own judgement).
+double coordination_change_over(DemSystem& system, double duration_s) {
+  StageTarget target;
+  target.stress_Pa = {50e3, 50e3, 75e3};
+  target.servoed.setConstant(true);
+  EquilibriumCriteria criteria = preparation().criteria;
+  criteria.min_time_s = duration_s;
+  const double before = mean_coordination(system);
+  EXPECT_TRUE(run_to_equilibrium(system, target, criteria).met());
+  return std::fabs(mean_coordination(system) - before) / before;
+}
+
+TEST_F(PreparedSample, TheGravityBalanceEndsOnceTheFinesHaveSettled) {
+  const PreparationSettings settings = preparation();
+  const double window_s = settings.gravity_balance_settling_window_s;
+  const double tolerance = settings.criteria.settling_tolerance;
+  ASSERT_GT(window_s, 0.0);
+  const StageEnd& balance = ends_[3];
+  ASSERT_EQ(balance.stage, PreparationStage::gravity_balance);
+  EXPECT_TRUE(balance.check.settled);
+  EXPECT_LE(balance.check.settling.relative_change, tolerance);
+  EXPECT_GE(balance.check.stage_time_s, window_s);
+  DemSystem settled = *system_;
+  EXPECT_LE(coordination_change_over(settled, window_s), tolerance);
+
+  // The same balance with the skeleton's criteria alone.
+  ASSERT_TRUE(loaded_);
+  DemSystem unsettled = *loaded_;
+  PreparationSettings skeleton_only = settings;
+  skeleton_only.gravity_balance_settling_window_s = 0.0;
+  const std::vector<StageEnd> ends =
+      prepare_sample(unsettled, skeleton_only, PreparationStage::gravity_balance);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_LT(ends[0].check.stage_time_s, balance.check.stage_time_s);
+  EXPECT_GT(coordination_change_over(unsettled, window_s), tolerance);
 }
 
 // Frictionless grains during the preparation pack toward random close packing, grains at

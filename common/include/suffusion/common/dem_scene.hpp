@@ -46,6 +46,8 @@ struct DemScene {
   double servo_max_speed_m_s = 0.0;
   double gravity_m_s2 = 0.0;
   double gravity_balance_min_time_s = 0.0;
+  double settling_window_s = 0.0;        // of the gravity balance; 0: settling not judged
+  double settling_tolerance = 0.0;       // relative change of the coordination number per window
   double stress_tolerance = 0.0;
   double unbalanced_force_ratio = 0.0;
   double kinetic_energy_ratio = 0.0;

@@ -8,7 +8,8 @@
 //      sigma_a) of thesis Table 3.1 (§3.2.1: sigma_r held while sigma_a is raised or lowered);
 //      skipped where the consolidation reached the targets already;
 //   4. gravity balance: gravity on along -z, the servos holding the targets (skipped when
-//      gravity is 0).
+//      gravity is 0), until the fines have settled too: the coordination number steady over a
+//      window (equilibrium.hpp; the thesis balances 4 s).
 // Scenes of one seed and one isotropic stress are the same sample up to their loading, so their
 // differences are the stress states' alone (a paired design).
 // A lower grain friction during the stages than in the test packs a denser sample (the
@@ -36,6 +37,10 @@ struct PreparationSettings {
   // The gravity balance lasts at least this long: grains without contacts (fines loose in
   // the coarse pores) bear on no criterion until gravity has settled them onto others.
   double gravity_balance_min_time_s = 0.01;
+  // ... and until the coordination number changed by at most criteria.settling_tolerance over
+  // the last window this long (0: not judged): the fines that still find their places raise it
+  // long after the skeleton is at rest.
+  double gravity_balance_settling_window_s = 0.05;
   double servo_max_speed_m_s = 0.5;
   // Grain-grain friction of every stage (none: the system's as it stands). Lower than the
   // test's, it packs the sample denser; the caller sets the test's friction afterwards.
@@ -57,12 +62,12 @@ struct StageEnd {
 
 // The stages from `first` on (a `first` these settings skip starts at the next they run);
 // `observe` sees every check of every stage. A preparation restarted from a checkpoint taken at
-// a check resumes at that check's stage, passing the time the stage started at (the servos are
-// set anew from the stage's targets, as at its start).
+// a check resumes at that check's stage, passing the time the stage started at and the check's
+// settling (the servos are set anew from the stage's targets, as at its start).
 std::vector<StageEnd> prepare_sample(
     DemSystem& system, const PreparationSettings& settings, PreparationStage first = PreparationStage::precompression,
     const std::function<void(PreparationStage, const EquilibriumCheck&)>& observe = {},
-    double first_stage_start_s = -1.0);
+    double first_stage_start_s = -1.0, const Settling& first_stage_settling = {});
 
 // Void ratio of the spheres inside the cuboid of the system's first six walls:
 // (V_box - V_s) / V_s with V_s the spheres' volume (thesis Eq 4.1).
