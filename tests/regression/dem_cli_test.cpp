@@ -290,7 +290,8 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
 // same isotropic stress (T1 and T4 to sigma_r = 50 kPa, at both size ratios; Table 6.2 cases 3
 // and 11 to 50 kPa), so one seed gives both the same sample up to the loading stage. Prepared
 // without their suffusion test: every series row up to the end of the consolidation is bit for
-// bit the same, and only the anisotropic scene has a loading stage, which ends on its own stresses.
+// bit the same, and only the anisotropic scene has a loading stage, which ends on its own stresses
+// (the gravity balance after it left out).
 TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
   testing::TempDir dir;
   const auto stem = [](std::string scene) {  // distinct for the two size ratios
@@ -301,6 +302,7 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
     std::string toml = file_text("configs/scenes/rve/" + scene + ".toml");
     const std::string suffusion = "type = \"suffusion\"";
     toml.replace(toml.find(suffusion), suffusion.size(), "type = \"none\"");
+    toml += "\n[preparation]\ngravity = 0\n";  // no gravity balance: it follows the loading, and settling takes long
     const auto file = dir / (stem(scene) + ".toml");
     std::ofstream(file) << toml;
     return file.string();
