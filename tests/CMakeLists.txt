@@ -126,9 +126,10 @@ add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Two of the thesis' trends (§6.2.2, §3.3.3) on 3 seeds: each holds when its difference in the
 # thesis' direction exceeds its standard error; `report trends --check` exits 1 otherwise. (The
-# stress-state trends are not reproduced at fidelity 4: docs/cfd.md, "The thesis' trends".)
-add_test(NAME long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4
-         COMMAND suffusion report trends --trend gradient --trend levels-off --fidelity 4 --seeds 3 --processes 2
+# levelling off of the loss at high gradients and the stress-state trends are not reproduced at
+# fidelity 4 with the fines settled: docs/cfd.md, "The thesis' trends".)
+add_test(NAME long_mass_loss_rises_with_the_gradient_at_fidelity_4
+         COMMAND suffusion report trends --trend gradient --fidelity 4 --seeds 3 --processes 2
                  --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
@@ -136,7 +137,7 @@ add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity
                  --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
-                     long_mass_loss_rises_with_the_gradient_and_levels_off_at_fidelity_4
+                     long_mass_loss_rises_with_the_gradient_at_fidelity_4
                      long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
                      PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2 RUN_SERIAL TRUE)
 

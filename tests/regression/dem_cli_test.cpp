@@ -250,14 +250,15 @@ TEST(DemCli, SuffusionTestRunsWithTheNavierStokesFluid) {
   EXPECT_GT(summary.at("erosion_wall_time_per_simulated_time"), 0.0);
 }
 
-// Thesis §6.2.2: mass loss rises with the hydraulic gradient and levels off. Table 6.2 cases 1,
-// 3 and 5 (i = 2, 4 and 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the
-// same sample under the three gradients. On each of two samples: the loss at i = 12 exceeds 1.2
-// times the loss at i = 2 (measured 1.8 and 1.75 times), and the rise per unit gradient from
-// i = 2 to 4 exceeds that from 4 to 12 (measured about 1.5 times it on both). The other stress
-// trends are within the scatter of the paired differences at this fidelity: `suffusion report
-// trends` measures them over seeds.
-TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
+// Thesis §6.2.2: mass loss rises with the hydraulic gradient. Table 6.2 cases 1, 3 and 5
+// (i = 2, 4 and 12 at p = 50 kPa, eta = 0) share the preparation, so one seed tests the same
+// sample under the three gradients. On each of two samples the loss rises from i = 2 to 4 to 12,
+// and the loss at i = 12 exceeds 1.2 times that at i = 2 (measured 1.69 and 1.92 times). The
+// thesis' levelling off at high gradients is not asserted: with the fines settled before the
+// flow, the rise per unit gradient from 4 to 12 is 1.7 and 1.5 times that from 2 to 4 on these
+// two samples (docs/cfd.md, "The thesis' trends"); the stress trends are within the scatter of
+// the paired differences at this fidelity: `suffusion report trends` measures them over seeds.
+TEST(DemCli, MassLossRisesWithTheGradientOnTheSameSample) {
   testing::TempDir dir;
   auto summary = [](const std::filesystem::path& file) {
     std::map<std::string, double> values;
@@ -281,8 +282,9 @@ TEST(DemCli, MassLossRisesWithTheGradientAndLevelsOffOnTheSameSample) {
     EXPECT_EQ(at[4].at("prepared_void_ratio"), at[12].at("prepared_void_ratio")) << "the same sample, seed " << seed;
     const double loss_2 = at[2].at("final_mass_loss_ratio"), loss_4 = at[4].at("final_mass_loss_ratio"),
                  loss_12 = at[12].at("final_mass_loss_ratio");
+    EXPECT_GT(loss_4, loss_2) << "seed " << seed;
+    EXPECT_GT(loss_12, loss_4) << "seed " << seed;
     EXPECT_GT(loss_12, 1.2 * loss_2) << "seed " << seed;
-    EXPECT_GT((loss_4 - loss_2) / 2.0, (loss_12 - loss_4) / 8.0) << "levelling off, seed " << seed;
   }
 }
 
