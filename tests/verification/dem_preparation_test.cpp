@@ -60,6 +60,14 @@ PreparationSettings preparation() {
   return s;
 }
 
+// The walls of preparation(), servoed to its targets as in its loading and gravity balance.
+StageTarget loaded_target() {
+  StageTarget target;
+  target.stress_Pa = {50e3, 50e3, 75e3};
+  target.servoed.setConstant(true);
+  return target;
+}
+
 TEST(GrainDispersal, NoOverlapsInsideTheBoxFinesContentMet) {
   const Grading g = small_grading();
   const DispersedSample a = disperse_grains(g, 0.17, 80.0 / 15.0, 7);
@@ -143,10 +151,7 @@ TEST_F(PreparedSample, EveryStageEndsOnTargetAndAtRest) {
     EXPECT_LE(end.check.kinetic_energy_ratio, 1e-3);
   }
   // The final state, judged afresh.
-  StageTarget target;
-  target.stress_Pa = {50e3, 50e3, 75e3};
-  target.servoed.setConstant(true);
-  const EquilibriumCheck now = check_equilibrium(*system_, target, preparation().criteria, 0.0);
+  const EquilibriumCheck now = check_equilibrium(*system_, loaded_target(), preparation().criteria, 0.0);
   EXPECT_TRUE(now.met());
   EXPECT_NEAR(now.stress_Pa.x(), 50e3, 1e3);
   EXPECT_NEAR(now.stress_Pa.y(), 50e3, 1e3);
@@ -185,13 +190,10 @@ TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
 // How much the coordination number changes when the system runs on for `duration_s` under
 // gravity, the walls holding the targets (an independent look, not the stage's own judgement).
 double coordination_change_over(DemSystem& system, double duration_s) {
-  StageTarget target;
-  target.stress_Pa = {50e3, 50e3, 75e3};
-  target.servoed.setConstant(true);
   EquilibriumCriteria criteria = preparation().criteria;
   criteria.min_time_s = duration_s;
   const double before = mean_coordination(system);
-  EXPECT_TRUE(run_to_equilibrium(system, target, criteria).met());
+  EXPECT_TRUE(run_to_equilibrium(system, loaded_target(), criteria).met());
   return std::fabs(mean_coordination(system) - before) / before;
 }
 
