@@ -4,6 +4,7 @@ add_library(suffusion_training
   src/erosion_calibration.cpp
   src/erosion_fit.cpp
   src/least_squares.cpp
+  src/replicate_mean.cpp
   src/run_cases.cpp
 )
 add_library(suffusion::training ALIAS suffusion_training)

@@ -1,4 +1,4 @@
-// `suffusion dem SCENE [--out FILE.h5] [--resume] [--fidelity F] [--seed N]`: prepares the DEM
+// `suffusion dem SCENE [--out FILE.h5] [--resume] [--fidelity F] [--seed N] [--settling-window S]`: prepares the DEM
 // sample of a `dem` scene and runs its test, writing the run file and ParaView snapshots.
 #include <iostream>
 
@@ -14,6 +14,7 @@ struct DemOptions {
   bool resume = false;
   std::int64_t fidelity = -1;  // -1: the scene's
   std::int64_t seed = -1;     // -1: the scene's
+  double settling_window_s = -1.0;  // < 0: the scene's
 };
 }  // namespace
 
@@ -28,6 +29,10 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
                       "run the scene with F times its coarse grains (overrides sample.fidelity)");
   command->add_option("--seed", options->seed, "the grain dispersal's seed (overrides the scene's seed)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{2147483647}));
+  command->add_option("--settling-window", options->settling_window_s,
+                      "the gravity balance's settling window in s (overrides preparation.settling_window; 0: "
+                      "settling not judged); a resumed run needs the same")
+      ->check(CLI::Range(0.0, 1e3));
   command->footer("Example: suffusion dem configs/scenes/dem/rve-small.toml\n"
                   "         suffusion dem configs/scenes/rve/t1-d0-cp50.toml --fidelity 4\n"
                   "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
@@ -41,6 +46,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       scene = at_fidelity(scene, options->fidelity);
     }
     if (options->seed >= 0) scene.seed = options->seed;
+    if (options->settling_window_s >= 0.0) scene.settling_window_s = options->settling_window_s;
     std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
     DemRunOptions run;
     run.run_file = options->out;

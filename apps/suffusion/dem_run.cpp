@@ -112,6 +112,8 @@ class DemRun {
       writer_.write_summary("fidelity", static_cast<double>(scene_.fidelity), "-",
                             "the run's coarse grains over the scene's sample.coarse_grains");
       writer_.write_summary("seed", static_cast<double>(scene_.seed), "-", "of the grain dispersal");
+      writer_.write_summary("settling_window", scene_.settling_window_s, "s",
+                            "the gravity balance's settling window (preparation.settling_window or --settling-window)");
       writer_.write_summary("preparation_friction", scene_.preparation_friction, "-",
                             "grain-grain friction of the preparation stages (the test's: material.friction)");
       char line[200];

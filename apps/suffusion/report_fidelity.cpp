@@ -31,7 +31,7 @@ int report_fidelity(const FidelityOptions& o) {
   char line[256];
   for (const std::int64_t fidelity : o.fidelities) {
     std::vector<RveRun> list;
-    for (int seed = 1; seed <= o.seeds; ++seed) list.push_back({o.scene_file, seed});
+    for (int seed = 1; seed <= o.seeds; ++seed) list.push_back({o.scene_file, seed, std::nullopt});
     std::vector<double> values;
     double grains = 0.0;
     for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, "fidelity" + std::to_string(fidelity))) {

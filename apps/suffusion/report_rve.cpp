@@ -44,7 +44,7 @@ void report_rve(const EnsembleOptions& options) {
   std::filesystem::create_directories(runs);
   std::vector<RveRun> list;
   for (const std::string& file : scenes) {
-    for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
+    for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed, std::nullopt});
   }
   const std::vector<RveOutcome> outcomes =
       run_rves(list, fidelity, runs, options.processes, "rve-fidelity" + std::to_string(fidelity));

@@ -1,6 +1,6 @@
-// `suffusion report trends [--trend KEY]... [--check] [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`:
-// the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled scenes, N seeds
-// each (all of them, or those named by --trend, with only the scenes they need):
+// `suffusion report trends [--trend KEY]... [--check] [--seeds N] [--starts K] [--fidelity F] [--processes P]
+// [--out-dir DIR]`: the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled
+// scenes, N seeds each (all of them, or those named by --trend, with only the scenes they need):
 // 1. mass loss rises with the hydraulic gradient (`gradient`; Table 6.2 cases 1, 3, 5: i = 2, 4, 12
 //    at p = 50 kPa, eta = 0) and levels off (`levels-off`: its rise per unit gradient from 4 to 12
 //    below that from 2 to 4); one seed prepares the same sample for the three, so these are paired;
@@ -12,11 +12,15 @@
 // Trends 1-3 are paired: the Table 6.2 cases are all consolidated to 50 kPa and T1, T2, T4 (both sizes) to
 // sigma_r = 50 kPa before their loading stage, so one seed gives them one sample. T11 is
 // consolidated to its own 150 kPa (thesis §3.2.1), so trend 4 compares samples.
-// A trend holds when the difference, in the thesis' direction, exceeds its standard error (of
-// the per-seed differences when paired, else the two means' errors combined); it is
-// contradicted when it exceeds it the other way, and unresolved otherwise. With --check the command
-// exits 1 unless every trend it reports holds (the long checks use it). Writes OUT_DIR/trends[-fidelityF].md
-// and .csv, named also by the keys given with --trend.
+// With --starts K each seed's sample is run from K starts: its gravity balance ended at K settling
+// windows, (1 + 0.2 (k - (K - 1) / 2)) times the scene's (0.8, 1, 1.2 times for K = 3), so that the
+// verdicts also weigh how far one run moves when its start moves a little, not the seed scatter alone.
+// A trend holds when the difference, in the thesis' direction, exceeds its standard error (of the
+// per-run differences on one sample when paired, else the two means' errors combined; over seeds
+// and starts by training/replicate_mean.hpp); it is contradicted when it exceeds it the other way,
+// and unresolved otherwise. With --check the command exits 1 unless every trend it reports holds
+// (the long checks use it). Writes OUT_DIR/trends[-fidelityF].md and .csv, named also by the keys
+// given with --trend and by the starts when K > 1.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,13 +31,17 @@
 #include <map>
 
 #include "commands.hpp"
+#include "dem_run.hpp"
 #include "rve_runs.hpp"
+#include "suffusion/common/format.hpp"
+#include "suffusion/training/replicate_mean.hpp"
 
 namespace suffusion::cli {
 
 namespace {
 
 constexpr const char* scene_dir = "configs/scenes/rve/";
+constexpr double start_step = 0.2;  // between the settling windows of two starts, relative to the scene's
 
 struct Scene {
   const char* file;  // below scene_dir, without .toml; the trends and the tables name it so
@@ -54,34 +62,51 @@ const std::vector<Scene>& scenes() {
   return list;
 }
 
-using Outcomes = std::map<std::string, std::vector<RveOutcome>>;  // by scene, one per seed
+using Runs = std::vector<std::vector<RveOutcome>>;  // [seed][start]
+using Outcomes = std::map<std::string, Runs>;        // by scene
+using BySeed = std::vector<std::vector<double>>;     // one measure of a scene's runs, [seed][start]
 
-// One measure of a scene's runs, by seed.
-std::vector<double> per_seed(const Outcomes& o, const std::string& scene, double RveOutcome::*measure) {
-  std::vector<double> v;
-  for (const RveOutcome& r : o.at(scene)) v.push_back(r.*measure);
+BySeed per_seed(const Outcomes& o, const std::string& scene, double RveOutcome::*measure) {
+  BySeed v;
+  for (const std::vector<RveOutcome>& starts : o.at(scene)) {
+    v.emplace_back();
+    for (const RveOutcome& r : starts) v.back().push_back(r.*measure);
+  }
   return v;
+}
+
+std::vector<double> every_run(const BySeed& v) {
+  std::vector<double> all;
+  for (const std::vector<double>& starts : v) all.insert(all.end(), starts.begin(), starts.end());
+  return all;
+}
+
+// Run by run, b - a, or f(a, b) in general.
+BySeed combined(const BySeed& a, const BySeed& b, const std::function<double(double, double)>& f) {
+  BySeed c = a;
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    for (std::size_t k = 0; k < a[s].size(); ++k) c[s][k] = f(a[s][k], b[s][k]);
+  }
+  return c;
 }
 
 struct Difference {
   double value = 0.0, standard_error = 0.0;
+  double start_scatter = 0.0;  // standard deviation of one run's difference over its starts; NaN for one start
 };
 
 // b - a of two independent sets.
-Difference unpaired(const std::vector<double>& a, const std::vector<double>& b) {
-  const Spread sa = spread(a), sb = spread(b);
-  return {sb.mean - sa.mean, std::hypot(sa.standard_error, sb.standard_error)};
+Difference unpaired(const BySeed& a, const BySeed& b) {
+  const training::ReplicateMean ma = training::replicate_mean(a), mb = training::replicate_mean(b);
+  return {mb.mean - ma.mean, std::hypot(ma.standard_error, mb.standard_error),
+          std::hypot(ma.start_scatter, mb.start_scatter)};
 }
 
-// b - a seed by seed (the same sample under two loads).
-Difference paired(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> differences;
-  for (std::size_t s = 0; s < a.size(); ++s) differences.push_back(b[s] - a[s]);
-  const Spread s = spread(differences);
-  return {s.mean, s.standard_error};
+// b - a run by run (the same sample, and start, under two loads).
+Difference paired(const BySeed& a, const BySeed& b) {
+  const training::ReplicateMean m = training::replicate_mean(combined(a, b, [](double x, double y) { return y - x; }));
+  return {m.mean, m.standard_error, m.start_scatter};
 }
-
-using BySeed = std::vector<double>;
 
 struct Trend {
   const char* key;        // its name on the command line
@@ -110,12 +135,9 @@ const std::vector<Trend>& trends() {
        "(m_e(4) - m_e(2)) / 2 - (m_e(12) - m_e(4)) / 8, paired", {"hk-table6-2-01", "hk-table6-2-03", "hk-table6-2-05"},
        loss,
        [](const std::vector<BySeed>& v) {
-         const BySeed &i2 = v[0], &i4 = v[1], &i12 = v[2];
-         BySeed rise_2_to_4, rise_4_to_12;  // per unit gradient
-         for (std::size_t s = 0; s < i2.size(); ++s) {
-           rise_2_to_4.push_back((i4[s] - i2[s]) / 2.0);
-           rise_4_to_12.push_back((i12[s] - i4[s]) / 8.0);
-         }
+         // per unit gradient
+         const BySeed rise_2_to_4 = combined(v[0], v[1], [](double i2, double i4) { return (i4 - i2) / 2.0; });
+         const BySeed rise_4_to_12 = combined(v[1], v[2], [](double i4, double i12) { return (i12 - i4) / 8.0; });
          return paired(rise_4_to_12, rise_2_to_4);
        }},
       {"mean-stress", "mass loss falls as the mean stress rises (p = 50 -> 150 kPa)", "m_e(50 kPa) - m_e(150 kPa), paired",
@@ -137,8 +159,9 @@ const std::vector<Trend>& trends() {
   return list;
 }
 
-const char* verdict(const Difference& d) {
-  if (d.standard_error == 0.0) return "one seed: no verdict";
+// On one seed the starts alone would give an error: no verdict, the samples' scatter is unknown.
+const char* verdict(const Difference& d, int seeds) {
+  if (seeds == 1) return "one seed: no verdict";
   if (d.value > d.standard_error) return "holds";
   if (d.value < -d.standard_error) return "contradicted";
   return "unresolved";
@@ -146,6 +169,7 @@ const char* verdict(const Difference& d) {
 
 struct TrendsOptions {
   EnsembleOptions ensemble;
+  int starts = 1;                 // runs of each seed's sample, the gravity balance ended at as many settling windows
   std::vector<std::string> keys;  // the trends to report; empty: all
   bool check = false;             // exit 1 unless every reported trend holds
 };
@@ -166,7 +190,7 @@ bool needed(const std::vector<const Trend*>& chosen, const std::string& scene) {
 }
 
 int report_trends(const TrendsOptions& options) {
-  const int seeds = options.ensemble.seeds;
+  const int seeds = options.ensemble.seeds, starts = options.starts;
   const std::int64_t fidelity = options.ensemble.fidelity;
   const std::string& out_dir = options.ensemble.out_dir;
   const std::vector<const Trend*> chosen = selected_trends(options.keys);
@@ -179,48 +203,77 @@ int report_trends(const TrendsOptions& options) {
     used.push_back(&scene);
     const std::string file = std::string(scene_dir) + scene.file + ".toml";
     if (!std::filesystem::exists(file)) throw BadInput("report trends: no scene " + file + " (run from the repository root)");
-    for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed});
+    const double window_s = load_dem_scene(file).settling_window_s;
+    if (starts > 1 && window_s == 0.0) {
+      throw BadInput("report trends --starts " + std::to_string(starts) + ": " + file +
+                     " judges no settling (preparation.settling_window = 0), and the starts are settling windows "
+                     "around the scene's; accepted: --starts 1 for it");
+    }
+    for (int seed = 1; seed <= seeds; ++seed) {
+      for (int k = 0; k < starts; ++k) {
+        RveRun run{file, seed, std::nullopt};
+        // to the microsecond, so that the run files are named by round numbers
+        if (starts > 1) run.settling_window_s = std::round(1e6 * window_s * (1.0 + start_step * (k - 0.5 * (starts - 1)))) / 1e6;
+        list.push_back(run);
+      }
+    }
   }
-  // run_rves keeps the order given: `seeds` outcomes per scene used.
+  // run_rves keeps the order given: `seeds` x `starts` outcomes per scene used, start innermost.
   const std::vector<RveOutcome> ran =
       run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity));
   Outcomes outcomes;
-  for (std::size_t k = 0; k < ran.size(); ++k) outcomes[used[k / seeds]->file].push_back(ran[k]);
+  for (std::size_t k = 0; k < ran.size(); ++k) {
+    Runs& scene = outcomes[used[k / (seeds * starts)]->file];
+    if (k % starts == 0) scene.emplace_back();
+    scene.back().push_back(ran[k]);
+  }
   std::filesystem::create_directories(out_dir);
   // A report of some trends is named by them, so that it never overwrites the full report.
   std::string base = out_dir + "/trends" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   for (const std::string& key : options.keys) base += "-" + key;
+  if (starts > 1) base += "-starts" + std::to_string(starts);
   std::ofstream csv(base + ".csv");
-  csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,wall_s\n";
+  csv << "scene,seed,settling_window_s,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,wall_s\n";
   csv.precision(17);
   std::ofstream md(base + ".md");
-  md << "Fidelity " << fidelity << ", seeds 1-" << seeds << ".\n\n"
+  md << "Fidelity " << fidelity << ", seeds 1-" << seeds;
+  if (starts > 1) {
+    md << ", each from " << starts << " starts (settling windows " << format_number(list.front().settling_window_s.value())
+       << "-" << format_number(list[starts - 1].settling_window_s.value()) << " s)";
+  }
+  md << ".\n\n"
      << "| scene | design | grains | e prepared | final mass loss, mean (range) | critical gradient, mean (range) |\n"
      << "|---|---|---|---|---|---|\n";
   char line[512];
   for (const Scene* scene : used) {
-    for (const RveOutcome& o : outcomes.at(scene->file)) {
-      csv << o.scene << ',' << o.seed << ',' << o.grains << ',' << o.void_ratio << ',' << o.mass_loss << ','
-          << o.critical << ',' << o.wall_s << '\n';
+    for (const std::vector<RveOutcome>& seed : outcomes.at(scene->file)) {
+      for (const RveOutcome& o : seed) {
+        csv << o.scene << ',' << o.seed << ',' << o.settling_window_s << ',' << o.grains << ',' << o.void_ratio << ','
+            << o.mass_loss << ',' << o.critical << ',' << o.wall_s << '\n';
+      }
     }
-    const double e = spread(per_seed(outcomes, scene->file, &RveOutcome::void_ratio)).mean;
-    const Spread m = spread(per_seed(outcomes, scene->file, &RveOutcome::mass_loss)),
-                 c = spread(per_seed(outcomes, scene->file, &RveOutcome::critical));
+    const double e = spread(every_run(per_seed(outcomes, scene->file, &RveOutcome::void_ratio))).mean;
+    const Spread m = spread(every_run(per_seed(outcomes, scene->file, &RveOutcome::mass_loss))),
+                 c = spread(every_run(per_seed(outcomes, scene->file, &RveOutcome::critical)));
     std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.3f | %.1f %% (%.1f-%.1f) | %.2f (%.2f-%.2f) |\n", scene->file,
-                  scene->what, outcomes.at(scene->file).front().grains, e, 100 * m.mean, 100 * m.low,
+                  scene->what, outcomes.at(scene->file).front().front().grains, e, 100 * m.mean, 100 * m.low,
                   100 * m.high, c.mean, c.low, c.high);
     md << line;
   }
-  md << "\n| trend (thesis) | measured | difference +- standard error | verdict |\n|---|---|---|---|\n";
+  md << "\n| trend (thesis) | measured | difference +- standard error | one run's scatter over its starts | verdict |\n"
+     << "|---|---|---|---|---|\n";
   bool all_hold = true;
   for (const Trend* t : chosen) {
     const Difference d = t->of(outcomes);
-    const std::string v = verdict(d);
+    const std::string v = verdict(d, seeds);
     all_hold = all_hold && v == "holds";
-    std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s |\n", t->statement, t->measure, d.value,
-                  d.standard_error, v.c_str());
+    const std::string scatter = std::isnan(d.start_scatter) ? "-" : format_fixed(d.start_scatter, 4);
+    std::snprintf(line, sizeof line, "| %s | %s | %.4f +- %.4f | %s | %s |\n", t->statement, t->measure, d.value,
+                  d.standard_error, scatter.c_str(), v.c_str());
     md << line;
-    std::cout << t->statement << ": " << d.value << " +- " << d.standard_error << ", " << v << '\n';
+    std::cout << t->statement << ": " << d.value << " +- " << d.standard_error;
+    if (!std::isnan(d.start_scatter)) std::cout << " (one run's scatter over its starts " << d.start_scatter << ")";
+    std::cout << ", " << v << '\n';
   }
   std::cout << "wrote " << base << ".md and " << base << ".csv (run files in " << runs << ")\n";
   if (!options.check) return exit_ok;
@@ -241,10 +294,15 @@ void add_report_trends(CLI::App& report, int& exit_code) {
                       "report only these trends (repeatable; default all), running only their scenes; the files "
                       "are named by them (trends-KEY.md)")
       ->check(CLI::IsMember(keys));
+  command->add_option("--starts", options->starts,
+                      "runs of each seed's sample, its gravity balance ended at K settling windows around the "
+                      "scene's (0.8, 1, 1.2 times for K = 3; default 1: the scene's own)")
+      ->check(CLI::Range(1, 9));
   command->add_flag("--check", options->check, "exit 1 unless every trend reported holds");
   command->footer("Example: suffusion report trends --seeds 3\n"
                   "         suffusion report trends --seeds 2 --fidelity 4 --processes 2   (writes trends-fidelity4.md)\n"
-                  "         suffusion report trends --trend critical-gradient --seeds 2 --fidelity 4 --check");
+                  "         suffusion report trends --trend critical-gradient --seeds 2 --fidelity 4 --check\n"
+                  "         suffusion report trends --trend t4 --seeds 3 --starts 3 --fidelity 4 --processes 2");
   command->callback([options, &exit_code] { exit_code = report_trends(*options); });
 }
 

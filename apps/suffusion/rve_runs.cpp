@@ -9,14 +9,17 @@
 #include "commands.hpp"
 #include "dem_run.hpp"
 #include "sweep_cases.hpp"
+#include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
 
 namespace suffusion::cli {
 
 namespace {
 
-std::string rve_run_file(const std::string& run_dir, const std::string& name, std::int64_t fidelity, std::int64_t seed) {
-  return run_dir + "/" + name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(seed) + ".h5";
+std::string rve_run_file(const std::string& run_dir, const std::string& name, std::int64_t fidelity, const RveRun& r) {
+  std::string window;
+  if (r.settling_window_s) window = "-settling" + format_number(*r.settling_window_s) + "s";
+  return run_dir + "/" + name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(r.seed) + window + ".h5";
 }
 
 RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std::int64_t seed) {
@@ -25,6 +28,7 @@ RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std
   o.wall_s = run.real_attribute("wall_seconds");
   std::map<std::string, double> s;
   for (const SummaryValue& v : run.summary()) s[v.name] = v.value;
+  o.settling_window_s = s.at("settling_window");
   o.grains = s.at("prepared_grains");
   o.void_ratio = s.at("prepared_void_ratio");
   o.mass_loss = s.at("final_mass_loss_ratio");
@@ -46,7 +50,8 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
     SweepCase c;
     c.scene_file = r.scene_file;
     c.seed = r.seed;
-    c.run_file = rve_run_file(run_dir, names.back(), fidelity, r.seed);
+    c.run_file = rve_run_file(run_dir, names.back(), fidelity, r);
+    if (r.settling_window_s) c.dem_arguments = {"--settling-window", format_number(*r.settling_window_s)};
     std::filesystem::remove(c.run_file);  // afresh: no result of an earlier build is kept
     cases.push_back(c);
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,17 +14,19 @@ namespace suffusion::cli {
 struct RveOutcome {
   std::string scene;
   std::int64_t seed = 0;
+  double settling_window_s = 0.0;  // of the run's gravity balance
   double grains = 0.0, void_ratio = 0.0, mass_loss = 0.0, critical = 0.0, lambda = 0.0, wall_s = 0.0;
   double erosion_wall_per_simulated = 0.0;  // s/s
 };
 
 // Runs every (scene file, seed) afresh at `fidelity` as `suffusion dem` processes, `processes` at
 // a time, with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files
-// named by scene, fidelity and seed; the outcomes in the order given. Throws
-// std::runtime_error when a run fails.
+// named by scene, fidelity, seed and, where a run overrides it, the settling window; the
+// outcomes in the order given. Throws std::runtime_error when a run fails.
 struct RveRun {
   std::string scene_file;
   std::int64_t seed = 1;
+  std::optional<double> settling_window_s;  // none: the scene's
 };
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
                                  std::int64_t processes, const std::string& name);

@@ -104,6 +104,7 @@ pid_t launch(const SweepCase& c, std::int64_t fidelity) {
   }
   std::vector<std::string> args{"suffusion", "-q", "dem", c.scene_file, "--fidelity", std::to_string(fidelity),
                                 "--seed", std::to_string(c.seed), "--out", c.run_file.string()};
+  args.insert(args.end(), c.dem_arguments.begin(), c.dem_arguments.end());
   if (resume) args.push_back("--resume");
   const std::string log = c.run_file.string() + ".log";
   const pid_t parent = ::getpid();

@@ -20,6 +20,7 @@ struct SweepCase {
   std::string scene_file;
   std::int64_t seed = 1;
   std::filesystem::path run_file;
+  std::vector<std::string> dem_arguments;  // passed on to `suffusion dem` after the case's own
   std::string status = "pending";  // pending, running, complete, failed
   std::string worker = "kept";     // what ran it: "pool", "rank R of N"; "kept": complete before
   int exit_code = -1;

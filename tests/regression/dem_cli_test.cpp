@@ -337,22 +337,36 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
 }
 
 // `report trends --trend KEY` runs only the scenes of the trends named (here T1 and T11 for the
-// critical gradient) and names its files by them, and `--check` exits 1 when a trend does not
-// hold: on one seed no trend has a verdict. An unknown trend is refused with the list of the
-// known ones (exit 2).
+// critical gradient) and names its files by them and by the starts; `--starts 2` runs each seed's
+// sample with its gravity balance ended at 0.9 and 1.1 times the scenes' settling window of
+// 0.05 s (each run file's summary records the window it ran); and `--check` exits 1 when a trend
+// does not hold: on one seed no trend has a verdict. An unknown trend is refused with the list of
+// the known ones (exit 2).
 TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   testing::TempDir dir;
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()})), 2);
-  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--processes", "2",
-                            "--check", "--out-dir", dir.path().string()})),
+  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
+                            "--processes", "2", "--check", "--out-dir", dir.path().string()})),
             1);
-  std::ifstream csv(dir / "trends-critical-gradient.csv");  // named by the trend, apart from a full report
+  std::ifstream csv(dir / "trends-critical-gradient-starts2.csv");  // named by the trend, apart from a full report
   std::string header, line;
   std::getline(csv, header);
+  EXPECT_EQ(header.rfind("scene,seed,settling_window_s,", 0), 0u) << header;
   std::vector<std::string> scenes;
-  while (std::getline(csv, line)) scenes.push_back(line.substr(0, line.find(',')));
-  EXPECT_EQ(scenes, (std::vector<std::string>{"t1-d0-cp50", "t11-d0-cp150"}));
-  EXPECT_NE(file_text(dir / "trends-critical-gradient.md").find("| one seed: no verdict |"), std::string::npos);
+  std::vector<double> windows_s;
+  while (std::getline(csv, line)) {
+    std::istringstream fields(line);
+    std::string scene, seed, window_s;
+    std::getline(fields, scene, ',');
+    std::getline(fields, seed, ',');
+    std::getline(fields, window_s, ',');
+    scenes.push_back(scene);
+    windows_s.push_back(std::stod(window_s));
+  }
+  EXPECT_EQ(scenes, (std::vector<std::string>{"t1-d0-cp50", "t1-d0-cp50", "t11-d0-cp150", "t11-d0-cp150"}));
+  ASSERT_EQ(windows_s.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(windows_s[k], k % 2 == 0 ? 0.045 : 0.055, 1e-12) << k;
+  EXPECT_NE(file_text(dir / "trends-critical-gradient-starts2.md").find("| one seed: no verdict |"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "trends.md"));
 }
 
