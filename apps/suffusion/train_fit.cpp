@@ -154,6 +154,9 @@ int train_fit(const TrainFitOptions& o) {
     }
     std::printf("fit %.2f s, bootstrap (%d resamples, %d refused) %.2f s, leave-one-scene-out %.2f s\n", fit_s,
                 record.bootstrap.resamples, record.bootstrap.failed, bootstrap_s, seconds_since(clock));
+    if (record.bootstrap.failed > 0) {
+      std::printf("bootstrap: the first resample refused: %s\n", record.bootstrap.first_failure.c_str());
+    }
   } catch (const std::invalid_argument& error) {
     throw BadInput(error.what());
   }

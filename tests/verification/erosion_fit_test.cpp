@@ -66,6 +66,23 @@ TEST(ErosionFit, RefusesDataItCannotFit) {
   EXPECT_THROW(fit_erosion_law({one}, ErosionFitTarget::time_curves, outside), std::invalid_argument);
 }
 
+// A parameter fitted by its logarithm that ends on its bound stays inside it, so that the result
+// is a valid start of the next fit (the bootstrap refits every resample from the full optimum):
+// exp(log(10)) is 10.000000000000002, and a start just past c_e's upper bound of 10 was refused.
+TEST(ErosionFit, AParameterOnItsBoundStaysAValidStart) {
+  const ThesisErosionParams truth = thesis_table_6_3_cfd_dem();
+  const std::vector<ErosionCase> cases = testing::synthetic_erosion_cases(truth, 0.002, 1);
+  ThesisErosionParams start = truth;
+  start.stress_ratio_exponent = 10.0;  // c_e on the upper bound of its range [0.1, 10]
+  LeastSquaresSettings local;
+  local.global_evaluations = 0;
+  local.local_evaluations = 1;  // the result is then the start itself, through exp(log(.))
+  const ErosionFit first = fit_erosion_law(cases, ErosionFitTarget::final_losses, start, local);
+  EXPECT_LE(first.params.stress_ratio_exponent, 10.0);
+  EXPECT_GE(first.params.stress_ratio_exponent, 0.1);
+  EXPECT_NO_THROW(fit_erosion_law(cases, ErosionFitTarget::final_losses, first.params, local));
+}
+
 // A local search cut off by its evaluation limit is reported as not converged (train fit then
 // writes nothing); with the default limits the recovery fit converges.
 TEST(ErosionFit, ReportsAFitThatDidNotConverge) {

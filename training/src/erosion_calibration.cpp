@@ -95,8 +95,9 @@ Bootstrap bootstrap_erosion_law(const std::vector<ErosionCase>& cases, ErosionFi
       const ErosionCalibration fit = calibrate_erosion_law(resample, method, full.params, local);
       for (std::size_t i = 0; i < fit.fitted.size(); ++i) values[i].push_back(fit.fitted[i].value);
       ++result.resamples;
-    } catch (const std::exception&) {
+    } catch (const std::exception& error) {
       ++result.failed;  // e.g. fewer distinct final losses than Eq 6.2 has parameters
+      if (result.first_failure.empty()) result.first_failure = error.what();
     }
     if (progress) progress(static_cast<std::size_t>(b + 1), static_cast<std::size_t>(resamples));
   }

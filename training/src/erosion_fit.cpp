@@ -1,5 +1,6 @@
 #include "suffusion/training/erosion_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -125,7 +126,11 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
 
   const auto params_at = [&](const std::vector<double>& x) {
     ThesisErosionParams p = start;
-    for (std::size_t i = 0; i < n; ++i) field(p, fitted[i]) = range(fitted[i]).logarithmic ? std::exp(x[i]) : x[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      const Range r = range(fitted[i]);
+      // exp(log(bound)) can round past the bound; a value on it must stay a valid start
+      field(p, fitted[i]) = r.logarithmic ? std::clamp(std::exp(x[i]), r.lower, r.upper) : x[i];
+    }
     return p;
   };
   problem.evaluate = [&, params_at](const std::vector<double>& x, std::vector<double>& r, std::vector<double>* jacobian) {

@@ -47,6 +47,7 @@ struct Bootstrap {
   std::vector<BootstrapInterval> intervals;  // in the order of the calibration's parameters
   int resamples = 0;                         // refitted
   int failed = 0;                            // resamples the fit refused (too few distinct data)
+  std::string first_failure;                 // the first refusal's reason; empty if none
 };
 // Told after each refit (resample or fold) how many of how many are done.
 using CalibrationProgress = std::function<void(std::size_t done, std::size_t total)>;
