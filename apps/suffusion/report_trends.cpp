@@ -117,9 +117,15 @@ struct Trend {
   // > 0 where the thesis' trend holds; given the quantity of each scene, in the order listed.
   std::function<Difference(const std::vector<BySeed>&)> difference;
 
+  // NaN where a run has no value (a critical gradient the rule did not find).
   Difference of(const Outcomes& o) const {
     std::vector<BySeed> values;
     for (const std::string& scene : scenes) values.push_back(per_seed(o, scene, quantity));
+    for (const BySeed& v : values) {
+      for (const double x : every_run(v)) {
+        if (!std::isfinite(x)) return {NAN, NAN, NAN};
+      }
+    }
     return difference(values);
   }
 };
@@ -162,6 +168,7 @@ const std::vector<Trend>& trends() {
 // On one seed the starts alone would give an error: no verdict, the samples' scatter is unknown.
 const char* verdict(const Difference& d, int seeds) {
   if (seeds == 1) return "one seed: no verdict";
+  if (std::isnan(d.value)) return "a run without a value: no verdict";
   if (d.value > d.standard_error) return "holds";
   if (d.value < -d.standard_error) return "contradicted";
   return "unresolved";
