@@ -29,6 +29,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "commands.hpp"
 #include "dem_run.hpp"
@@ -205,6 +206,7 @@ int report_trends(const TrendsOptions& options) {
   std::filesystem::create_directories(runs);
   std::vector<RveRun> list;
   std::vector<const Scene*> used;
+  std::set<double> scene_windows_s;  // the scenes' own settling windows, for the table's header
   for (const Scene& scene : scenes()) {
     if (!needed(chosen, scene.file)) continue;
     used.push_back(&scene);
@@ -216,6 +218,7 @@ int report_trends(const TrendsOptions& options) {
                      " judges no settling (preparation.settling_window = 0), and the starts are settling windows "
                      "around the scene's; accepted: --starts 1 for it");
     }
+    scene_windows_s.insert(window_s);
     for (int seed = 1; seed <= seeds; ++seed) {
       for (int k = 0; k < starts; ++k) {
         RveRun run{file, seed, std::nullopt};
@@ -245,8 +248,14 @@ int report_trends(const TrendsOptions& options) {
   std::ofstream md(base + ".md");
   md << "Fidelity " << fidelity << ", seeds 1-" << seeds;
   if (starts > 1) {
-    md << ", each from " << starts << " starts (settling windows " << format_number(list.front().settling_window_s.value())
-       << "-" << format_number(list[starts - 1].settling_window_s.value()) << " s)";
+    const double low = 1.0 - start_step * 0.5 * (starts - 1), high = 1.0 + start_step * 0.5 * (starts - 1);
+    md << ", each from " << starts << " starts (settling windows " << format_number(low) << "-"
+       << format_number(high) << " times the scene's";
+    if (scene_windows_s.size() == 1) {
+      md << ": " << format_number(list.front().settling_window_s.value()) << "-"
+         << format_number(list[starts - 1].settling_window_s.value()) << " s";
+    }
+    md << ")";
   }
   md << ".\n\n"
      << "| scene | design | grains | e prepared | final mass loss, mean (range) | critical gradient, mean (range) |\n"

@@ -366,7 +366,10 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   EXPECT_EQ(scenes, (std::vector<std::string>{"t1-d0-cp50", "t1-d0-cp50", "t11-d0-cp150", "t11-d0-cp150"}));
   ASSERT_EQ(windows_s.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(windows_s[k], k % 2 == 0 ? 0.045 : 0.055, 1e-12) << k;
-  EXPECT_NE(file_text(dir / "trends-critical-gradient-starts2.md").find("| one seed: no verdict |"), std::string::npos);
+  const std::string md = file_text(dir / "trends-critical-gradient-starts2.md");
+  EXPECT_NE(md.find("each from 2 starts (settling windows 0.9-1.1 times the scene's: 0.045-0.055 s)"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| one seed: no verdict |"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "trends.md"));
 }
 
