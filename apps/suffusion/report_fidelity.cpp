@@ -1,5 +1,5 @@
-// `suffusion report fidelity SCENE [--fidelities A,B] [--seeds N] [--tolerance T] [--processes P]`: does the
-// scene's final mass loss hold when it runs larger? Runs SCENE at two fidelities (A and B times
+// `suffusion report fidelity SCENE [--fidelities A,B] [--seeds N] [--tolerance T] [--processes P] [--resume]`:
+// does the scene's final mass loss hold when it runs larger? Runs SCENE at two fidelities (A and B times
 // its coarse grains), N seeds each, and compares the mean final mass loss: exit 0 when the
 // change is within T (absolute, mass-loss ratio), 1 when it is not. A long check, not a test:
 // the fidelities at which the mass loss settles take minutes per run (docs/cfd.md).
@@ -21,6 +21,7 @@ struct FidelityOptions {
   int seeds = 2;
   double tolerance = 0.02;
   std::int64_t processes = 1;
+  bool resume = false;
 };
 
 int report_fidelity(const FidelityOptions& o) {
@@ -34,7 +35,7 @@ int report_fidelity(const FidelityOptions& o) {
     for (int seed = 1; seed <= o.seeds; ++seed) list.push_back({o.scene_file, seed, std::nullopt});
     std::vector<double> values;
     double grains = 0.0;
-    for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, "fidelity" + std::to_string(fidelity))) {
+    for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, "fidelity" + std::to_string(fidelity), o.resume)) {
       values.push_back(r.mass_loss);
       grains = r.grains;
       std::cerr << "report fidelity: " << r.scene << " fidelity " << fidelity << " seed " << r.seed << ": mass loss "
@@ -70,6 +71,7 @@ void add_report_fidelity(CLI::App& report, int& exit_code) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--processes", options->processes, "runs at a time, one core each (default 1)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{256}));
+  add_resume_flag(*command, options->resume);
   command->footer(
       "Example: suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2 --processes 2");
   command->callback([options, &exit_code] { exit_code = report_fidelity(*options); });

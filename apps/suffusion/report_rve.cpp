@@ -1,6 +1,6 @@
-// `suffusion report rve [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR]`: the scaled suffusion scenes of thesis
-// Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds, in a Markdown table and a CSV
-// beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
+// `suffusion report rve [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR] [--resume]`: the
+// scaled suffusion scenes of thesis Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds,
+// in a Markdown table and a CSV beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
 // prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6) and wall time.
 #include <algorithm>
 #include <cmath>
@@ -47,7 +47,7 @@ void report_rve(const EnsembleOptions& options) {
     for (int seed = 1; seed <= seeds; ++seed) list.push_back({file, seed, std::nullopt});
   }
   const std::vector<RveOutcome> outcomes =
-      run_rves(list, fidelity, runs, options.processes, "rve-fidelity" + std::to_string(fidelity));
+      run_rves(list, fidelity, runs, options.processes, "rve-fidelity" + std::to_string(fidelity), options.resume);
   const std::string base = out_dir + "/rve-table3-1" + (fidelity == 1 ? "" : "-fidelity" + std::to_string(fidelity));
   std::ofstream csv(base + ".csv");
   csv << "scene,seed,grains,prepared_void_ratio,final_mass_loss_ratio,critical_gradient,erosion_constant_1_m,wall_s,"

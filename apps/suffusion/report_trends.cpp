@@ -1,6 +1,6 @@
 // `suffusion report trends [--trend KEY]... [--check] [--seeds N] [--starts K] [--fidelity F] [--processes P]
-// [--out-dir DIR]`: the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and §3.3.3), on the scaled
-// scenes, N seeds each (all of them, or those named by --trend, with only the scenes they need):
+// [--out-dir DIR] [--resume]`: the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and
+// §3.3.3), on the scaled scenes, N seeds each (all of them, or those named by --trend, with only the scenes they need):
 // 1. mass loss rises with the hydraulic gradient (`gradient`; Table 6.2 cases 1, 3, 5: i = 2, 4, 12
 //    at p = 50 kPa, eta = 0) and levels off (`levels-off`: its rise per unit gradient from 4 to 12
 //    below that from 2 to 4); one seed prepares the same sample for the three, so these are paired;
@@ -230,7 +230,8 @@ int report_trends(const TrendsOptions& options) {
   }
   // run_rves keeps the order given: `seeds` x `starts` outcomes per scene used, start innermost.
   const std::vector<RveOutcome> ran =
-      run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity));
+      run_rves(list, fidelity, runs, options.ensemble.processes, "trends-fidelity" + std::to_string(fidelity),
+               options.ensemble.resume);
   Outcomes outcomes;
   for (std::size_t k = 0; k < ran.size(); ++k) {
     Runs& scene = outcomes[used[k / (seeds * starts)]->file];

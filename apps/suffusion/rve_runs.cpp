@@ -11,6 +11,7 @@
 #include "sweep_cases.hpp"
 #include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/git_describe.hpp"
 
 namespace suffusion::cli {
 
@@ -20,6 +21,17 @@ std::string rve_run_file(const std::string& run_dir, const std::string& name, st
   std::string window;
   if (r.settling_window_s) window = "-settling" + format_number(*r.settling_window_s) + "s";
   return run_dir + "/" + name + "-fidelity" + std::to_string(fidelity) + "-seed" + std::to_string(r.seed) + window + ".h5";
+}
+
+// Whether the run file was made by this build (the same git describe) from this scene text.
+bool made_by_this_build(const std::filesystem::path& run_file, const std::string& scene_toml) {
+  if (!std::filesystem::exists(run_file)) return false;
+  try {
+    const RunReader run(run_file);
+    return run.text_attribute("git_describe") == SUFFUSION_GIT_DESCRIBE && run.text_attribute("scene_toml") == scene_toml;
+  } catch (const std::exception&) {
+    return false;  // damaged: run afresh
+  }
 }
 
 RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std::int64_t seed) {
@@ -41,18 +53,23 @@ RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std
 }  // namespace
 
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
-                                 std::int64_t processes, const std::string& name) {
+                                 std::int64_t processes, const std::string& name, bool resume) {
   const SweepFile pool{name, "", 0, fidelity, run_dir, processes};
   std::vector<SweepCase> cases;
   std::vector<std::string> names;  // of the scenes, as the outcomes carry them
   for (const RveRun& r : runs) {
-    names.push_back(load_dem_scene(r.scene_file).name);
+    const DemScene scene = load_dem_scene(r.scene_file);
+    names.push_back(scene.name);
     SweepCase c;
     c.scene_file = r.scene_file;
     c.seed = r.seed;
     c.run_file = rve_run_file(run_dir, names.back(), fidelity, r);
     if (r.settling_window_s) c.dem_arguments = {"--settling-window", format_number(*r.settling_window_s)};
-    std::filesystem::remove(c.run_file);  // afresh: no result of an earlier build is kept
+    if (resume && made_by_this_build(c.run_file, scene.scene_toml)) {
+      if (run_complete(c.run_file)) c.status = "complete";  // else launch() resumes it from its checkpoint
+    } else {
+      std::filesystem::remove(c.run_file);  // afresh: no result of another build is kept
+    }
     cases.push_back(c);
   }
   if (run_in_pool(pool, cases, processes) != exit_ok) {
@@ -90,6 +107,14 @@ void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{256}));
   command.add_option("--out-dir", options.out_dir,
                      "where the table and CSV go (default: docs/figures; the run files go to " + run_dir + ")");
+  add_resume_flag(command, options.resume);
+}
+
+void add_resume_flag(CLI::App& command, bool& resume) {
+  command.add_flag("--resume", resume,
+                   "keep the run files this build made before from the same scene (same git describe and scene "
+                   "text): complete ones as they are, partial ones resumed from their checkpoints; default: every "
+                   "run afresh");
 }
 
 }  // namespace suffusion::cli

@@ -19,17 +19,20 @@ struct RveOutcome {
   double erosion_wall_per_simulated = 0.0;  // s/s
 };
 
-// Runs every (scene file, seed) afresh at `fidelity` as `suffusion dem` processes, `processes` at
-// a time, with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files
-// named by scene, fidelity, seed and, where a run overrides it, the settling window; the
-// outcomes in the order given. Throws std::runtime_error when a run fails.
+// Runs every (scene file, seed) at `fidelity` as `suffusion dem` processes, `processes` at a time,
+// with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files named by
+// scene, fidelity, seed and, where a run overrides it, the settling window; the outcomes in the
+// order given. Every run starts afresh unless `resume`: then a run file that this build made (the
+// same git describe) from the same scene text is kept when complete and resumed from its checkpoint when partial, so that
+// a report killed part way loses only its runs in progress since their last checkpoint. Throws
+// std::runtime_error when a run fails.
 struct RveRun {
   std::string scene_file;
   std::int64_t seed = 1;
   std::optional<double> settling_window_s;  // none: the scene's
 };
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
-                                 std::int64_t processes, const std::string& name);
+                                 std::int64_t processes, const std::string& name, bool resume);
 
 // Mean, range and standard error of the mean (0 for one value) of `values`.
 struct Spread {
@@ -43,7 +46,10 @@ struct EnsembleOptions {
   std::int64_t fidelity = 1;
   std::int64_t processes = 1;
   std::string out_dir = "docs/figures";
+  bool resume = false;  // keep what this build ran before (run_rves)
 };
 void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir);
+// The --resume flag of a report that runs through run_rves.
+void add_resume_flag(CLI::App& command, bool& resume);
 
 }  // namespace suffusion::cli

@@ -50,7 +50,9 @@ std::vector<std::string> matching_files(const std::string& pattern) {
   return files;
 }
 
-bool complete(const fs::path& run_file) {
+}  // namespace
+
+bool run_complete(const fs::path& run_file) {
   if (!fs::exists(run_file)) return false;
   try {
     return RunReader(run_file).integer_attribute("complete") == 1;
@@ -58,6 +60,8 @@ bool complete(const fs::path& run_file) {
     return false;  // damaged: rerun
   }
 }
+
+namespace {
 
 void read_summary(SweepCase& c) {
   const RunReader run(c.run_file);
@@ -80,7 +84,7 @@ std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
       c.seed = seed;
       c.run_file = fs::path(sweep.out_dir) / (fs::path(scene).stem().string() + "-fidelity" +
                                               std::to_string(sweep.fidelity) + "-seed" + std::to_string(seed) + ".h5");
-      if (complete(c.run_file)) {
+      if (run_complete(c.run_file)) {
         c.status = "complete";
         c.exit_code = 0;
         read_summary(c);
@@ -132,7 +136,7 @@ pid_t launch(const SweepCase& c, std::int64_t fidelity) {
 void finish(SweepCase& c, int wait_status, double wall_s) {
   c.wall_s = wall_s;
   c.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
-  if (c.exit_code == 0 && complete(c.run_file)) {
+  if (c.exit_code == 0 && run_complete(c.run_file)) {
     c.status = "complete";
     read_summary(c);
     return;

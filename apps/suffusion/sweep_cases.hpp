@@ -28,6 +28,9 @@ struct SweepCase {
   double mass_loss = std::numeric_limits<double>::quiet_NaN(), critical = std::numeric_limits<double>::quiet_NaN();
 };
 
+// Whether the run file exists and records a complete run (false when it cannot be read).
+bool run_complete(const std::filesystem::path& run_file);
+
 // Every scene the sweep's pattern names, for every seed (seed outermost: a sweep stopped early
 // leaves whole seeds of the design); complete run files are marked complete with their summary.
 // Throws BadInput when the pattern names no scene.

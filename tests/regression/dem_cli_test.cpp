@@ -340,8 +340,8 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
 // critical gradient) and names its files by them and by the starts; `--starts 2` runs each seed's
 // sample with its gravity balance ended at 0.9 and 1.1 times the scenes' settling window of
 // 0.05 s (each run file's summary records the window it ran); and `--check` exits 1 when a trend
-// does not hold: on one seed no trend has a verdict. An unknown trend is refused with the list of
-// the known ones (exit 2).
+// does not hold: on one seed no trend has a verdict; `--resume` then reports from the same run files.
+// An unknown trend is refused with the list of the known ones (exit 2).
 TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   testing::TempDir dir;
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()})), 2);
@@ -371,6 +371,25 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
       << md;
   EXPECT_NE(md.find("| one seed: no verdict |"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "trends.md"));
+
+  // --resume keeps the complete runs this build made: the report comes again from the same run
+  // files, none rerun.
+  std::map<std::string, std::string> created;
+  for (const char* scene : {"t1-d0-cp50", "t11-d0-cp150"}) {
+    for (const char* window : {"0.045", "0.055"}) {
+      const std::string file = std::string("runs/trends/") + scene + "-fidelity1-seed1-settling" + window + "s.h5";
+      created[file] = RunReader(file).text_attribute("created_utc");
+    }
+  }
+  const std::string report_csv = file_text(dir / "trends-critical-gradient-starts2.csv");
+  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
+                            "--resume", "--out-dir", dir.path().string()})),
+            0);
+  for (const auto& [file, utc] : created) EXPECT_EQ(RunReader(file).text_attribute("created_utc"), utc) << file;
+  EXPECT_EQ(file_text(dir / "trends-critical-gradient-starts2.csv"), report_csv);
+  const std::string catalogue = file_text("runs/trends/trends-fidelity1.csv");
+  EXPECT_EQ(std::count(catalogue.begin(), catalogue.end(), '\n'), 5) << catalogue;
+  EXPECT_EQ(catalogue.find(",pool,"), std::string::npos) << "a run was rerun:\n" << catalogue;
 }
 
 // DIR/sweep.toml over two short suffusion scenes (short-a, short-b) at i = 4, two processes;
