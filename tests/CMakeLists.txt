@@ -126,12 +126,18 @@ add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
          COMMAND suffusion report fidelity configs/scenes/rve/t1-d0-cp50.toml --fidelities 4,8 --seeds 2
                  --tolerance 0.02 --processes 2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-# Two of the thesis' trends (§6.2.2, §3.3.3) on 3 seeds: each holds when its difference in the
-# thesis' direction exceeds its standard error; `report trends --check` exits 1 otherwise. (The
-# levelling off of the loss at high gradients and the stress-state trends are not reproduced at
-# fidelity 4 with the fines settled: docs/cfd.md, "The thesis' trends".)
+# Three of the thesis' trends (§6.2.2, §3.3.3) on 3 seeds: each holds when its difference in the
+# thesis' direction exceeds its standard error; `report trends --check` exits 1 otherwise. The
+# levelling off of the loss at high gradients is judged on each sample run from 3 starts, since
+# one run of it moves by as much as the effect when its start moves a little (about 45 minutes).
+# The stress-state trends of the mass loss are not reproduced at fidelity 4: docs/cfd.md, "The
+# thesis' trends".
 add_test(NAME long_mass_loss_rises_with_the_gradient_at_fidelity_4
          COMMAND suffusion report trends --trend gradient --fidelity 4 --seeds 3 --processes 2
+                 --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME long_mass_loss_levels_off_at_high_gradients_at_fidelity_4
+         COMMAND suffusion report trends --trend levels-off --fidelity 4 --seeds 3 --starts 3 --processes 2
                  --check --out-dir ${CMAKE_CURRENT_BINARY_DIR}/long-checks
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
@@ -140,8 +146,9 @@ add_test(NAME long_critical_gradient_rises_with_the_confining_stress_at_fidelity
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
                      long_mass_loss_rises_with_the_gradient_at_fidelity_4
+                     long_mass_loss_levels_off_at_high_gradients_at_fidelity_4
                      long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
-                     PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS long TIMEOUT 5400 PROCESSORS 2 RUN_SERIAL TRUE)
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)

@@ -66,7 +66,7 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
     c.run_file = rve_run_file(run_dir, names.back(), fidelity, r);
     if (r.settling_window_s) c.dem_arguments = {"--settling-window", format_number(*r.settling_window_s)};
     if (resume && made_by_this_build(c.run_file, scene.scene_toml)) {
-      if (run_complete(c.run_file)) c.status = "complete";  // else launch() resumes it from its checkpoint
+      keep_if_complete(c);  // or else launch() resumes it from its checkpoint
     } else {
       std::filesystem::remove(c.run_file);  // afresh: no result of another build is kept
     }

@@ -50,8 +50,6 @@ std::vector<std::string> matching_files(const std::string& pattern) {
   return files;
 }
 
-}  // namespace
-
 bool run_complete(const fs::path& run_file) {
   if (!fs::exists(run_file)) return false;
   try {
@@ -60,8 +58,6 @@ bool run_complete(const fs::path& run_file) {
     return false;  // damaged: rerun
   }
 }
-
-namespace {
 
 void read_summary(SweepCase& c) {
   const RunReader run(c.run_file);
@@ -74,6 +70,14 @@ void read_summary(SweepCase& c) {
 
 }  // namespace
 
+bool keep_if_complete(SweepCase& c) {
+  if (!run_complete(c.run_file)) return false;
+  c.status = "complete";
+  c.exit_code = 0;
+  read_summary(c);
+  return true;
+}
+
 std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
   const std::vector<std::string> scenes = matching_files(sweep.scenes);
   std::vector<SweepCase> cases;
@@ -84,11 +88,7 @@ std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
       c.seed = seed;
       c.run_file = fs::path(sweep.out_dir) / (fs::path(scene).stem().string() + "-fidelity" +
                                               std::to_string(sweep.fidelity) + "-seed" + std::to_string(seed) + ".h5");
-      if (run_complete(c.run_file)) {
-        c.status = "complete";
-        c.exit_code = 0;
-        read_summary(c);
-      }
+      keep_if_complete(c);
       cases.push_back(c);
     }
   }

@@ -28,8 +28,9 @@ struct SweepCase {
   double mass_loss = std::numeric_limits<double>::quiet_NaN(), critical = std::numeric_limits<double>::quiet_NaN();
 };
 
-// Whether the run file exists and records a complete run (false when it cannot be read).
-bool run_complete(const std::filesystem::path& run_file);
+// Marks the case complete, with its summary, when its run file records a complete run; false
+// when it does not or cannot be read.
+bool keep_if_complete(SweepCase& c);
 
 // Every scene the sweep's pattern names, for every seed (seed outermost: a sweep stopped early
 // leaves whole seeds of the design); complete run files are marked complete with their summary.

@@ -388,7 +388,12 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   for (const auto& [file, utc] : created) EXPECT_EQ(RunReader(file).text_attribute("created_utc"), utc) << file;
   EXPECT_EQ(file_text(dir / "trends-critical-gradient-starts2.csv"), report_csv);
   const std::string catalogue = file_text("runs/trends/trends-fidelity1.csv");
-  EXPECT_EQ(std::count(catalogue.begin(), catalogue.end(), '\n'), 5) << catalogue;
+  std::size_t kept = 0;  // rows of a run kept with its exit status and summary, none run again
+  for (std::size_t at = catalogue.find(",complete,kept,0,"); at != std::string::npos;
+       at = catalogue.find(",complete,kept,0,", at + 1)) {
+    ++kept;
+  }
+  EXPECT_EQ(kept, 4u) << catalogue;
   EXPECT_EQ(catalogue.find(",pool,"), std::string::npos) << "a run was rerun:\n" << catalogue;
 }
 
