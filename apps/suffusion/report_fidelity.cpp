@@ -35,7 +35,8 @@ int report_fidelity(const FidelityOptions& o) {
     for (int seed = 1; seed <= o.seeds; ++seed) list.push_back({o.scene_file, seed, std::nullopt});
     std::vector<double> values;
     double grains = 0.0;
-    for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, "fidelity" + std::to_string(fidelity), o.resume)) {
+    const std::string name = "fidelity" + std::to_string(fidelity);
+    for (const RveOutcome& r : run_rves(list, fidelity, runs, o.processes, name, o.resume)) {
       values.push_back(r.mass_loss);
       grains = r.grains;
       std::cerr << "report fidelity: " << r.scene << " fidelity " << fidelity << " seed " << r.seed << ": mass loss "

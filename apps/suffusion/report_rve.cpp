@@ -1,7 +1,8 @@
 // `suffusion report rve [--seeds N] [--fidelity F] [--processes P] [--out-dir DIR] [--resume]`: the
 // scaled suffusion scenes of thesis Table 3.1 (configs/scenes/rve/t*.toml), each run with N seeds,
-// in a Markdown table and a CSV beside the thesis' values (§3.3.1 final mass loss, §3.3.3 critical gradients): grains,
-// prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6) and wall time.
+// in a Markdown table and a CSV beside the thesis' values (§3.3.1 final mass loss, §3.3.3
+// critical gradients): grains, prepared e, final mass loss, critical gradient, lambda_e (Eq 4.6)
+// and wall time.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,7 @@
 // `suffusion report trends [--trend KEY]... [--check] [--seeds N] [--starts K] [--fidelity F] [--processes P]
 // [--out-dir DIR] [--resume]`: the trends the CFD-DEM reference must reproduce (thesis §6.2.2 and
-// §3.3.3), on the scaled scenes, N seeds each (all of them, or those named by --trend, with only the scenes they need):
+// §3.3.3), on the scaled scenes, N seeds each (all of them, or those named by --trend, with only
+// the scenes they need):
 // 1. mass loss rises with the hydraulic gradient (`gradient`; Table 6.2 cases 1, 3, 5: i = 2, 4, 12
 //    at p = 50 kPa, eta = 0) and levels off (`levels-off`: its rise per unit gradient from 4 to 12
 //    below that from 2 to 4); one seed prepares the same sample for the three, so these are paired;
@@ -20,7 +21,8 @@
 // and starts by training/replicate_mean.hpp); it is contradicted when it exceeds it the other way,
 // and unresolved otherwise. With --check the command exits 1 unless every trend it reports holds
 // (the long checks use it). Writes OUT_DIR/trends[-fidelityF].md and .csv, named also by the keys
-// given with --trend and by the starts when K > 1.
+// given with --trend and by the starts when K > 1. With --resume the runs this build made before are
+// kept (rve_runs.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -23,9 +23,9 @@ struct RveOutcome {
 // with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files named by
 // scene, fidelity, seed and, where a run overrides it, the settling window; the outcomes in the
 // order given. Every run starts afresh unless `resume`: then a run file that this build made (the
-// same git describe) from the same scene text is kept when complete and resumed from its checkpoint when partial, so that
-// a report killed part way loses only its runs in progress since their last checkpoint. Throws
-// std::runtime_error when a run fails.
+// same git describe) from the same scene text is kept when complete and resumed from its
+// checkpoint when partial, so that a report killed part way loses only what its runs in progress
+// did since their last checkpoint. Throws std::runtime_error when a run fails.
 struct RveRun {
   std::string scene_file;
   std::int64_t seed = 1;
