@@ -129,7 +129,7 @@ add_test(NAME long_t1_final_mass_loss_settles_between_fidelities_4_and_8
 # Three of the thesis' trends (§6.2.2, §3.3.3) on 3 seeds: each holds when its difference in the
 # thesis' direction exceeds its standard error; `report trends --check` exits 1 otherwise. The
 # levelling off of the loss at high gradients is judged on each sample run from 3 starts, since
-# one run of it moves by as much as the effect when its start moves a little (about 45 minutes).
+# one run of it moves by as much as the effect when its start moves a little (about 34 minutes).
 # The stress-state trends of the mass loss are not reproduced at fidelity 4: docs/cfd.md, "The
 # thesis' trends".
 add_test(NAME long_mass_loss_rises_with_the_gradient_at_fidelity_4
