@@ -118,6 +118,14 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
 endif()
 add_dependencies(dem_cli_test suffusion)
 
+# The golden tier: five run files bit for bit against tests/golden (about 70 s). Optimised
+# builds only: the sanitizer preset's debug build takes minutes for the DEM runs.
+if(NOT SUFFUSION_SANITIZE)
+  add_test(NAME golden_run_files_bit_identical
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh $<TARGET_FILE:suffusion>)
+  set_tests_properties(golden_run_files_bit_identical PROPERTIES LABELS regression TIMEOUT 600)
+endif()
+
 # The long checks (label long: `ctest --preset long`, scripts/run-long-checks.sh), outside the
 # test suite: each runs minutes of reference runs at fidelity 4, the lowest at which the mass loss
 # settles. The final mass loss of T1 settles between fidelities 4 and 8 (2 seeds each) to 2 %
