@@ -10,6 +10,7 @@ add_library(suffusion_common
   src/sweep_file.cpp
   src/element_params_file.cpp
   src/element_scene.cpp
+  src/parameter_keys.cpp
   src/format.cpp
   src/h5_util.cpp
   src/progress.cpp

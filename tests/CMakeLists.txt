@@ -30,6 +30,9 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
+suffusion_test(parameter_tables_test unit unit/parameter_tables_test.cpp)
+target_link_libraries(parameter_tables_test PRIVATE suffusion::predictor)
+suffusion_test(parameter_file_round_trip_test unit unit/parameter_file_round_trip_test.cpp)
 suffusion_test(stress_readings_test verification verification/stress_readings_test.cpp)
 target_link_libraries(stress_readings_test PRIVATE suffusion::predictor)
 

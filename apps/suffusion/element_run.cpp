@@ -87,14 +87,9 @@ ElementScene load_element_scene(const std::string& file) {
 }
 
 ElementParams element_params(const ElementScene& scene, const ElementParamsFile& set) {
-  ElementParams p;
+  ElementParams p = scene.element;
   p.erosion = set.erosion;
   p.soil = set.soil;
-  p.permeability = scene.permeability;
-  p.initial_fines_content = scene.fines_content0;
-  p.initial_void_ratio = scene.void_ratio0;
-  p.confining_stress_Pa = scene.confining_stress_Pa;
-  p.deviatoric_stress_Pa = scene.deviatoric_stress_Pa;
   if (const ParameterCheck problem = check(p)) {
     char message[256];
     format_problem(*problem, message, sizeof message);

@@ -14,8 +14,6 @@ namespace suffusion::cli {
 
 namespace {
 
-constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
-
 // FNV-1a over the file's bytes.
 std::uint64_t file_checksum(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -26,35 +24,6 @@ std::uint64_t file_checksum(const std::filesystem::path& file) {
 }
 
 }  // namespace
-
-std::string toml_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
-std::string erosion_tables(const ThesisErosionParams& p) {
-  return "[units]\ntime = \"s\"\nvelocity = \"m/s\"\nmass_loss = \"fraction\"\n\n[erosion]\nlambda_e = " +
-         toml_number(p.rate_coefficient) + "\na_e = " + toml_number(p.velocity_exponent) + "\nb_e = " +
-         toml_number(p.stress_exponent) + "\np_ref = " + toml_number(p.reference_stress_Pa / 1e3) + "  # kPa\nm_0 = " +
-         toml_number(p.max_final_loss) + "\nL_1 = " + toml_number(p.stress_coefficient) + "\nL_2 = " +
-         toml_number(p.stress_ratio_coefficient) + "\nc_e = " + toml_number(p.stress_ratio_exponent) +
-         "\nonset_steepness = " + toml_number(p.onset_steepness_s_m) + "  # s/m\nv_fc = " +
-         toml_number(p.critical_velocity_m_s) + "  # m/s\n";
-}
-
-std::string critical_state_table(const CriticalStateParams& s) {
-  return "[critical_state]\nK_0 = " + toml_number(s.bulk_modulus_ref_Pa / 1e6) + "  # MPa\nG_0 = " +
-         toml_number(s.shear_modulus_ref_Pa / 1e6) + "  # MPa\nn = " + toml_number(s.elastic_exponent) + "\nn_p = " +
-         toml_number(s.peak_interlocking) + "\nn_d = " + toml_number(s.dilatancy_interlocking) + "\nA_d = " +
-         toml_number(s.dilatancy_magnitude) + "\nd = " + toml_number(s.dilatancy_rate) + "\nphi_c = " +
-         toml_number(s.critical_friction_angle / degree) + "  # deg\ne_hc_cr0 = " +
-         toml_number(s.coarse_critical_void_ratio) + "\ne_hf_cr0 = " + toml_number(s.fine_critical_void_ratio) +
-         "\nlambda = " + toml_number(s.csl_slope) + "\nxi = " + toml_number(s.csl_exponent) + "\na = " +
-         toml_number(s.fines_filling) + "\nm = " + toml_number(s.size_ratio_exponent) + "\nzeta = " +
-         toml_number(s.transition_sharpness) + "\nf_th = " + toml_number(s.threshold_fines_content) + "\nR_d = " +
-         toml_number(s.size_ratio) + "\n";
-}
 
 std::string files_with_checksums(const std::vector<std::filesystem::path>& files) {
   std::string text;

@@ -7,14 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "suffusion/predictor/critical_state.hpp"
-#include "suffusion/predictor/erosion_thesis.hpp"
+#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/common/parameter_keys.hpp"
 
 namespace suffusion::cli {
 
-std::string toml_number(double x);
-std::string erosion_tables(const ThesisErosionParams& params);          // [units] and [erosion]
-std::string critical_state_table(const CriticalStateParams& params);    // [critical_state]
+using config::toml_number;
 // "NAME (CHECKSUM), ...": the run files a set was fitted to, each named by its FNV-1a checksum.
 std::string files_with_checksums(const std::vector<std::filesystem::path>& files);
 std::string utc_now();  // ISO 8601

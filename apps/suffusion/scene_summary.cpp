@@ -16,15 +16,15 @@ void print_summary(const ElementScene& scene, const std::string& file, std::ostr
   using units::minute;
   out << "scene        " << scene.name << "  (element, " << file << ")\n";
   if (!scene.description.empty()) out << "             " << scene.description << '\n';
-  out << "sample       f_c0 = " << format_number(scene.fines_content0)
-      << ", e_0 = " << format_number(scene.void_ratio0)
+  out << "sample       f_c0 = " << format_number(scene.element.initial_fines_content)
+      << ", e_0 = " << format_number(scene.element.initial_void_ratio)
       << ", rho_s = " << format_number(scene.solid_density_kg_m3) << " kg/m^3\n";
-  out << "stress       sigma'_r = " << format_number(scene.confining_stress_Pa / kilopascal)
-      << " kPa, q = " << format_number(scene.deviatoric_stress_Pa / kilopascal)
+  out << "stress       sigma'_r = " << format_number(scene.element.confining_stress_Pa / kilopascal)
+      << " kPa, q = " << format_number(scene.element.deviatoric_stress_Pa / kilopascal)
       << " kPa, p' = " << format_fixed(scene.mean_stress_Pa() / kilopascal, 2)
       << " kPa, eta = q/p' = " << format_fixed(scene.stress_ratio(), 3) << '\n';
   out << "permeability ";
-  const PermeabilityParams& law = scene.permeability;
+  const PermeabilityParams& law = scene.element.permeability;
   if (law.law == PermeabilityLaw::fines_content) {
     out << "Eq 6.16, initial k = " << format_number(law.initial_m_s)
         << " m/s, m_k = " << format_number(law.pore_geometry_index) << '\n';

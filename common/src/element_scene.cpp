@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/predictor/parameter_tables.hpp"
 
 namespace suffusion {
 
@@ -20,7 +22,7 @@ Range at_least(double min) { return {min, infinity, true, true}; }
 std::vector<KeySpec> element_keys() {
   using K = ValueKind;
   using namespace units;
-  return {
+  std::vector<KeySpec> keys{
       {"kind", K::text, "-", 1.0, {}, true, {}, {"element"}, "scene kind"},
       {"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"},
       {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
@@ -30,34 +32,16 @@ std::vector<KeySpec> element_keys() {
        "parameter file (kind = \"element_params\", e.g. configs/params/*.toml, relative to the "
        "working folder); empty: thesis Table 6.4, built in; `predict --params` overrides it"},
 
-      {"sample.fines_content", K::real, "-", 1.0, 0.35, false, open(0.0, 1.0), {},
-       "initial fines content f_c0: mass of fines / mass of solids (thesis Table 6.4: 0.35)"},
-      {"sample.void_ratio", K::real, "-", 1.0, 0.53, false, left_open(0.0, 5.0), {},
-       "initial void ratio e_0 (thesis Table 6.4: 0.53)"},
       {"sample.solid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 2650.0, false,
        closed(1000.0, 5000.0), {}, "grain density rho_s"},
-
-      {"stress.confining", K::real, "kPa", kilopascal, 50.0, false, left_open(0.0, 1.0e4), {},
-       "effective radial stress sigma'_r, held constant (compression positive)"},
-      {"stress.deviatoric", K::real, "kPa", kilopascal, 0.0, false, closed(0.0, 1.0e4), {},
-       "deviatoric stress q = sigma'_a - sigma'_r, held constant"},
 
       {"permeability.law", K::text, "-", 1.0, std::string("fines_content"), false, {},
        {"fines_content", "porosity"},
        "fines_content: thesis Eq 6.16, k0 [1 - f_c (1 - phi)]^(3 m_k); "
        "porosity: thesis Eq 7.10, k0 phi^k1 / (1 - phi)^k2"},
-      {"permeability.k0", K::real, "m/s", metre_per_second, 7.5e-5, false, left_open(0.0, 1.0), {},
-       "initial hydraulic conductivity k_0 (give k0 or k_ref, not both)"},
       {"permeability.k_ref", K::real, "m/s", metre_per_second, {}, false, left_open(0.0, 1.0), {},
        "coefficient of the law as printed (Eq 6.16: k = k_ref [1 - f_c (1 - phi)]^(3 m_k)); "
        "the initial conductivity is then k_ref times the bracket at the initial state"},
-      {"permeability.m_k", K::real, "-", 1.0, 4.0, false, closed(0.0, 20.0), {},
-       "pore geometry index m_k of Eq 6.16 (law = fines_content only)"},
-      {"permeability.k1", K::real, "-", 1.0, 3.0, false, closed(0.0, 20.0), {},
-       "porosity exponent k_1 of Eq 7.10 (law = porosity only; thesis Table 7.1: 3)"},
-      {"permeability.k2", K::real, "-", 1.0, 2.0, false, closed(0.0, 20.0), {},
-       "solid-fraction exponent k_2 of Eq 7.10 (law = porosity only; thesis Table 7.1: 2)"},
-
       {"loading.schedule", K::text, "-", 1.0, std::string("chang-zhang"), false, {},
        {"chang-zhang", "steps", "constant"},
        "chang-zhang: the laboratory stages of thesis §6.4.1; steps: `times` and `gradients`; "
@@ -87,6 +71,9 @@ std::vector<KeySpec> element_keys() {
       {"output.file", K::text, "-", 1.0, std::string(), false, {}, {},
        "run file to write; empty: runs/<name>.h5"},
   };
+  for (const ElementParameterEntry& p : element_parameters) keys.push_back(key_spec(p));
+  for (const PermeabilityParameterEntry& p : permeability_parameters) keys.push_back(key_spec(p));
+  return keys;
 }
 
 // A key that belongs to one choice of `selector` must not be set under another.
@@ -218,23 +205,19 @@ ElementScene make_element_scene(const config::SceneTable& table) {
   scene.name = table.text("name");
   scene.description = table.text("description");
   scene.seed = table.integer("seed");
-  scene.fines_content0 = table.real("sample.fines_content");
-  scene.void_ratio0 = table.real("sample.void_ratio");
+  for (const ElementParameterEntry& p : element_parameters) scene.element.*p.member = table.real(p.key);
+  for (const PermeabilityParameterEntry& p : permeability_parameters) {
+    scene.element.permeability.*p.member = table.real(p.key);
+  }
   scene.solid_density_kg_m3 = table.real("sample.solid_density");
-  scene.confining_stress_Pa = table.real("stress.confining");
-  scene.deviatoric_stress_Pa = table.real("stress.deviatoric");
-  scene.permeability.law = table.text("permeability.law") == "porosity"
+  scene.element.permeability.law = table.text("permeability.law") == "porosity"
                                ? PermeabilityLaw::porosity
                                : PermeabilityLaw::fines_content;
-  scene.permeability.pore_geometry_index = table.real("permeability.m_k");
-  scene.permeability.porosity_exponent = table.real("permeability.k1");
-  scene.permeability.solid_fraction_exponent = table.real("permeability.k2");
-  scene.permeability.initial_m_s = table.real("permeability.k0");
   if (table.given("permeability.k_ref")) {
-    const double porosity0 = scene.void_ratio0 / (1.0 + scene.void_ratio0);
-    scene.permeability.initial_m_s =
+    const double porosity0 = scene.element.initial_void_ratio / (1.0 + scene.element.initial_void_ratio);
+    scene.element.permeability.initial_m_s =
         table.real("permeability.k_ref") *
-        printed_law_factor(scene.permeability, porosity0, scene.fines_content0);
+        printed_law_factor(scene.element.permeability, porosity0, scene.element.initial_fines_content);
   }
   scene.onset_mass_loss = table.real("events.onset_mass_loss");
   scene.alarm_mass_loss = table.given("events.mass_loss") ? table.real("events.mass_loss") : NAN;

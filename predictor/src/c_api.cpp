@@ -7,6 +7,7 @@
 #include <new>
 
 #include "suffusion/predictor/element_model.hpp"
+#include "suffusion/predictor/parameter_tables.hpp"
 #include "suffusion/predictor/rk4_step.hpp"
 #include "suffusion/predictor/thesis_cases.hpp"
 
@@ -24,27 +25,12 @@ namespace {
 
 ElementParams to_cpp(const suffusion_params& c) {
   ElementParams p;
-  const suffusion_erosion_params& e = c.erosion;
-  p.erosion = {e.rate_coefficient,         e.velocity_exponent,        e.stress_exponent,
-               e.reference_stress_Pa,      e.max_final_loss,           e.stress_coefficient,
-               e.stress_ratio_coefficient, e.stress_ratio_exponent,    e.onset_steepness_s_m,
-               e.critical_velocity_m_s};
-  const suffusion_soil_params& s = c.soil;
-  p.soil = {s.bulk_modulus_ref_Pa,        s.shear_modulus_ref_Pa,      s.elastic_exponent,
-            s.peak_interlocking,          s.dilatancy_interlocking,    s.dilatancy_magnitude,
-            s.dilatancy_rate,             s.critical_friction_angle_rad,
-            s.coarse_critical_void_ratio, s.fine_critical_void_ratio,  s.csl_slope,
-            s.csl_exponent,               s.fines_filling,             s.size_ratio_exponent,
-            s.transition_sharpness,       s.threshold_fines_content,   s.size_ratio};
-  p.permeability = {c.permeability_law == SUFFUSION_PERMEABILITY_POROSITY ? PermeabilityLaw::porosity
-                                                                           : PermeabilityLaw::fines_content,
-                    c.permeability_m_s, c.pore_geometry_index, c.porosity_exponent,
-                    c.solid_fraction_exponent};
-  p.initial_fines_content = c.initial_fines_content;
-  p.initial_void_ratio = c.initial_void_ratio;
-  p.confining_stress_Pa = c.confining_stress_Pa;
-  p.deviatoric_stress_Pa = c.deviatoric_stress_Pa;
-  p.failure_shear_strain = c.failure_shear_strain;
+  copy_to_cpp(erosion_parameters, c.erosion, p.erosion);
+  copy_to_cpp(critical_state_parameters, c.soil, p.soil);
+  copy_to_cpp(permeability_parameters, c, p.permeability);
+  copy_to_cpp(element_parameters, c, p);
+  p.permeability.law = c.permeability_law == SUFFUSION_PERMEABILITY_POROSITY ? PermeabilityLaw::porosity
+                                                                             : PermeabilityLaw::fines_content;
   return p;
 }
 
@@ -166,28 +152,11 @@ void suffusion_default_params(suffusion_params* c) {
   if (c == nullptr) return;
   using namespace suffusion;
   const ElementParams p = thesis_laboratory_params(100e3);  // GS-C-5
-  const ThesisErosionParams& e = p.erosion;
-  c->erosion = {e.rate_coefficient,         e.velocity_exponent,     e.stress_exponent,
-                e.reference_stress_Pa,      e.max_final_loss,        e.stress_coefficient,
-                e.stress_ratio_coefficient, e.stress_ratio_exponent, e.onset_steepness_s_m,
-                e.critical_velocity_m_s};
-  const CriticalStateParams& s = p.soil;
-  c->soil = {s.bulk_modulus_ref_Pa,        s.shear_modulus_ref_Pa,     s.elastic_exponent,
-             s.peak_interlocking,          s.dilatancy_interlocking,   s.dilatancy_magnitude,
-             s.dilatancy_rate,             s.critical_friction_angle,  s.coarse_critical_void_ratio,
-             s.fine_critical_void_ratio,   s.csl_slope,                s.csl_exponent,
-             s.fines_filling,              s.size_ratio_exponent,      s.transition_sharpness,
-             s.threshold_fines_content,    s.size_ratio};
+  copy_to_c(erosion_parameters, p.erosion, c->erosion);
+  copy_to_c(critical_state_parameters, p.soil, c->soil);
+  copy_to_c(permeability_parameters, p.permeability, *c);
+  copy_to_c(element_parameters, p, *c);
   c->permeability_law = SUFFUSION_PERMEABILITY_FINES_CONTENT;
-  c->permeability_m_s = p.permeability.initial_m_s;
-  c->pore_geometry_index = p.permeability.pore_geometry_index;
-  c->porosity_exponent = p.permeability.porosity_exponent;
-  c->solid_fraction_exponent = p.permeability.solid_fraction_exponent;
-  c->initial_fines_content = p.initial_fines_content;
-  c->initial_void_ratio = p.initial_void_ratio;
-  c->confining_stress_Pa = p.confining_stress_Pa;
-  c->deviatoric_stress_Pa = p.deviatoric_stress_Pa;
-  c->failure_shear_strain = p.failure_shear_strain;
 }
 
 void suffusion_default_settings(suffusion_settings* settings) {

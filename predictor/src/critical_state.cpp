@@ -3,31 +3,14 @@
 #include <cmath>
 #include <limits>
 
+#include "suffusion/predictor/parameter_tables.hpp"
 #include "power_law.hpp"
 
 namespace suffusion {
 
 CriticalStateParams thesis_table_6_4_critical_state() {
-  constexpr double pi = 3.141592653589793238462643383279502884;
   CriticalStateParams p;
-  p.bulk_modulus_ref_Pa = 50.0e6;
-  p.shear_modulus_ref_Pa = 16.7e6;
-  p.elastic_exponent = 0.95;
-  p.peak_interlocking = 1.0;
-  p.dilatancy_interlocking = 1.0;
-  p.dilatancy_magnitude = 0.35;
-  p.dilatancy_rate = 18.0;
-  p.critical_friction_angle = 40.5 * pi / 180.0;
-  p.coarse_critical_void_ratio = 0.776;
-  p.fine_critical_void_ratio = 0.87;
-  p.csl_slope = 0.03;
-  p.csl_exponent = 0.45;
-  p.fines_filling = 0.751;
-  p.size_ratio_exponent = 0.474;
-  // Not in Table 6.4; see docs/critical-state-model.md.
-  p.transition_sharpness = 20.0;
-  p.threshold_fines_content = 0.30;
-  p.size_ratio = 12.5;
+  set_defaults(critical_state_parameters, p);
   return p;
 }
 
@@ -40,37 +23,7 @@ CriticalStateParams thesis_table_7_1_critical_state() {
   return p;
 }
 
-ParameterCheck check(const CriticalStateParams& p) {
-  if (auto e = require_positive("critical_state.bulk_modulus_ref_Pa", p.bulk_modulus_ref_Pa)) return e;
-  if (auto e = require_positive("critical_state.shear_modulus_ref_Pa", p.shear_modulus_ref_Pa)) return e;
-  if (auto e = require_non_negative("critical_state.elastic_exponent", p.elastic_exponent)) return e;
-  if (auto e = require_non_negative("critical_state.peak_interlocking", p.peak_interlocking)) return e;
-  if (auto e = require_non_negative("critical_state.dilatancy_interlocking", p.dilatancy_interlocking)) {
-    return e;
-  }
-  if (auto e = require_non_negative("critical_state.dilatancy_magnitude", p.dilatancy_magnitude)) return e;
-  if (auto e = require_non_negative("critical_state.dilatancy_rate", p.dilatancy_rate)) return e;
-  if (!(p.critical_friction_angle > 0.0 && p.critical_friction_angle < 1.5707963267948966)) {
-    return ParameterProblem{"critical_state.critical_friction_angle", p.critical_friction_angle,
-                            "0 < phi_c < pi/2 rad"};
-  }
-  if (auto e = require_positive("critical_state.coarse_critical_void_ratio", p.coarse_critical_void_ratio)) {
-    return e;
-  }
-  if (auto e = require_positive("critical_state.fine_critical_void_ratio", p.fine_critical_void_ratio)) {
-    return e;
-  }
-  if (auto e = require_non_negative("critical_state.csl_slope", p.csl_slope)) return e;
-  if (auto e = require_non_negative("critical_state.csl_exponent", p.csl_exponent)) return e;
-  if (auto e = require_finite("critical_state.fines_filling", p.fines_filling)) return e;
-  if (auto e = require_finite("critical_state.size_ratio_exponent", p.size_ratio_exponent)) return e;
-  if (auto e = require_non_negative("critical_state.transition_sharpness", p.transition_sharpness)) return e;
-  if (auto e = require_fraction_below_one("critical_state.threshold_fines_content",
-                                          p.threshold_fines_content)) {
-    return e;
-  }
-  return require_positive("critical_state.size_ratio", p.size_ratio);
-}
+ParameterCheck check(const CriticalStateParams& p) { return check_against(critical_state_parameters, p); }
 
 ParameterCheck check(const SoilState& s) {
   // 2.97 bounds the void ratios for which Eqs 6.31-6.32 give a stiffness that falls with e.

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "suffusion/predictor/parameter_tables.hpp"
+
 namespace suffusion {
 
 namespace {
@@ -18,16 +20,11 @@ ParameterCheck check(const ElementParams& p) {
   if (auto e = check(p.erosion)) return e;
   if (auto e = check(p.soil)) return e;
   if (auto e = check(p.permeability)) return e;
-  if (auto e = require_positive("confining_stress_Pa", p.confining_stress_Pa)) return e;
-  if (auto e = require_non_negative("deviatoric_stress_Pa", p.deviatoric_stress_Pa)) return e;
-  if (auto e = require_positive("failure_shear_strain", p.failure_shear_strain)) return e;
+  if (auto e = check_against(element_parameters, p)) return e;
   const SoilState initial{p.initial_void_ratio, p.initial_fines_content,
                           p.confining_stress_Pa + p.deviatoric_stress_Pa / 3.0,
                           p.deviatoric_stress_Pa};
   if (auto e = check(initial)) return e;
-  if (!(p.initial_fines_content > 0.0)) {
-    return ParameterProblem{"fines_content", p.initial_fines_content, "0 < f_c0 < 1"};
-  }
   const double eta = initial.deviatoric_stress_Pa / initial.mean_stress_Pa;
   const double peak = strength_ratios(p.soil, initial).peak;
   if (!(eta < peak)) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "suffusion/predictor/parameter_tables.hpp"
 #include "power_law.hpp"
 #include "suffusion/predictor/conventions.hpp"
 
@@ -52,22 +53,7 @@ Terms terms(const ThesisErosionParams& p, const ErosionConditions& c) {
 
 }  // namespace
 
-ParameterCheck check(const ThesisErosionParams& p) {
-  if (auto e = require_positive("thesis_erosion.rate_coefficient", p.rate_coefficient)) return e;
-  if (auto e = require_non_negative("thesis_erosion.velocity_exponent", p.velocity_exponent)) return e;
-  if (auto e = require_finite("thesis_erosion.stress_exponent", p.stress_exponent)) return e;
-  if (auto e = require_positive("thesis_erosion.reference_stress_Pa", p.reference_stress_Pa)) return e;
-  if (auto e = require_positive("thesis_erosion.max_final_loss", p.max_final_loss)) return e;
-  if (auto e = require_finite("thesis_erosion.stress_coefficient", p.stress_coefficient)) return e;
-  if (auto e = require_finite("thesis_erosion.stress_ratio_coefficient", p.stress_ratio_coefficient)) {
-    return e;
-  }
-  if (auto e = require_non_negative("thesis_erosion.stress_ratio_exponent", p.stress_ratio_exponent)) {
-    return e;
-  }
-  if (auto e = require_positive("thesis_erosion.onset_steepness_s_m", p.onset_steepness_s_m)) return e;
-  return require_non_negative("thesis_erosion.critical_velocity_m_s", p.critical_velocity_m_s);
-}
+ParameterCheck check(const ThesisErosionParams& p) { return check_against(erosion_parameters, p); }
 
 ParameterCheck check(const ErosionConditions& c) {
   if (auto e = require_non_negative("seepage_velocity_m_s", c.seepage_velocity_m_s)) return e;

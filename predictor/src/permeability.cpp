@@ -2,16 +2,12 @@
 
 #include <cmath>
 
+#include "suffusion/predictor/parameter_tables.hpp"
 #include "power_law.hpp"
 
 namespace suffusion {
 
-ParameterCheck check(const PermeabilityParams& p) {
-  if (auto e = require_positive("permeability.initial_m_s", p.initial_m_s)) return e;
-  if (auto e = require_non_negative("permeability.pore_geometry_index", p.pore_geometry_index)) return e;
-  if (auto e = require_non_negative("permeability.porosity_exponent", p.porosity_exponent)) return e;
-  return require_non_negative("permeability.solid_fraction_exponent", p.solid_fraction_exponent);
-}
+ParameterCheck check(const PermeabilityParams& p) { return check_against(permeability_parameters, p); }
 
 double printed_law_factor(const PermeabilityParams& p, double phi, double f_c) {
   if (p.law == PermeabilityLaw::fines_content) {

@@ -54,25 +54,31 @@ TEST(CApi, InvalidParameterIsNamedInTheMessage) {
   EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
             SUFFUSION_ERROR_INVALID_PARAMETER);
   EXPECT_EQ(p, nullptr);
-  EXPECT_STREQ(message, "parameter thesis_erosion.rate_coefficient = -1: accepted > 0");
+  EXPECT_STREQ(message,
+               "parameter erosion.rate_coefficient = -1: accepted > 0 s^-1 (m/s)^-a_e (file key "
+               "erosion.lambda_e)");
 
   suffusion_default_params(&params);
   params.initial_fines_content = 1.0;
   EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
             SUFFUSION_ERROR_INVALID_PARAMETER);
-  EXPECT_STREQ(message, "parameter fines_content = 1: accepted 0 <= value < 1");
+  EXPECT_STREQ(message,
+               "parameter initial_fines_content = 1: accepted 0 < value < 1 (file key sample.fines_content)");
 
   suffusion_default_params(&params);
   params.confining_stress_Pa = -5.0;
   EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
             SUFFUSION_ERROR_INVALID_PARAMETER);
-  EXPECT_STREQ(message, "parameter confining_stress_Pa = -5: accepted > 0");
+  EXPECT_STREQ(message,
+               "parameter confining_stress_Pa = -5: accepted 0 < value <= 10000000 Pa (file key "
+               "stress.confining)");
 
   suffusion_default_params(&params);
   params.soil.critical_friction_angle_rad = 0.0;  // M_c = 0: no strength
   EXPECT_EQ(suffusion_create(&params, nullptr, &p, message, sizeof message),
             SUFFUSION_ERROR_INVALID_PARAMETER);
-  EXPECT_NE(std::strstr(message, "critical_state.critical_friction_angle"), nullptr) << message;
+  EXPECT_NE(std::strstr(message, "soil.critical_friction_angle_rad"), nullptr) << message;
+  EXPECT_NE(std::strstr(message, "critical_state.phi_c"), nullptr) << message;
 
   suffusion_default_params(&params);
   suffusion_settings settings;

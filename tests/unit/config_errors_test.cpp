@@ -51,9 +51,9 @@ TEST(ConfigErrors, TheFidelityMultipliesTheCoarseGrains) {
 TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {
   const SceneTable table = parse_scene(std::string(base) + "[stress]\nconfining = 50\n", "s.toml");
   const ElementScene scene = make_element_scene(table);
-  EXPECT_DOUBLE_EQ(scene.confining_stress_Pa, 50.0e3);  // kPa in the file
+  EXPECT_DOUBLE_EQ(scene.element.confining_stress_Pa, 50.0e3);  // kPa in the file
   EXPECT_DOUBLE_EQ(scene.output_interval_s, 60.0);      // 1 min default
-  EXPECT_DOUBLE_EQ(scene.fines_content0, 0.35);         // default
+  EXPECT_DOUBLE_EQ(scene.element.initial_fines_content, 0.35);         // default
   EXPECT_TRUE(table.given("stress.confining"));
   EXPECT_FALSE(table.given("stress.deviatoric"));
   EXPECT_EQ(scene.run_file, "runs/t1.h5");
@@ -65,8 +65,8 @@ TEST(ConfigErrors, PrintedPermeabilityCoefficientGivesTheInitialConductivity) {
   const ElementScene scene = make_element_scene(
       parse_scene(std::string(base) + "[permeability]\nk_ref = 7.5e-5\nm_k = 4\n", "s.toml"));
   const double phi0 = 0.53 / 1.53;
-  EXPECT_NEAR(scene.permeability.initial_m_s, 7.5e-5 * std::pow(1.0 - 0.35 * (1.0 - phi0), 12.0), 1e-18);
-  EXPECT_NEAR(scene.permeability.initial_m_s, 3.3216e-6, 1e-10);
+  EXPECT_NEAR(scene.element.permeability.initial_m_s, 7.5e-5 * std::pow(1.0 - 0.35 * (1.0 - phi0), 12.0), 1e-18);
+  EXPECT_NEAR(scene.element.permeability.initial_m_s, 3.3216e-6, 1e-10);
   const std::string e = errors_of(std::string(base) + "[permeability]\nk0 = 1e-5\nk_ref = 7.5e-5\n");
   EXPECT_NE(e.find("keys 'permeability.k0' and 'permeability.k_ref' both set"), std::string::npos) << e;
 }
@@ -87,7 +87,7 @@ TEST(ConfigErrors, UnknownKeySuggestsTheClosestAndListsAccepted) {
 TEST(ConfigErrors, UnknownTable) {
   const std::string e = errors_of(std::string(base) + "[stres]\nconfining = 50\n");
   EXPECT_EQ(e, "scene.toml:3:2: unknown table [stres]; did you mean [stress]? accepted tables: "
-               "[events] [loading] [output] [permeability] [sample] [stress]");
+               "[events] [failure] [loading] [output] [permeability] [sample] [stress]");
 }
 
 TEST(ConfigErrors, WrongTypeNamesExpectedAndGiven) {

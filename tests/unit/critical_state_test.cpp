@@ -21,7 +21,8 @@ TEST(CriticalState, TableParametersPassTheirChecks) {
   CriticalStateParams bad = params;
   bad.critical_friction_angle = 2.0;
   ASSERT_TRUE(check(bad).has_value());
-  EXPECT_STREQ(check(bad)->parameter, "critical_state.critical_friction_angle");
+  EXPECT_STREQ(check(bad)->parameter, "soil.critical_friction_angle_rad");
+  EXPECT_STREQ(check(bad)->key, "critical_state.phi_c");
   EXPECT_STREQ(check(SoilState{0.5, 1.0, 1e5, 0})->parameter, "fines_content");
   EXPECT_STREQ(check(SoilState{0.5, 0.3, -1.0, 0})->parameter, "mean_stress_Pa");
 }

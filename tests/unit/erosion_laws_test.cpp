@@ -137,9 +137,11 @@ TEST(ThesisErosion, ChecksNameTheParameterAndWhatIsAccepted) {
   p.onset_steepness_s_m = -830.0;
   const ParameterCheck problem = check(p);
   ASSERT_TRUE(problem.has_value());
-  char message[128];
+  char message[160];
   format_problem(*problem, message, sizeof message);
-  EXPECT_STREQ(message, "parameter thesis_erosion.onset_steepness_s_m = -830: accepted > 0");
+  EXPECT_STREQ(message,
+               "parameter erosion.onset_steepness_s_m = -830: accepted > 0 s/m (file key "
+               "erosion.onset_steepness)");
 
   ErosionConditions c = dem_conditions(4.0);
   c.seepage_velocity_m_s = NAN;

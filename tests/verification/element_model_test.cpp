@@ -273,7 +273,8 @@ TEST(ElementModel, ChecksRejectAFailedInitialState) {
   p = laboratory(0.0);
   p.initial_fines_content = 0.0;
   ASSERT_TRUE(check(p).has_value());
-  EXPECT_STREQ(check(p)->parameter, "fines_content");
+  EXPECT_STREQ(check(p)->parameter, "initial_fines_content");
+  EXPECT_STREQ(check(p)->key, "sample.fines_content");
 }
 
 }  // namespace

@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <cstring>
 #include <stdexcept>
 
 #include "suffusion/predictor/drained_triaxial.hpp"
+#include "suffusion/predictor/parameter_tables.hpp"
 #include "suffusion/training/run_cases.hpp"
 
 namespace suffusion::training {
 
 namespace {
 
-constexpr double degree = 3.141592653589793238462643383279502884 / 180.0;
 constexpr double volumetric_weight = 10.0;  // 1 % of eps_v weighs as 0.1 of q / p'_0
 constexpr int driver_steps = 400;  // RK2 increments of the driver (200 diverge from some starts)
 
@@ -21,37 +22,18 @@ constexpr CriticalStateParameter all[] = {CriticalStateParameter::phi_c, Critica
                                           CriticalStateParameter::n_p, CriticalStateParameter::n_d,
                                           CriticalStateParameter::A_d};
 
-// The parameter in SI, and its search bounds in file units.
-double& field(CriticalStateParams& p, CriticalStateParameter which) {
-  switch (which) {
-    case CriticalStateParameter::phi_c: return p.critical_friction_angle;
-    case CriticalStateParameter::e_hc_cr0: return p.coarse_critical_void_ratio;
-    case CriticalStateParameter::lambda: return p.csl_slope;
-    case CriticalStateParameter::G_0: return p.shear_modulus_ref_Pa;
-    case CriticalStateParameter::n_p: return p.peak_interlocking;
-    case CriticalStateParameter::n_d: return p.dilatancy_interlocking;
-    case CriticalStateParameter::A_d: return p.dilatancy_magnitude;
-  }
-  throw std::logic_error("critical-state fit: unknown parameter");
+// The parameter-file key of each CriticalStateParameter, in the enum's order (the fit's
+// variables); units and bounds come from the model's table, the bounds in the file's units.
+constexpr const char* keys[] = {"critical_state.phi_c", "critical_state.e_hc_cr0", "critical_state.lambda",
+                                "critical_state.G_0",   "critical_state.n_p",      "critical_state.n_d",
+                                "critical_state.A_d"};
+
+const CriticalStateParameterEntry& entry(CriticalStateParameter which) {
+  return *find_parameter(critical_state_parameters, keys[static_cast<int>(which)]);
 }
-double file_unit(CriticalStateParameter which) {
-  return which == CriticalStateParameter::phi_c ? degree : which == CriticalStateParameter::G_0 ? 1e6 : 1.0;
-}
-struct Bounds {
-  double lower, upper;
-};
-Bounds bounds(CriticalStateParameter which) {
-  switch (which) {
-    case CriticalStateParameter::phi_c: return {10.0, 50.0};     // deg
-    case CriticalStateParameter::e_hc_cr0: return {0.3, 2.0};
-    case CriticalStateParameter::lambda: return {0.0, 0.5};
-    case CriticalStateParameter::G_0: return {0.1, 1000.0};      // MPa
-    case CriticalStateParameter::n_p: return {0.0, 5.0};
-    case CriticalStateParameter::n_d: return {0.0, 10.0};
-    case CriticalStateParameter::A_d: return {0.0, 5.0};
-  }
-  throw std::logic_error("critical-state fit: unknown parameter");
-}
+double& field(CriticalStateParams& p, CriticalStateParameter which) { return p.*entry(which).member; }
+double file_unit(CriticalStateParameter which) { return entry(which).to_si; }
+const FitBounds& bounds(CriticalStateParameter which) { return entry(which).fit; }
 
 void check_cases(const std::vector<TriaxialCase>& cases) {
   if (cases.empty()) throw std::invalid_argument("critical-state fit: no cases");
@@ -77,14 +59,9 @@ void check_cases(const std::vector<TriaxialCase>& cases) {
 
 }  // namespace
 
-const char* parameter_name(CriticalStateParameter p) {
-  static const char* names[] = {"phi_c", "e_hc_cr0", "lambda", "G_0", "n_p", "n_d", "A_d"};
-  return names[static_cast<int>(p)];
-}
+const char* parameter_name(CriticalStateParameter p) { return std::strchr(entry(p).key, '.') + 1; }
 
-const char* parameter_unit(CriticalStateParameter p) {
-  return p == CriticalStateParameter::phi_c ? "deg" : p == CriticalStateParameter::G_0 ? "MPa" : "-";
-}
+const char* parameter_unit(CriticalStateParameter p) { return entry(p).unit; }
 
 double parameter_value(const CriticalStateParams& params, CriticalStateParameter p) {
   return field(const_cast<CriticalStateParams&>(params), p) / file_unit(p);  // reads only
@@ -112,7 +89,7 @@ CriticalStateFit fit_critical_state(const std::vector<TriaxialCase>& cases, cons
   LeastSquaresProblem problem;
   std::vector<double> x0;
   for (const CriticalStateParameter p : all) {
-    const Bounds b = bounds(p);
+    const FitBounds& b = bounds(p);
     problem.lower.push_back(b.lower);
     problem.upper.push_back(b.upper);
     x0.push_back(std::clamp(parameter_value(start, p), b.lower, b.upper));

@@ -2,50 +2,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
+
+#include "suffusion/predictor/parameter_tables.hpp"
 
 namespace suffusion::training {
 
 namespace {
 
-double& field(ThesisErosionParams& p, ErosionParameter which) {
-  switch (which) {
-    case ErosionParameter::m0: return p.max_final_loss;
-    case ErosionParameter::L1: return p.stress_coefficient;
-    case ErosionParameter::L2: return p.stress_ratio_coefficient;
-    case ErosionParameter::c_e: return p.stress_ratio_exponent;
-    case ErosionParameter::s: return p.onset_steepness_s_m;
-    case ErosionParameter::v_fc: return p.critical_velocity_m_s;
-    case ErosionParameter::lambda_e: return p.rate_coefficient;
-    case ErosionParameter::a_e: return p.velocity_exponent;
-    case ErosionParameter::b_e: return p.stress_exponent;
-  }
-  throw std::logic_error("erosion fit: unknown parameter");
+// The parameter-file key of each ErosionParameter, in the enum's order (the order of the fit's
+// variables); units, bounds and log scaling come from the law's table.
+constexpr const char* keys[] = {"erosion.m_0", "erosion.L_1",      "erosion.L_2", "erosion.c_e", "erosion.onset_steepness",
+                                "erosion.v_fc", "erosion.lambda_e", "erosion.a_e", "erosion.b_e"};
+
+const ErosionParameterEntry& entry(ErosionParameter which) {
+  return *find_parameter(erosion_parameters, keys[static_cast<int>(which)]);
 }
 
-// Search bounds from physics, in the parameter's units, and whether it is fitted by its log.
-struct Range {
-  double lower, upper;
-  bool logarithmic;
-};
-Range range(ErosionParameter which) {
-  switch (which) {
-    case ErosionParameter::m0: return {1e-3, 1.0, true};      // at most all the fines
-    case ErosionParameter::L1: return {-3.0, 3.0, false};
-    case ErosionParameter::L2: return {-3.0, 5.0, false};
-    case ErosionParameter::c_e: return {0.1, 10.0, true};
-    case ErosionParameter::s: return {1.0, 1e5, true};        // s/m: onset over 1 m/s to 10 um/s
-    case ErosionParameter::v_fc: return {0.0, 0.1, false};    // m/s
-    case ErosionParameter::lambda_e: return {1e-3, 1e6, true};
-    case ErosionParameter::a_e: return {0.0, 3.0, false};
-    case ErosionParameter::b_e: return {-3.0, 3.0, false};
-  }
-  throw std::logic_error("erosion fit: unknown parameter");
-}
+double& field(ThesisErosionParams& p, ErosionParameter which) { return p.*entry(which).member; }
 
-bool sets_final_loss(ErosionParameter which) {
-  return which != ErosionParameter::lambda_e && which != ErosionParameter::a_e && which != ErosionParameter::b_e;
-}
+// The fit's search bounds, in SI (the written unit of every erosion parameter).
+const FitBounds& range(ErosionParameter which) { return entry(which).fit; }
+
+bool sets_final_loss(ErosionParameter which) { return std::strcmp(entry(which).equation, "thesis Eq 6.2") == 0; }
 
 std::vector<ErosionParameter> parameters_of(ErosionFitTarget target) {
   using P = ErosionParameter;
@@ -86,15 +66,9 @@ double parameter_value(const ThesisErosionParams& params, ErosionParameter which
   return field(const_cast<ThesisErosionParams&>(params), which);  // reads only
 }
 
-const char* parameter_name(ErosionParameter p) {
-  static const char* names[] = {"m_0", "L_1", "L_2", "c_e", "onset_steepness", "v_fc", "lambda_e", "a_e", "b_e"};
-  return names[static_cast<int>(p)];
-}
+const char* parameter_name(ErosionParameter p) { return std::strchr(entry(p).key, '.') + 1; }
 
-const char* parameter_unit(ErosionParameter p) {
-  static const char* units[] = {"-", "-", "-", "-", "s/m", "m/s", "s^-1 (m/s)^-a_e", "-", "-"};
-  return units[static_cast<int>(p)];
-}
+const char* parameter_unit(ErosionParameter p) { return entry(p).si_unit; }
 
 std::vector<double> predicted_mass_loss(const ThesisErosionParams& params, const ErosionCase& c) {
   std::vector<double> m;
@@ -110,7 +84,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   LeastSquaresProblem problem;
   std::vector<double> x0;
   for (const ErosionParameter p : fitted) {
-    const Range r = range(p);
+    const FitBounds& r = range(p);
     const double value = parameter_value(start, p);
     if (!(value >= r.lower && value <= r.upper)) {
       throw std::invalid_argument(std::string("erosion fit: the start of ") + parameter_name(p) + " = " +
@@ -127,7 +101,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   const auto params_at = [&](const std::vector<double>& x) {
     ThesisErosionParams p = start;
     for (std::size_t i = 0; i < n; ++i) {
-      const Range r = range(fitted[i]);
+      const FitBounds& r = range(fitted[i]);
       // exp(log(bound)) can round past the bound; a value on it must stay a valid start
       field(p, fitted[i]) = r.logarithmic ? std::clamp(std::exp(x[i]), r.lower, r.upper) : x[i];
     }
@@ -174,7 +148,7 @@ ErosionFit fit_erosion_law(const std::vector<ErosionCase>& cases, ErosionFitTarg
   fit.converged = solution.converged;
   fit.rms_residual = std::sqrt(solution.sum_of_squares / static_cast<double>(problem.residual_count));
   for (std::size_t i = 0; i < n; ++i) {
-    const Range r = range(fitted[i]);
+    const FitBounds& r = range(fitted[i]);
     const double value = parameter_value(fit.params, fitted[i]);
     fit.fitted.push_back({fitted[i], value, r.logarithmic ? value * solution.standard_error[i] : solution.standard_error[i],
                           r.lower, r.upper, solution.at_bound[i]});

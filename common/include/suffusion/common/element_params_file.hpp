@@ -28,4 +28,9 @@ const SceneSchema& element_params_schema();
 
 ElementParamsFile make_element_params(const config::SceneTable& table);
 
+// The tables of a parameter file that hold a set, in SI units: reading them back gives the
+// same bits (tests/common checks every shipped parameter file).
+std::string erosion_tables(const ThesisErosionParams& params);        // [units] and [erosion]
+std::string critical_state_table(const CriticalStateParams& params);  // [critical_state]
+
 }  // namespace suffusion

@@ -11,7 +11,7 @@
 
 #include "suffusion/common/config.hpp"
 #include "suffusion/predictor/gradient_schedule.hpp"
-#include "suffusion/predictor/permeability.hpp"
+#include "suffusion/predictor/element_model.hpp"
 
 namespace suffusion {
 
@@ -21,14 +21,11 @@ struct ElementScene {
   std::int64_t seed = 0;
   std::string parameters_file;          // element_params file; empty: thesis Table 6.4
 
-  double fines_content0 = 0.0;          // f_c0, mass of fines / mass of solids [-]
-  double void_ratio0 = 0.0;             // e_0 [-]
+  // The element's initial state, permeability and failure strain (element_parameters and
+  // permeability_parameters of suffusion/predictor/parameter_tables.hpp); its erosion law and
+  // critical-state model come from the parameter file.
+  ElementParams element;
   double solid_density_kg_m3 = 0.0;     // rho_s
-
-  double confining_stress_Pa = 0.0;     // sigma'_r, constant
-  double deviatoric_stress_Pa = 0.0;    // q = sigma'_a - sigma'_r, constant
-
-  PermeabilityParams permeability;      // law, k_0, m_k (Eq 6.16), k_1 and k_2 (Eq 7.10)
 
   GradientSchedule gradient;            // i(t) [-], t in s
 
@@ -41,8 +38,8 @@ struct ElementScene {
   std::string run_file;                 // where the run file goes
   std::string scene_toml;               // the scene file, verbatim (provenance)
 
-  double mean_stress_Pa() const { return confining_stress_Pa + deviatoric_stress_Pa / 3.0; }
-  double stress_ratio() const { return deviatoric_stress_Pa / mean_stress_Pa(); }  // eta = q/p'
+  double mean_stress_Pa() const { return element.confining_stress_Pa + element.deviatoric_stress_Pa / 3.0; }
+  double stress_ratio() const { return element.deviatoric_stress_Pa / mean_stress_Pa(); }  // eta = q/p'
 };
 
 namespace config {

@@ -20,10 +20,13 @@
 // The mass-loss ratio m_e (eroded fines / initial fines) is a fraction in [0, 1].
 #pragma once
 
+#include <numbers>
+
 namespace suffusion::units {
 
 inline constexpr double pascal = 1.0;
 inline constexpr double kilopascal = 1.0e3;           // Pa
+inline constexpr double megapascal = 1.0e6;           // Pa
 inline constexpr double second = 1.0;
 inline constexpr double minute = 60.0;                // s
 inline constexpr double hour = 3600.0;                // s
@@ -32,5 +35,6 @@ inline constexpr double metre_per_second = 1.0;
 inline constexpr double centimetre_per_second = 1.0e-2;  // m/s
 inline constexpr double kilogram_per_cubic_metre = 1.0;
 inline constexpr double percent = 1.0e-2;             // fraction
+inline constexpr double degree = std::numbers::pi / 180.0;  // rad
 
 }  // namespace suffusion::units

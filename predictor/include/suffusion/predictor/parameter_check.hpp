@@ -3,14 +3,30 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 
 namespace suffusion {
 
+// Bounds on a value; a value outside them, or not finite, is refused.
+struct AcceptedRange {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = false;
+  bool max_inclusive = false;
+
+  constexpr bool contains(double x) const {
+    return x - x == 0.0 && (min_inclusive ? x >= min : x > min) && (max_inclusive ? x <= max : x < max);
+  }
+};
+
 struct ParameterProblem {
-  const char* parameter;  // e.g. "thesis_erosion.rate_coefficient"
+  const char* parameter;  // e.g. "erosion.rate_coefficient" (the C ABI field where there is one)
   double value;
-  const char* accepted;   // e.g. "> 0"
+  const char* accepted = nullptr;  // e.g. "> 0"; nullptr: `range` says it
+  const char* key = nullptr;       // the file key, where there is one: "erosion.lambda_e"
+  AcceptedRange range{};
+  const char* unit = nullptr;      // of value and range; nullptr or "-": dimensionless
 };
 
 using ParameterCheck = std::optional<ParameterProblem>;
@@ -21,8 +37,8 @@ ParameterCheck require_non_negative(const char* parameter, double value);  // >=
 // 0 <= value < 1: contents and residual fractions
 ParameterCheck require_fraction_below_one(const char* parameter, double value);
 
-// "parameter thesis_erosion.rate_coefficient = -1: accepted > 0" into buffer (always
-// terminated); returns the length the full message needs, as snprintf does.
+// "parameter erosion.rate_coefficient = -1: accepted > 0 (file key erosion.lambda_e)"
+// into buffer (always terminated); returns the length the full message needs, as snprintf does.
 int format_problem(const ParameterProblem& problem, char* buffer, std::size_t size);
 
 }  // namespace suffusion
