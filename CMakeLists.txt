@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
-project(suffusion VERSION 0.1.0 LANGUAGES C CXX
+# The one version of the product: the CLI, the run files and the predictor library (its header
+# macros, pkg-config file and CMake package) all take it from here.
+project(suffusion VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Prediction of internal erosion (suffusion) in gap-graded soils")
 
 set(CMAKE_CXX_STANDARD 20)

@@ -24,6 +24,12 @@ add_library(suffusion_predictor
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# suffusion/version.h, included by predictor.h: the version macros from project(VERSION).
+set(SUFFUSION_PREDICTOR_GENERATED_INCLUDE "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
+               ${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}/suffusion/version.h @ONLY)
+target_include_directories(suffusion_predictor
+  PUBLIC $<BUILD_INTERFACE:${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
 
@@ -46,7 +52,7 @@ target_include_directories(suffusion_predictor PUBLIC $<INSTALL_INTERFACE:${CMAK
 target_include_directories(suffusion_conventions INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS suffusion_predictor suffusion_conventions EXPORT suffusionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ ${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT suffusionTargets NAMESPACE suffusion::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/suffusionConfig.cmake.in

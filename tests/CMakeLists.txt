@@ -30,6 +30,7 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
+target_compile_definitions(c_api_test PRIVATE SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 suffusion_test(stress_readings_test verification verification/stress_readings_test.cpp)
 target_link_libraries(stress_readings_test PRIVATE suffusion::predictor)
 
@@ -44,7 +45,7 @@ if(NOT SUFFUSION_SANITIZE)
   target_link_libraries(cvode_alloc_test PRIVATE suffusion::predictor_cvode)
   add_test(NAME predictor_installed_c_consumer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_SOURCE_DIR})
+                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})
   set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
 endif()
 
@@ -105,7 +106,8 @@ target_link_libraries(checkpoint_crash_test PRIVATE hdf5::hdf5)
 add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
 
 suffusion_test(cli_test regression regression/cli_test.cpp)
-target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>"
+                                            SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test suffusion)
 suffusion_test(fem_cli_test regression regression/fem_cli_test.cpp)
 target_compile_definitions(fem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")

@@ -111,7 +111,7 @@ TEST(Cli, HelpOnEverySubcommandHasAnExample) {
 TEST(Cli, VersionNamesTheSource) {
   const Result r = run("--version");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.output.rfind("suffusion 0.1.0 (", 0), 0u) << r.output;
+  EXPECT_EQ(r.output.rfind("suffusion " SUFFUSION_PROJECT_VERSION " (", 0), 0u) << r.output;
 }
 
 TEST(Cli, ExportAndInfoOfARunFile) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -42,7 +43,11 @@ TEST(CApi, StatusMessagesComeFromOneList) {
                "a time is not later than the one before it");
   EXPECT_STREQ(suffusion_status_message(static_cast<suffusion_status>(7)),
                "the handle could not be allocated");
-  EXPECT_STREQ(suffusion_version(), "0.2.0");
+  // The library, its header and the project agree on the version.
+  EXPECT_STREQ(suffusion_version(), SUFFUSION_PROJECT_VERSION);
+  EXPECT_EQ(std::to_string(SUFFUSION_VERSION_MAJOR) + "." + std::to_string(SUFFUSION_VERSION_MINOR) +
+                "." + std::to_string(SUFFUSION_VERSION_PATCH),
+            SUFFUSION_PROJECT_VERSION);
 }
 
 TEST(CApi, InvalidParameterIsNamedInTheMessage) {

@@ -24,9 +24,8 @@
 #define SUFFUSION_API
 #endif
 
-#define SUFFUSION_VERSION_MAJOR 0
-#define SUFFUSION_VERSION_MINOR 2
-#define SUFFUSION_VERSION_PATCH 0
+/* SUFFUSION_VERSION_MAJOR, _MINOR, _PATCH: generated from the project's version. */
+#include "suffusion/version.h"
 
 #ifdef __cplusplus
 extern "C" {

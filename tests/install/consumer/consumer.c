@@ -1,10 +1,21 @@
 /* A plain C program using the installed predictor: 2 h of the laboratory schedule's first
- * stages, one reading a minute; prints the mass loss and exits 0 when it is positive. */
+ * stages, one reading a minute; prints the mass loss and exits 0 when it is positive and the
+ * library's version is the installed header's. */
 #include <stdio.h>
+#include <string.h>
 
 #include <suffusion/predictor.h>
 
+#define STRINGIFY(x) #x
+#define VERSION_TEXT(major, minor, patch) STRINGIFY(major) "." STRINGIFY(minor) "." STRINGIFY(patch)
+
 int main(void) {
+  const char* header_version =
+      VERSION_TEXT(SUFFUSION_VERSION_MAJOR, SUFFUSION_VERSION_MINOR, SUFFUSION_VERSION_PATCH);
+  if (strcmp(suffusion_version(), header_version) != 0) {
+    fprintf(stderr, "library version %s, header version %s\n", suffusion_version(), header_version);
+    return 1;
+  }
   suffusion_params params;
   suffusion_predictor* predictor = NULL;
   char message[256];
