@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 # The one version of the product: the CLI, the run files and the predictor library (its header
-# macros, pkg-config file and CMake package) all take it from here.
+# macros, SONAME, pkg-config file and CMake package) all take it from here.
 project(suffusion VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Prediction of internal erosion (suffusion) in gap-graded soils")
 
@@ -13,6 +13,15 @@ option(SUFFUSION_WERROR "Treat compiler warnings as errors" OFF)
 option(SUFFUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUFFUSION_BUILD_TESTS "Build the test suite" ON)
 option(SUFFUSION_WITH_MPI "Spread train sweep over MPI ranks when MPI is found" ON)
+# The predictor library alone, for packaging and devices (docs/embedded.md): it needs only Eigen.
+option(SUFFUSION_PREDICTOR_ONLY "Build only the embeddable predictor library" OFF)
+option(SUFFUSION_PREDICTOR_SHARED
+       "Build the predictor as a shared library (with SUFFUSION_PREDICTOR_ONLY)" OFF)
+# The C++ parts of the product link the predictor's C++ API, which a shared predictor hides.
+if(SUFFUSION_PREDICTOR_SHARED AND NOT SUFFUSION_PREDICTOR_ONLY)
+  message(FATAL_ERROR "SUFFUSION_PREDICTOR_SHARED exports only the C ABI: configure it with "
+                      "-DSUFFUSION_PREDICTOR_ONLY=ON")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
@@ -31,6 +40,9 @@ if(SUFFUSION_SANITIZE)
 endif()
 
 add_subdirectory(predictor)
+if(SUFFUSION_PREDICTOR_ONLY)
+  return()
+endif()
 add_subdirectory(common)
 add_subdirectory(dem_ref)
 add_subdirectory(fem_ref)

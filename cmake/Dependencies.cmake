@@ -2,6 +2,10 @@
 # scripts/install-deps.sh installs the Debian 12 packages that provide them.
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)           # Eigen3::Eigen
+if(SUFFUSION_PREDICTOR_ONLY)
+  message(STATUS "suffusion: the predictor alone, Eigen ${Eigen3_VERSION}")
+  return()
+endif()
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol ida nvecserial
              sunlinsoldense sunmatrixdense)           # SUNDIALS::cvode_shared, ...
 find_package(NLopt 2.7 REQUIRED)                      # NLopt::nlopt

@@ -6,6 +6,8 @@ add_library(suffusion_conventions INTERFACE)
 add_library(suffusion::conventions ALIAS suffusion_conventions)
 target_include_directories(suffusion_conventions INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
+# The kind of library add_library makes below (SUFFUSION_PREDICTOR_SHARED), in this directory only.
+set(BUILD_SHARED_LIBS ${SUFFUSION_PREDICTOR_SHARED})
 add_library(suffusion_predictor
   src/c_api.cpp
   src/critical_state.cpp
@@ -32,15 +34,30 @@ target_include_directories(suffusion_predictor
   PUBLIC $<BUILD_INTERFACE:${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
+# Only the C ABI (SUFFUSION_API in predictor.h) is exported from a shared predictor; the
+# C++ internals, Eigen's and the standard library's instantiations stay inside it.
+set_target_properties(suffusion_predictor PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  # As the CMake package's SameMinorVersion: a new minor version may change the ABI.
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Visibility cannot hide the standard library's unique symbols (function-local statics of its
+# inline code, in a namespace of default visibility); the linker's version script does.
+if(SUFFUSION_PREDICTOR_SHARED)
+  set(c_abi_map ${CMAKE_CURRENT_SOURCE_DIR}/src/c_abi.map)
+  target_link_options(suffusion_predictor PRIVATE -Wl,--version-script=${c_abi_map})
+  set_target_properties(suffusion_predictor PROPERTIES LINK_DEPENDS ${c_abi_map})
+endif()
 
 # The CVODE reference integrator, kept out of the embeddable core.
-add_library(suffusion_predictor_cvode src/element_cvode.cpp)
-add_library(suffusion::predictor_cvode ALIAS suffusion_predictor_cvode)
-target_link_libraries(suffusion_predictor_cvode
-  PUBLIC suffusion::predictor
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunmatrixdense_shared)
-suffusion_warnings(suffusion_predictor_cvode)
+if(NOT SUFFUSION_PREDICTOR_ONLY)
+  add_library(suffusion_predictor_cvode src/element_cvode.cpp)
+  add_library(suffusion::predictor_cvode ALIAS suffusion_predictor_cvode)
+  target_link_libraries(suffusion_predictor_cvode
+    PUBLIC suffusion::predictor
+    PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+            SUNDIALS::sunmatrixdense_shared)
+  suffusion_warnings(suffusion_predictor_cvode)
+endif()
 
 # Installation: the library, its headers, a CMake package and a pkg-config file, so that a plain
 # C program links it (tests/install/installed_consumer.sh checks both ways).
@@ -65,5 +82,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusionConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
 # Relocatable: the prefix is found from where the .pc file lies.
 file(RELATIVE_PATH PC_RELATIVE_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+# A static predictor puts the C++ runtime and libm on the consumer's link line; a shared one
+# links them itself (they are then only for `pkg-config --static`).
+if(SUFFUSION_PREDICTOR_SHARED)
+  set(PC_LIBS_PRIVATE "-lstdc++ -lm")
+else()
+  set(PC_LIBS "-lstdc++ -lm")
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/suffusion.pc.in ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

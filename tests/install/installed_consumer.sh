@@ -1,23 +1,56 @@
 #!/usr/bin/env bash
-# Installs the build into a temporary prefix and builds a plain C consumer against it twice:
-# with pkg-config and gcc, and with CMake's find_package(suffusion), both of which must report
-# VERSION, the project's.
-# Usage: installed_consumer.sh BUILD_DIR SOURCE_DIR VERSION
+# The predictor as its consumers get it. Installs BUILD_DIR (its static predictor) into a
+# temporary prefix; builds the predictor alone again as KIND (in BUILD_DIR/predictor-KIND, kept
+# for the next run) and installs it into another:
+#   shared    a shared library (SUFFUSION_PREDICTOR_SHARED), which must export the C ABI only
+#             (suffusion_*) under the SONAME libsuffusion_predictor.so.MAJOR.MINOR.
+# Against each, a plain C consumer is built with pkg-config and with find_package and run: all
+# must print the same outputs, all digits, and VERSION.
+# Usage: installed_consumer.sh BUILD_DIR SOURCE_DIR VERSION shared [CMAKE_OPTION...]
+#   (the CMAKE_OPTIONs configure the second build: BUILD_DIR's compiler and build type)
 set -euo pipefail
 build=$1
 source=$2
 version=$3
+kind=$4
+shift 4
+# shellcheck source=consumer_functions.sh
+. "$source/tests/install/consumer_functions.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cmake --install "$build" --prefix "$work/prefix" >/dev/null
-libdir=$(find "$work/prefix" -name suffusion.pc -printf '%h\n' | head -1)
-pc_version=$(PKG_CONFIG_PATH=$libdir pkg-config --modversion suffusion)
-[ "$pc_version" = "$version" ] || { echo "suffusion.pc has version $pc_version, not $version" >&2; exit 1; }
-PKG_CONFIG_PATH=$libdir gcc -std=c99 -Wall -Wextra -Werror "$source/tests/install/consumer/consumer.c" \
-  $(PKG_CONFIG_PATH=$libdir pkg-config --cflags --libs suffusion) -o "$work/consumer-pkgconfig"
-"$work/consumer-pkgconfig"
-cmake -S "$source/tests/install/consumer" -B "$work/cmake-build" -G Ninja \
-  -DCMAKE_PREFIX_PATH="$work/prefix" -DSUFFUSION_EXPECTED_VERSION="$version" >/dev/null
-cmake --build "$work/cmake-build" >/dev/null
-"$work/cmake-build/consumer"
-echo "installed consumer: pkg-config and find_package builds ran"
+
+mkdir "$work/static" "$work/$kind"
+cmake --install "$build" --prefix "$work/static/prefix" >/dev/null
+consumer_outputs "$source" "$work/static/prefix" "$work/static" "$version"
+
+case $kind in
+  shared) option=-DSUFFUSION_PREDICTOR_SHARED=ON ;;
+  *) echo "unknown kind $kind" >&2; exit 2 ;;
+esac
+predictor_alone "$source" "$build/predictor-$kind" "$work/$kind/prefix" "$option" "$@"
+consumer_outputs "$source" "$work/$kind/prefix" "$work/$kind" "$version"
+if ! cmp -s "$work/static/outputs" "$work/$kind/outputs"; then
+  echo "the $kind predictor's outputs differ from the static one's:" >&2
+  diff "$work/static/outputs" "$work/$kind/outputs" | head -5 >&2
+  exit 1
+fi
+
+if [ "$kind" = shared ]; then
+  library=$(find "$work/shared/prefix" -name 'libsuffusion_predictor.so.*.*.*')
+  soname=$(objdump -p "$library" | awk '$1 == "SONAME" { print $2 }')
+  if [ "$soname" != "libsuffusion_predictor.so.${version%.*}" ]; then
+    echo "the shared predictor's SONAME is '$soname'" >&2
+    exit 1
+  fi
+  exported=$(nm -D --defined-only "$library" | awk '{ print $NF }')
+  if grep -v '^suffusion_' <<<"$exported"; then
+    echo "the shared predictor exports the symbols above, beyond the C ABI" >&2
+    exit 1
+  fi
+  if ! grep -qx suffusion_create <<<"$exported"; then
+    echo "the shared predictor does not export suffusion_create" >&2
+    exit 1
+  fi
+  echo "shared predictor: $soname exports $(wc -l <<<"$exported") symbols, all suffusion_*"
+fi
+echo "installed consumer: static and $kind predictors, pkg-config and find_package builds, same outputs"
