@@ -17,10 +17,13 @@ option(SUFFUSION_WITH_MPI "Spread train sweep over MPI ranks when MPI is found" 
 option(SUFFUSION_PREDICTOR_ONLY "Build only the embeddable predictor library" OFF)
 option(SUFFUSION_PREDICTOR_SHARED
        "Build the predictor as a shared library (with SUFFUSION_PREDICTOR_ONLY)" OFF)
-# The C++ parts of the product link the predictor's C++ API, which a shared predictor hides.
-if(SUFFUSION_PREDICTOR_SHARED AND NOT SUFFUSION_PREDICTOR_ONLY)
-  message(FATAL_ERROR "SUFFUSION_PREDICTOR_SHARED exports only the C ABI: configure it with "
-                      "-DSUFFUSION_PREDICTOR_ONLY=ON")
+option(SUFFUSION_EMBEDDED
+       "Build the predictor without exceptions and RTTI (with SUFFUSION_PREDICTOR_ONLY)" OFF)
+# The C++ parts of the product link the predictor's C++ API, which a shared predictor hides
+# and which rejects bad input with exceptions.
+if((SUFFUSION_PREDICTOR_SHARED OR SUFFUSION_EMBEDDED) AND NOT SUFFUSION_PREDICTOR_ONLY)
+  message(FATAL_ERROR "SUFFUSION_PREDICTOR_SHARED and SUFFUSION_EMBEDDED build the C ABI's "
+                      "library: configure them with -DSUFFUSION_PREDICTOR_ONLY=ON")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -34,6 +34,10 @@ target_include_directories(suffusion_predictor
   PUBLIC $<BUILD_INTERFACE:${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
+# For devices: the C ABI needs neither exceptions nor RTTI (docs/embedded.md).
+if(SUFFUSION_EMBEDDED)
+  target_compile_options(suffusion_predictor PRIVATE -fno-exceptions -fno-rtti)
+endif()
 # Only the C ABI (SUFFUSION_API in predictor.h) is exported from a shared predictor; the
 # C++ internals, Eigen's and the standard library's instantiations stay inside it.
 set_target_properties(suffusion_predictor PROPERTIES

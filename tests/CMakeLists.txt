@@ -43,16 +43,21 @@ if(NOT SUFFUSION_SANITIZE)
   suffusion_test(cvode_alloc_test verification verification/cvode_alloc_test.cpp
                  support/allocation_counter.cpp)
   target_link_libraries(cvode_alloc_test PRIVATE suffusion::predictor_cvode)
-  # This build's static predictor, and the predictor alone built again as a shared library
-  # with this build's compiler (seconds: docs/embedded.md).
+  # This build's static predictor beside the predictor alone built again with this build's
+  # compiler (seconds: docs/embedded.md), as a shared library and without exceptions and RTTI.
+  set(predictor_alone_options
+      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+      -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
   add_test(NAME predictor_installed_c_consumer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} shared
-                   -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
-                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-                   -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
-                   -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
-  set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
+                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} shared ${predictor_alone_options})
+  add_test(NAME predictor_installed_c_consumer_embedded
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} embedded ${predictor_alone_options})
+  set_tests_properties(predictor_installed_c_consumer predictor_installed_c_consumer_embedded
+                       PROPERTIES LABELS verification TIMEOUT 300)
 endif()
 
 suffusion_test(thesis_laboratory_test verification verification/thesis_laboratory_test.cpp)

@@ -1,33 +1,64 @@
 #include "suffusion/predictor/gradient_schedule.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
-#include <string>
+#include <utility>
 
 namespace suffusion {
+namespace {
+
+// Where the build has exceptions the rejection is one; without them (the embedded build) it
+// aborts, as the standard library does there.
+void reject(const ParameterCheck& problem) {
+  if (!problem) return;
+#if __cpp_exceptions
+  char message[256];
+  format_problem(*problem, message, sizeof message);
+  throw std::invalid_argument(message);
+#else
+  std::abort();
+#endif
+}
+
+}  // namespace
 
 GradientSchedule::GradientSchedule(std::vector<GradientBreakpoint> breakpoints)
     : breakpoints_(std::move(breakpoints)) {
-  for (std::size_t k = 1; k < breakpoints_.size(); ++k) {
-    if (breakpoints_[k].time_s < breakpoints_[k - 1].time_s) {
-      throw std::invalid_argument("gradient schedule: breakpoint " + std::to_string(k) +
-                                  " is earlier than the one before it");
+  reject(check(breakpoints_));
+}
+
+ParameterCheck GradientSchedule::check(const std::vector<GradientBreakpoint>& breakpoints) {
+  for (std::size_t k = 1; k < breakpoints.size(); ++k) {
+    if (breakpoints[k].time_s < breakpoints[k - 1].time_s) {
+      return ParameterProblem{"gradient schedule breakpoint time", breakpoints[k].time_s,
+                              ">= the time of the breakpoint before it"};
     }
   }
+  return std::nullopt;
+}
+
+ParameterCheck GradientSchedule::check_stages(const std::vector<double>& start_s,
+                                              const std::vector<double>& level, double ramp_s) {
+  if (start_s.size() != level.size()) {
+    return ParameterProblem{"gradient schedule level count", static_cast<double>(level.size()),
+                            "as many as stage starts"};
+  }
+  for (std::size_t k = 1; k < start_s.size(); ++k) {
+    if (start_s[k] - start_s[k - 1] <= ramp_s) {
+      return ParameterProblem{"gradient schedule stage start", start_s[k],
+                              "later than the ramp of the stage before it ends"};
+    }
+  }
+  return std::nullopt;
 }
 
 GradientSchedule GradientSchedule::from_stages(const std::vector<double>& start_s,
                                                const std::vector<double>& level, double ramp_s) {
-  if (start_s.size() != level.size()) {
-    throw std::invalid_argument("gradient schedule: as many stage starts as levels are needed");
-  }
+  reject(check_stages(start_s, level, ramp_s));
   std::vector<GradientBreakpoint> points;
   double previous = 0.0;
   for (std::size_t k = 0; k < start_s.size(); ++k) {
-    if (k > 0 && start_s[k] - start_s[k - 1] <= ramp_s) {
-      throw std::invalid_argument("gradient schedule: stage " + std::to_string(k) +
-                                  " starts before the ramp of the previous stage ends");
-    }
     points.push_back({start_s[k], previous});
     points.push_back({start_s[k] + ramp_s, level[k]});
     previous = level[k];

@@ -3,10 +3,12 @@
 # temporary prefix; builds the predictor alone again as KIND (in BUILD_DIR/predictor-KIND, kept
 # for the next run) and installs it into another:
 #   shared    a shared library (SUFFUSION_PREDICTOR_SHARED), which must export the C ABI only
-#             (suffusion_*) under the SONAME libsuffusion_predictor.so.MAJOR.MINOR.
+#             (suffusion_*) under the SONAME libsuffusion_predictor.so.MAJOR.MINOR;
+#   embedded  without exceptions and RTTI (SUFFUSION_EMBEDDED), whose objects must neither
+#             throw, catch nor carry type information.
 # Against each, a plain C consumer is built with pkg-config and with find_package and run: all
 # must print the same outputs, all digits, and VERSION.
-# Usage: installed_consumer.sh BUILD_DIR SOURCE_DIR VERSION shared [CMAKE_OPTION...]
+# Usage: installed_consumer.sh BUILD_DIR SOURCE_DIR VERSION shared|embedded [CMAKE_OPTION...]
 #   (the CMAKE_OPTIONs configure the second build: BUILD_DIR's compiler and build type)
 set -euo pipefail
 build=$1
@@ -25,6 +27,7 @@ consumer_outputs "$source" "$work/static/prefix" "$work/static" "$version"
 
 case $kind in
   shared) option=-DSUFFUSION_PREDICTOR_SHARED=ON ;;
+  embedded) option=-DSUFFUSION_EMBEDDED=ON ;;
   *) echo "unknown kind $kind" >&2; exit 2 ;;
 esac
 predictor_alone "$source" "$build/predictor-$kind" "$work/$kind/prefix" "$option" "$@"
@@ -52,5 +55,15 @@ if [ "$kind" = shared ]; then
     exit 1
   fi
   echo "shared predictor: $soname exports $(wc -l <<<"$exported") symbols, all suffusion_*"
+else
+  # Undefined references to the C++ runtime's throw, catch and personality routines, and
+  # type information (_ZTI) of any class, defined or not.
+  found=$(nm -A "$(find "$work/embedded/prefix" -name libsuffusion_predictor.a)" |
+            grep -E ' U (__cxa_throw|__cxa_begin_catch|__gxx_personality_v0)$| _ZTI' || true)
+  if [ -n "$found" ]; then
+    echo "the embedded predictor still has exception or RTTI symbols:" >&2
+    echo "$found" | head -5 >&2
+    exit 1
+  fi
 fi
 echo "installed consumer: static and $kind predictors, pkg-config and find_package builds, same outputs"

@@ -44,6 +44,29 @@ TEST(GradientSchedule, OverlappingStagesAreRejected) {
   EXPECT_THROW(GradientSchedule({{1.0, 0.0}, {0.5, 1.0}}), std::invalid_argument);
 }
 
+// The non-throwing checks behind those rejections (the form a build without exceptions uses)
+// name the problem, and the exception carries the same text.
+TEST(GradientSchedule, ChecksNameTheRejectedValue) {
+  const ParameterCheck overlap = GradientSchedule::check_stages({0.0, 10.0}, {1.0, 2.0}, 10.0);
+  ASSERT_TRUE(overlap);
+  EXPECT_STREQ(overlap->parameter, "gradient schedule stage start");
+  EXPECT_EQ(overlap->value, 10.0);
+  EXPECT_TRUE(GradientSchedule::check_stages({0.0}, {1.0, 2.0}, 1.0));
+  EXPECT_FALSE(GradientSchedule::check_stages({0.0, 100.0}, {1.0, 3.0}, 0.0));
+
+  const ParameterCheck earlier = GradientSchedule::check({{1.0, 0.0}, {0.5, 1.0}});
+  ASSERT_TRUE(earlier);
+  EXPECT_EQ(earlier->value, 0.5);
+  EXPECT_FALSE(GradientSchedule::check({{0.0, 0.0}, {0.0, 1.0}}));  // a jump
+  try {
+    GradientSchedule({{1.0, 0.0}, {0.5, 1.0}});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "parameter gradient schedule breakpoint time = 0.5: accepted >= the "
+                               "time of the breakpoint before it");
+  }
+}
+
 }  // namespace
 }  // namespace suffusion
 

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "suffusion/predictor/parameter_check.hpp"
+
 namespace suffusion {
 
 struct GradientBreakpoint {
@@ -14,13 +16,21 @@ struct GradientBreakpoint {
 class GradientSchedule {
  public:
   GradientSchedule() = default;
-  // Breakpoints with non-decreasing times; two at the same time make a jump.
+  // Breakpoints with non-decreasing times; two at the same time make a jump. Other breakpoints
+  // throw std::invalid_argument, or abort in a build without exceptions (SUFFUSION_EMBEDDED),
+  // where check() is the way to find out first.
   explicit GradientSchedule(std::vector<GradientBreakpoint> breakpoints);
+  // The first breakpoint the constructor rejects, without throwing.
+  static ParameterCheck check(const std::vector<GradientBreakpoint>& breakpoints);
 
   // Stages: stage k starts at start_s[k] and ramps linearly to level[k] over ramp_s
-  // (ramp_s = 0 jumps). Requires strictly increasing starts spaced by more than ramp_s.
+  // (ramp_s = 0 jumps). Requires strictly increasing starts spaced by more than ramp_s, and
+  // rejects others as the constructor does.
   static GradientSchedule from_stages(const std::vector<double>& start_s,
                                       const std::vector<double>& level, double ramp_s);
+  // The first problem that from_stages rejects, without throwing.
+  static ParameterCheck check_stages(const std::vector<double>& start_s,
+                                     const std::vector<double>& level, double ramp_s);
 
   // The laboratory schedule of Chang & Zhang (thesis §6.4.1, Fig 6.11): stages of
   // `stage_s`, each ramped over its first `ramp_s`, levels rising by 0.15 up to 1.0, by 0.25
