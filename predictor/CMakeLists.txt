@@ -34,6 +34,9 @@ target_include_directories(suffusion_predictor
   PUBLIC $<BUILD_INTERFACE:${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
+# No a*b+c contracted into a fused multiply-add, which GCC does by default where the target has
+# it (aarch64, not x86-64 without -march): the same outputs on every architecture.
+target_compile_options(suffusion_predictor PRIVATE -ffp-contract=off)
 # For devices: the C ABI needs neither exceptions nor RTTI (docs/embedded.md).
 if(SUFFUSION_EMBEDDED)
   target_compile_options(suffusion_predictor PRIVATE -fno-exceptions -fno-rtti)

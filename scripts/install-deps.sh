@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that suffusion's build and tests need, and nothing else.
 # Idempotent: when every package is already present it prints one line and changes nothing.
-# Usage: scripts/install-deps.sh        (as root, or with sudo available)
+# Usage: scripts/install-deps.sh [cross]   (as root, or with sudo available)
+#   cross: also what scripts/cross-aarch64.sh needs, the aarch64 cross compiler and QEMU
 set -euo pipefail
 
 packages=(
@@ -20,6 +21,12 @@ packages=(
   python3-h5py                          # test: a run file opens in h5py
   gnuplot-nox                           # charts of `suffusion report`
 )
+if [ "${1:-}" = cross ]; then
+  packages+=(
+    g++-aarch64-linux-gnu               # the predictor for 64-bit Arm
+    qemu-user                           # runs its C consumer (qemu-aarch64)
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do

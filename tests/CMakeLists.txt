@@ -163,6 +163,16 @@ set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
                      long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
                      PROPERTIES LABELS long TIMEOUT 5400 PROCESSORS 2 RUN_SERIAL TRUE)
 
+# The embedded predictor cross-compiled for aarch64 prints, under QEMU, the outputs of x86-64 to
+# the last digit (scripts/cross-aarch64.sh, under a minute; docs/embedded.md). A long check as
+# it installs a cross compiler.
+add_test(NAME long_predictor_on_aarch64_prints_the_x86_64_outputs
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/cross-aarch64.sh
+                 -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+                 -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+set_tests_properties(long_predictor_on_aarch64_prints_the_x86_64_outputs
+                     PROPERTIES LABELS long TIMEOUT 900 PROCESSORS 2 RUN_SERIAL TRUE)
+
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)
 target_link_libraries(run_file_bench PRIVATE suffusion::common hdf5::hdf5 benchmark::benchmark)
