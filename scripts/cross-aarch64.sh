@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh cross
 source=$PWD
-# shellcheck source=../tests/install/consumer_functions.sh
+# shellcheck source=SCRIPTDIR/../tests/install/consumer_functions.sh
 . tests/install/consumer_functions.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

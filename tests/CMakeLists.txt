@@ -44,7 +44,8 @@ if(NOT SUFFUSION_SANITIZE)
                  support/allocation_counter.cpp)
   target_link_libraries(cvode_alloc_test PRIVATE suffusion::predictor_cvode)
   # This build's static predictor beside the predictor alone built again with this build's
-  # compiler (seconds: docs/embedded.md), as a shared library and without exceptions and RTTI.
+  # compiler, as a shared library and without exceptions and RTTI (seconds on both cores:
+  # docs/embedded.md).
   set(predictor_alone_options
       -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
       -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
@@ -57,7 +58,7 @@ if(NOT SUFFUSION_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} embedded ${predictor_alone_options})
   set_tests_properties(predictor_installed_c_consumer predictor_installed_c_consumer_embedded
-                       PROPERTIES LABELS verification TIMEOUT 300)
+                       PROPERTIES LABELS verification TIMEOUT 300 PROCESSORS 2)
 endif()
 
 suffusion_test(thesis_laboratory_test verification verification/thesis_laboratory_test.cpp)

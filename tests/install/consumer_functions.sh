@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Functions of the install checks, sourced by tests/install/installed_consumer.sh and
 # scripts/cross-aarch64.sh. Set consumer_cc (the C compiler of the pkg-config build, default
 # gcc) and consumer_run (a command that runs the programs, e.g. an emulator) to cross-compile.

@@ -16,7 +16,7 @@ source=$2
 version=$3
 kind=$4
 shift 4
-# shellcheck source=consumer_functions.sh
+# shellcheck source=SCRIPTDIR/consumer_functions.sh
 . "$source/tests/install/consumer_functions.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
