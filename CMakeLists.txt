@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
-project(suffusion VERSION 0.1.0 LANGUAGES C CXX
+# The one version of the product: the CLI, the run files and the predictor library (its header
+# macros, SONAME, pkg-config file and CMake package) all take it from here.
+project(suffusion VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Prediction of internal erosion (suffusion) in gap-graded soils")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -11,6 +13,18 @@ option(SUFFUSION_WERROR "Treat compiler warnings as errors" OFF)
 option(SUFFUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUFFUSION_BUILD_TESTS "Build the test suite" ON)
 option(SUFFUSION_WITH_MPI "Spread train sweep over MPI ranks when MPI is found" ON)
+# The predictor library alone, for packaging and devices (docs/embedded.md): it needs only Eigen.
+option(SUFFUSION_PREDICTOR_ONLY "Build only the embeddable predictor library" OFF)
+option(SUFFUSION_PREDICTOR_SHARED
+       "Build the predictor as a shared library (with SUFFUSION_PREDICTOR_ONLY)" OFF)
+option(SUFFUSION_EMBEDDED
+       "Build the predictor without exceptions and RTTI (with SUFFUSION_PREDICTOR_ONLY)" OFF)
+# The C++ parts of the product link the predictor's C++ API, which a shared predictor hides
+# and which rejects bad input with exceptions.
+if((SUFFUSION_PREDICTOR_SHARED OR SUFFUSION_EMBEDDED) AND NOT SUFFUSION_PREDICTOR_ONLY)
+  message(FATAL_ERROR "SUFFUSION_PREDICTOR_SHARED and SUFFUSION_EMBEDDED build the C ABI's "
+                      "library: configure them with -DSUFFUSION_PREDICTOR_ONLY=ON")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
@@ -29,6 +43,9 @@ if(SUFFUSION_SANITIZE)
 endif()
 
 add_subdirectory(predictor)
+if(SUFFUSION_PREDICTOR_ONLY)
+  return()
+endif()
 add_subdirectory(common)
 add_subdirectory(dem_ref)
 add_subdirectory(fem_ref)

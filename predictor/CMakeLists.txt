@@ -6,6 +6,8 @@ add_library(suffusion_conventions INTERFACE)
 add_library(suffusion::conventions ALIAS suffusion_conventions)
 target_include_directories(suffusion_conventions INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
+# The kind of library add_library makes below (SUFFUSION_PREDICTOR_SHARED), in this directory only.
+set(BUILD_SHARED_LIBS ${SUFFUSION_PREDICTOR_SHARED})
 add_library(suffusion_predictor
   src/c_api.cpp
   src/critical_state.cpp
@@ -24,17 +26,45 @@ add_library(suffusion_predictor
 )
 add_library(suffusion::predictor ALIAS suffusion_predictor)
 target_include_directories(suffusion_predictor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# suffusion/version.h, included by predictor.h: the version macros from project(VERSION).
+set(SUFFUSION_PREDICTOR_GENERATED_INCLUDE "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
+               ${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}/suffusion/version.h @ONLY)
+target_include_directories(suffusion_predictor
+  PUBLIC $<BUILD_INTERFACE:${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}>)
 target_link_libraries(suffusion_predictor PUBLIC suffusion::conventions Eigen3::Eigen)
 suffusion_warnings(suffusion_predictor)
+# No a*b+c contracted into a fused multiply-add, which GCC does by default where the target has
+# it (aarch64, not x86-64 without -march): the same outputs on every architecture.
+target_compile_options(suffusion_predictor PRIVATE -ffp-contract=off)
+# For devices: the C ABI needs neither exceptions nor RTTI (docs/embedded.md).
+if(SUFFUSION_EMBEDDED)
+  target_compile_options(suffusion_predictor PRIVATE -fno-exceptions -fno-rtti)
+endif()
+# Only the C ABI (SUFFUSION_API in predictor.h) is exported from a shared predictor; the
+# C++ internals, Eigen's and the standard library's instantiations stay inside it.
+set_target_properties(suffusion_predictor PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  # As the CMake package's SameMinorVersion: a new minor version may change the ABI.
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Visibility cannot hide the standard library's unique symbols (function-local statics of its
+# inline code, in a namespace of default visibility); the linker's version script does.
+if(SUFFUSION_PREDICTOR_SHARED)
+  set(c_abi_map ${CMAKE_CURRENT_SOURCE_DIR}/src/c_abi.map)
+  target_link_options(suffusion_predictor PRIVATE -Wl,--version-script=${c_abi_map})
+  set_target_properties(suffusion_predictor PROPERTIES LINK_DEPENDS ${c_abi_map})
+endif()
 
 # The CVODE reference integrator, kept out of the embeddable core.
-add_library(suffusion_predictor_cvode src/element_cvode.cpp)
-add_library(suffusion::predictor_cvode ALIAS suffusion_predictor_cvode)
-target_link_libraries(suffusion_predictor_cvode
-  PUBLIC suffusion::predictor
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunmatrixdense_shared)
-suffusion_warnings(suffusion_predictor_cvode)
+if(NOT SUFFUSION_PREDICTOR_ONLY)
+  add_library(suffusion_predictor_cvode src/element_cvode.cpp)
+  add_library(suffusion::predictor_cvode ALIAS suffusion_predictor_cvode)
+  target_link_libraries(suffusion_predictor_cvode
+    PUBLIC suffusion::predictor
+    PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+            SUNDIALS::sunmatrixdense_shared)
+  suffusion_warnings(suffusion_predictor_cvode)
+endif()
 
 # Installation: the library, its headers, a CMake package and a pkg-config file, so that a plain
 # C program links it (tests/install/installed_consumer.sh checks both ways).
@@ -46,7 +76,7 @@ target_include_directories(suffusion_predictor PUBLIC $<INSTALL_INTERFACE:${CMAK
 target_include_directories(suffusion_conventions INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS suffusion_predictor suffusion_conventions EXPORT suffusionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ ${SUFFUSION_PREDICTOR_GENERATED_INCLUDE}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT suffusionTargets NAMESPACE suffusion::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/suffusionConfig.cmake.in
@@ -59,5 +89,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusionConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suffusion)
 # Relocatable: the prefix is found from where the .pc file lies.
 file(RELATIVE_PATH PC_RELATIVE_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+# A static predictor puts the C++ runtime and libm on the consumer's link line; a shared one
+# links them itself (they are then only for `pkg-config --static`).
+if(SUFFUSION_PREDICTOR_SHARED)
+  set(PC_LIBS_PRIVATE "-lstdc++ -lm")
+else()
+  set(PC_LIBS "-lstdc++ -lm")
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/suffusion.pc.in ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suffusion.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

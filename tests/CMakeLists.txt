@@ -30,6 +30,7 @@ target_link_libraries(element_model_test PRIVATE suffusion::predictor_cvode)
 
 suffusion_test(c_api_test unit unit/c_api_test.cpp)
 target_link_libraries(c_api_test PRIVATE suffusion::predictor)
+target_compile_definitions(c_api_test PRIVATE SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 suffusion_test(parameter_tables_test unit unit/parameter_tables_test.cpp)
 target_link_libraries(parameter_tables_test PRIVATE suffusion::predictor)
 suffusion_test(parameter_file_round_trip_test unit unit/parameter_file_round_trip_test.cpp)
@@ -45,10 +46,22 @@ if(NOT SUFFUSION_SANITIZE)
   suffusion_test(cvode_alloc_test verification verification/cvode_alloc_test.cpp
                  support/allocation_counter.cpp)
   target_link_libraries(cvode_alloc_test PRIVATE suffusion::predictor_cvode)
+  # This build's static predictor beside the predictor alone built again with this build's
+  # compiler, as a shared library and without exceptions and RTTI (seconds on both cores:
+  # docs/embedded.md).
+  set(predictor_alone_options
+      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+      -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
   add_test(NAME predictor_installed_c_consumer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_SOURCE_DIR})
-  set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
+                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} shared ${predictor_alone_options})
+  add_test(NAME predictor_installed_c_consumer_embedded
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} embedded ${predictor_alone_options})
+  set_tests_properties(predictor_installed_c_consumer predictor_installed_c_consumer_embedded
+                       PROPERTIES LABELS verification TIMEOUT 300 PROCESSORS 2)
 endif()
 
 suffusion_test(thesis_laboratory_test verification verification/thesis_laboratory_test.cpp)
@@ -108,7 +121,8 @@ target_link_libraries(checkpoint_crash_test PRIVATE hdf5::hdf5)
 add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
 
 suffusion_test(cli_test regression regression/cli_test.cpp)
-target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>"
+                                            SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test suffusion)
 suffusion_test(fem_cli_test regression regression/fem_cli_test.cpp)
 target_compile_definitions(fem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
@@ -160,6 +174,16 @@ set_tests_properties(long_t1_final_mass_loss_settles_between_fidelities_4_and_8
                      long_mass_loss_levels_off_at_high_gradients_at_fidelity_4
                      long_critical_gradient_rises_with_the_confining_stress_at_fidelity_4
                      PROPERTIES LABELS long TIMEOUT 5400 PROCESSORS 2 RUN_SERIAL TRUE)
+
+# The embedded predictor cross-compiled for aarch64 prints, under QEMU, the outputs of x86-64 to
+# the last digit (scripts/cross-aarch64.sh, under a minute; docs/embedded.md). A long check as
+# it installs a cross compiler.
+add_test(NAME long_predictor_on_aarch64_prints_the_x86_64_outputs
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/cross-aarch64.sh
+                 -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+                 -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+set_tests_properties(long_predictor_on_aarch64_prints_the_x86_64_outputs
+                     PROPERTIES LABELS long TIMEOUT 900 PROCESSORS 2 RUN_SERIAL TRUE)
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)
