@@ -20,9 +20,10 @@ namespace {
 constexpr int samples = 50;
 constexpr double tolerance = 1e-6;
 
-// d f / d x at x by central differences, with step relative to |x|.
-double central_difference(const std::function<double(double)>& f, double x) {
-  const double h = 1e-6 * std::max(std::fabs(x), 1e-12);
+// d f / d x at x by central differences, with step relative to the variable's scale (|x|
+// unless given).
+double central_difference(const std::function<double(double)>& f, double x, double scale = 0.0) {
+  const double h = 1e-6 * std::max(scale > 0.0 ? scale : std::fabs(x), 1e-12);
   return (f(x + h) - f(x - h)) / (2.0 * h);
 }
 
@@ -59,8 +60,9 @@ TEST(ErosionDerivatives, ThesisLawStateAndParameters) {
       const double floor = 1e-3 * std::fabs(rate_constant(p, c) * final_mass_loss(p, c));
       const double floor_scale = floor == 0.0 ? 1e-300 : floor;
 
+      // At m itself, with the step scaled by m_inf (m may lie near 0).
       expect_derivative(d.mass_loss,
-                        central_difference([&](double x) { return mass_loss_rate(p, c, x); }, m + 0.01),
+                        central_difference([&](double x) { return mass_loss_rate(p, c, x); }, m, final_mass_loss(p, c)),
                         floor_scale, "d/dm_e");
       auto wrt_condition = [&](double ErosionConditions::*field, double analytic, const char* name) {
         const double numeric = central_difference(
@@ -70,7 +72,7 @@ TEST(ErosionDerivatives, ThesisLawStateAndParameters) {
               return mass_loss_rate(p, cc, m);
             },
             c.*field);
-        expect_derivative(analytic, numeric * 1.0, floor_scale / std::fabs(c.*field), name);
+        expect_derivative(analytic, numeric, floor_scale / std::fabs(c.*field), name);
       };
       wrt_condition(&ErosionConditions::seepage_velocity_m_s, d.seepage_velocity, "d/dv_f");
       wrt_condition(&ErosionConditions::mean_stress_Pa, d.mean_stress, "d/dp'");
