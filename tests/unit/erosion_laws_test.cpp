@@ -120,14 +120,20 @@ TEST(ThesisErosion, FinalLossNeverExceedsAllTheFines) {
             0.0 + p.velocity_exponent * rate_constant(p, fast) / 1.0 * 0.5);  // only through k
 }
 
+// Table 6.3 at i = 4 (v_f = 2.1e-3 * 4 = 8.4e-3 m/s), p' = p_ref = 50 kPa, eta = 0, by hand:
+//   k     = 178.5 * (8.4e-3)^0.75 * 1^0.2 = 178.5 * 0.0277466 = 4.952765 1/s
+//   g     = 1 / (1 + exp(-830 (8.4e-3 - 8e-3))) = 1 / (1 + exp(-0.332)) = 0.5822459
+//   m_inf = 0.187 * exp(-0.15 * 1 + 0.4 * 0) * g = 0.187 * 0.8607080 * 0.5822459 = 0.09371387
+//   n_hat = f_c0 k (m_inf - m_e) at m_e = m_inf / 2, f_c0 = 0.35: 0.35 * 4.952765 * 0.04685694
+//         = 0.08122498 1/s, positive (erosion).
+// The values are carried to 10 digits: relative tolerance 1e-9.
 TEST(ThesisErosion, ExchangeRateIsPositiveWhileErodibleFinesRemain) {
   const ThesisErosionParams p = thesis_table_6_3_cfd_dem();
   const ErosionConditions c = dem_conditions(4.0);
-  const double m_inf = final_mass_loss(p, c);
-  EXPECT_GT(volume_exchange_rate(p, c, 0.5 * m_inf, 0.35), 0.0);
-  EXPECT_DOUBLE_EQ(volume_exchange_rate(p, c, m_inf, 0.35), 0.0);
-  EXPECT_DOUBLE_EQ(volume_exchange_rate(p, c, 0.2 * m_inf, 0.35),
-                   0.35 * mass_loss_rate(p, c, 0.2 * m_inf));  // Eq 6.21 = f_c0 Eq 6.18
+  const double m_inf = 0.09371387459;
+  EXPECT_NEAR(final_mass_loss(p, c), m_inf, 1e-9 * m_inf);
+  EXPECT_NEAR(volume_exchange_rate(p, c, 0.5 * m_inf, 0.35), 0.08122498275, 1e-9 * 0.08122498275);
+  EXPECT_DOUBLE_EQ(volume_exchange_rate(p, c, final_mass_loss(p, c), 0.35), 0.0);  // nothing left to erode
 }
 
 TEST(ThesisErosion, ChecksNameTheParameterAndWhatIsAccepted) {
