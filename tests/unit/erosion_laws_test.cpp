@@ -1,6 +1,7 @@
 // The erosion laws: the exact update against numerical integration of Eq 6.18, the trends the
 // thesis text requires of Eq 6.2, the unit readings chosen for Tables 6.3 and 6.4, the
-// residual-fines and Uzuoka-Borja laws, and parameter checks.
+// residual-fines and Uzuoka-Borja laws, the permeability laws against hand-computed values,
+// and parameter checks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "suffusion/predictor/erosion_residual_fines.hpp"
 #include "suffusion/predictor/erosion_thesis.hpp"
 #include "suffusion/predictor/erosion_uzuoka.hpp"
+#include "suffusion/predictor/permeability.hpp"
 
 namespace suffusion {
 namespace {
@@ -181,6 +183,28 @@ TEST(UzuokaErosion, Eq46InvertsEq45) {
   EXPECT_NEAR(n_hat, 25.0 * 0.7 * 0.2 * 2.0e-3, 1e-17);
   EXPECT_GT(n_hat, 0.0);  // positive for erosion (conventions.hpp), unlike the printed Eq 4.5
   EXPECT_NEAR(uzuoka_rate_coefficient(n_hat, 0.1, in), 25.0, 1e-12);
+}
+
+// Both permeability laws at phi = 0.45, f_c = 0.3 from phi_0 = 0.375, f_c0 = 0.4 with
+// k_0 = 7.5e-5 m/s, by hand (values carried to 10 digits: relative tolerance 1e-9):
+//   Eq 6.16, m_k = 0.9: ([1 - 0.3 * 0.55] / [1 - 0.4 * 0.625])^2.7 = (0.835 / 0.75)^2.7
+//                       = 1.113333^2.7 = 1.336251, k = 1.002188e-4 m/s;
+//   Eq 7.10, k_1 = 3, k_2 = 2: (0.45 / 0.375)^3 (0.625 / 0.55)^2 = 1.728 * 1.291322 = 2.231405,
+//                       k = 1.673554e-4 m/s;
+// at the initial state both give k_0. The printed Eq 6.16 at Table 6.4's state (e_0 = 0.53,
+// phi_0 = 0.53 / 1.53 = 0.3464052, f_c0 = 0.35, m_k = 4): [1 - 0.35 * 0.6535948]^12
+// = 0.7712418^12 = 0.04428809; the printed Eq 7.10 at phi = 0.45: 0.45^3 / 0.55^2 = 0.3012397.
+TEST(Permeability, LawsAgainstHandComputedValues) {
+  constexpr double relative = 1e-9;
+  const PermeabilityParams fines{PermeabilityLaw::fines_content, 7.5e-5, 0.9, 0.0, 0.0};
+  const PermeabilityParams porosity{PermeabilityLaw::porosity, 7.5e-5, 0.0, 3.0, 2.0};
+  EXPECT_NEAR(permeability(fines, 0.45, 0.3, 0.375, 0.4), 1.002188318e-4, relative * 1.002188318e-4);
+  EXPECT_NEAR(permeability(porosity, 0.45, 0.3, 0.375, 0.4), 1.673553719e-4, relative * 1.673553719e-4);
+  EXPECT_NEAR(permeability(fines, 0.375, 0.4, 0.375, 0.4), 7.5e-5, relative * 7.5e-5);
+  EXPECT_NEAR(permeability(porosity, 0.375, 0.4, 0.375, 0.4), 7.5e-5, relative * 7.5e-5);
+  const PermeabilityParams table_6_4{PermeabilityLaw::fines_content, 7.5e-5, 4.0, 0.0, 0.0};
+  EXPECT_NEAR(printed_law_factor(table_6_4, 0.53 / 1.53, 0.35), 0.04428808662, relative * 0.04428808662);
+  EXPECT_NEAR(printed_law_factor(porosity, 0.45, 0.3), 0.3012396694, relative * 0.3012396694);
 }
 
 }  // namespace
