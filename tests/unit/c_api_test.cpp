@@ -195,27 +195,36 @@ TEST(CApi, FluxReadingsUseDarcysLaw) {
   EXPECT_EQ(a.mass_loss_ratio, b.mass_loss_ratio);
 }
 
-std::vector<suffusion_output> run_handle() {
-  Handle h;
+// 240 one-minute steps of the Chang-Zhang schedule on a fresh handle, with each step's status.
+struct HandleRun {
+  std::vector<suffusion_status> statuses;
   std::vector<suffusion_output> outputs;
+};
+HandleRun run_handle() {
+  Handle h;
+  HandleRun run;
   for (int k = 1; k <= 240; ++k) {
     const suffusion_reading r = reading(60.0 * k, chang_zhang.at(60.0 * k));
     suffusion_output out;
-    suffusion_step(h.p, &r, &out);
-    outputs.push_back(out);
+    run.statuses.push_back(suffusion_step(h.p, &r, &out));
+    run.outputs.push_back(out);
   }
-  return outputs;
+  return run;
 }
 
 TEST(CApi, ThreadsWithTheirOwnHandlesReproduceTheSerialResult) {
-  const std::vector<suffusion_output> serial = run_handle();
-  std::vector<std::vector<suffusion_output>> parallel(4);
+  const HandleRun serial = run_handle();
+  const std::vector<suffusion_status> all_ok(240, SUFFUSION_OK);
+  ASSERT_EQ(serial.statuses, all_ok);
+  std::vector<HandleRun> parallel(4);
   std::vector<std::thread> threads;
   for (auto& result : parallel) threads.emplace_back([&result] { result = run_handle(); });
   for (auto& t : threads) t.join();
-  for (const auto& result : parallel) {
-    ASSERT_EQ(result.size(), serial.size());
-    EXPECT_EQ(std::memcmp(result.data(), serial.data(), sizeof(suffusion_output) * serial.size()), 0);
+  for (const HandleRun& result : parallel) {
+    EXPECT_EQ(result.statuses, all_ok);
+    ASSERT_EQ(result.outputs.size(), serial.outputs.size());
+    EXPECT_EQ(std::memcmp(result.outputs.data(), serial.outputs.data(), sizeof(suffusion_output) * serial.outputs.size()),
+              0);
   }
 }
 
