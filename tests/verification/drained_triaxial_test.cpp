@@ -27,8 +27,12 @@ double peak_q(const std::vector<TriaxialPoint>& curve) {
          })->deviatoric_stress_Pa;
 }
 
+// Every point of the curve: the start and one per step, 5000 steps to eps_a = 0.25.
 TEST(DrainedTriaxial, RadialStressStaysConstant) {
-  for (const TriaxialPoint& p : shear(0.45, 0.35)) {
+  const std::vector<TriaxialPoint> curve = shear(0.45, 0.35);
+  ASSERT_EQ(curve.size(), 5001u);
+  EXPECT_NEAR(curve.back().axial_strain, 0.25, 1e-12);
+  for (const TriaxialPoint& p : curve) {
     const double radial = p.mean_stress_Pa - p.deviatoric_stress_Pa / 3.0;
     ASSERT_NEAR(radial, confining_Pa, 1e-6 * confining_Pa) << "eps_a = " << p.axial_strain;
   }
