@@ -2,8 +2,10 @@
 // from the predictor's driver with thesis Table 6.4's model (f_c = 0.35) at p'_0 = 50, 100 and
 // 200 kPa, each dense (e_0 = 0.45) and loose (e_0 = 0.70), to eps_a = 0.25 with 26 points, plus
 // Gaussian noise of 0.005 on q / p'_0 and 0.0005 on eps_v (equal in the fit's weighted
-// residuals). Fitted back from a start off in every fitted parameter (d held: see the header): each estimate within 3 standard
-// errors of the truth, and the fit's residual at the noise. Bad cases are refused.
+// residuals). Fitted back from a start off in every fitted parameter (d held: see the header), for
+// 2 noise seeds: all 14 estimates (7 per seed) within 3 standard errors of the truth, at least 11
+// within 2 (about 95 % expected, 14 measured; fewer than 11 has probability 0.3 % for 14
+// independent estimates, binomial), and the fit's residual at the noise. Bad cases are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,20 +49,25 @@ TEST(CriticalStateFit, RecoversTheParametersOfSyntheticTriaxialTests) {
   start.peak_interlocking *= 0.5;
   start.dilatancy_interlocking *= 2.0;
   start.dilatancy_magnitude *= 0.5;
+  int within_two = 0;
   for (unsigned seed = 1; seed <= 2; ++seed) {
     const CriticalStateFit fit = fit_critical_state(synthetic_triaxial_cases(truth, seed), start);
+    ASSERT_EQ(fit.fitted.size(), 7u) << "seed " << seed;  // phi_c, e_hc_cr0, lambda, G_0, n_p, n_d, A_d
     for (const FittedCriticalStateParameter& f : fit.fitted) {
       const double t = parameter_value(truth, f.parameter);
       const double z = (f.value - t) / f.standard_error;
       std::printf("seed %u %-9s %10.5g +- %-9.3g (true %9.5g, z %+.2f)%s\n", seed, parameter_name(f.parameter), f.value,
                   f.standard_error, t, z, f.at_bound ? " AT BOUND" : "");
       EXPECT_LT(std::fabs(z), 3.0) << parameter_name(f.parameter) << ", seed " << seed;
+      within_two += std::fabs(z) < 2.0 ? 1 : 0;
     }
     std::printf("seed %u: rms of q/p'_0 %.5f (noise 0.005), of eps_v %.6f (noise 0.0005)\n", seed, fit.rms_stress_ratio,
                 fit.rms_volumetric_strain);
     EXPECT_LT(fit.rms_stress_ratio, 1.1 * 0.005);
     EXPECT_LT(fit.rms_volumetric_strain, 1.1 * 0.0005);
   }
+  std::printf("%d of 14 estimates within 2 standard errors of the truth\n", within_two);
+  EXPECT_GE(within_two, 11);
 }
 
 TEST(CriticalStateFit, RefusesCasesItCannotFit) {

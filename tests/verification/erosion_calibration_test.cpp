@@ -52,8 +52,10 @@ TEST(ErosionCalibration, BootstrapIntervalsHoldTheTruth) {
       ++count;
     }
   }
-  // 95 % intervals: about 17 of 18 expected; fewer than 15 has probability 0.2 % (binomial).
+  // 95 % intervals, 9 per seed: about 17 of 18 expected; fewer than 15 has probability 0.2 %
+  // (binomial).
   std::printf("%d of %d intervals hold the truth (measured 17)\n", inside, count);
+  EXPECT_EQ(count, 18);
   EXPECT_GE(inside, 15);
 }
 

@@ -3,8 +3,9 @@
 // predictor's law with the Table 6.3 parameters, mass losses every 0.25 s over 8.5 s, plus
 // Gaussian noise of 0.002 (0.2 % of the fines). Fitted back as the thesis does (Eq 6.2 to the
 // final losses, then Eq 6.1 to the curves) from a start far from the truth, for 4 noise seeds:
-// every parameter within 3 standard errors of its true value, and the share within 2 standard
-// errors printed (about 95 % expected; 33 of 36 measured). The joint fit of all nine to the
+// all 36 estimates (6 of Eq 6.2 and 3 of Eq 6.1 per seed) within 3 standard errors of their
+// true values, and at least 30 within 2 (about 95 % expected, 33 measured; fewer than 30 has
+// probability 0.1 % for 36 independent estimates, binomial). The joint fit of all nine to the
 // curves, from the staged result, brings the residual down to the noise (5 %).
 #include <gtest/gtest.h>
 
@@ -29,6 +30,8 @@ TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
     const std::vector<ErosionCase> cases = testing::synthetic_erosion_cases(truth, 0.002, seed);
     const ErosionFit finals = fit_erosion_law(cases, ErosionFitTarget::final_losses, start);
     const ErosionFit curves = fit_erosion_law(cases, ErosionFitTarget::time_curves, finals.params);
+    ASSERT_EQ(finals.fitted.size(), 6u) << "seed " << seed;
+    ASSERT_EQ(curves.fitted.size(), 3u) << "seed " << seed;
     for (const ErosionFit* fit : {&finals, &curves}) {
       for (const FittedParameter& f : fit->fitted) {
         const double t = parameter_value(truth, f.parameter);
@@ -50,6 +53,8 @@ TEST(ErosionFit, RecoversTheParametersOfSyntheticRunsWithinTheirIntervals) {
     EXPECT_LT(joint.rms_residual, 1.05 * 0.002);
   }
   std::printf("%d of %d estimates within 2 standard errors of the truth\n", within_two, count);
+  EXPECT_EQ(count, 36);
+  EXPECT_GE(within_two, 30);
 }
 
 TEST(ErosionFit, RefusesDataItCannotFit) {
