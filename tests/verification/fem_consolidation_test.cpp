@@ -312,24 +312,25 @@ FieldErrors observed_rates(const Manufactured& exact, const char* label) {
 }
 
 // Without pressure the displacement reaches the serendipity element's own orders: 3 in L2,
-// 2 in H1.
+// 2 in H1 (measured 3.02 and 2.01).
 TEST(FemConsolidation, ManufacturedElasticFieldConvergesAtOrdersThreeAndTwo) {
   Manufactured exact;
   exact.P = 0.0;
   const FieldErrors r = observed_rates(exact, "elastic");
-  EXPECT_GT(r.u_L2, 2.8);
-  EXPECT_GT(r.u_H1, 1.8);
+  EXPECT_NEAR(r.u_L2, 3.0, 0.2);
+  EXPECT_NEAR(r.u_H1, 2.0, 0.2);
 }
 
 // Coupled, the Darcy term weighs the pressure in H1, where bilinear functions converge at
 // order 1; that caps the displacement's L2 order at 2 (the duality argument gives h times the
-// H1 errors of both fields). Expected: u 2 (L2) and 2 (H1), p 2 (L2) and 1 (H1).
+// H1 errors of both fields). Expected: u 2 (L2) and 2 (H1), p 2 (L2) and 1 (H1) (measured 2.03,
+// 2.01, 1.99, 1.00).
 TEST(FemConsolidation, ManufacturedCoupledFieldsConvergeAtTheMixedOrders) {
   const FieldErrors r = observed_rates(Manufactured{}, "coupled");
-  EXPECT_GT(r.u_L2, 1.8);
-  EXPECT_GT(r.u_H1, 1.8);
-  EXPECT_GT(r.p_L2, 1.8);
-  EXPECT_GT(r.p_H1, 0.9);
+  EXPECT_NEAR(r.u_L2, 2.0, 0.2);
+  EXPECT_NEAR(r.u_H1, 2.0, 0.2);
+  EXPECT_NEAR(r.p_L2, 2.0, 0.2);
+  EXPECT_NEAR(r.p_H1, 1.0, 0.1);
 }
 
 // A drained column under its buoyant weight gamma' (water hydrostatic, p_w the excess):
