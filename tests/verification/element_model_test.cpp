@@ -172,7 +172,8 @@ TEST(ElementModel, JacobianMatchesTheClosedFormOfTheUncoupledCase) {
 // ROS2 is second order: on the uncoupled case its largest error against Eq 6.1 falls by
 // 4 (3.5 to 4.5 accepted) when the step halves from 75 to 37.5 s. L-stable: on the stiff
 // CFD-DEM set (a 2-s transient) at 1-min steps, with no step cut, its first step overshoots
-// by under 3 % of the fines and from the third minute on it is within 1e-4 of CVODE; at
+// by under a quarter of the loss, the error is damped tenfold per step after it, and from the
+// third minute on it is within 1e-4 of CVODE (2.4e-5 measured); at
 // 20-s steps it finds the failure of the fast GS-C-5 within 10 s of CVODE's (at 1-min steps
 // it is 9 s late: docs/integrators.md).
 TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
@@ -199,7 +200,16 @@ TEST(ElementModel, RosenbrockIsSecondOrderAndStableOnStiffErosion) {
   const ElementSeries fast = integrate_rosenbrock(model, constant, {30 * minute, minute}, 60.0);
   const ElementSeries slow = integrate_cvode(model, constant, {30 * minute, minute}, 1e-10, 1e-14);
   ASSERT_EQ(fast.rows.size(), slow.rows.size());
-  EXPECT_NEAR(fast.rows[1].mass_loss, slow.rows[1].mass_loss, 0.03);
+  // The first minute overshoots CVODE's loss of 0.091 by 0.019 (21 %); on the uncoupled law the
+  // stability function alone, R(-h k) = R(-28.9) = 0.028, would leave it 2.8 % short: the rest
+  // is the coupling (the loss raises the permeability, hence v_f, k and m_inf), which J
+  // linearises at the step's start. Accepted: under a quarter of the loss. L-stability then damps the error by at least 10 per step (measured 16 and 49;
+  // 1 / R = 36 on the uncoupled law).
+  const auto error = [&](std::size_t r) { return fast.rows[r].mass_loss - slow.rows[r].mass_loss; };
+  EXPECT_GT(error(1), 0.0);
+  EXPECT_LT(error(1), 0.25 * slow.rows[1].mass_loss);
+  EXPECT_LT(std::fabs(error(2)), 0.1 * error(1));
+  EXPECT_LT(std::fabs(error(3)), 0.1 * std::fabs(error(2)));
   for (std::size_t r = 3; r < fast.rows.size(); ++r) {
     ASSERT_NEAR(fast.rows[r].mass_loss, slow.rows[r].mass_loss, 1e-4) << r;
   }
