@@ -21,6 +21,7 @@
 #include <random>
 #include <sstream>
 
+#include "python_check.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/dem/system_checkpoint.hpp"
 #include "suffusion/dem/vtk_output.hpp"
@@ -334,7 +335,7 @@ struct ParsedSeries {
 ParsedSeries parse_with_python(const std::filesystem::path& pvd) {
   ParsedSeries out;
   const std::string command =
-      std::string("/usr/bin/python3 ") + SUFFUSION_VTP_SCRIPT + " " + pvd.string();
+      std::string(testing::python) + " " + SUFFUSION_VTP_SCRIPT + " " + pvd.string();
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run " + command);
   std::string text;
@@ -370,10 +371,6 @@ ParsedSeries parse_with_python(const std::filesystem::path& pvd) {
   return out;
 }
 
-bool python_available() {
-  return std::system("/usr/bin/python3 -c 'import xml.etree.ElementTree' 2>/dev/null") == 0;
-}
-
 std::vector<double> flat(const std::vector<Eigen::Vector3d>& v) {
   std::vector<double> out;
   for (const auto& x : v) out.insert(out.end(), {x.x(), x.y(), x.z()});
@@ -403,8 +400,7 @@ TEST(DemParaView, SnapshotsAndCollectionReadBackExactly) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
 
-  if (!python_available())
-    GTEST_SKIP() << "/usr/bin/python3 is not available to parse the files back";
+  ASSERT_TRUE(testing::python_imports("xml.etree.ElementTree", "python3"));
   const ParsedSeries parsed = parse_with_python(series.collection_file());
   ASSERT_EQ(parsed.datasets.size(), 4u);
   EXPECT_EQ(parsed.datasets[0].substr(parsed.datasets[0].find(' ')), " 0 bed_2500.vtp");

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "python_check.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
 #include "suffusion/fem/xdmf_output.hpp"
 #include "temp_dir.hpp"
@@ -46,7 +47,7 @@ TEST(FemXdmf, TwoTimesReadBackByPythonAsWritten) {
   out.write(3600.0, later);
   EXPECT_FALSE(std::filesystem::exists(out.xdmf_file().string() + ".part"));
 
-  if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "no h5py to read the files back";
+  ASSERT_TRUE(testing::python_imports("h5py", "python3-h5py"));
   const auto script = dir / "check.py";
   std::ofstream(script) << "import sys, h5py, xml.etree.ElementTree as ET\n"
                            "root = ET.parse(sys.argv[1]).getroot()\n"
@@ -61,7 +62,7 @@ TEST(FemXdmf, TwoTimesReadBackByPythonAsWritten) {
                            "for a in last.findall('Attribute'):\n"
                            "    data = f[a.find('DataItem').text.split(':')[1]][()].ravel()\n"
                            "    print(a.get('Name'), ' '.join(repr(float(v)) for v in data))\n";
-  const std::string command = "/usr/bin/python3 " + script.string() + " " + out.xdmf_file().string() + " " +
+  const std::string command = std::string(testing::python) + " " + script.string() + " " + out.xdmf_file().string() + " " +
                               out.hdf5_file().string() + " > " + (dir / "parsed.txt").string();
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::ifstream parsed(dir / "parsed.txt");

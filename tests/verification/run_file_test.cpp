@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "python_check.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/common/series_csv.hpp"
 #include "temp_dir.hpp"
@@ -234,14 +235,11 @@ TEST(RunFile, ReaderRefusesForeignAndNewerFiles) {
 
 // An independent implementation (h5py) reads what the writer wrote.
 TEST(RunFile, H5pyReadsTheRunFile) {
-  if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) {
-    GTEST_SKIP() << "python3-h5py is not installed (scripts/install-deps.sh installs it); "
-                    "the h5py cross-check did not run";
-  }
+  ASSERT_TRUE(testing::python_imports("h5py", "python3-h5py"));
   TempDir dir;
   const auto file = dir / "run.h5";
   write_test_file(file);
-  const std::string command = std::string("/usr/bin/python3 ") + SUFFUSION_H5PY_SCRIPT + " " +
+  const std::string command = std::string(testing::python) + " " + SUFFUSION_H5PY_SCRIPT + " " +
                               file.string() + " " + std::to_string(rows);
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
