@@ -6,18 +6,11 @@
 // uninterrupted run's; the suffusion test erodes fines only and loses no grain.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cmath>
-
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -26,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli_process.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
 
@@ -61,48 +55,11 @@ void write_short_suffusion_scene(const std::filesystem::path& file, const std::s
                       << "[output]\ninterval = 5\nsnapshots = 0\n";
 }
 
-pid_t start(const std::vector<std::string>& arguments) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(SUFFUSION_CLI)};
-    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(SUFFUSION_CLI, argv.data());
-    ::_exit(127);
-  }
-  return pid;
+pid_t start(const std::vector<std::string>& arguments, const testing::Launch& launch = {}) {
+  return testing::start_process(SUFFUSION_CLI, arguments, launch);
 }
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Kills the run once its run file holds a checkpoint that `ready` accepts; false when the run
-// ended first.
-bool kill_when(pid_t pid, const std::filesystem::path& file, const std::function<bool(const Checkpoint&)>& ready) {
-  while (true) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
-    try {
-      if (std::filesystem::exists(file)) {
-        const std::optional<Checkpoint> c = RunReader(file).checkpoint();
-        if (c && ready(*c)) {
-          ::kill(pid, SIGKILL);
-          ::waitpid(pid, &status, 0);
-          return true;
-        }
-      }
-    } catch (const std::exception&) {
-      // renamed under us: look again
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
+using testing::kill_when;
+using testing::wait_for;
 
 TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
   testing::TempDir dir;

@@ -10,8 +10,8 @@
 //  - displacement lags fines loss (thesis Fig 7.5): the toe reaches 90 % of its final
 //    settlement more than 10 days after 90 % of its final fines loss;
 //  - the shear path summaries equal their recomputation from the day-350 fields file;
-// a short dam run killed (SIGKILL) and resumed with --resume ends with the series of an
-// uninterrupted run, bit for bit; and a run whose step cannot be taken (a first step of two
+// a short dam run killed (SIGKILL) after a checkpoint and resumed with --resume ends with the
+// series of an uninterrupted run, bit for bit; and a run whose step cannot be taken (a first step of two
 // days, which diverges, and a smallest step too large to cut to) fails with a message naming
 // the time, keeps its last converged state (checkpoint, fields file) and goes on from it when
 // resumed with a smaller smallest step.
@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 #include <hdf5.h>
 
+#include "cli_process.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "temp_dir.hpp"
 
@@ -155,22 +156,27 @@ TEST(FemCli, DamCoarseErodesFromTheSeepagePointOutward) {
   }
 }
 
+// Killed once its run file holds a checkpoint past the start (checkpoints every 5 steps), then
+// resumed.
 TEST(FemCli, KilledAndResumedEqualsAnUninterruptedRun) {
   testing::TempDir dir;
   const auto scene = dir / "short.toml";
   std::ofstream(scene) << "kind = \"fem\"\nname = \"short\"\n[time]\nduration = 80.0\n"
                           "[output]\ntimes = [10.0, 80.0]\ncheckpoint_steps = 5\n";
-  const std::string cli = std::string(SUFFUSION_CLI) + " -q fem " + scene.string() + " -o ";
-  const std::string quiet = " > " + (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system((cli + (dir / "full.h5").string() + quiet).c_str()), 0);
-  // Killed after 3 s (the run takes about 8 s), then resumed.
-  std::system(("timeout -s KILL 3 " + cli + (dir / "killed.h5").string() + quiet).c_str());
+  const auto run = [&](const std::filesystem::path& file, const std::vector<std::string>& more = {}) {
+    std::vector<std::string> arguments{"-q", "fem", scene.string(), "-o", file.string()};
+    arguments.insert(arguments.end(), more.begin(), more.end());
+    return testing::start_process(SUFFUSION_CLI, arguments, {dir / "log.txt", {}});
+  };
+  ASSERT_EQ(testing::wait_for(run(dir / "full.h5")), 0);
+  ASSERT_TRUE(testing::kill_when(run(dir / "killed.h5"), dir / "killed.h5",
+                                 [](const Checkpoint& c) { return c.time_s > 0.0; }))
+      << "the run ended before it was killed";
   {
     const RunReader killed(dir / "killed.h5");
     ASSERT_FALSE(killed.complete()) << "the run ended before it was killed";
   }
-  ASSERT_EQ(std::system((cli + (dir / "killed.h5").string() + " --resume" + quiet).c_str()), 0)
-      << std::ifstream(dir / "log.txt").rdbuf();
+  ASSERT_EQ(testing::wait_for(run(dir / "killed.h5", {"--resume"})), 0) << std::ifstream(dir / "log.txt").rdbuf();
   const RunReader full(dir / "full.h5"), resumed(dir / "killed.h5");
   ASSERT_TRUE(resumed.complete());
   for (const std::string& name : full.series_names()) {
