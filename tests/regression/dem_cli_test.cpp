@@ -518,11 +518,15 @@ TEST(DemCli, TrainSweepSpreadsCasesOverMpiRanks) {
 #endif
 }
 
+// The message names the step, the limit it exceeds and the scene key to change.
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   testing::TempDir dir;
   std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";
-  const pid_t pid = start({"dem", (dir / "fast.toml").string()});
+  const pid_t pid = start({"dem", (dir / "fast.toml").string(), "--out", (dir / "fast.h5").string()}, {dir / "log.txt", {}});
   EXPECT_EQ(wait_for(pid), 2);
+  const std::string log = file_text(dir / "log.txt");
+  EXPECT_NE(log.find("DEM time step 1e-05 s is above the stability limit"), std::string::npos) << log;
+  EXPECT_NE(log.find("(key time.step)"), std::string::npos) << log;
 }
 
 TEST(DemCli, AFidelityOutsideItsRangeIsRefusedAsBadInput) {
