@@ -33,6 +33,12 @@ std::string file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+std::size_t occurrences(const std::string& text, const std::string& pattern) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(pattern); at != std::string::npos; at = text.find(pattern, at + 1)) ++n;
+  return n;
+}
+
 // The shipped scene with checkpoints every 0.2 s of wall-clock time, prepared with a lower
 // grain friction than its test's (a resumed preparation must take the stages' friction).
 std::filesystem::path scene_with_frequent_checkpoints(const testing::TempDir& dir) {
@@ -345,12 +351,8 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   for (const auto& [file, utc] : created) EXPECT_EQ(RunReader(file).text_attribute("created_utc"), utc) << file;
   EXPECT_EQ(file_text(dir / "trends-critical-gradient-starts2.csv"), report_csv);
   const std::string catalogue = file_text("runs/trends/trends-fidelity1.csv");
-  std::size_t kept = 0;  // rows of a run kept with its exit status and summary, none run again
-  for (std::size_t at = catalogue.find(",complete,kept,0,"); at != std::string::npos;
-       at = catalogue.find(",complete,kept,0,", at + 1)) {
-    ++kept;
-  }
-  EXPECT_EQ(kept, 4u) << catalogue;
+  // Every run kept with its exit status and summary, none run again.
+  EXPECT_EQ(occurrences(catalogue, ",complete,kept,0,"), 4u) << catalogue;
   EXPECT_EQ(catalogue.find(",pool,"), std::string::npos) << "a run was rerun:\n" << catalogue;
 }
 
@@ -387,10 +389,16 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   for (const char* run : {"short-a-fidelity1-seed1.h5", "short-b-fidelity1-seed1.h5"}) {
     EXPECT_EQ(RunReader(out / run).integer_attribute("complete"), 1) << run;
   }
+  // Run again: both runs catalogued as kept (complete before the sweep), their files untouched.
   const auto before = std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5");
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+  const std::string again = file_text(out / "short.csv");
+  EXPECT_EQ(occurrences(again, "\n"), 3u) << again;  // the header and the two runs
+  for (const char* scene : {"short-a.toml", "short-b.toml"}) {
+    EXPECT_NE(again.find(std::string(scene) + ",1,1,"), std::string::npos) << again;
+  }
+  EXPECT_EQ(again.find(",pool,"), std::string::npos) << "a run was rerun:\n" << again;
+  EXPECT_EQ(occurrences(again, ",complete,kept,0,"), 2u) << again;
   EXPECT_EQ(std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5"), before);
   // The catalogue feeds the fit; two runs at one condition do not determine the law's nine
   // parameters, so the fit reports it and writes no parameter file.
