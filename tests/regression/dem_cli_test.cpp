@@ -304,12 +304,17 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
 // sample with its gravity balance ended at 0.9 and 1.1 times the scenes' settling window of
 // 0.05 s (each run file's summary records the window it ran); and `--check` exits 1 when a trend
 // does not hold: on one seed no trend has a verdict; `--resume` then reports from the same run files.
-// An unknown trend is refused with the list of the known ones (exit 2).
+// An unknown trend is refused with the list of the known ones (exit 2). The command reads the
+// scenes from configs/ and writes its run files to runs/trends/ below its working directory: it
+// runs in a temporary folder that links the repository's configs/.
 TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   testing::TempDir dir;
-  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()})), 2);
+  std::filesystem::create_directory_symlink(std::filesystem::current_path() / "configs", dir / "configs");
+  const testing::Launch in_dir{{}, dir.path()};
+  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()}, in_dir)), 2);
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
-                            "--processes", "2", "--check", "--out-dir", dir.path().string()})),
+                            "--processes", "2", "--check", "--out-dir", dir.path().string()},
+                           in_dir)),
             1);
   std::ifstream csv(dir / "trends-critical-gradient-starts2.csv");  // named by the trend, apart from a full report
   std::string header, line;
@@ -337,20 +342,22 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
 
   // --resume keeps the complete runs this build made: the report comes again from the same run
   // files, none rerun.
-  std::map<std::string, std::string> created;
+  const auto runs = dir / "runs" / "trends";
+  std::map<std::filesystem::path, std::string> created;
   for (const char* scene : {"t1-d0-cp50", "t11-d0-cp150"}) {
     for (const char* window : {"0.045", "0.055"}) {
-      const std::string file = std::string("runs/trends/") + scene + "-fidelity1-seed1-settling" + window + "s.h5";
+      const auto file = runs / (std::string(scene) + "-fidelity1-seed1-settling" + window + "s.h5");
       created[file] = RunReader(file).text_attribute("created_utc");
     }
   }
   const std::string report_csv = file_text(dir / "trends-critical-gradient-starts2.csv");
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
-                            "--resume", "--out-dir", dir.path().string()})),
+                            "--resume", "--out-dir", dir.path().string()},
+                           in_dir)),
             0);
   for (const auto& [file, utc] : created) EXPECT_EQ(RunReader(file).text_attribute("created_utc"), utc) << file;
   EXPECT_EQ(file_text(dir / "trends-critical-gradient-starts2.csv"), report_csv);
-  const std::string catalogue = file_text("runs/trends/trends-fidelity1.csv");
+  const std::string catalogue = file_text(runs / "trends-fidelity1.csv");
   // Every run kept with its exit status and summary, none run again.
   EXPECT_EQ(occurrences(catalogue, ",complete,kept,0,"), 4u) << catalogue;
   EXPECT_EQ(catalogue.find(",pool,"), std::string::npos) << "a run was rerun:\n" << catalogue;
