@@ -21,6 +21,7 @@
 
 #include "cli_process.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion {
@@ -158,7 +159,8 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
 // sieve and every grain is accounted for (remaining + eroded = prepared, exactly), the mass
 // loss never falls, erosion opens the sample (e rises), the walls hold the axial stress (on
 // average within 1 %, each row within 5 %: the servos take a moment to settle after the sieve
-// replaces the top plate), and the critical gradient of the thesis rule lies inside the schedule.
+// replaces the top plate), and the critical gradient of the thesis rule is the schedule's at the
+// critical time, inside the band the seeds span.
 TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   testing::TempDir dir;
   const auto file = dir / "s.h5";
@@ -190,8 +192,16 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   EXPECT_NEAR(summary.at("final_mass_loss_ratio"), loss[last], 1e-15);
   EXPECT_GT(e[last], e[first]);
   EXPECT_GT(k[last], 0.0);  // k = q / (A i) falls with i here: the Forchheimer drag grows with Re_p
+  // The critical gradient is the schedule's at the critical time, within the test's 0.3 s. At
+  // this fidelity it is bimodal over samples (seeds 1-9: 0.60, 0.64, 0.68, 0.71, 0.77, 0.80 and
+  // 3.8, 7.1, 10; docs/cfd.md), seed 1 at 0.60: accepted from 0.5 (the lowest measured less half
+  // the low mode's spread) to 10, the schedule's last level, where the high mode reaches.
+  const double critical_time = summary.at("critical_time");
+  EXPECT_GT(critical_time, 0.0);
+  EXPECT_LE(critical_time, 0.3);
   const double critical = summary.at("critical_gradient");
-  EXPECT_GE(critical, 0.1);
+  EXPECT_NEAR(critical, GradientSchedule::cfd_dem_staged(0.01).at(critical_time), 1e-12);
+  EXPECT_GE(critical, 0.5);
   EXPECT_LE(critical, 10.0);
   EXPECT_GT(summary.at("erosion_constant"), 0.0);
 }
