@@ -5,7 +5,8 @@
 //   the same sample from the same seed;
 // - each stage ends with its servoed stresses within 2 % of their targets and the sample at
 //   rest (unbalanced-force ratio <= 0.01, kinetic / elastic energy <= 1e-3), checked on the
-//   final state independently of the stage loop;
+//   final state independently of the stage loop, and the void ratio within the scatter of the
+//   samples of 10 seeds;
 // - the consolidation is isotropic at sigma_r and the loading follows it (thesis §3.2.1): a
 //   preparation to (sigma_r, sigma_a) and one to sigma_r alone hold the same grains, bit for
 //   bit, when their consolidation ends (the paired design of the stress-state scenes);
@@ -157,10 +158,11 @@ TEST_F(PreparedSample, EveryStageEndsOnTargetAndAtRest) {
   EXPECT_NEAR(now.stress_Pa.y(), 50e3, 1e3);
   EXPECT_NEAR(now.stress_Pa.z(), 75e3, 1.5e3);
   EXPECT_EQ(system_->gravity(), Eigen::Vector3d(0.0, 0.0, -9.81));
-  // A dense packing of these grains: between the loosest random packing of spheres and none.
+  // The void ratio within the scatter over samples: seeds 1-10 give 0.687 (this one) to 0.762,
+  // mean 0.720, standard deviation 0.024; accepted: the mean +- 4 standard deviations.
   const double e = cuboid_void_ratio(*system_);
-  EXPECT_GT(e, 0.3);
-  EXPECT_LT(e, 1.0);
+  EXPECT_GT(e, 0.62);
+  EXPECT_LT(e, 0.82);
 }
 
 TEST_F(PreparedSample, DrainedTriaxialFollowsItsStressPath) {
