@@ -1,0 +1,30 @@
+# The predictor: erosion and permeability laws, critical state, element model and integrators,
+# drained triaxial driver, thesis cases, gradient schedules, the C ABI. Linked to the embeddable
+# library alone (or with its CVODE reference integrator).
+suffusion_test(erosion_laws_test unit SOURCES erosion_laws_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(erosion_derivatives_test verification SOURCES erosion_derivatives_test.cpp
+               LIBRARIES suffusion::predictor)
+suffusion_test(critical_state_test unit SOURCES critical_state_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(drained_triaxial_test verification SOURCES drained_triaxial_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(gradient_schedule_test unit SOURCES gradient_schedule_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(element_model_test verification SOURCES element_model_test.cpp LIBRARIES suffusion::predictor_cvode)
+suffusion_test(thesis_laboratory_test verification SOURCES thesis_laboratory_test.cpp
+               LIBRARIES suffusion::predictor)
+suffusion_test(thesis_cases_test verification SOURCES thesis_cases_test.cpp LIBRARIES suffusion::predictor_cvode)
+suffusion_test(c_api_test unit SOURCES c_api_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(stress_readings_test verification SOURCES stress_readings_test.cpp LIBRARIES suffusion::predictor)
+
+# Not in the asan preset: interposing malloc conflicts with the sanitizers' allocator, and the
+# installed library of a sanitizer build needs the sanitizer runtime in its consumer too.
+if(NOT SUFFUSION_SANITIZE)
+  suffusion_test(c_api_alloc_test verification
+                 SOURCES c_api_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
+                 LIBRARIES suffusion::predictor)
+  suffusion_test(cvode_alloc_test verification
+                 SOURCES cvode_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
+                 LIBRARIES suffusion::predictor_cvode)
+  add_test(NAME predictor_installed_c_consumer
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/installed_consumer.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(predictor_installed_c_consumer PROPERTIES LABELS verification TIMEOUT 300)
+endif()
