@@ -6,18 +6,11 @@
 // uninterrupted run's; the suffusion test erodes fines only and loses no grain.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cmath>
-
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -26,7 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "cli_process.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion {
@@ -37,6 +32,12 @@ std::string file_text(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& pattern) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(pattern); at != std::string::npos; at = text.find(pattern, at + 1)) ++n;
+  return n;
 }
 
 // The shipped scene with checkpoints every 0.2 s of wall-clock time, prepared with a lower
@@ -61,48 +62,11 @@ void write_short_suffusion_scene(const std::filesystem::path& file, const std::s
                       << "[output]\ninterval = 5\nsnapshots = 0\n";
 }
 
-pid_t start(const std::vector<std::string>& arguments) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(SUFFUSION_CLI)};
-    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(SUFFUSION_CLI, argv.data());
-    ::_exit(127);
-  }
-  return pid;
+pid_t start(const std::vector<std::string>& arguments, const testing::Launch& launch = {}) {
+  return testing::start_process(SUFFUSION_CLI, arguments, launch);
 }
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Kills the run once its run file holds a checkpoint that `ready` accepts; false when the run
-// ended first.
-bool kill_when(pid_t pid, const std::filesystem::path& file, const std::function<bool(const Checkpoint&)>& ready) {
-  while (true) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
-    try {
-      if (std::filesystem::exists(file)) {
-        const std::optional<Checkpoint> c = RunReader(file).checkpoint();
-        if (c && ready(*c)) {
-          ::kill(pid, SIGKILL);
-          ::waitpid(pid, &status, 0);
-          return true;
-        }
-      }
-    } catch (const std::exception&) {
-      // renamed under us: look again
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
+using testing::kill_when;
+using testing::wait_for;
 
 TEST(DemCli, KilledTwiceAndResumedEqualsAnUninterruptedRun) {
   testing::TempDir dir;
@@ -195,7 +159,8 @@ TEST(DemCli, RunFileHoldsEveryPhaseTheAnalysisAndParaViewSeries) {
 // sieve and every grain is accounted for (remaining + eroded = prepared, exactly), the mass
 // loss never falls, erosion opens the sample (e rises), the walls hold the axial stress (on
 // average within 1 %, each row within 5 %: the servos take a moment to settle after the sieve
-// replaces the top plate), and the critical gradient of the thesis rule lies inside the schedule.
+// replaces the top plate), and the critical gradient of the thesis rule is the schedule's at the
+// critical time, inside the band the seeds span.
 TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   testing::TempDir dir;
   const auto file = dir / "s.h5";
@@ -227,8 +192,16 @@ TEST(DemCli, SuffusionTestErodesOnlyFinesAndKeepsEveryGrain) {
   EXPECT_NEAR(summary.at("final_mass_loss_ratio"), loss[last], 1e-15);
   EXPECT_GT(e[last], e[first]);
   EXPECT_GT(k[last], 0.0);  // k = q / (A i) falls with i here: the Forchheimer drag grows with Re_p
+  // The critical gradient is the schedule's at the critical time, within the test's 0.3 s. At
+  // this fidelity it is bimodal over samples (seeds 1-9: 0.60, 0.64, 0.68, 0.71, 0.77, 0.80 and
+  // 3.8, 7.1, 10; docs/cfd.md), seed 1 at 0.60: accepted from 0.5 (the lowest measured less half
+  // the low mode's spread) to 10, the schedule's last level, where the high mode reaches.
+  const double critical_time = summary.at("critical_time");
+  EXPECT_GT(critical_time, 0.0);
+  EXPECT_LE(critical_time, 0.3);
   const double critical = summary.at("critical_gradient");
-  EXPECT_GE(critical, 0.1);
+  EXPECT_NEAR(critical, GradientSchedule::cfd_dem_staged(0.01).at(critical_time), 1e-12);
+  EXPECT_GE(critical, 0.5);
   EXPECT_LE(critical, 10.0);
   EXPECT_GT(summary.at("erosion_constant"), 0.0);
 }
@@ -341,12 +314,17 @@ TEST(DemCli, TheScenesOfATrendShareTheirSampleUpToTheLoading) {
 // sample with its gravity balance ended at 0.9 and 1.1 times the scenes' settling window of
 // 0.05 s (each run file's summary records the window it ran); and `--check` exits 1 when a trend
 // does not hold: on one seed no trend has a verdict; `--resume` then reports from the same run files.
-// An unknown trend is refused with the list of the known ones (exit 2).
+// An unknown trend is refused with the list of the known ones (exit 2). The command reads the
+// scenes from configs/ and writes its run files to runs/trends/ below its working directory: it
+// runs in a temporary folder that links the repository's configs/.
 TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
   testing::TempDir dir;
-  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()})), 2);
+  std::filesystem::create_directory_symlink(std::filesystem::current_path() / "configs", dir / "configs");
+  const testing::Launch in_dir{{}, dir.path()};
+  EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "anisotropy", "--out-dir", dir.path().string()}, in_dir)), 2);
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
-                            "--processes", "2", "--check", "--out-dir", dir.path().string()})),
+                            "--processes", "2", "--check", "--out-dir", dir.path().string()},
+                           in_dir)),
             1);
   std::ifstream csv(dir / "trends-critical-gradient-starts2.csv");  // named by the trend, apart from a full report
   std::string header, line;
@@ -374,26 +352,24 @@ TEST(DemCli, ReportTrendsRunsOnlyTheNamedTrendsScenesAndChecksTheirVerdicts) {
 
   // --resume keeps the complete runs this build made: the report comes again from the same run
   // files, none rerun.
-  std::map<std::string, std::string> created;
+  const auto runs = dir / "runs" / "trends";
+  std::map<std::filesystem::path, std::string> created;
   for (const char* scene : {"t1-d0-cp50", "t11-d0-cp150"}) {
     for (const char* window : {"0.045", "0.055"}) {
-      const std::string file = std::string("runs/trends/") + scene + "-fidelity1-seed1-settling" + window + "s.h5";
+      const auto file = runs / (std::string(scene) + "-fidelity1-seed1-settling" + window + "s.h5");
       created[file] = RunReader(file).text_attribute("created_utc");
     }
   }
   const std::string report_csv = file_text(dir / "trends-critical-gradient-starts2.csv");
   EXPECT_EQ(wait_for(start({"report", "trends", "--trend", "critical-gradient", "--seeds", "1", "--starts", "2",
-                            "--resume", "--out-dir", dir.path().string()})),
+                            "--resume", "--out-dir", dir.path().string()},
+                           in_dir)),
             0);
   for (const auto& [file, utc] : created) EXPECT_EQ(RunReader(file).text_attribute("created_utc"), utc) << file;
   EXPECT_EQ(file_text(dir / "trends-critical-gradient-starts2.csv"), report_csv);
-  const std::string catalogue = file_text("runs/trends/trends-fidelity1.csv");
-  std::size_t kept = 0;  // rows of a run kept with its exit status and summary, none run again
-  for (std::size_t at = catalogue.find(",complete,kept,0,"); at != std::string::npos;
-       at = catalogue.find(",complete,kept,0,", at + 1)) {
-    ++kept;
-  }
-  EXPECT_EQ(kept, 4u) << catalogue;
+  const std::string catalogue = file_text(runs / "trends-fidelity1.csv");
+  // Every run kept with its exit status and summary, none run again.
+  EXPECT_EQ(occurrences(catalogue, ",complete,kept,0,"), 4u) << catalogue;
   EXPECT_EQ(catalogue.find(",pool,"), std::string::npos) << "a run was rerun:\n" << catalogue;
 }
 
@@ -430,10 +406,16 @@ TEST(DemCli, TrainSweepCataloguesRunsForTheFitAndTheReport) {
   for (const char* run : {"short-a-fidelity1-seed1.h5", "short-b-fidelity1-seed1.h5"}) {
     EXPECT_EQ(RunReader(out / run).integer_attribute("complete"), 1) << run;
   }
+  // Run again: both runs catalogued as kept (complete before the sweep), their files untouched.
   const auto before = std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5");
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(wait_for(start({"train", "sweep", (dir / "sweep.toml").string()})), 0);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+  const std::string again = file_text(out / "short.csv");
+  EXPECT_EQ(occurrences(again, "\n"), 3u) << again;  // the header and the two runs
+  for (const char* scene : {"short-a.toml", "short-b.toml"}) {
+    EXPECT_NE(again.find(std::string(scene) + ",1,1,"), std::string::npos) << again;
+  }
+  EXPECT_EQ(again.find(",pool,"), std::string::npos) << "a run was rerun:\n" << again;
+  EXPECT_EQ(occurrences(again, ",complete,kept,0,"), 2u) << again;
   EXPECT_EQ(std::filesystem::last_write_time(out / "short-a-fidelity1-seed1.h5"), before);
   // The catalogue feeds the fit; two runs at one condition do not determine the law's nine
   // parameters, so the fit reports it and writes no parameter file.
@@ -561,11 +543,15 @@ TEST(DemCli, TrainSweepSpreadsCasesOverMpiRanks) {
 #endif
 }
 
+// The message names the step, the limit it exceeds and the scene key to change.
 TEST(DemCli, AnUnstableTimeStepIsRefusedAsBadInput) {
   testing::TempDir dir;
   std::ofstream(dir / "fast.toml") << "kind = \"dem\"\nname = \"fast\"\n[sample]\ncoarse_grains = 5\n[time]\nstep = 1e-5\n";
-  const pid_t pid = start({"dem", (dir / "fast.toml").string()});
+  const pid_t pid = start({"dem", (dir / "fast.toml").string(), "--out", (dir / "fast.h5").string()}, {dir / "log.txt", {}});
   EXPECT_EQ(wait_for(pid), 2);
+  const std::string log = file_text(dir / "log.txt");
+  EXPECT_NE(log.find("DEM time step 1e-05 s is above the stability limit"), std::string::npos) << log;
+  EXPECT_NE(log.find("(key time.step)"), std::string::npos) << log;
 }
 
 TEST(DemCli, AFidelityOutsideItsRangeIsRefusedAsBadInput) {
