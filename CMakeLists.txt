@@ -30,6 +30,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Dependencies)
 include(GitDescribe)
+include(DependencyRules)
 
 # Eigen's SSE packets for objects not 16-byte aligned (Vector3d, Matrix3d) cost more in
 # shuffles and broadcasts than they save: the DEM force loop, all 3-vectors, runs 27 % faster
@@ -44,6 +45,7 @@ endif()
 
 add_subdirectory(predictor)
 if(SUFFUSION_PREDICTOR_ONLY)
+  suffusion_check_dependency_rules()
   return()
 endif()
 add_subdirectory(common)
@@ -51,6 +53,7 @@ add_subdirectory(dem_ref)
 add_subdirectory(fem_ref)
 add_subdirectory(training)
 add_subdirectory(apps)
+suffusion_check_dependency_rules()
 
 if(SUFFUSION_BUILD_TESTS)
   enable_testing()

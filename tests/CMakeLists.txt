@@ -26,6 +26,11 @@ add_subdirectory(training)
 add_subdirectory(common)
 add_subdirectory(cli)
 
+# The include rules of the dependency direction (the link rules stop the configure instead).
+add_test(NAME architecture_include_rules COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_rules.sh
+                                                  ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture_include_rules PROPERTIES LABELS unit)
+
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never by ctest.
 add_executable(run_file_bench bench/run_file_bench.cpp)
 target_link_libraries(run_file_bench PRIVATE suffusion::common hdf5::hdf5 benchmark::benchmark)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The include rules of the dependency direction (docs/architecture.md): each rule greps the
+# project's own includes ("suffusion/...") of one part and fails naming the file, the line and
+# the rule broken. The link rules are checked at configure time (cmake/DependencyRules.cmake).
+#
+#   tests/architecture/include_rules.sh [REPOSITORY_ROOT]
+set -uo pipefail
+cd "${1:-$(dirname "$0")/../..}" || exit 2
+status=0
+
+# forbid RULE DIRECTORY PATTERN [ALLOWED]: no include of DIRECTORY's sources matches PATTERN
+# (an extended regular expression on the included path), except those matching ALLOWED.
+forbid() {
+  local rule=$1 directory=$2 pattern=$3 allowed=${4:-^$}
+  local hits
+  hits=$(grep -rnE --include='*.hpp' --include='*.cpp' --include='*.h' '^#include "suffusion/' "$directory" |
+         sed -E 's/^([^:]*:[0-9]+):#include "([^"]*)".*/\1 \2/' |
+         awk -v pattern="$pattern" -v allowed="$allowed" '$2 ~ pattern && $2 !~ allowed')
+  if [ -n "$hits" ]; then
+    echo "include rule broken: $rule"
+    printf '  %s\n' "$hits"
+    status=1
+  fi
+}
+
+forbid "the predictor includes nothing of ours but its own headers and the units" \
+  predictor '^suffusion/' '^suffusion/(predictor/|predictor\.h$|version\.h$|assert\.hpp$)'
+forbid "dem_ref never includes fem_ref" dem_ref '^suffusion/fem/'
+forbid "fem_ref never includes dem_ref" fem_ref '^suffusion/(dem|cfd)/'
+for part in predictor common dem_ref fem_ref; do
+  forbid "$part does not include the training pipeline" "$part" '^suffusion/training/'
+done
+forbid "common includes no solver" common '^suffusion/(dem|cfd|fem)/'
+
+[ "$status" -eq 0 ] && echo "include rules: all hold"
+exit "$status"
