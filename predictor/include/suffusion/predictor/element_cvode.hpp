@@ -2,7 +2,7 @@
 // the Jacobian from ElementModel::jacobian (CVODE's own difference Jacobian would clone a
 // vector on every evaluation), root finding for failure and the events. Construction
 // allocates everything; advance() and restart() allocate nothing
-// (tests/verification/cvode_alloc_test.cpp). integrate_cvode() drives it over a schedule.
+// (tests/predictor/cvode_alloc_test.cpp). integrate_cvode() drives it over a schedule.
 #pragma once
 
 #include <memory>

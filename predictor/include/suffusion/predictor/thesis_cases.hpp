@@ -1,7 +1,7 @@
 // The thesis' element cases: the laboratory tests GS-C-1, 5, 6 of §6.4 and the eleven CFD-DEM
 // suffusion cases of thesis Table 6.2 (HK-CDG, f_c0 = 0.35, coarse 1.2 mm /
 // fine 0.2 mm), as element-model runs at constant hydraulic gradient: the data behind the
-// §6.2.2 comparison (`suffusion report thesis`, tests/verification/thesis_cases_test.cpp).
+// §6.2.2 comparison (`suffusion report thesis`, tests/predictor/thesis_cases_test.cpp).
 #pragma once
 
 #include <array>
