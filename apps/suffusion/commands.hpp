@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <stdexcept>
 #include <string>
 
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/config.hpp"
 
 namespace suffusion::cli {
@@ -15,12 +15,6 @@ namespace suffusion::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_run_failed = 1;
 inline constexpr int exit_bad_input = 2;
-
-// An input the user can fix (a missing file, a file of the wrong kind, a bad option value).
-class BadInput : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // BadInput unless `out` (a run file option of `command`) is empty or ends in .h5.
 void check_run_file_option(const std::string& command, const std::string& out);

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   } catch (const suffusion::config::ConfigError& error) {
     std::cerr << error.what() << '\n';
     return exit_bad_input;
-  } catch (const BadInput& error) {
+  } catch (const suffusion::BadInput& error) {
     std::cerr << "suffusion: " << error.what() << '\n';
     return exit_bad_input;
   } catch (const std::exception& error) {
