@@ -1,13 +1,28 @@
-# training: calibration of the laws in predictor/ to reference runs.
+# training: calibration of the laws in predictor/ to reference runs, and the pipeline steps of
+# `suffusion train` (sweep, fit, report) with the charts and parameter files they write.
 add_library(suffusion_training
+  src/chart.cpp
   src/critical_state_fit.cpp
   src/erosion_calibration.cpp
   src/erosion_fit.cpp
   src/least_squares.cpp
+  src/params_text.cpp
+  src/print_to.cpp
   src/replicate_mean.cpp
   src/run_cases.cpp
+  src/sweep_cases.cpp
+  src/train_fit.cpp
+  src/train_fit_critical_state.cpp
+  src/train_report.cpp
+  src/train_sweep.cpp
 )
 add_library(suffusion::training ALIAS suffusion_training)
 target_include_directories(suffusion_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(suffusion_training PUBLIC suffusion::predictor suffusion::common PRIVATE NLopt::nlopt GSL::gsl)
+if(MPI_C_FOUND)
+  target_sources(suffusion_training PRIVATE src/sweep_mpi.cpp)
+  # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.
+  target_compile_definitions(suffusion_training PRIVATE SUFFUSION_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  target_link_libraries(suffusion_training PRIVATE MPI::MPI_C)
+endif()
 suffusion_warnings(suffusion_training)

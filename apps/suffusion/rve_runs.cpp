@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
 #include "commands.hpp"
 #include "dem_run.hpp"
-#include "sweep_cases.hpp"
+#include "suffusion/training/sweep_cases.hpp"
 #include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/git_describe.hpp"
@@ -55,12 +56,12 @@ RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
                                  std::int64_t processes, const std::string& name, bool resume) {
   const SweepFile pool{name, "", 0, fidelity, run_dir, processes};
-  std::vector<SweepCase> cases;
+  std::vector<training::SweepCase> cases;
   std::vector<std::string> names;  // of the scenes, as the outcomes carry them
   for (const RveRun& r : runs) {
     const DemScene scene = load_dem_scene(r.scene_file);
     names.push_back(scene.name);
-    SweepCase c;
+    training::SweepCase c;
     c.scene_file = r.scene_file;
     c.seed = r.seed;
     c.run_file = rve_run_file(run_dir, names.back(), fidelity, r);
@@ -72,7 +73,7 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
     }
     cases.push_back(c);
   }
-  if (run_in_pool(pool, cases, processes) != exit_ok) {
+  if (run_in_pool(pool, cases, processes, std::cerr) > 0) {
     throw std::runtime_error(name + ": " + std::to_string(count(cases, "failed")) + " of " +
                              std::to_string(cases.size()) + " runs failed (their logs beside the run files in " +
                              run_dir + ")");

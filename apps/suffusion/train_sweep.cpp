@@ -1,15 +1,10 @@
-// `suffusion train sweep SWEEP.toml [--processes N]`: the reference runs of a sweep file
-// (common/sweep_file.hpp), each a `suffusion dem` process (sweep_cases.hpp). On one machine, a
-// pool of N processes, one core each; under `mpirun -np N` (a build with MPI), one case at a
-// time per rank (sweep_mpi.hpp). A complete run file is kept; an incomplete one resumes from its
-// checkpoint (or restarts when it has none). The pool rewrites the catalogue as each case ends;
-// progress on stderr: cases done, running, failed, and the ETA. Exit 0 when every case is
-// complete, 1 otherwise.
+// `suffusion train sweep SWEEP.toml [--processes N]`: the options of the sweep in training/
+// (train_sweep.hpp). Exit 0 when every case is complete, 1 otherwise.
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "sweep_cases.hpp"
-#include "sweep_mpi.hpp"
+#include "suffusion/training/train_sweep.hpp"
 
 namespace suffusion::cli {
 
@@ -17,24 +12,12 @@ namespace {
 
 int train_sweep(const std::string& file, std::int64_t processes_option) {
   const SweepFile sweep = make_sweep(load_kind(file, "sweep"));
-  std::filesystem::create_directories(sweep.out_dir);
-  std::vector<SweepCase> cases = sweep_cases(sweep);
-  int result = exit_ok;
-  if (launched_by_mpi()) {
-    if (processes_option > 0) throw BadInput("train sweep: --processes is for the process pool; under mpirun, -np sets the ranks");
-#ifdef SUFFUSION_HAVE_MPI
-    bool root = false;
-    result = sweep_on_mpi_ranks(sweep, cases, root);
-    if (!root) return result;
-#else
-    throw BadInput("train sweep: started by mpirun, but this suffusion was built without MPI (SUFFUSION_WITH_MPI, "
-                   "libopenmpi-dev); run it without mpirun for the process pool, or rebuild with MPI");
-#endif
-  } else {
-    result = run_in_pool(sweep, cases, processes_option > 0 ? processes_option : sweep.processes);
-  }
-  std::cout << "catalogue    " << catalogue_path(sweep).string() << " (" << count(cases, "complete") << " complete, "
-            << count(cases, "failed") << " failed)\n";
+  const training::SweepOutcome outcome = training::run_sweep(sweep, processes_option, std::cerr);
+  const int result = outcome.complete ? exit_ok : exit_run_failed;
+  if (!outcome.speaks_for_sweep) return result;
+  std::cout << "catalogue    " << training::catalogue_path(sweep).string() << " ("
+            << training::count(outcome.cases, "complete") << " complete, " << training::count(outcome.cases, "failed")
+            << " failed)\n";
   return result;
 }
 

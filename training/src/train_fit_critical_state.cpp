@@ -1,23 +1,23 @@
-#include "train_fit_critical_state.hpp"
+#include "suffusion/training/train_fit_critical_state.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
+#include <ostream>
 #include <set>
 
-#include "chart.hpp"
-#include "commands.hpp"
-#include "element_run.hpp"
-#include "params_text.hpp"
+#include "print_to.hpp"
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/git_describe.hpp"
+#include "suffusion/training/chart.hpp"
 #include "suffusion/training/critical_state_fit.hpp"
+#include "suffusion/training/params_text.hpp"
 #include "suffusion/training/run_cases.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -35,8 +35,8 @@ struct CurveErrors {
   }
 };
 
-CurveErrors curve_errors(const CriticalStateParams& params, const training::TriaxialCase& c) {
-  const training::TriaxialPrediction m = training::predict_triaxial(params, c);
+CurveErrors curve_errors(const CriticalStateParams& params, const TriaxialCase& c) {
+  const TriaxialPrediction m = predict_triaxial(params, c);
   CurveErrors e;
   for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
     e.stress_ratio += std::pow((m.deviatoric_stress_Pa[k] - c.deviatoric_stress_Pa[k]) / c.initial.mean_stress_Pa, 2);
@@ -46,14 +46,14 @@ CurveErrors curve_errors(const CriticalStateParams& params, const training::Tria
   return e;
 }
 
-// Prints each case's errors; returns them pooled.
-CurveErrors print_errors(const char* role, const CriticalStateParams& params,
-                         const std::vector<training::TriaxialCase>& cases) {
+// Prints each case's errors to `report`; returns them pooled.
+CurveErrors print_errors(std::ostream& report, const char* role, const CriticalStateParams& params,
+                         const std::vector<TriaxialCase>& cases) {
   CurveErrors pooled;
-  for (const training::TriaxialCase& c : cases) {
+  for (const TriaxialCase& c : cases) {
     const CurveErrors e = curve_errors(params, c);
-    std::printf("  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
-                c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, e.rms_stress_ratio(), e.rms_volumetric_strain());
+    print_to(report, "  %-8s %-22s e0 %.3f p'0 %6.1f kPa: rms q/p'0 %.4f, rms eps_v %.5f\n", role, c.name.c_str(),
+                     c.initial.void_ratio, c.initial.mean_stress_Pa / 1e3, e.rms_stress_ratio(), e.rms_volumetric_strain());
     pooled += e;
   }
   return pooled;
@@ -62,14 +62,14 @@ CurveErrors print_errors(const char* role, const CriticalStateParams& params,
 // The runs' curves and the fitted model's, as CSV and, per confining stress, a chart of q/p'0
 // and one of eps_v against eps_a (a run's marks and its model line share a colour).
 void write_curves(const std::string& dir, const CriticalStateParams& params,
-                  const std::vector<training::TriaxialCase>& fitted, const std::vector<training::TriaxialCase>& held) {
+                  const std::vector<TriaxialCase>& fitted, const std::vector<TriaxialCase>& held) {
   std::filesystem::create_directories(dir);
   std::ofstream csv(std::filesystem::path(dir) / "triaxial-curves.csv");
   csv << "run,role,mean_stress_kPa,axial_strain,q_over_p0_dem,q_over_p0_model,volumetric_strain_dem,"
          "volumetric_strain_model\n";
   std::map<long, std::pair<Chart, Chart>> charts;  // by p'0 in kPa
   for (const auto* group : {&fitted, &held}) {
-    for (const training::TriaxialCase& c : *group) {
+    for (const TriaxialCase& c : *group) {
       const long kPa = std::lround(c.initial.mean_stress_Pa / 1e3);
       auto& [stress, volume] = charts[kPa];
       if (stress.series.empty()) {
@@ -81,7 +81,7 @@ void write_curves(const std::string& dir, const CriticalStateParams& params,
         volume.key_position = "bottom left";
       }
       const int colour = static_cast<int>(stress.series.size() / 2) + 1;
-      const training::TriaxialPrediction m = training::predict_triaxial(params, c);
+      const TriaxialPrediction m = predict_triaxial(params, c);
       char name[120];
       std::snprintf(name, sizeof name, "%s, e0 %.3f%s", c.name.c_str(), c.initial.void_ratio,
                     group == &held ? " (held out)" : "");
@@ -111,21 +111,20 @@ void write_curves(const std::string& dir, const CriticalStateParams& params,
 
 }  // namespace
 
-int train_fit_critical_state(const CriticalStateFitOptions& o) {
-  if (o.out.size() < 5 || o.out.compare(o.out.size() - 5, 5, ".toml") != 0) throw BadInput("train fit: --out must end in .toml");
-  const ElementParamsFile base = load_params(o.base, ElementScene{});
+const char* fit_critical_state_to_runs(const CriticalStateFitOptions& o, std::ostream& report, std::ostream& progress) {
+  const ElementParamsFile& base = o.base;
   const std::set<std::string> held(o.hold_out.begin(), o.hold_out.end());
-  std::vector<training::TriaxialCase> fit_cases, held_cases;
+  std::vector<TriaxialCase> fit_cases, held_cases;
   std::vector<std::filesystem::path> files, fitted_files;
   try {
-    files = training::run_files_of(o.runs);
+    files = run_files_of(o.runs);
   } catch (const std::invalid_argument& error) {
     throw BadInput(error.what());
   }
   for (const std::filesystem::path& file : files) {
-    training::TriaxialCase c;
+    TriaxialCase c;
     try {
-      c = training::triaxial_case_from_run(file);
+      c = triaxial_case_from_run(file);
     } catch (const std::invalid_argument& error) {
       throw BadInput(error.what());
     }
@@ -134,50 +133,50 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
     if (!out) fitted_files.push_back(file);
   }
   const std::string fitted_to = files_with_checksums(fitted_files);
-  training::LeastSquaresSettings settings;
+  LeastSquaresSettings settings;
   settings.seed = o.seed;
   const auto start = std::chrono::steady_clock::now();
-  training::CriticalStateFit fit;
+  CriticalStateFit fit;
   try {
-    fit = training::fit_critical_state(fit_cases, base.soil, settings);
+    fit = fit_critical_state(fit_cases, base.soil, settings);
   } catch (const std::invalid_argument& error) {
     throw BadInput(error.what());
   }
-  std::printf("%zu triaxial runs fitted, %zu held out (fit %.1f s)\n", fit_cases.size(), held_cases.size(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  print_to(report, "%zu triaxial runs fitted, %zu held out (fit %.1f s)\n", fit_cases.size(), held_cases.size(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   bool usable = true;
   std::string notes = "standard errors:";
-  for (const training::FittedCriticalStateParameter& f : fit.fitted) {
-    std::printf("%-9s %12.5g +- %-10.3g %-4s bounds [%g, %g]%s\n", training::parameter_name(f.parameter), f.value,
-                f.standard_error, training::parameter_unit(f.parameter), f.lower, f.upper, f.at_bound ? "  AT ITS BOUND" : "");
+  for (const FittedCriticalStateParameter& f : fit.fitted) {
+    print_to(report, "%-9s %12.5g +- %-10.3g %-4s bounds [%g, %g]%s\n", parameter_name(f.parameter), f.value,
+                     f.standard_error, parameter_unit(f.parameter), f.lower, f.upper, f.at_bound ? "  AT ITS BOUND" : "");
     const char* why = undetermined_because(f.at_bound, f.standard_error);
     usable = usable && !why;
     char entry[160];
-    std::snprintf(entry, sizeof entry, " %s %.3g %s%s%s%s;", training::parameter_name(f.parameter), f.standard_error,
-                  training::parameter_unit(f.parameter), why ? " (" : "", why ? why : "",
+    std::snprintf(entry, sizeof entry, " %s %.3g %s%s%s%s;", parameter_name(f.parameter), f.standard_error,
+                  parameter_unit(f.parameter), why ? " (" : "", why ? why : "",
                   why ? ", not determined by the data)" : "");
     notes += entry;
   }
-  std::printf("rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
-  print_errors("fitted", fit.params, fit_cases);
-  const CurveErrors held_out = print_errors("held out", fit.params, held_cases);
+  print_to(report, "rms of the fitted curves: q/p'0 %.4f, eps_v %.5f\n", fit.rms_stress_ratio, fit.rms_volumetric_strain);
+  print_errors(report, "fitted", fit.params, fit_cases);
+  const CurveErrors held_out = print_errors(report, "held out", fit.params, held_cases);
   // Leave one run out: each fitted run predicted by a local refit to the others from the full
   // optimum (the global search would only find the same basin again).
   CurveErrors left_out;
   if (o.cross_validation && fit_cases.size() > 1) {
-    training::LeastSquaresSettings local = settings;
+    LeastSquaresSettings local = settings;
     local.global_evaluations = 0;
     for (std::size_t k = 0; k < fit_cases.size(); ++k) {
-      std::vector<training::TriaxialCase> others = fit_cases;
+      std::vector<TriaxialCase> others = fit_cases;
       others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-      left_out += curve_errors(training::fit_critical_state(others, fit.params, local).params, fit_cases[k]);
-      std::fprintf(stderr, "leave one run out: %zu of %zu\n", k + 1, fit_cases.size());
+      left_out += curve_errors(fit_critical_state(others, fit.params, local).params, fit_cases[k]);
+      print_to(progress, "leave one run out: %zu of %zu\n", k + 1, fit_cases.size());
     }
-    std::printf("leave one run out: rms q/p'0 %.4f, eps_v %.5f\n", left_out.rms_stress_ratio(),
-                left_out.rms_volumetric_strain());
+    print_to(report, "leave one run out: rms q/p'0 %.4f, eps_v %.5f\n", left_out.rms_stress_ratio(),
+                     left_out.rms_volumetric_strain());
   }
   if (!o.curves_dir.empty()) write_curves(o.curves_dir, fit.params, fit_cases, held_cases);
-  if (!may_write_fit(fit.converged, usable, o.accept_bounds)) return exit_run_failed;
+  if (const char* why = why_not_written(fit.converged, usable, o.accept_bounds)) return why;
   char metrics[200];
   std::snprintf(metrics, sizeof metrics, " rms of the %zu fitted runs' curves q/p'0 %.4f, eps_v %.5f", fit_cases.size(),
                 fit.rms_stress_ratio, fit.rms_volumetric_strain);
@@ -205,8 +204,8 @@ int train_fit_critical_state(const CriticalStateFitOptions& o) {
       SUFFUSION_GIT_DESCRIBE + "\"\ncases_fitted = " + std::to_string(fit_cases.size()) +
       "\ncases_held_out = " + std::to_string(held_cases.size()) + "\n";
   write_params_file(o.out, text);
-  std::cout << "wrote " << o.out << '\n';
-  return exit_ok;
+  report << "wrote " << o.out << '\n';
+  return nullptr;
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

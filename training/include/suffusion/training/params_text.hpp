@@ -10,7 +10,7 @@
 #include "suffusion/common/element_params_file.hpp"
 #include "suffusion/common/parameter_keys.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 using config::toml_number;
 // "NAME (CHECKSUM), ...": the run files a set was fitted to, each named by its FNV-1a checksum.
@@ -19,11 +19,11 @@ std::string utc_now();  // ISO 8601
 // Why the data leave a fitted parameter undetermined ("at its bound", "without a finite
 // standard error"), or nullptr where they determine it.
 const char* undetermined_because(bool at_bound, double standard_error);
-// Whether a fit may be written: not when it did not converge, nor when a parameter is at its
-// bound or without a finite standard error (`determined` false) unless `accept_bounds`; says
-// why on stderr when not.
-bool may_write_fit(bool converged, bool determined, bool accept_bounds);
+// Why a fit may not be written ("train fit: ...; nothing written"), or nullptr where it may: not
+// when it did not converge, nor when a parameter is at its bound or without a finite standard
+// error (`determined` false) unless `accept_bounds`.
+const char* why_not_written(bool converged, bool determined, bool accept_bounds);
 // Writes `text` to `file` atomically (a killed write leaves the old file or none).
 void write_params_file(const std::filesystem::path& file, const std::string& text);
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

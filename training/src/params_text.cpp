@@ -1,16 +1,15 @@
-#include "params_text.hpp"
+#include "suffusion/training/params_text.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <iostream>
 #include <stdexcept>
 
 #include "suffusion/common/atomic_file.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -48,18 +47,16 @@ const char* undetermined_because(bool at_bound, double standard_error) {
   return nullptr;
 }
 
-bool may_write_fit(bool converged, bool determined, bool accept_bounds) {
+const char* why_not_written(bool converged, bool determined, bool accept_bounds) {
   if (!converged) {
-    std::cerr << "suffusion: train fit: the local search stopped at its evaluation limit without meeting its "
-                 "tolerance: the fit did not converge; nothing written\n";
-    return false;
+    return "train fit: the local search stopped at its evaluation limit without meeting its tolerance: the fit did "
+           "not converge; nothing written";
   }
   if (!determined && !accept_bounds) {
-    std::cerr << "suffusion: train fit: a parameter lies at its bound or has no finite standard error: the data do not "
-                 "determine it; nothing written (--accept-bounds writes it anyway, marked)\n";
-    return false;
+    return "train fit: a parameter lies at its bound or has no finite standard error: the data do not determine "
+           "it; nothing written (--accept-bounds writes it anyway, marked)";
   }
-  return true;
+  return nullptr;
 }
 
 void write_params_file(const std::filesystem::path& file, const std::string& text) {
@@ -70,4 +67,4 @@ void write_params_file(const std::filesystem::path& file, const std::string& tex
   });
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

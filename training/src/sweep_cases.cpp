@@ -1,4 +1,4 @@
-#include "sweep_cases.hpp"
+#include "suffusion/training/sweep_cases.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -9,17 +9,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <iostream>
 #include <map>
+#include <ostream>
 #include <sstream>
 
-#include "commands.hpp"
+#include "print_to.hpp"
 #include "suffusion/common/atomic_file.hpp"
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/run_file.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -133,7 +133,7 @@ pid_t launch(const SweepCase& c, std::int64_t fidelity) {
   return pid;
 }
 
-void finish(SweepCase& c, int wait_status, double wall_s) {
+void finish(SweepCase& c, int wait_status, double wall_s, std::ostream& log) {
   c.wall_s = wall_s;
   c.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
   if (c.exit_code == 0 && run_complete(c.run_file)) {
@@ -142,8 +142,8 @@ void finish(SweepCase& c, int wait_status, double wall_s) {
     return;
   }
   c.status = "failed";
-  std::cerr << "train sweep: " << c.scene_file << " seed " << c.seed << " failed (exit " << c.exit_code << "), see "
-            << c.run_file.string() << ".log\n";
+  log << "train sweep: " << c.scene_file << " seed " << c.seed << " failed (exit " << c.exit_code << "), see "
+      << c.run_file.string() << ".log\n";
 }
 
 fs::path catalogue_path(const SweepFile& sweep) { return fs::path(sweep.out_dir) / (sweep.name + ".csv"); }
@@ -170,8 +170,9 @@ std::size_t count(const std::vector<SweepCase>& cases, const char* status) {
   return n;
 }
 
-int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes) {
-  std::cerr << "sweep " << sweep.name << ": " << cases.size() << " cases, " << count(cases, "complete")
+std::size_t run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes,
+                        std::ostream& progress) {
+  progress << "sweep " << sweep.name << ": " << cases.size() << " cases, " << count(cases, "complete")
             << " complete already, " << processes << " at a time\n";
   using Clock = std::chrono::steady_clock;
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
@@ -193,7 +194,7 @@ int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int6
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     SweepCase& c = cases[it->second.first];
-    finish(c, status, std::chrono::duration<double>(Clock::now() - it->second.second).count());
+    finish(c, status, std::chrono::duration<double>(Clock::now() - it->second.second).count(), progress);
     running.erase(it);
     if (c.status == "complete") {
       ++done;
@@ -204,11 +205,11 @@ int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int6
     const double eta = done > 0 ? finished_wall / static_cast<double>(done) *
                                       std::ceil(static_cast<double>(left + running.size()) / static_cast<double>(processes))
                                 : NAN;
-    std::fprintf(stderr, "sweep %s: %zu done, %zu running, %zu failed, %zu to start; ETA %.0f s\n",
-                 sweep.name.c_str(), count(cases, "complete"), running.size(), count(cases, "failed"), left, eta);
+    print_to(progress, "sweep %s: %zu done, %zu running, %zu failed, %zu to start; ETA %.0f s\n",
+             sweep.name.c_str(), count(cases, "complete"), running.size(), count(cases, "failed"), left, eta);
   }
   write_catalogue(sweep, cases);
-  return count(cases, "failed") == 0 ? exit_ok : exit_run_failed;
+  return count(cases, "failed");
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

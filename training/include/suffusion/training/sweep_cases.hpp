@@ -8,13 +8,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "suffusion/common/sweep_file.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 struct SweepCase {
   std::string scene_file;
@@ -37,19 +38,20 @@ bool keep_if_complete(SweepCase& c);
 // Throws BadInput when the pattern names no scene.
 std::vector<SweepCase> sweep_cases(const SweepFile& sweep);
 
-// Starts the case's process; the caller waits for it and hands its exit status to finish().
-// The process gets SIGTERM when its caller dies.
+// Starts the case's process, this program (`suffusion`) run again; the caller waits for it and
+// hands its exit status to finish(). The process gets SIGTERM when its caller dies.
 pid_t launch(const SweepCase& c, std::int64_t fidelity);
 // Marks the case complete (exit 0 and a complete run file, summary read) or failed (named on
-// stderr with its log).
-void finish(SweepCase& c, int wait_status, double wall_s);
+// `log` with its log file).
+void finish(SweepCase& c, int wait_status, double wall_s, std::ostream& log);
 
 // The cases still pending, `processes` at a time; rewrites the catalogue as each ends, with
-// progress on stderr (done, running, failed, ETA). exit_ok when none failed, else exit_run_failed.
-int run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes);
+// progress on `progress` (done, running, failed, ETA). Returns how many failed.
+std::size_t run_in_pool(const SweepFile& sweep, std::vector<SweepCase>& cases, std::int64_t processes,
+                        std::ostream& progress);
 std::size_t count(const std::vector<SweepCase>& cases, const char* status);
 
 std::filesystem::path catalogue_path(const SweepFile& sweep);
 void write_catalogue(const SweepFile& sweep, const std::vector<SweepCase>& cases);
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

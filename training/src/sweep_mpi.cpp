@@ -4,12 +4,12 @@
 #include <sys/wait.h>
 
 #include <chrono>
-#include <cstdio>
+#include <ostream>
 #include <string>
 
-#include "commands.hpp"
+#include "print_to.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -21,7 +21,7 @@ std::string worker_name(int rank, int ranks) { return "rank " + std::to_string(r
 
 }  // namespace
 
-int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bool& root) {
+bool sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bool& root, std::ostream& progress) {
   MPI_Init(nullptr, nullptr);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -36,8 +36,8 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
     ++pending;
   }
   if (root) {
-    std::fprintf(stderr, "train sweep %s: %zu cases, %zu complete already, %d ranks\n", sweep.name.c_str(), cases.size(),
-                 cases.size() - pending, ranks);
+    print_to(progress, "train sweep %s: %zu cases, %zu complete already, %d ranks\n", sweep.name.c_str(), cases.size(),
+             cases.size() - pending, ranks);
   }
   using Clock = std::chrono::steady_clock;
   std::vector<double> outcome(cases.size() * fields, 0.0);
@@ -48,7 +48,7 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
     const pid_t pid = launch(c, sweep.fidelity);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    finish(c, status, std::chrono::duration<double>(Clock::now() - start).count());
+    finish(c, status, std::chrono::duration<double>(Clock::now() - start).count(), progress);
     c.worker = worker;
     wall_sum += c.wall_s;
     double* o = &outcome[mine[n] * fields];
@@ -58,14 +58,14 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
     o[3] = c.mass_loss;
     o[4] = c.critical;
     const double eta = wall_sum / static_cast<double>(n + 1) * static_cast<double>(mine.size() - n - 1);
-    std::fprintf(stderr, "train sweep %s %s: %s seed %lld %s; %zu of %zu done, ETA %.0f s\n", sweep.name.c_str(),
-                 worker.c_str(), c.scene_file.c_str(), static_cast<long long>(c.seed), c.status.c_str(), n + 1,
-                 mine.size(), eta);
+    print_to(progress, "train sweep %s %s: %s seed %lld %s; %zu of %zu done, ETA %.0f s\n", sweep.name.c_str(),
+             worker.c_str(), c.scene_file.c_str(), static_cast<long long>(c.seed), c.status.c_str(), n + 1,
+             mine.size(), eta);
   }
   std::vector<double> gathered(root ? outcome.size() * static_cast<std::size_t>(ranks) : 0);
   MPI_Gather(outcome.data(), static_cast<int>(outcome.size()), MPI_DOUBLE, gathered.data(),
              static_cast<int>(outcome.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  int result = exit_ok;
+  int complete = 1;  // an int for MPI_Bcast
   if (root) {
     for (int r = 0; r < ranks; ++r) {
       for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -81,11 +81,11 @@ int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bo
       }
     }
     write_catalogue(sweep, cases);
-    for (const SweepCase& c : cases) result = c.status == "complete" ? result : exit_run_failed;
+    for (const SweepCase& c : cases) complete = c.status == "complete" ? complete : 0;
   }
-  MPI_Bcast(&result, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&complete, 1, MPI_INT, 0, MPI_COMM_WORLD);
   MPI_Finalize();
-  return result;
+  return complete == 1;
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

@@ -1,4 +1,4 @@
-#include "chart.hpp"
+#include "suffusion/training/chart.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 std::string quoted(const std::string& s) {
@@ -90,4 +90,4 @@ void draw_png(const Chart& chart, const std::string& png_path) {
   run_gnuplot(script_path, data_path);
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

@@ -6,11 +6,12 @@
 #pragma once
 
 #include <cstdlib>
+#include <iosfwd>
 #include <vector>
 
-#include "sweep_cases.hpp"
+#include "suffusion/training/sweep_cases.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 // Whether an MPI launcher (Open MPI, MPICH, or one speaking PMI/PMIx) started this process.
 inline bool launched_by_mpi() {
@@ -21,10 +22,10 @@ inline bool launched_by_mpi() {
 }
 
 #ifdef SUFFUSION_HAVE_MPI
-// Initialises MPI, runs this rank's share of `cases`, gathers every case's outcome into `cases`
-// on rank 0 (which writes the catalogue; `root` says which rank this is) and finalises MPI.
-// Exit 0 when every case of the sweep is complete.
-int sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bool& root);
+// Initialises MPI, runs this rank's share of `cases` with progress on `progress`, gathers every
+// case's outcome into `cases` on rank 0 (which writes the catalogue; `root` says which rank this
+// is) and finalises MPI. Whether every case of the sweep is complete.
+bool sweep_on_mpi_ranks(const SweepFile& sweep, std::vector<SweepCase>& cases, bool& root, std::ostream& progress);
 #endif
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training
