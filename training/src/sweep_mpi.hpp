@@ -1,8 +1,8 @@
 // A sweep spread over MPI ranks (`mpirun -np N suffusion train sweep SWEEP.toml`): rank r runs
 // the pending cases r, r + N, r + 2N, ... one at a time, each as its own `suffusion dem` process
 // writing its own run file; rank 0 gathers the outcomes and writes the catalogue when every rank
-// is done. Progress: each rank reports its cases on stderr. Resuming works as for the pool
-// (complete run files are kept), whatever the number of ranks.
+// is done. Progress: each rank reports its cases on the progress stream (the CLI's stderr).
+// Resuming works as for the pool (complete run files are kept), whatever the number of ranks.
 #pragma once
 
 #include <cstdlib>
