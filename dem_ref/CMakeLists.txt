@@ -20,6 +20,7 @@ add_library(suffusion_dem
   src/seepage_erosion.cpp
   src/system.cpp
   src/system_checkpoint.cpp
+  src/thread_partition.cpp
   src/triaxial_test.cpp
   src/vtk_output.cpp
   src/walls.cpp

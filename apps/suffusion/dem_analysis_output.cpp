@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "suffusion/dem/analysis.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
@@ -60,7 +61,7 @@ void write_analysis(RunWriter& writer, const std::string& prefix, const DemSyste
   auto put = [&](const std::string& name, double value, const char* units, const std::string& what) {
     writer.write_summary(prefix + name, value, units, what);
   };
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using std::numbers::pi;
   double coarse = 0.0, fine = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     (p.grain[i] == Grain::fine ? fine : coarse) += 4.0 / 3.0 * pi * std::pow(p.radius_m[i], 3);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -10,7 +11,7 @@ namespace suffusion::dem {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 std::size_t type_index(const Particles& p, const SphereContact& c) { return static_cast<std::size_t>(contact_type(p, c)); }
 

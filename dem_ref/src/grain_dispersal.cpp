@@ -1,6 +1,7 @@
 #include "suffusion/dem/grain_dispersal.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -11,7 +12,7 @@ namespace suffusion::dem {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 // Uniform in [0, 1) from the top 53 bits: the same numbers on every standard library
 // (std::uniform_real_distribution is implementation-defined).

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace suffusion::dem {
 
 namespace {
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 }  // namespace
 
 MaterialPair material_pair(const Material& a, const Material& b) {

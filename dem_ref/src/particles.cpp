@@ -1,10 +1,12 @@
 #include "suffusion/dem/particles.hpp"
 
+#include <numbers>
+
 namespace suffusion::dem {
 
 std::size_t Particles::add(const Eigen::Vector3d& position, double radius, double density, Grain kind,
                            const Eigen::Vector3d& velocity) {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using std::numbers::pi;
   const double mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
   position_m.push_back(position);
   velocity_m_s.push_back(velocity);

@@ -1,6 +1,7 @@
 #include "suffusion/dem/sample_preparation.hpp"
 
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "suffusion/dem/cuboid_sample.hpp"
@@ -97,7 +98,7 @@ std::vector<StageEnd> prepare_sample(DemSystem& system, const PreparationSetting
 }
 
 double cuboid_void_ratio(const DemSystem& system) {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using std::numbers::pi;
   double solids = 0.0;
   for (const double r : system.particles().radius_m) solids += 4.0 / 3.0 * pi * r * r * r;
   return (cuboid_size_m(system.walls()).prod() - solids) / solids;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -12,7 +13,7 @@ namespace suffusion::dem {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 double fines_mass_kg(const Particles& p) {
   double mass = 0.0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -19,11 +20,6 @@
 namespace suffusion::dem {
 
 namespace {
-
-// Elastic energy of a normal Hertz contact: the integral of 4/3 E* sqrt(R*) delta^(3/2).
-double hertz_energy(const MaterialPair& m, double effective_radius, double overlap) {
-  return 8.0 / 15.0 * m.effective_modulus_Pa * std::sqrt(effective_radius) * std::pow(overlap, 2.5);
-}
 
 std::string text(double x) {
   char buffer[32];
@@ -122,7 +118,7 @@ int resolved_lanes(int asked) {
 
 double DemSystem::stable_time_step_s(const Particles& p, const Material& m, double fraction) {
   double limit = std::numeric_limits<double>::infinity();
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using std::numbers::pi;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.radius_m[i];
     const double density = p.mass_kg[i] / (4.0 / 3.0 * pi * r * r * r);
@@ -158,7 +154,7 @@ DemSystem::DemSystem(Particles particles, std::vector<PlaneWall> walls, const Ma
                                 "; accepted: 0 (never) or a count of steps >= 1");
   }
   part_forces_.resize(static_cast<std::size_t>(settings_.threads));
-  part_share_.assign(static_cast<std::size_t>(settings_.threads), 1.0 / settings_.threads);
+  partition_ = ThreadPartition(settings_.threads);
   rebuild_neighbors();
   compute_forces(0.0, 0.0);  // the setup evaluation advances no history (as LIGGGHTS' setup)
   if (settings_.allow_unstable_time_step) watched_energy_J_ = energy().total();
@@ -190,60 +186,19 @@ void DemSystem::compute_forces(double history_dt, double kick_dt) {
   total_contacts();
 }
 
-// Part t owns [part_start_[t], part_start_[t + 1]): the parts cut the work, one unit per owner
-// and one per listed pair (the coarse owners' rows are long), by their shares.
+// After every change of the list, and at each rebalancing: the busy times and the owners'
+// force sums start anew with the cut.
 void DemSystem::split_parts() {
-  const std::size_t n = particles_.size(), parts = static_cast<std::size_t>(settings_.threads);
-  const double work = static_cast<double>(n + neighbors_.pairs());
-  part_start_.assign(parts + 1, n);
-  double share_before = 0.0;
-  for (std::size_t part = 0; part < parts; ++part) {
-    const auto goal = static_cast<std::size_t>(work * share_before);
-    share_before += part_share_[part];
-    std::size_t lo = 0, hi = n;  // the first owner whose work before it reaches the goal
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (neighbors_.begin(mid) + mid < goal) {
-        lo = mid + 1;
-      } else {
-        hi = mid;
-      }
-    }
-    part_start_[part] = lo;
-  }
+  partition_.split(neighbors_, particles_.size());
   for (PartForces& part : part_forces_) part.busy_s = 0.0;
   steps_since_cut_ = 0;
-  late_.assign(n, 0);
-  owner_force_sum_N_.assign(n, 0.0);
-  for (std::size_t part = 0; part + 1 < parts; ++part) {
-    const std::size_t next = part_start_[part + 1];
-    for (std::size_t k = neighbors_.begin(part_start_[part]); k < neighbors_.begin(next); ++k) {
-      if (neighbors_.partner(k) >= next) late_[neighbors_.partner(k)] = 1;
-    }
-  }
+  owner_force_sum_N_.assign(particles_.size(), 0.0);
 }
 
-// A part that took longer per unit of work than the others gets less: the new shares are
-// the parts' measured rates (work units per second), normalised, averaged with the old ones
-// against oscillation. The late spheres follow the cut, so the rates change with it.
 void DemSystem::rebalance_parts() {
-  const std::size_t parts = part_share_.size();
-  std::vector<double> rate(parts);
-  double rate_sum = 0.0;
-  for (std::size_t part = 0; part < parts; ++part) {
-    const double busy_s = part_forces_[part].busy_s;
-    if (!(busy_s > 0.0)) return;  // a part without work: keep the cut
-    rate[part] = part_share_[part] / busy_s;
-    rate_sum += rate[part];
-  }
-  for (std::size_t part = 0; part < parts; ++part) {
-    // At least a quarter of an even share: a part slowed by a passing disturbance recovers.
-    part_share_[part] = std::max(0.25 / static_cast<double>(parts), 0.5 * (part_share_[part] + rate[part] / rate_sum));
-  }
-  double share_sum = 0.0;
-  for (const double share : part_share_) share_sum += share;
-  for (double& share : part_share_) share /= share_sum;
-  split_parts();
+  std::vector<double> busy_s;
+  for (const PartForces& part : part_forces_) busy_s.push_back(part.busy_s);
+  if (partition_.rebalance(busy_s)) split_parts();
 }
 
 // The sphere pairs of owners [first, last), the touching ones W at a time (W = 1: one at a
@@ -264,7 +219,7 @@ template <int W>
   const Eigen::Vector3d* const spin = p.angular_velocity_rad_s.data();
   Eigen::Vector3d* const force = p.force_N.data();
   Eigen::Vector3d* const torque = p.torque_Nm.data();
-  const std::uint8_t* const is_late = late_.data();
+  const std::uint8_t* const is_late = partition_.late();
   const std::size_t* const owner = neighbors_.owner_data();
   const std::size_t* const partner = neighbors_.partner_data();
   std::uint8_t* const touched_flag = neighbors_.touched_data();
@@ -378,8 +333,8 @@ struct SpherePairs {
 // its history reset.
 void DemSystem::force_pass(int part, double dt) {
   Particles& p = particles_;
-  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
-  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+  const std::size_t first = partition_.first(part);
+  const std::size_t last = partition_.last(part);
   PartForces& kept = part_forces_[static_cast<std::size_t>(part)];
   std::vector<WallForce>& walls = kept.walls;
   kept.crossing.clear();
@@ -417,12 +372,11 @@ void DemSystem::force_pass(int part, double dt) {
       const ContactForce f = hertz_mindlin(pair, detail::wall_kinematics(walls_[w], p, i, *touch), dt, history);
       // The spring along the contact normal, seen along the wall's normal (a sieve's bar
       // edges push at a slant: cosine < 1).
-      const double sqrt_r_delta = std::sqrt(pair.effective_radius_m * touch->overlap_m);
       const double cosine = touch->normal.dot(walls_[w].normal);
       walls.push_back({i, w, f.force_N,
                        -touch->arm_m * touch->normal.cross(f.tangential_force_N) + f.rolling_torque_Nm,
-                       2.0 * pair.effective_modulus_Pa * sqrt_r_delta * cosine * cosine,
-                       4.0 / 3.0 * pair.effective_modulus_Pa * sqrt_r_delta * touch->overlap_m * cosine});
+                       hertz_normal_stiffness_N_m(pair, pair.effective_radius_m, touch->overlap_m) * cosine * cosine,
+                       hertz_elastic_normal_force_N(pair, pair.effective_radius_m, touch->overlap_m) * cosine});
     }
   }
 }
@@ -432,8 +386,8 @@ void DemSystem::force_pass(int part, double dt) {
 // parts' crossing forces; then the sphere-wall forces and the half kick.
 void DemSystem::add_kept_forces(int part, double kick_dt) {
   Particles& p = particles_;
-  const std::size_t first = part_start_[static_cast<std::size_t>(part)];
-  const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
+  const std::size_t first = partition_.first(part);
+  const std::size_t last = partition_.last(part);
   const auto add = [&](const auto& r) {  // a SphereForce or a WallForce
     p.force_N[r.sphere] += r.force_N;
     p.torque_Nm[r.sphere] += r.torque_Nm;
@@ -522,8 +476,8 @@ void DemSystem::step() {
   {
     const int t = thread_id(), threads = thread_count();
     for (int part = t; part < settings_.threads; part += threads) {
-      const std::size_t last = part_start_[static_cast<std::size_t>(part) + 1];
-      for (std::size_t i = part_start_[static_cast<std::size_t>(part)]; i < last; ++i) {
+      const std::size_t last = partition_.last(part);
+      for (std::size_t i = partition_.first(part); i < last; ++i) {
         if (write_prefetch_ && i + write_prefetch_ahead < last) {
           detail::prefetch_for_write(&p.position_m[i + write_prefetch_ahead]);
         }
@@ -629,13 +583,13 @@ EnergyBudget DemSystem::energy() const {
           p.radius_m[i] + p.radius_m[j] - settings_.periodic.separation(p.position_m[i], p.position_m[j]).norm();
       if (overlap > 0.0) {
         const double r = p.radius_m[i] * p.radius_m[j] / (p.radius_m[i] + p.radius_m[j]);
-        e.elastic_J += hertz_energy(sphere_pair_, r, overlap);
+        e.elastic_J += hertz_elastic_energy_J(sphere_pair_, r, overlap);
       }
     }
     for (const PlaneWall& wall : walls_) {
       const double overlap = p.radius_m[i] - (p.position_m[i] - wall.nearest_solid_point(p.position_m[i])).norm();
       if (overlap > 0.0 && (wall.touched_at_nearest_point() || wall.distance(p.position_m[i]) > 0.0)) {
-        e.elastic_J += hertz_energy(wall_pair_, p.radius_m[i], overlap);
+        e.elastic_J += hertz_elastic_energy_J(wall_pair_, p.radius_m[i], overlap);
       }
     }
   }

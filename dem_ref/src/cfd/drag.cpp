@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +10,7 @@ namespace suffusion::cfd {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 double ergun(double alpha_f, double re) { return 200.0 * (1.0 - alpha_f) / alpha_f + 7.0 / 3.0 * re; }
 

@@ -1,12 +1,13 @@
 #include "suffusion/cfd/flow_field.hpp"
 
+#include <numbers>
 #include <optional>
 
 namespace suffusion::cfd {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 Eigen::Vector3i face_extent(const FluidGrid& grid, int axis) {
   Eigen::Vector3i extent = grid.cells;

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace suffusion::cfd {
 
 namespace {
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 constexpr int shells = 4;
 constexpr int points_per_shell = 16;
 }  // namespace

@@ -122,6 +122,21 @@ template <class T>
   return out;
 }
 
+// The normal Hertz spring alone, for what reads it outside the force loop: its elastic energy,
+// the integral of 4/3 E* sqrt(R*) delta^(3/2) over delta (the energy budget) ...
+inline double hertz_elastic_energy_J(const MaterialPair& m, double effective_radius_m, double overlap_m) {
+  return 8.0 / 15.0 * m.effective_modulus_Pa * std::sqrt(effective_radius_m) * std::pow(overlap_m, 2.5);
+}
+
+// ... its tangent stiffness dF_n/d delta = S_n = 2 E* sqrt(R* delta) and its elastic force
+// 4/3 E* sqrt(R* delta) delta (what a wall's stress servo reads, walls.hpp).
+inline double hertz_normal_stiffness_N_m(const MaterialPair& m, double effective_radius_m, double overlap_m) {
+  return 2.0 * m.effective_modulus_Pa * std::sqrt(effective_radius_m * overlap_m);
+}
+inline double hertz_elastic_normal_force_N(const MaterialPair& m, double effective_radius_m, double overlap_m) {
+  return 4.0 / 3.0 * m.effective_modulus_Pa * std::sqrt(effective_radius_m * overlap_m) * overlap_m;
+}
+
 // The law on one contact, in Eigen's vectors.
 inline ContactForce hertz_mindlin(const PairConstants& p, const ContactKinematics& c, double dt,
                                   ContactHistory& h) {

@@ -17,6 +17,7 @@
 #include "suffusion/dem/material.hpp"
 #include "suffusion/dem/neighbor_list.hpp"
 #include "suffusion/dem/particles.hpp"
+#include "suffusion/dem/thread_partition.hpp"
 #include "suffusion/dem/walls.hpp"
 
 namespace suffusion::dem {
@@ -77,7 +78,7 @@ class DemSystem {
   double time_step_s() const { return settings_.time_step_s; }
   int contact_lanes() const { return lanes_; }  // the touching pairs the law takes at once
   // The first sphere of each thread's part, and the sphere count last: the current cut.
-  const std::vector<std::size_t>& part_starts() const { return part_start_; }
+  const std::vector<std::size_t>& part_starts() const { return partition_.starts(); }
   const NeighborList& neighbors() const { return neighbors_; }
   const PeriodicBox& box() const { return settings_.periodic; }
   std::size_t contacts() const { return contacts_; }  // touching sphere pairs, last step
@@ -137,15 +138,15 @@ class DemSystem {
   // history_dt 0: evaluate without advancing the histories; kick_dt > 0: then the closing
   // half kick of velocity Verlet.
   void compute_forces(double history_dt, double kick_dt);
-  // Part `part` (owners [part_start_[part], part_start_[part + 1])) evaluates its pairs and
+  // Part `part` (its owners, partition_) evaluates its pairs and
   // sphere-wall contacts; add_kept_forces then adds what was kept for its spheres.
   void force_pass(int part, double dt);
   template <int W>
   void sphere_pairs(std::size_t first, std::size_t last, double dt, PartForces& kept);
   void add_kept_forces(int part, double kick_dt);
   void total_contacts();
-  // Cuts the owners into the parts by part_share_ and marks the late spheres: after every
-  // change of the list, and at each rebalancing.
+  // Cuts the owners into the parts (partition_): after every change of the list, and at each
+  // rebalancing.
   void split_parts();
   // New shares from the parts' measured busy times since the last cut, then split_parts.
   void rebalance_parts();
@@ -165,11 +166,7 @@ class DemSystem {
   static constexpr std::size_t write_prefetch_ahead = 48;
   NeighborList neighbors_;
   std::vector<std::vector<ContactHistory>> wall_history_;  // [wall][sphere]
-  // The parts' owner ranges (settings_.threads parts), and per sphere whether a pair of a
-  // lower part adds to it (late: its own part then keeps its forces to add them after those).
-  std::vector<std::size_t> part_start_;
-  std::vector<std::uint8_t> late_;
-  std::vector<double> part_share_;  // of the work units: an owner or a listed pair each
+  ThreadPartition partition_;  // settings_.threads parts
   long steps_since_cut_ = 0;
   std::vector<PartForces> part_forces_;
   // Per owner, the force magnitudes of its touching pairs summed in row order: their sum in
