@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 #include "suffusion/dem/grain_dispersal.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 
 namespace suffusion::cli {
 
@@ -63,8 +64,9 @@ ErosionSettings erosion_settings(const DemScene& s) {
   e.fluid_model = s.fluid_model == "navier_stokes" ? FluidModel::navier_stokes : FluidModel::seepage;
   e.drag = drag_law(s.drag_law);
   e.fluid = {s.fluid_density_kg_m3, s.fluid_viscosity_Pa_s};
-  e.gradient = s.schedule == "constant" ? GradientSchedule::constant(s.constant_gradient)
-                                        : GradientSchedule::cfd_dem_staged(s.stage_duration_s);
+  const GradientSchedule schedule = s.schedule == "constant" ? GradientSchedule::constant(s.constant_gradient)
+                                                             : GradientSchedule::cfd_dem_staged(s.stage_duration_s);
+  e.gradient = [schedule](double time_s) { return schedule.at(time_s); };
   e.duration_s = s.erosion_duration_s;
   e.gravity_m_s2 = s.gravity_m_s2;
   e.fluid_cell_m = s.fluid_cell_m;

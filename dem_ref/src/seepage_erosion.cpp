@@ -142,6 +142,7 @@ ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, co
         "seepage erosion: need duration > 0, DEM steps per fluid step >= 1, output interval >= 1, fluid cell > 0 "
         "and sieve pitch > opening > 0");
   }
+  if (!s.gradient) throw std::invalid_argument("seepage erosion: no hydraulic-gradient path i(t) given");
   if (!(reference.fines_mass_kg > 0.0)) throw std::invalid_argument("seepage erosion: the sample holds no fines");
   system.set_gravity({0.0, 0.0, -s.gravity_m_s2});
   CuboidSample sample(system.walls());
@@ -155,7 +156,7 @@ ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, co
   long fluid_steps = 0;
   const double fluid_step_s = static_cast<double>(s.dem_steps_per_fluid_step) * system.time_step_s();
   FluidCoupling fluid(system, s);
-  fluid.apply(system, s.gradient.at(elapsed()), fluid_step_s, state);
+  fluid.apply(system, s.gradient(elapsed()), fluid_step_s, state);
   measure(system, s, reference, state);
   if (observe) observe(state);
   while (elapsed() < s.duration_s) {
@@ -165,7 +166,7 @@ ErosionState run_seepage_erosion(DemSystem& system, const ErosionSettings& s, co
     }
     ++fluid_steps;
     const bool output = fluid_steps % s.output_interval == 0 || elapsed() >= s.duration_s;
-    fluid.apply(system, s.gradient.at(elapsed()), fluid_step_s, state);
+    fluid.apply(system, s.gradient(elapsed()), fluid_step_s, state);
     if (output) {
       measure(system, s, reference, state);
       if (observe) observe(state);

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     DemSystem system = prepared;
     ErosionSettings e;
     e.fluid_model = model;
-    e.gradient = GradientSchedule::constant(1.0);
+    e.gradient = [](double) { return 1.0; };
     // Openings too small for any grain: the same grains in every run, none eroded.
     e.sieve_opening_m = 0.5 * grading.fine_diameter_min_m;
     e.sieve_pitch_m = 2.0 * e.sieve_opening_m;

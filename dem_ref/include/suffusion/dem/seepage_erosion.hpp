@@ -2,7 +2,8 @@
 // square openings pass the fines and hold the coarse grains (thesis: 2.5 times the largest
 // fine, below the coarse size), the six walls keep the stresses of the prepared sample, and
 // water flows upward through it (against gravity, as in the thesis) under a hydraulic-gradient
-// schedule i(t). Grains that come out through the sieve are eroded.
+// path i(t) that the caller gives (the run driver adapts the scene's schedule). Grains that
+// come out through the sieve are eroded.
 //
 // Coupling: every `dem_steps_per_fluid_step` DEM steps the fluid model solves the flow through
 // the current sample, on a grid of cells of about `fluid_cell_m` fitted between the walls (its
@@ -21,17 +22,19 @@
 
 #include "suffusion/cfd/seepage.hpp"
 #include "suffusion/dem/system.hpp"
-#include "suffusion/predictor/gradient_schedule.hpp"
 
 namespace suffusion::dem {
 
 enum class FluidModel { seepage, navier_stokes };
 
+// The hydraulic gradient i [-], positive upward, against the time since the test's start [s].
+using HydraulicGradientPath = std::function<double(double time_s)>;
+
 struct ErosionSettings {
   FluidModel fluid_model = FluidModel::seepage;
   cfd::DragLaw drag = cfd::DragLaw::gidaspow_lu;
   cfd::Fluid fluid;
-  GradientSchedule gradient = GradientSchedule::cfd_dem_staged(0.5);
+  HydraulicGradientPath gradient;        // required
   double duration_s = 14.0;              // thesis §3.2.2
   double gravity_m_s2 = 9.81;            // along -z; sets rho_f g of the head and the buoyancy
   double fluid_cell_m = 2e-3;            // thesis: the largest grain
