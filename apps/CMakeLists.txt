@@ -9,9 +9,6 @@ add_executable(suffusion
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/chart.cpp
-  suffusion/dem_analysis_output.cpp
-  suffusion/dem_run.cpp
-  suffusion/dem_settings.cpp
   suffusion/cmd_predict.cpp
   suffusion/cmd_report.cpp
   suffusion/cmd_train.cpp
@@ -36,7 +33,7 @@ if(MPI_C_FOUND)
   # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.
   target_compile_definitions(suffusion PRIVATE SUFFUSION_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
-target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem suffusion::fem suffusion::predictor_cvode suffusion::training
+target_link_libraries(suffusion PRIVATE suffusion::common suffusion::dem_run suffusion::fem suffusion::predictor_cvode suffusion::training
                                         CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

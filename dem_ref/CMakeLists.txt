@@ -34,3 +34,15 @@ suffusion_warnings(suffusion_dem)
 # is fused: a build for a processor with FMA (-march=native) would otherwise contract them
 # differently in the two forms. PUBLIC: the law's headers compile in their users too.
 target_compile_options(suffusion_dem PUBLIC -ffp-contract=off)
+
+# The run driver of a `dem` scene (run_driver.hpp): the scene's settings, its phases, the run
+# file with its checkpoints and the analysis output, over the solver above.
+add_library(suffusion_dem_run
+  src/analysis_output.cpp
+  src/run_driver.cpp
+  src/scene_settings.cpp
+)
+add_library(suffusion::dem_run ALIAS suffusion_dem_run)
+target_link_libraries(suffusion_dem_run PUBLIC suffusion::dem suffusion::common)
+target_compile_definitions(suffusion_dem_run PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
+suffusion_warnings(suffusion_dem_run)

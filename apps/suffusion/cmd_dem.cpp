@@ -3,7 +3,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "dem_run.hpp"
+#include "suffusion/dem/run_driver.hpp"
+#include "suffusion/predictor/gradient_schedule.hpp"
 
 namespace suffusion::cli {
 
@@ -16,7 +17,18 @@ struct DemOptions {
   std::int64_t seed = -1;     // -1: the scene's
   double settling_window_s = -1.0;  // < 0: the scene's
 };
+
+// The scene's schedule of the hydraulic gradient (the predictor's), as the path the DEM's
+// suffusion test follows.
+dem::HydraulicGradientPath gradient_path(const DemScene& scene) {
+  const GradientSchedule schedule = scene.schedule == "constant"
+                                        ? GradientSchedule::constant(scene.constant_gradient)
+                                        : GradientSchedule::cfd_dem_staged(scene.stage_duration_s);
+  return [schedule](double time_s) { return schedule.at(time_s); };
+}
 }  // namespace
+
+DemScene load_dem_scene(const std::string& file) { return make_dem_scene(load_kind(file, "dem")); }
 
 void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   auto* command = app.add_subcommand("dem", "prepare a DEM sample (and test it) as a `dem` scene says");
@@ -48,11 +60,16 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
     if (options->seed >= 0) scene.seed = options->seed;
     if (options->settling_window_s >= 0.0) scene.settling_window_s = options->settling_window_s;
     std::cout << "scene        " << scene.name << " (" << options->scene_file << ")" << std::endl;
-    DemRunOptions run;
+    dem::DemRunOptions run;
     run.run_file = options->out;
     run.resume = options->resume;
     run.progress = global.quiet ? ProgressStyle::quiet : ProgressStyle::lines;
-    run_dem_scene(scene, run, std::cout);
+    run.gradient = gradient_path(scene);
+    try {
+      dem::run_dem_scene(scene, run, std::cout);
+    } catch (const dem::SceneInputError& error) {
+      throw BadInput(error.what());
+    }
     exit_code = exit_ok;
   });
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "suffusion/common/config.hpp"
+#include "suffusion/common/dem_scene.hpp"
 
 namespace suffusion::cli {
 
@@ -27,6 +28,8 @@ void check_run_file_option(const std::string& command, const std::string& out);
 
 // The validated scene in `file`; BadInput when it is of another kind.
 config::SceneTable load_kind(const std::string& file, const std::string& kind);
+// The `dem` scene in `file` (cmd_dem.cpp).
+DemScene load_dem_scene(const std::string& file);
 
 struct GlobalOptions {
   bool quiet = false;

@@ -34,8 +34,8 @@
 #include <set>
 
 #include "commands.hpp"
-#include "dem_run.hpp"
 #include "rve_runs.hpp"
+#include "suffusion/common/dem_scene.hpp"
 #include "suffusion/common/format.hpp"
 #include "suffusion/training/replicate_mean.hpp"
 

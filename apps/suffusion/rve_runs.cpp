@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "dem_run.hpp"
 #include "sweep_cases.hpp"
+#include "suffusion/common/dem_scene.hpp"
 #include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/git_describe.hpp"

@@ -1,13 +1,10 @@
-#include "dem_settings.hpp"
+#include "suffusion/dem/scene_settings.hpp"
 
-#include "commands.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 #include "suffusion/dem/grain_dispersal.hpp"
-#include "suffusion/predictor/gradient_schedule.hpp"
+#include "suffusion/dem/scene_input_error.hpp"
 
-namespace suffusion::cli {
-
-using namespace suffusion::dem;
+namespace suffusion::dem {
 
 namespace {
 
@@ -16,7 +13,7 @@ cfd::DragLaw drag_law(const std::string& name) {
                                  cfd::DragLaw::di_felice}) {
     if (name == cfd::drag_law_name(law)) return law;
   }
-  throw BadInput("unknown drag law '" + name + "'");
+  throw SceneInputError("unknown drag law '" + name + "'");
 }
 
 }  // namespace
@@ -64,9 +61,6 @@ ErosionSettings erosion_settings(const DemScene& s) {
   e.fluid_model = s.fluid_model == "navier_stokes" ? FluidModel::navier_stokes : FluidModel::seepage;
   e.drag = drag_law(s.drag_law);
   e.fluid = {s.fluid_density_kg_m3, s.fluid_viscosity_Pa_s};
-  const GradientSchedule schedule = s.schedule == "constant" ? GradientSchedule::constant(s.constant_gradient)
-                                                             : GradientSchedule::cfd_dem_staged(s.stage_duration_s);
-  e.gradient = [schedule](double time_s) { return schedule.at(time_s); };
   e.duration_s = s.erosion_duration_s;
   e.gravity_m_s2 = s.gravity_m_s2;
   e.fluid_cell_m = s.fluid_cell_m;
@@ -101,8 +95,8 @@ DemSystem initial_system(const DemScene& s) {
     return DemSystem(std::move(sample.particles), cuboid_walls(sample.lower_m, sample.upper_m), grain_material(s),
                      wall_material(s), settings);
   } catch (const UnstableTimeStep& error) {
-    throw BadInput("scene " + s.name + ": " + error.what() + " (key time.step)");
+    throw SceneInputError("scene " + s.name + ": " + error.what() + " (key time.step)");
   }
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::dem

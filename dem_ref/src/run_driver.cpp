@@ -1,4 +1,4 @@
-#include "dem_run.hpp"
+#include "suffusion/dem/run_driver.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,23 +7,20 @@
 #include <filesystem>
 #include <ostream>
 
-#include "commands.hpp"
 #include "suffusion/common/run_file.hpp"
-#include "dem_analysis_output.hpp"
-#include "dem_settings.hpp"
+#include "suffusion/dem/analysis_output.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 #include "suffusion/dem/erosion_measures.hpp"
 #include "suffusion/dem/sample_preparation.hpp"
+#include "suffusion/dem/scene_settings.hpp"
 #include "suffusion/dem/seepage_erosion.hpp"
 #include "suffusion/dem/system_checkpoint.hpp"
 #include "suffusion/dem/triaxial_test.hpp"
 #include "suffusion/dem/vtk_output.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::dem {
 
 namespace {
-
-using namespace suffusion::dem;
 
 // The run's phases, as stored in the `phase` series and the checkpoint: the preparation
 // stages 1-4 (PreparationStage), the test, done. Checkpoints carry the numbering's version:
@@ -90,7 +87,8 @@ class DemRun {
         system_(initial_system(scene)),
         writer_(open_writer(options.resume)),
         vtk_(std::filesystem::path(file_).replace_extension(".vtk"), scene.name, 0.0),
-        progress_style_(options.progress) {
+        progress_style_(options.progress),
+        gradient_(options.gradient) {
     if (writer_.checkpoint()) resume_from(*writer_.checkpoint());
   }
 
@@ -147,7 +145,7 @@ class DemRun {
   void resume_from(const Checkpoint& checkpoint) {
     const auto numbering = checkpoint.integers.find("run.phase_numbering");
     if (numbering == checkpoint.integers.end() || numbering->second.at(0) != phase_numbering) {
-      throw BadInput("run file " + file_ +
+      throw SceneInputError("run file " + file_ +
                      ": its checkpoint numbers the run's phases otherwise (written before the preparation had "
                      "its loading stage); run the scene afresh, without --resume");
     }
@@ -329,7 +327,8 @@ class DemRun {
   }
 
   void run_suffusion() {
-    const ErosionSettings settings = erosion_settings(scene_);
+    ErosionSettings settings = erosion_settings(scene_);
+    settings.gradient = gradient_;
     const double snapshot_time =
         scene_.snapshots > 0 ? settings.duration_s / static_cast<double>(scene_.snapshots) : INFINITY;
     const auto wall_start = std::chrono::steady_clock::now();
@@ -416,6 +415,7 @@ class DemRun {
   RunWriter writer_;
   ParaViewSeries vtk_;
   ProgressStyle progress_style_;
+  HydraulicGradientPath gradient_;  // of the suffusion test
   int phase_ = 0;                   // 0 not started, 1-4 preparation, 5 the test, 6 done
   double phase_start_s_ = 0.0;
   TriaxialReference reference_;
@@ -431,10 +431,8 @@ class DemRun {
 
 }  // namespace
 
-DemScene load_dem_scene(const std::string& file) { return make_dem_scene(load_kind(file, "dem")); }
-
 void run_dem_scene(const DemScene& scene, const DemRunOptions& options, std::ostream& out) {
   DemRun(scene, options, out).run();
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::dem

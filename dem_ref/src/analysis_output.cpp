@@ -1,4 +1,4 @@
-#include "dem_analysis_output.hpp"
+#include "suffusion/dem/analysis_output.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,7 @@
 #include "suffusion/dem/analysis.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
 
-namespace suffusion::cli {
-
-using namespace suffusion::dem;
+namespace suffusion::dem {
 
 namespace {
 
@@ -119,4 +117,4 @@ void write_analysis(RunWriter& writer, const std::string& prefix, const DemSyste
   }
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::dem
