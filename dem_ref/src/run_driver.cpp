@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "checkpoint_fields.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/dem/analysis_output.hpp"
 #include "suffusion/dem/cuboid_sample.hpp"
@@ -142,6 +143,59 @@ class DemRun {
     return RunWriter(file_, info, dem_series(), options);
   }
 
+  // The run's own arrays in its checkpoint, beside the system's (system_checkpoint.hpp); the
+  // phase numbering is checked before them.
+  static const detail::Fields<DemRun>& run_fields() {
+    using Reals = std::vector<double>;
+    using Integers = std::vector<std::int64_t>;
+    using Real = detail::Field<DemRun, double>;
+    using Integer = detail::Field<DemRun, std::int64_t>;
+    const auto values = [](std::size_t n) { return detail::fixed<DemRun>(n); };
+    static const detail::Fields<DemRun> fields{
+        Integer{"run.phase", [](const DemRun& r) { return Integers{r.phase_}; },
+                [](DemRun& r, const Integers& v) { r.phase_ = static_cast<int>(v[0]); }, values(1), "one value"},
+        Real{"run.phase_start_s", [](const DemRun& r) { return Reals{r.phase_start_s_}; },
+             [](DemRun& r, const Reals& v) { r.phase_start_s_ = v[0]; }, values(1), "one value"},
+        Real{"run.triaxial_reference",
+             [](const DemRun& r) {
+               return Reals{r.reference_.initial_height_m, r.reference_.initial_volume_m3, r.reference_.start_time_s};
+             },
+             [](DemRun& r, const Reals& v) { r.reference_ = {v[0], v[1], v[2]}; }, values(3),
+             "initial height, initial volume, start time"},
+        Real{"run.triaxial_peak",
+             [](const DemRun& r) {
+               return Reals{r.peak_.deviatoric_stress_Pa, r.peak_.axial_strain, r.peak_.mean_stress_Pa,
+                            r.next_snapshot_at_};
+             },
+             [](DemRun& r, const Reals& v) {
+               r.peak_.deviatoric_stress_Pa = v[0];
+               r.peak_.axial_strain = v[1];
+               r.peak_.mean_stress_Pa = v[2];
+               r.next_snapshot_at_ = v[3];
+             },
+             values(4), "peak q, its eps_a and p', the next snapshot's progress"},
+        Real{"run.erosion_reference",
+             [](const DemRun& r) {
+               const ErosionReference& e = r.erosion_reference_;
+               return Reals{e.start_time_s, e.fines_mass_kg, e.solids_mass_kg, static_cast<double>(e.passed_before)};
+             },
+             [](DemRun& r, const Reals& v) {
+               r.erosion_reference_ = {v[0], v[1], v[2], static_cast<std::size_t>(v[3])};
+             },
+             values(4), "start time, fines mass, solids mass, grains passed before"},
+        Integer{"run.test_started", [](const DemRun& r) { return Integers{r.test_started_ ? 1 : 0}; },
+                [](DemRun& r, const Integers& v) { r.test_started_ = v[0] != 0; }, values(1), "one value"},
+        Real{"run.settling",
+             [](const DemRun& r) {
+               return Reals{r.settling_.sampled_at_s, r.settling_.coordination, r.settling_.relative_change};
+             },
+             [](DemRun& r, const Reals& v) { r.settling_ = {v[0], v[1], v[2]}; }, values(3),
+             "sampled at, coordination, relative change",
+             true},  // absent before the settling criterion
+    };
+    return fields;
+  }
+
   void resume_from(const Checkpoint& checkpoint) {
     const auto numbering = checkpoint.integers.find("run.phase_numbering");
     if (numbering == checkpoint.integers.end() || numbering->second.at(0) != phase_numbering) {
@@ -149,43 +203,18 @@ class DemRun {
                      ": its checkpoint numbers the run's phases otherwise (written before the preparation had "
                      "its loading stage); run the scene afresh, without --resume");
     }
-    phase_ = static_cast<int>(checkpoint.integers.at("run.phase").at(0));
+    detail::load_fields(run_fields(), checkpoint, *this, "DEM run checkpoint");
     // The friction of the checkpoint's phase, so that restore() checks it against the scene.
     system_.set_sphere_friction(phase_ < test_phase ? scene_.preparation_friction : scene_.friction);
     restore(system_, checkpoint);
-    phase_start_s_ = checkpoint.reals.at("run.phase_start_s").at(0);
-    const std::vector<double>& r = checkpoint.reals.at("run.triaxial_reference");
-    reference_ = {r.at(0), r.at(1), r.at(2)};
-    const std::vector<double>& q = checkpoint.reals.at("run.triaxial_peak");
-    peak_.deviatoric_stress_Pa = q.at(0);
-    peak_.axial_strain = q.at(1);
-    peak_.mean_stress_Pa = q.at(2);
-    next_snapshot_at_ = q.at(3);
-    const std::vector<double>& e = checkpoint.reals.at("run.erosion_reference");
-    erosion_reference_ = {e.at(0), e.at(1), e.at(2), static_cast<std::size_t>(e.at(3))};
-    test_started_ = checkpoint.integers.at("run.test_started").at(0) != 0;
-    const auto settling = checkpoint.reals.find("run.settling");  // absent before the settling criterion
-    if (settling != checkpoint.reals.end()) {
-      settling_ = {settling->second.at(0), settling->second.at(1), settling->second.at(2)};
-    }
     resumed_row_pending_ = test_started_;
     out_ << "resumed      at t = " << system_.time_s() << " s, phase " << phase_ << '\n';
   }
 
   void commit() {
     Checkpoint c = checkpoint(system_);
-    c.integers["run.phase"] = {phase_};
     c.integers["run.phase_numbering"] = {phase_numbering};
-    c.reals["run.phase_start_s"] = {phase_start_s_};
-    c.reals["run.triaxial_reference"] = {reference_.initial_height_m, reference_.initial_volume_m3,
-                                         reference_.start_time_s};
-    c.reals["run.triaxial_peak"] = {peak_.deviatoric_stress_Pa, peak_.axial_strain, peak_.mean_stress_Pa,
-                                    next_snapshot_at_};
-    c.reals["run.erosion_reference"] = {erosion_reference_.start_time_s, erosion_reference_.fines_mass_kg,
-                                        erosion_reference_.solids_mass_kg,
-                                        static_cast<double>(erosion_reference_.passed_before)};
-    c.integers["run.test_started"] = {test_started_ ? 1 : 0};
-    c.reals["run.settling"] = {settling_.sampled_at_s, settling_.coordination, settling_.relative_change};
+    detail::save_fields(run_fields(), *this, c);
     writer_.commit(std::move(c));
     last_commit_ = std::chrono::steady_clock::now();
   }
