@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <Eigen/LU>
 #include <vector>
 
@@ -26,7 +27,7 @@
 namespace suffusion::fem {
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using std::numbers::pi;
 
 // Terzaghi: excess pore pressure over the load at depth z below the drained top of a layer of
 // height H, and the degree of consolidation, at the time factor T = c_v t / H^2.
