@@ -37,9 +37,12 @@ include(GitDescribe)
 # every target alike, as Eigen's inline code must not differ between translation units.
 add_compile_definitions(EIGEN_UNALIGNED_VECTORIZE=0)
 
+# The debug checks of invariants (predictor/include/suffusion/assert.hpp) in Debug builds.
+add_compile_definitions($<$<CONFIG:Debug>:SUFFUSION_ENABLE_ASSERTS>)
 if(SUFFUSION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SUFFUSION_ENABLE_ASSERTS)  # and in a sanitized build of any type
 endif()
 
 add_subdirectory(predictor)

@@ -3,11 +3,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "suffusion/assert.hpp"
+
 namespace suffusion::fem {
 
 DofMap::DofMap(const Mesh& mesh, int corner_fields)
     : nodes_(static_cast<int>(mesh.node_count())), corner_fields_(corner_fields) {
-  if (corner_fields_ < 1) throw std::invalid_argument("dof map: corner_fields must be >= 1");
+  if (corner_fields_ < 1) {
+    throw std::invalid_argument("dof map: corner_fields " + std::to_string(corner_fields_) + "; accepted >= 1");
+  }
   const std::vector<bool> corner = mesh.corner_nodes();
   int next = 2 * nodes_;
   corner_base_.assign(mesh.node_count(), -1);
@@ -75,6 +79,7 @@ void DofMap::number() const {
 }
 
 int DofMap::equation(int dof) const {
+  SUFFUSION_ASSERT(dof >= 0 && dof < size_, "dof %d of a map of %d", dof, size_);
   if (equations_ < 0) number();
   return equation_[static_cast<std::size_t>(dof)];
 }

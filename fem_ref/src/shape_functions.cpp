@@ -3,6 +3,9 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "suffusion/assert.hpp"
 
 namespace suffusion::fem {
 
@@ -77,7 +80,7 @@ const std::vector<std::pair<double, double>>& gauss_line(int n) {
       {{0.0, 2.0}},
       {{-1.0 / std::sqrt(3.0), 1.0}, {1.0 / std::sqrt(3.0), 1.0}},
       {{-std::sqrt(0.6), 5.0 / 9.0}, {0.0, 8.0 / 9.0}, {std::sqrt(0.6), 5.0 / 9.0}}};
-  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
+  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule of " + std::to_string(n) + " points: 1, 2 or 3 are available");
   return rules[n - 1];
 }
 
@@ -85,12 +88,15 @@ const std::vector<QuadraturePoint>& gauss_square(int n) {
   static const auto square = [](int m) {
     std::vector<QuadraturePoint> points;
     for (const auto& [x, wx] : gauss_line(m)) {
-      for (const auto& [y, wy] : gauss_line(m)) points.push_back({Eigen::Vector2d(x, y), wx * wy});
+      for (const auto& [y, wy] : gauss_line(m)) {
+        SUFFUSION_ASSERT(wx * wy > 0.0, "Gauss weight %g of the %d-point rule", wx * wy, m);
+        points.push_back({Eigen::Vector2d(x, y), wx * wy});
+      }
     }
     return points;
   };
   static const std::vector<QuadraturePoint> rules[3] = {square(1), square(2), square(3)};
-  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule: 1, 2 or 3 points are available");
+  if (n < 1 || n > 3) throw std::invalid_argument("Gauss rule of " + std::to_string(n) + " points: 1, 2 or 3 are available");
   return rules[n - 1];
 }
 
