@@ -17,6 +17,7 @@ add_library(suffusion_fem
   src/erosion_model.cpp
   src/gmres.cpp
   src/gmsh_reader.cpp
+  src/inverted_element.cpp
   src/mesh.cpp
   src/mixed_system_solver.cpp
   src/mumps_lu.cpp

@@ -1,7 +1,8 @@
 #include "suffusion/fem/element_geometry.hpp"
 
 #include <Eigen/LU>
-#include <stdexcept>
+
+#include "suffusion/fem/inverted_element.hpp"
 
 namespace suffusion::fem {
 
@@ -9,7 +10,7 @@ PointGeometry point_geometry(const NodeCoordinates& x_m, const Eigen::Vector2d& 
   const Gradients8 dN_dxi = serendipity8_gradients(xi);
   const Eigen::Matrix2d J = dN_dxi * x_m.transpose();  // J(i, j) = d x_j / d xi_i
   const double det = J.determinant();
-  if (!(det > 0.0)) throw std::runtime_error("mixed element: Jacobian determinant <= 0 (inverted element)");
+  if (!(det > 0.0)) throw InvertedElement(det);
   const Eigen::Matrix2d J_inv = J.inverse();
   return {J_inv * dN_dxi, J_inv * bilinear4_gradients(xi), det};
 }

@@ -9,6 +9,7 @@
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/element_geometry.hpp"
+#include "suffusion/fem/inverted_element.hpp"
 #include "suffusion/predictor/critical_state_tensor.hpp"
 
 namespace suffusion::fem {
@@ -156,8 +157,12 @@ void ErosionModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::Vecto
       dofs_, element_dofs_, threads_, Eigen::VectorXd(),
       [&](int e) {
         const auto k = static_cast<std::size_t>(e);
-        return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
-                               skeleton_[k], outflow_sides_[k]);
+        try {
+          return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
+                                 skeleton_[k], outflow_sides_[k]);
+        } catch (const InvertedElement& inverted) {
+          throw inverted.located(e, time_s_);
+        }
       },
       residual, magnitude, jacobian_);
   for (int k = 0; k < dofs_.size(); ++k) {
@@ -298,7 +303,7 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
       }
       try {
         residual = assemble_and_measure();
-      } catch (const std::runtime_error&) {  // an element inverted by a too long step
+      } catch (const InvertedElement&) {  // a too long step: a shorter one may not
         report.residual.fill(HUGE_VAL);
       }
       if (merit() < before || cut == newton.line_search_halvings) break;
@@ -578,16 +583,24 @@ double advance(ErosionModel& model, double end_time_s, double dt_s, const Adapti
     const double remaining = end_time_s - model.time_s();
     const bool last = dt_s >= remaining * (1.0 - 1e-12);
     const double dt = last ? remaining : dt_s;
-    try {
-      const ErosionStepReport report = model.step(dt, newton);
-      if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
-      if (on_step) on_step(report, dt, dt_s);
-    } catch (const std::runtime_error& failure) {  // NewtonDivergence or ErosionStateError
+    // A failure that a shorter step may not meet cuts the step; any other error ends the run.
+    auto cut_back = [&](const std::runtime_error& failure) {
       if (dt <= steps.min_dt_s) {
         throw StepFailure(std::string(failure.what()) + "; the time step cannot be cut below " +
                           std::to_string(steps.min_dt_s) + " s");
       }
       dt_s = std::max(dt * steps.cut, steps.min_dt_s);
+    };
+    try {
+      const ErosionStepReport report = model.step(dt, newton);
+      if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
+      if (on_step) on_step(report, dt, dt_s);
+    } catch (const NewtonDivergence& failure) {
+      cut_back(failure);
+    } catch (const ErosionStateError& failure) {
+      cut_back(failure);
+    } catch (const InvertedElement& failure) {
+      cut_back(failure);
     }
   }
   return dt_s;

@@ -6,6 +6,7 @@
 
 #include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
+#include "suffusion/fem/inverted_element.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
@@ -108,8 +109,12 @@ void PoroelasticModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::V
   assembler_.assemble(
       dofs_, element_dofs_, threads_, equation_scale_,
       [&](int e) {
-        return poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,
-                                   initial_stress_.empty() ? nullptr : &initial_stress_[static_cast<std::size_t>(e)]);
+        try {
+          return poroelastic_element(coordinates(e), material_, gather(now_, e), gather(old_, e), dt_s,
+                                     initial_stress_.empty() ? nullptr : &initial_stress_[static_cast<std::size_t>(e)]);
+        } catch (const InvertedElement& inverted) {
+          throw inverted.located(e, time_s_);
+        }
       },
       residual, magnitude, jacobian_);
   for (int k = 0; k < dofs_.size(); ++k) {

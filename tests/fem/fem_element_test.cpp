@@ -2,7 +2,7 @@
 // gradients against central differences), the element Jacobian against finite differences
 // of its residual on random states (relative error <= 1e-6 per block), the patch test
 // (distorted elements reproduce a linear displacement field and its constant stress to 1e-9)
-// the mesh checks (each fault named), and the mixed-system solver's choice between LDL^T and LU.
+// the mesh checks (each fault named), the inverted element's values, and the mixed-system solver's choice between LDL^T and LU.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -10,6 +10,9 @@
 
 #include <Eigen/Dense>
 
+#include "suffusion/fem/assembly.hpp"
+#include "suffusion/fem/element_geometry.hpp"
+#include "suffusion/fem/inverted_element.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/mixed_system_solver.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
@@ -178,6 +181,30 @@ TEST(FemMesh, EachFaultIsNamed) {
   EXPECT_NE(message(out_of_range).find("element 1 names node 999"), std::string::npos) << message(out_of_range);
 
   EXPECT_THROW(good.node_group("crest"), std::invalid_argument);
+}
+
+// An element folded over by a deformation: point_geometry throws InvertedElement with its
+// determinant, and the located fault names the element and the step's start.
+TEST(FemElementGeometry, AnInvertedElementCarriesItsValues) {
+  RectangleMeshSpec spec;
+  spec.nx = 1;
+  spec.ny = 1;
+  const Mesh mesh = rectangle_mesh(spec);
+  NodeCoordinates x = element_coordinates(mesh, 0);
+  x.row(0) *= -1.0;  // mirrored: the same area, clockwise
+  try {
+    point_geometry(x, Eigen::Vector2d::Zero());
+    FAIL() << "no InvertedElement";
+  } catch (const InvertedElement& fault) {
+    EXPECT_LT(fault.jacobian_determinant(), 0.0);
+    EXPECT_EQ(fault.element(), -1);
+    const InvertedElement located = fault.located(7, 86400.0);
+    EXPECT_EQ(located.element(), 7);
+    EXPECT_EQ(located.jacobian_determinant(), fault.jacobian_determinant());
+    const std::string message = located.what();
+    EXPECT_NE(message.find("inverted element 7: Jacobian determinant -"), std::string::npos) << message;
+    EXPECT_NE(message.find("from t = 86400 s (1 d)"), std::string::npos) << message;
+  }
 }
 
 // J = [K, -Q; Q^T, C] with K = [4 1; 1 3], Q = [1; 2]: the LDL^T of the sign-flipped matrix

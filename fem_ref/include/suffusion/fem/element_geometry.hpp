@@ -16,7 +16,8 @@ struct PointGeometry {
   double det_J;
 };
 
-// Throws std::runtime_error for det J <= 0 (an element inverted by the deformation's input).
+// Throws InvertedElement for det J <= 0 (an element inverted by the deformation's input),
+// which names neither the element nor the time: its callers add them.
 PointGeometry point_geometry(const NodeCoordinates& x_m, const Eigen::Vector2d& xi);
 StrainMatrix strain_matrix(const Eigen::Matrix<double, 2, 8>& dN);
 

@@ -17,10 +17,10 @@
 // its equivalent plastic shear strain (the strain its elastic moduli do not recover).
 //
 // A step fails, and the model keeps its last converged state, when Newton does not converge
-// (NewtonDivergence) or when the converged state leaves the physical range (ErosionStateError:
-// a porosity outside (0, 1) or a fluidised-fines concentration below -concentration_floor
-// times the largest);
-// both messages name the element and the time.
+// (NewtonDivergence), when an element inverts at the step's start (InvertedElement; in the line
+// search it halves the step length instead) or when the converged state leaves the physical
+// range (ErosionStateError: a porosity outside (0, 1) or a fluidised-fines concentration below
+// -concentration_floor times the largest); the messages name the time, the last two the element.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +36,7 @@
 #include "suffusion/fem/erosion_element.hpp"
 #include "suffusion/fem/free_equation_assembler.hpp"
 #include "suffusion/fem/gmres.hpp"
+#include "suffusion/fem/inverted_element.hpp"
 #include "suffusion/fem/mesh.hpp"
 #include "suffusion/fem/mumps_lu.hpp"
 #include "suffusion/fem/poroelastic_model.hpp"
@@ -203,8 +204,8 @@ class ErosionModel {
   double time_s_ = 0.0;
 };
 
-// Time steps that adapt to Newton's effort: after a failed step (divergence or a state out of
-// range) the step is cut by `cut` and retried; after a step that needed at most
+// Time steps that adapt to Newton's effort: after a failed step (NewtonDivergence,
+// InvertedElement or ErosionStateError) the step is cut by `cut` and retried; after a step that needed at most
 // `easy_iterations` it grows by `growth`, up to max_dt_s. A step below min_dt_s that fails
 // ends the run with the last failure's message.
 struct AdaptiveStepSettings {

@@ -22,9 +22,9 @@ template <int Dofs>
 class FreeEquationAssembler {
  public:
   // Sums kernel(e) (members residual, magnitude, jacobian of size Dofs) over the elements.
-  // Entry (i, j) of the Jacobian is multiplied by scale[i] scale[j] (empty: 1). An element
-  // that throws (one inverted by a Newton step) is reported after the parallel loop as
-  // std::runtime_error with the element's message.
+  // Entry (i, j) of the Jacobian is multiplied by scale[i] scale[j] (empty: 1). What kernel(e)
+  // throws (InvertedElement, after a too long Newton step) is rethrown after the parallel loop,
+  // that of the lowest such e; the kernel names its element.
   template <class Kernel>
   void assemble(const DofMap& dofs, const std::vector<std::array<int, Dofs>>& dofs_of_element, int threads,
                 const Eigen::VectorXd& scale, const Kernel& kernel, Eigen::VectorXd& residual,

@@ -6,9 +6,8 @@
 
 #include <algorithm>
 #include <exception>
-#include <stdexcept>
-#include <string>
 
+#include "suffusion/assert.hpp"
 #include "suffusion/fem/free_equation_assembler.hpp"
 
 namespace suffusion::fem {
@@ -43,6 +42,8 @@ void FreeEquationAssembler<Dofs>::build(const DofMap& dofs, const std::vector<st
         if (row < 0 || column < 0) continue;
         const auto* first = inner + outer[column];
         slot = static_cast<int>(std::lower_bound(first, inner + outer[column + 1], row) - inner);
+        SUFFUSION_ASSERT(slot < outer[column + 1] && inner[slot] == row, "entry (%d, %d) of element %zu not in the pattern",
+                         row, column, e);
       }
     }
   }
@@ -66,7 +67,10 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
   value_part_.resize(parts - 1);  // thread 0 adds into the Jacobian itself
   double* const values = jacobian.valuePtr();
   auto scale_of = [&](int row) { return scale.size() ? scale[row] : 1.0; };
-  std::string failure;  // the first element error; exceptions must not leave the parallel region
+  // The error of the lowest failing element, rethrown after the loop: exceptions must not
+  // leave the parallel region, and the lowest makes the report independent of the threads.
+  std::exception_ptr failure;
+  int failed_element = elements;
 #pragma omp parallel num_threads(threads)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
@@ -83,9 +87,12 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
       decltype(kernel(e)) local;
       try {
         local = kernel(e);
-      } catch (const std::exception& error) {
+      } catch (...) {
 #pragma omp critical(suffusion_fem_assembly_failure)
-        if (failure.empty()) failure = "element " + std::to_string(e) + ": " + error.what();
+        if (e < failed_element) {
+          failed_element = e;
+          failure = std::current_exception();
+        }
         continue;
       }
       const auto& d = dofs_of_element[static_cast<std::size_t>(e)];
@@ -109,7 +116,7 @@ void FreeEquationAssembler<Dofs>::assemble(const DofMap& dofs, const std::vector
       }
     }
   }
-  if (!failure.empty()) throw std::runtime_error(failure);
+  if (failure) std::rethrow_exception(failure);
   residual = residual_part[0];
   magnitude = magnitude_part[0];
   for (std::size_t t = 1; t < parts; ++t) {
