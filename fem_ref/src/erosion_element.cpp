@@ -114,172 +114,286 @@ SidePoint outflow_point(const NodeCoordinates& x_m, int side, double t) {
   return {bilinear4(xi), {tangent.y(), -tangent.x()}};
 }
 
-}  // namespace
+// The rows (and columns) of the corner fields in the element system.
+struct CornerRows {
+  std::array<int, 4> P, F, C;  // p_w, phi, c
+  std::array<int, 8> Q;        // q in flux_values() order
+};
 
-ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& m,
-                                     const ErosionVector& now, const ErosionVector& old, double dt,
-                                     const ErosionPointState& skeleton_start, unsigned outflow_sides) {
-  constexpr int U = 0;
-  const auto u = now.head<16>(), u_old = old.head<16>();
-  const Vector4 p = corner_values(now, pore_pressure), phi_n = corner_values(now, porosity),
-                c_n = corner_values(now, concentration);
-  const Vector4 phi_old_n = corner_values(old, porosity), c_old_n = corner_values(old, concentration);
-  const Eigen::Matrix<double, 8, 1> q_n = flux_values(now);
-
-  ErosionElementSystem out;
-  out.residual.setZero();
-  out.jacobian.setZero();
-  out.magnitude.setZero();
-  auto& R = out.residual;
-  auto& K = out.jacobian;
-  auto& mag = out.magnitude;
-  // Row and column indices of the corner fields.
-  auto rows = [](int field) {
-    std::array<int, 4> r{};
-    for (int a = 0; a < 4; ++a) r[static_cast<std::size_t>(a)] = erosion_dof(a, field);
+const CornerRows& corner_rows() {
+  static const CornerRows rows = [] {
+    CornerRows r{};
+    for (int a = 0; a < 4; ++a) {
+      const auto k = static_cast<std::size_t>(a);
+      r.P[k] = erosion_dof(a, pore_pressure);
+      r.F[k] = erosion_dof(a, porosity);
+      r.C[k] = erosion_dof(a, concentration);
+    }
+    for (int k = 0; k < 8; ++k) r.Q[static_cast<std::size_t>(k)] = flux_dof(k);
     return r;
-  };
-  const std::array<int, 4> P = rows(pore_pressure), F = rows(porosity), C = rows(concentration);
-  std::array<int, 8> Q{};
-  for (int k = 0; k < 8; ++k) Q[static_cast<std::size_t>(k)] = flux_dof(k);
+  }();
+  return rows;
+}
 
-  const std::vector<QuadraturePoint>& points = gauss_square(3);
-  for (std::size_t g = 0; g < points.size(); ++g) {
-    const PointGeometry geo = point_geometry(x_m, points[g].xi);
-    const double w = points[g].weight * geo.det_J;
-    const StrainMatrix B = strain_matrix(geo.displacement_gradients);
-    const Row16 bv = B.row(0) + B.row(1);
-    const Vector4 N = bilinear4(points[g].xi);
-    const Gradients4& G = geo.corner_gradients;
-    const FluxShape Nq = flux_shape(N);
-    // Changes over the step from the nodal changes: differences of O(1) totals would bury the
-    // small increments of short steps in round-off.
-    const Eigen::Matrix<double, 16, 1> du = u - u_old;
-    const double dJ = bv.dot(du), J = 1.0 + bv.dot(u);
-    const double dJ_magnitude = bv.cwiseAbs().dot(du.cwiseAbs());
-    const double phi = N.dot(phi_n), c = N.dot(c_n), phi_old = N.dot(phi_old_n);
-    const double dphi = N.dot(phi_n - phi_old_n);
-    const Eigen::Vector2d q = Nq * q_n, grad_p = G * p, grad_c = G * c_n;
-    const SkeletonPoint& skeleton = skeleton_start[g];
-    const PointState s = point_state(m, J, phi, c, q, skeleton);
-    const Eigen::Matrix3d tangent = skeleton.tangent_Pa.topRows<3>();
-    const Eigen::Vector3d stress = skeleton.effective_stress_Pa + tangent * (B * du - skeleton.suffusion_strain_increment);
-    const double p_w = N.dot(p);
-    const Eigen::Vector2d darcy = s.mobility * grad_p;  // -q of Darcy's law
-    const Vector4 Gt_grad_p = G.transpose() * grad_p;
+constexpr int U = 0;  // first displacement row
 
-    // R1: equilibrium.
-    R.segment<16>(U) += w * B.transpose() * (stress - p_w * m_voigt);
-    mag.segment<16>(U) += w * B.cwiseAbs().transpose() * (stress.cwiseAbs() + std::abs(p_w) * m_voigt);
-    K.block<16, 16>(U, U) += w * B.transpose() * tangent * B;
-    const Eigen::Matrix<double, 16, 1> Bm = B.transpose() * m_voigt;
-    for (int a = 0; a < 4; ++a) K.block<16, 1>(U, P[a]) -= w * Bm * N[a];
+// The element's corner values at the end and the start of the step.
+struct CornerValues {
+  Vector4 p, phi_n, c_n, phi_old_n, c_old_n;
+  Eigen::Matrix<double, 8, 1> q_n;
+};
 
-    // R2: mixture volume.
-    // (1 - phi) J - (1 - phi_old) J_old and c phi J - (c phi J)_old, term by term. Their scales
-    // are the totals, (1 - phi) J and c phi J: an increment below the totals' round-off cannot
-    // be resolved, so a Newton test on the increments alone would never end for short steps.
-    const double solid_change = (1.0 - phi_old) * dJ - dphi * J;
-    const double solid_change_magnitude = (1.0 - phi) * J + (1.0 - phi_old) * (J - dJ);
-    // The fluidised fines are lumped in c (node a holds c_a int N_a phi J): the storage term
-    // then keeps c from undershooting after sudden changes, which the consistent form does not.
-    const double pore_volume = phi * J, pore_change = dphi * J + phi_old * dJ;
-    const double pore_volume_old = pore_volume - pore_change;
-    const double eroded = dt * s.rate * J, eroded_magnitude = dt * s.rate_magnitude * J;
-    const double dispersion = m.fines_dispersion_m2_s + m.dispersivity_m * s.speed;
-    const Eigen::Vector2d fines_flux = c * q - dispersion * grad_c;
-    // d(D grad c)/dq = alpha_L grad c (q / |q|)^T Nq
-    const Eigen::Matrix<double, 2, 8> dispersion_by_q =
-        s.speed > 0.0 ? Eigen::Matrix<double, 2, 8>(m.dispersivity_m * grad_c * (q / s.speed).transpose() * Nq)
-                      : Eigen::Matrix<double, 2, 8>::Zero();
-    const Eigen::Matrix<double, 4, 8> Gt_dispersion_by_q = G.transpose() * dispersion_by_q;
-    const Vector4 r2 = N * dJ + dt * G.transpose() * darcy;
-    const Vector4 m2 = N * dJ_magnitude + dt * G.cwiseAbs().transpose() * darcy.cwiseAbs();
-    const Vector4 r3 = -N * (solid_change + eroded);
-    const Vector4 m3 = N * (solid_change_magnitude + eroded_magnitude);
-    const Vector4 fines_change = (c_n - c_old_n) * pore_volume + c_old_n * pore_change;
-    const Vector4 fines_change_magnitude = c_n.cwiseAbs() * pore_volume + c_old_n.cwiseAbs() * pore_volume_old;
-    const Vector4 r4 = N.cwiseProduct(fines_change) - N * eroded - dt * G.transpose() * fines_flux;
-    const Vector4 m4 = N.cwiseProduct(fines_change_magnitude) + N * eroded_magnitude +
-                       dt * G.cwiseAbs().transpose() * (c * q).cwiseAbs() +
-                       dt * dispersion * G.cwiseAbs().transpose() * grad_c.cwiseAbs();
-    const Eigen::Matrix<double, 8, 1> r5 = Nq.transpose() * (q + darcy);
-    const Eigen::Matrix<double, 8, 1> m5 = Nq.transpose() * (q.cwiseAbs() + darcy.cwiseAbs());
-    for (int a = 0; a < 4; ++a) {
-      R[P[a]] += w * r2[a];
-      mag[P[a]] += w * m2[a];
-      R[F[a]] += w * r3[a];
-      mag[F[a]] += w * m3[a];
-      R[C[a]] += w * r4[a];
-      mag[C[a]] += w * m4[a];
-    }
-    for (int k = 0; k < 8; ++k) {
-      R[Q[k]] += w * r5[k];
-      mag[Q[k]] += w * m5[k];
-    }
+CornerValues corner_values(const ErosionVector& now, const ErosionVector& old) {
+  return {corner_values(now, pore_pressure), corner_values(now, porosity),  corner_values(now, concentration),
+          corner_values(old, porosity),      corner_values(old, concentration), flux_values(now)};
+}
 
-    // Slopes of the point quantities: d(.)/d(u) = (.)_J bv, d(.)/d(phi_n) = (.)_phi N^T, ...
-    const double eroded_by_J = dt * (s.rate + J * s.rate_by_J);
-    const double eroded_by_phi = dt * J * s.rate_by_phi;
-    const Eigen::Matrix<double, 1, 8> eroded_by_q = dt * J * s.rate_by_q.transpose() * Nq;
-    const Eigen::Matrix<double, 4, 8> Gt_Nq = G.transpose() * Nq;
-    for (int a = 0; a < 4; ++a) {
-      const double wa = w * N[a];
-      // R2
-      K.block<1, 16>(P[a], U) += wa * bv + w * dt * Gt_grad_p[a] * s.mobility_by_J * bv;
-      for (int b = 0; b < 4; ++b) {
-        K(P[a], P[b]) += w * dt * s.mobility * G.col(a).dot(G.col(b));
-        K(P[a], F[b]) += w * dt * Gt_grad_p[a] * s.mobility_by_phi * N[b];
-        K(P[a], C[b]) += w * dt * Gt_grad_p[a] * s.mobility_by_c * N[b];
-      }
-      // R3
-      K.block<1, 16>(F[a], U) += wa * (-(1.0 - phi) - eroded_by_J) * bv;
-      for (int b = 0; b < 4; ++b) K(F[a], F[b]) += wa * (J - eroded_by_phi) * N[b];
-      for (int k = 0; k < 8; ++k) K(F[a], Q[k]) -= wa * eroded_by_q[k];
-      // R4
-      K.block<1, 16>(C[a], U) += wa * (c_n[a] * phi - eroded_by_J) * bv;
-      for (int b = 0; b < 4; ++b) {
-        K(C[a], F[b]) += wa * (c_n[a] * J - eroded_by_phi) * N[b];
-        K(C[a], C[b]) += (a == b ? wa * pore_volume : 0.0) - w * dt * G.col(a).dot(q) * N[b] +
-                         w * dt * dispersion * G.col(a).dot(G.col(b));
-      }
-      for (int k = 0; k < 8; ++k) {
-        K(C[a], Q[k]) += -wa * eroded_by_q[k] - w * dt * c * Gt_Nq(a, k) + w * dt * Gt_dispersion_by_q(a, k);
-      }
-    }
-    // R5: rows (corner a, component d) = N_a (q_d + mobility d_d p_w).
-    for (int k = 0; k < 8; ++k) {
-      const int a = k / 2, d = k % 2;
-      const double wa = w * N[a];
-      K.block<1, 16>(Q[k], U) += wa * grad_p[d] * s.mobility_by_J * bv;
-      for (int b = 0; b < 4; ++b) {
-        K(Q[k], Q[2 * b + d]) += wa * N[b];
-        K(Q[k], P[b]) += wa * s.mobility * G(d, b);
-        K(Q[k], F[b]) += wa * grad_p[d] * s.mobility_by_phi * N[b];
-        K(Q[k], C[b]) += wa * grad_p[d] * s.mobility_by_c * N[b];
-      }
+// What the balances share at a Gauss point: the geometry, the fields and their changes over
+// the step, the constitutive state and the erosion term dt n_hat J with its slopes.
+struct GaussPoint {
+  double w;  // weight det J
+  StrainMatrix B;
+  Row16 bv;  // d J / d u
+  Vector4 N;
+  Gradients4 G;
+  FluxShape Nq;
+  Eigen::Matrix<double, 16, 1> du;
+  double dJ, J, dJ_magnitude;
+  double phi, c, phi_old, dphi;
+  Eigen::Vector2d q, grad_p, grad_c;
+  PointState s;
+  Eigen::Matrix3d tangent;
+  Eigen::Vector3d stress;
+  double p_w;
+  Eigen::Vector2d darcy;  // -q of Darcy's law
+  Vector4 Gt_grad_p;
+  double eroded, eroded_magnitude;  // dt n_hat J
+  double eroded_by_J, eroded_by_phi;
+  Eigen::Matrix<double, 1, 8> eroded_by_q;
+};
+
+GaussPoint gauss_point(const NodeCoordinates& x_m, const ErosionMaterial& m, const ErosionVector& now,
+                       const ErosionVector& old, const CornerValues& v, double dt, const QuadraturePoint& point,
+                       const SkeletonPoint& skeleton) {
+  GaussPoint gp;
+  const auto u = now.head<16>(), u_old = old.head<16>();
+  const PointGeometry geo = point_geometry(x_m, point.xi);
+  gp.w = point.weight * geo.det_J;
+  gp.B = strain_matrix(geo.displacement_gradients);
+  gp.bv = gp.B.row(0) + gp.B.row(1);
+  gp.N = bilinear4(point.xi);
+  gp.G = geo.corner_gradients;
+  gp.Nq = flux_shape(gp.N);
+  // Changes over the step from the nodal changes: differences of O(1) totals would bury the
+  // small increments of short steps in round-off.
+  gp.du = u - u_old;
+  gp.dJ = gp.bv.dot(gp.du);
+  gp.J = 1.0 + gp.bv.dot(u);
+  gp.dJ_magnitude = gp.bv.cwiseAbs().dot(gp.du.cwiseAbs());
+  gp.phi = gp.N.dot(v.phi_n);
+  gp.c = gp.N.dot(v.c_n);
+  gp.phi_old = gp.N.dot(v.phi_old_n);
+  gp.dphi = gp.N.dot(v.phi_n - v.phi_old_n);
+  gp.q = gp.Nq * v.q_n;
+  gp.grad_p = gp.G * v.p;
+  gp.grad_c = gp.G * v.c_n;
+  gp.s = point_state(m, gp.J, gp.phi, gp.c, gp.q, skeleton);
+  gp.tangent = skeleton.tangent_Pa.topRows<3>();
+  gp.stress = skeleton.effective_stress_Pa + gp.tangent * (gp.B * gp.du - skeleton.suffusion_strain_increment);
+  gp.p_w = gp.N.dot(v.p);
+  gp.darcy = gp.s.mobility * gp.grad_p;
+  gp.Gt_grad_p = gp.G.transpose() * gp.grad_p;
+  gp.eroded = dt * gp.s.rate * gp.J;
+  gp.eroded_magnitude = dt * gp.s.rate_magnitude * gp.J;
+  // Slopes of the point quantities: d(.)/d(u) = (.)_J bv, d(.)/d(phi_n) = (.)_phi N^T, ...
+  gp.eroded_by_J = dt * (gp.s.rate + gp.J * gp.s.rate_by_J);
+  gp.eroded_by_phi = dt * gp.J * gp.s.rate_by_phi;
+  gp.eroded_by_q = dt * gp.J * gp.s.rate_by_q.transpose() * gp.Nq;
+  return gp;
+}
+
+// R1, equilibrium (Eq 7.19 of Eq 7.12): int B^T (sigma' - p_w m).
+void add_equilibrium(const GaussPoint& gp, ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
+  const double w = gp.w;
+  const StrainMatrix& B = gp.B;
+  out.residual.segment<16>(U) += w * B.transpose() * (gp.stress - gp.p_w * m_voigt);
+  out.magnitude.segment<16>(U) += w * B.cwiseAbs().transpose() * (gp.stress.cwiseAbs() + std::abs(gp.p_w) * m_voigt);
+  out.jacobian.block<16, 16>(U, U) += w * B.transpose() * gp.tangent * B;
+  const Eigen::Matrix<double, 16, 1> Bm = B.transpose() * m_voigt;
+  for (int a = 0; a < 4; ++a) out.jacobian.block<16, 1>(U, r.P[a]) -= w * Bm * gp.N[a];
+}
+
+// R2, mixture volume (Eq 7.20 of Eq 7.13): int N (J - J_old) + dt int grad N . (k / (rho_bar g)) grad p_w.
+void add_mixture_volume(const GaussPoint& gp, double dt, ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
+  const double w = gp.w;
+  const Vector4& N = gp.N;
+  const Gradients4& G = gp.G;
+  const PointState& s = gp.s;
+  auto& K = out.jacobian;
+  const Vector4 r2 = N * gp.dJ + dt * G.transpose() * gp.darcy;
+  const Vector4 m2 = N * gp.dJ_magnitude + dt * G.cwiseAbs().transpose() * gp.darcy.cwiseAbs();
+  for (int a = 0; a < 4; ++a) {
+    out.residual[r.P[a]] += w * r2[a];
+    out.magnitude[r.P[a]] += w * m2[a];
+  }
+  for (int a = 0; a < 4; ++a) {
+    const double wa = w * N[a];
+    K.block<1, 16>(r.P[a], U) += wa * gp.bv + w * dt * gp.Gt_grad_p[a] * s.mobility_by_J * gp.bv;
+    for (int b = 0; b < 4; ++b) {
+      K(r.P[a], r.P[b]) += w * dt * s.mobility * G.col(a).dot(G.col(b));
+      K(r.P[a], r.F[b]) += w * dt * gp.Gt_grad_p[a] * s.mobility_by_phi * N[b];
+      K(r.P[a], r.C[b]) += w * dt * gp.Gt_grad_p[a] * s.mobility_by_c * N[b];
     }
   }
+}
 
-  // Discharge of fines through the outflow sides: dt int N c max(q . n, 0) ds.
+// R3, skeleton volume (Eq 7.21 of Eq 7.14): int N [(1 - phi_old) J_old - (1 - phi) J - dt n_hat J].
+void add_skeleton_volume(const GaussPoint& gp, ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
+  const double w = gp.w, J = gp.J;
+  const Vector4& N = gp.N;
+  auto& K = out.jacobian;
+  // (1 - phi) J - (1 - phi_old) J_old, term by term. Its scale is the total, (1 - phi) J: an
+  // increment below the totals' round-off cannot be resolved, so a Newton test on the
+  // increments alone would never end for short steps.
+  const double solid_change = (1.0 - gp.phi_old) * gp.dJ - gp.dphi * J;
+  const double solid_change_magnitude = (1.0 - gp.phi) * J + (1.0 - gp.phi_old) * (J - gp.dJ);
+  const Vector4 r3 = -N * (solid_change + gp.eroded);
+  const Vector4 m3 = N * (solid_change_magnitude + gp.eroded_magnitude);
+  for (int a = 0; a < 4; ++a) {
+    out.residual[r.F[a]] += w * r3[a];
+    out.magnitude[r.F[a]] += w * m3[a];
+  }
+  for (int a = 0; a < 4; ++a) {
+    const double wa = w * N[a];
+    K.block<1, 16>(r.F[a], U) += wa * (-(1.0 - gp.phi) - gp.eroded_by_J) * gp.bv;
+    for (int b = 0; b < 4; ++b) K(r.F[a], r.F[b]) += wa * (J - gp.eroded_by_phi) * N[b];
+    for (int k = 0; k < 8; ++k) K(r.F[a], r.Q[k]) -= wa * gp.eroded_by_q[k];
+  }
+}
+
+// R4, fluidised fines (Eq 7.22 of Eq 7.15), in the element: the lumped storage
+// (c_a - c_a,old) int N_a phi J + c_a,old int N_a (phi J - (phi J)_old), less the eroded
+// dt int N_a n_hat J, less the transport dt int grad N_a . (c q - D grad c).
+void add_fluidised_fines(const GaussPoint& gp, const CornerValues& v, const ErosionMaterial& m, double dt,
+                         ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
+  const double w = gp.w, J = gp.J, c = gp.c;
+  const Vector4& N = gp.N;
+  const Gradients4& G = gp.G;
+  const Eigen::Vector2d& q = gp.q;
+  auto& K = out.jacobian;
+  // c phi J - (c phi J)_old, term by term, scaled by the total as R3's change. The fluidised
+  // fines are lumped in c (node a holds c_a int N_a phi J): the storage term then keeps c from
+  // undershooting after sudden changes, which the consistent form does not.
+  const double pore_volume = gp.phi * J, pore_change = gp.dphi * J + gp.phi_old * gp.dJ;
+  const double pore_volume_old = pore_volume - pore_change;
+  const double dispersion = m.fines_dispersion_m2_s + m.dispersivity_m * gp.s.speed;
+  const Eigen::Vector2d fines_flux = c * q - dispersion * gp.grad_c;
+  // d(D grad c)/dq = alpha_L grad c (q / |q|)^T Nq
+  const Eigen::Matrix<double, 2, 8> dispersion_by_q =
+      gp.s.speed > 0.0 ? Eigen::Matrix<double, 2, 8>(m.dispersivity_m * gp.grad_c * (q / gp.s.speed).transpose() * gp.Nq)
+                       : Eigen::Matrix<double, 2, 8>::Zero();
+  const Eigen::Matrix<double, 4, 8> Gt_dispersion_by_q = G.transpose() * dispersion_by_q;
+  const Vector4 fines_change = (v.c_n - v.c_old_n) * pore_volume + v.c_old_n * pore_change;
+  const Vector4 fines_change_magnitude = v.c_n.cwiseAbs() * pore_volume + v.c_old_n.cwiseAbs() * pore_volume_old;
+  const Vector4 r4 = N.cwiseProduct(fines_change) - N * gp.eroded - dt * G.transpose() * fines_flux;
+  const Vector4 m4 = N.cwiseProduct(fines_change_magnitude) + N * gp.eroded_magnitude +
+                     dt * G.cwiseAbs().transpose() * (c * q).cwiseAbs() +
+                     dt * dispersion * G.cwiseAbs().transpose() * gp.grad_c.cwiseAbs();
+  for (int a = 0; a < 4; ++a) {
+    out.residual[r.C[a]] += w * r4[a];
+    out.magnitude[r.C[a]] += w * m4[a];
+  }
+  const Eigen::Matrix<double, 4, 8> Gt_Nq = G.transpose() * gp.Nq;
+  for (int a = 0; a < 4; ++a) {
+    const double wa = w * N[a];
+    K.block<1, 16>(r.C[a], U) += wa * (v.c_n[a] * gp.phi - gp.eroded_by_J) * gp.bv;
+    for (int b = 0; b < 4; ++b) {
+      K(r.C[a], r.F[b]) += wa * (v.c_n[a] * J - gp.eroded_by_phi) * N[b];
+      K(r.C[a], r.C[b]) += (a == b ? wa * pore_volume : 0.0) - w * dt * G.col(a).dot(q) * N[b] +
+                           w * dt * dispersion * G.col(a).dot(G.col(b));
+    }
+    for (int k = 0; k < 8; ++k) {
+      K(r.C[a], r.Q[k]) += -wa * gp.eroded_by_q[k] - w * dt * c * Gt_Nq(a, k) + w * dt * Gt_dispersion_by_q(a, k);
+    }
+  }
+}
+
+// R4 on the outflow sides (Eq 7.22's boundary term): the fines discharged,
+// dt int_outflow N c max(q . n, 0) ds.
+void add_fines_discharge(const NodeCoordinates& x_m, const CornerValues& v, double dt, unsigned outflow_sides,
+                         ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
   for (int side = 0; side < 4; ++side) {
     if (!(outflow_sides & (1u << side))) continue;
     for (const auto& [t, weight] : gauss_line(3)) {
       const SidePoint sp = outflow_point(x_m, side, t);
       const FluxShape Nq = flux_shape(sp.N);
-      const double c = sp.N.dot(c_n);
-      const double qn = (Nq * q_n).dot(sp.normal_ds);
+      const double c = sp.N.dot(v.c_n);
+      const double qn = (Nq * v.q_n).dot(sp.normal_ds);
       if (!(qn > 0.0)) continue;
       const Eigen::Matrix<double, 1, 8> qn_by_q = sp.normal_ds.transpose() * Nq;
       for (int a = 0; a < 4; ++a) {
         const double wa = weight * dt * sp.N[a];
-        R[C[a]] += wa * c * qn;
-        mag[C[a]] += wa * std::abs(c * qn);
-        for (int b = 0; b < 4; ++b) K(C[a], C[b]) += wa * qn * sp.N[b];
-        for (int k = 0; k < 8; ++k) K(C[a], Q[k]) += wa * c * qn_by_q[k];
+        out.residual[r.C[a]] += wa * c * qn;
+        out.magnitude[r.C[a]] += wa * std::abs(c * qn);
+        for (int b = 0; b < 4; ++b) out.jacobian(r.C[a], r.C[b]) += wa * qn * sp.N[b];
+        for (int k = 0; k < 8; ++k) out.jacobian(r.C[a], r.Q[k]) += wa * c * qn_by_q[k];
       }
     }
   }
+}
+
+// R5, Darcy flux (Eq 7.23 of Eq 7.16): int N (q + (k / (rho_bar g)) grad p_w); rows (corner a,
+// component d) = N_a (q_d + mobility d_d p_w).
+void add_darcy_flux(const GaussPoint& gp, ErosionElementSystem& out) {
+  const CornerRows& r = corner_rows();
+  const double w = gp.w;
+  const Vector4& N = gp.N;
+  const PointState& s = gp.s;
+  auto& K = out.jacobian;
+  const Eigen::Matrix<double, 8, 1> r5 = gp.Nq.transpose() * (gp.q + gp.darcy);
+  const Eigen::Matrix<double, 8, 1> m5 = gp.Nq.transpose() * (gp.q.cwiseAbs() + gp.darcy.cwiseAbs());
+  for (int k = 0; k < 8; ++k) {
+    out.residual[r.Q[k]] += w * r5[k];
+    out.magnitude[r.Q[k]] += w * m5[k];
+  }
+  for (int k = 0; k < 8; ++k) {
+    const int a = k / 2, d = k % 2;
+    const double wa = w * N[a];
+    K.block<1, 16>(r.Q[k], U) += wa * gp.grad_p[d] * s.mobility_by_J * gp.bv;
+    for (int b = 0; b < 4; ++b) {
+      K(r.Q[k], r.Q[2 * b + d]) += wa * N[b];
+      K(r.Q[k], r.P[b]) += wa * s.mobility * gp.G(d, b);
+      K(r.Q[k], r.F[b]) += wa * gp.grad_p[d] * s.mobility_by_phi * N[b];
+      K(r.Q[k], r.C[b]) += wa * gp.grad_p[d] * s.mobility_by_c * N[b];
+    }
+  }
+}
+
+}  // namespace
+
+ErosionElementSystem erosion_element(const NodeCoordinates& x_m, const ErosionMaterial& m,
+                                     const ErosionVector& now, const ErosionVector& old, double dt,
+                                     const ErosionPointState& skeleton_start, unsigned outflow_sides) {
+  const CornerValues v = corner_values(now, old);
+  ErosionElementSystem out;
+  out.residual.setZero();
+  out.jacobian.setZero();
+  out.magnitude.setZero();
+  const std::vector<QuadraturePoint>& points = gauss_square(3);
+  for (std::size_t g = 0; g < points.size(); ++g) {
+    const GaussPoint gp = gauss_point(x_m, m, now, old, v, dt, points[g], skeleton_start[g]);
+    add_equilibrium(gp, out);
+    add_mixture_volume(gp, dt, out);
+    add_skeleton_volume(gp, out);
+    add_fluidised_fines(gp, v, m, dt, out);
+    add_darcy_flux(gp, out);
+  }
+  add_fines_discharge(x_m, v, dt, outflow_sides, out);
   return out;
 }
 

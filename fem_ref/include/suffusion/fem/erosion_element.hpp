@@ -27,7 +27,8 @@
 // f_c - f_rhs) at the local |q|, the mean effective stress p' and f_c.
 //
 // Residuals (backward Euler; the balance rows are volumes per step, so a step of dt = 0 is the
-// undrained response; N are the corner functions):
+// undrained response; N are the corner functions), Eqs 7.19-7.23, each with its Jacobian rows
+// in a function of erosion_element.cpp named after its balance:
 //   R1 = int B^T (sigma'_0 + D_e (eps - eps*) - p_w m)               (external forces by the model)
 //   R2 = int N (J - J_old) + dt int grad N . (k / (rho_bar g)) grad p_w
 //   R3 = int N [(1 - phi_old) J_old - (1 - phi) J - dt n_hat J]
