@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <span>
 #include <sstream>
 
 #include "suffusion/fem/assembly.hpp"
@@ -471,51 +472,67 @@ double ErosionModel::plastic_shear_strain(int element, int g) const {
   return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].plastic_shear_strain;
 }
 
-// Per point: stress (3 + 1), strain of erosion (3), p', J, K_t, tangent (12), elastic K and G,
-// history (4).
-constexpr std::size_t values_per_point = 28;
+namespace {
+
+std::span<double> values(double& x) { return {&x, 1}; }
+std::span<const double> values(const double& x) { return {&x, 1}; }
+template <class Derived>
+std::span<double> values(Eigen::PlainObjectBase<Derived>& m) { return {m.data(), static_cast<std::size_t>(m.size())}; }
+template <class Derived>
+std::span<const double> values(const Eigen::PlainObjectBase<Derived>& m) {
+  return {m.data(), static_cast<std::size_t>(m.size())};
+}
+
+// A Gauss point's restart values, each field once, in the order of point_history(): its
+// SkeletonPoint and its history. Point and History const to save, non-const to restore.
+template <class Point, class History>
+auto point_values(Point& p, History& h) {
+  return std::array{values(p.effective_stress_Pa), values(p.out_of_plane_stress_Pa),
+                    values(p.suffusion_strain_increment), values(p.mean_stress_Pa),
+                    values(p.volume_ratio), values(p.bulk_modulus_Pa),
+                    values(p.tangent_Pa), values(p.elastic_bulk_Pa),
+                    values(p.elastic_shear_Pa), values(h.void_ratio),
+                    values(h.fines_content), values(h.shear_strain),
+                    values(h.plastic_shear_strain)};
+}
+
+template <class History>
+std::size_t values_per_point() {
+  SkeletonPoint p;
+  History h{};
+  std::size_t count = 0;
+  for (const auto field : point_values(p, h)) count += field.size();
+  return count;
+}
+
+}  // namespace
 
 std::vector<double> ErosionModel::point_history() const {
   std::vector<double> out;
-  out.reserve(history_.size() * 9 * values_per_point);
+  out.reserve(history_.size() * 9 * values_per_point<PointHistory>());
   for (std::size_t e = 0; e < history_.size(); ++e) {
     for (std::size_t g = 0; g < 9; ++g) {
-      const SkeletonPoint& p = skeleton_[e][g];
-      const PointHistory& h = history_[e][g];
-      out.insert(out.end(), p.effective_stress_Pa.data(), p.effective_stress_Pa.data() + 3);
-      out.push_back(p.out_of_plane_stress_Pa);
-      out.insert(out.end(), p.suffusion_strain_increment.data(), p.suffusion_strain_increment.data() + 3);
-      out.insert(out.end(), {p.mean_stress_Pa, p.volume_ratio, p.bulk_modulus_Pa});
-      out.insert(out.end(), p.tangent_Pa.data(), p.tangent_Pa.data() + 12);
-      out.insert(out.end(), {p.elastic_bulk_Pa, p.elastic_shear_Pa});
-      out.insert(out.end(), {h.void_ratio, h.fines_content, h.shear_strain, h.plastic_shear_strain});
+      for (const auto field : point_values(skeleton_[e][g], history_[e][g])) out.insert(out.end(), field.begin(), field.end());
     }
   }
   return out;
 }
 
 void ErosionModel::restore_point_history(const std::vector<double>& history, long failed_points) {
-  if (history.size() != history_.size() * 9 * values_per_point) {
+  const std::size_t per_point = values_per_point<PointHistory>();
+  if (history.size() != history_.size() * 9 * per_point) {
     throw std::invalid_argument("erosion model: restored point history has " + std::to_string(history.size()) +
-                                " values, the mesh needs " + std::to_string(history_.size() * 9 * values_per_point) +
-                                " (" + std::to_string(values_per_point) +
+                                " values, the mesh needs " + std::to_string(history_.size() * 9 * per_point) +
+                                " (" + std::to_string(per_point) +
                                 " per Gauss point; a checkpoint of another mesh or of an older version)");
   }
   const double* v = history.data();
   for (std::size_t e = 0; e < history_.size(); ++e) {
     for (std::size_t g = 0; g < 9; ++g) {
-      SkeletonPoint& p = skeleton_[e][g];
-      p.effective_stress_Pa = Eigen::Map<const Eigen::Vector3d>(v);
-      p.out_of_plane_stress_Pa = v[3];
-      p.suffusion_strain_increment = Eigen::Map<const Eigen::Vector3d>(v + 4);
-      p.mean_stress_Pa = v[7];
-      p.volume_ratio = v[8];
-      p.bulk_modulus_Pa = v[9];
-      p.tangent_Pa = Eigen::Map<const SkeletonTangent>(v + 10);
-      p.elastic_bulk_Pa = v[22];
-      p.elastic_shear_Pa = v[23];
-      history_[e][g] = {v[24], v[25], v[26], v[27]};
-      v += values_per_point;
+      for (const auto field : point_values(skeleton_[e][g], history_[e][g])) {
+        std::copy_n(v, field.size(), field.begin());
+        v += field.size();
+      }
     }
   }
   failed_points_ = failed_points;

@@ -156,9 +156,9 @@ class ErosionModel {
   double plastic_shear_strain(int element, int g) const;
   // Gauss points whose suffusion strain could not be applied since the start (failed soil).
   long failed_points() const { return failed_points_; }
-  // Per Gauss point, 28 values each: its SkeletonPoint and its history (void ratio, fines
-  // content and suffusion shear strain at the last erosion, plastic shear strain); for restarts (restore after
-  // restore()).
+  // Per Gauss point, its SkeletonPoint and its history (void ratio, fines content and suffusion
+  // shear strain at the last erosion, plastic shear strain), from one list of the fields that
+  // also restores them; for restarts (restore_point_history after restore()).
   std::vector<double> point_history() const;
   void restore_point_history(const std::vector<double>& history, long failed_points);
   // The Jacobian of the free equations as last assembled (benchmarks of the linear solvers).
