@@ -1,5 +1,6 @@
 # fem_ref: the FEM reference solver (thesis Ch. 7): plane-strain mixed elements, Biot
-# consolidation with the erosion fields to come, sparse direct solves.
+# consolidation and the five-field seepage-erosion model, sparse direct solves, and the dam
+# scene's run (its run file and checkpoints through common/).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # MUMPS, sequential build (Debian libmumps-seq-dev): its fake-MPI library stands in for MPI.
 find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
@@ -11,6 +12,10 @@ add_library(suffusion_fem
   src/assembly.cpp
   src/block_mesh.cpp
   src/critical_state_skeleton.cpp
+  src/dam_checkpoint.cpp
+  src/dam_metrics.cpp
+  src/dam_run.cpp
+  src/dam_scene.cpp
   src/dof_map.cpp
   src/element_geometry.cpp
   src/erosion_element.cpp
@@ -28,7 +33,7 @@ add_library(suffusion_fem
 )
 add_library(suffusion::fem ALIAS suffusion_fem)
 target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor suffusion::common PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX
   ${DMUMPS_SEQ_LIBRARY} ${MUMPS_COMMON_SEQ_LIBRARY} ${MPISEQ_SEQ_LIBRARY})
 target_include_directories(suffusion_fem SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 suffusion_warnings(suffusion_fem)

@@ -3,20 +3,32 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/predictor/parameter_tables.hpp"
 
 namespace suffusion {
 
 namespace config {
 namespace {
 
-
+// [critical_state]: the parameters of the suffusion strains and of the critical-state skeleton,
+// the parameter table's keys with the dam's set of thesis Table 7.1 as the default (Table 6.4
+// but for e_hc_cr0, e_hf_cr0, xi and lambda).
+void add_critical_state_keys(std::vector<KeySpec>& keys) {
+  const CriticalStateParams dam = thesis_table_7_1_critical_state();
+  for (const CriticalStateParameterEntry& p : critical_state_parameters) {
+    KeySpec key = key_spec(p);
+    key.fallback = dam.*p.member / p.to_si;
+    keys.push_back(key);
+  }
+}
 
 std::vector<KeySpec> fem_keys() {
   using K = ValueKind;
   using namespace units;
   constexpr double megapascal = 1e6;
-  return {
+  std::vector<KeySpec> keys{
       {"kind", K::text, "-", 1.0, {}, true, {}, {"fem"}, "scene kind"},
       {"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"},
       {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
@@ -48,10 +60,10 @@ std::vector<KeySpec> fem_keys() {
        "K_0 = sigma'_h / sigma'_v of the initial geostatic stress"},
       {"soil.suffusion_strains", K::boolean, "-", 1.0, true, false, {}, {},
        "erosion deforms the skeleton: the strains at constant stress of the critical-state model "
-       "(thesis Eqs 6.41-6.43, Table 7.1's parameters) at every Gauss point; false: none"},
+       "(thesis Eqs 6.41-6.43, the [critical_state] parameters) at every Gauss point; false: none"},
       {"soil.skeleton", K::text, "-", 1.0, std::string("elastic"), false, {}, {"elastic", "critical_state"},
        "the skeleton's response to loading: elastic (young_modulus, poisson_ratio) or critical_state "
-       "(thesis Eqs 6.31-6.39 with Table 7.1's parameters: the tangent at each Gauss point's state)"},
+       "(thesis Eqs 6.31-6.39 with the [critical_state] parameters: the tangent at each Gauss point's state)"},
       {"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
        "rho_s (Table 7.1: 2.65 g/cm^3)"},
       {"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
@@ -100,6 +112,8 @@ std::vector<KeySpec> fem_keys() {
        "commit the run file (series and restart state) every this many steps"},
       {"output.file", K::text, "-", 1.0, std::string(), false, {}, {}, "run file (default runs/<name>.h5)"},
   };
+  add_critical_state_keys(keys);
+  return keys;
 }
 
 void check_fem(const SceneTable& table, std::vector<Diagnostic>& out) {
@@ -152,6 +166,7 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   s.lateral_stress_ratio = t.real("soil.lateral_stress_ratio");
   s.suffusion_strains = t.boolean("soil.suffusion_strains");
   s.critical_state_skeleton = t.text("soil.skeleton") == "critical_state";
+  for (const CriticalStateParameterEntry& p : critical_state_parameters) s.critical_state.*p.member = t.real(p.key);
   s.solid_density_kg_m3 = t.real("soil.solid_density");
   s.fluid_density_kg_m3 = t.real("soil.fluid_density");
   s.initial_porosity = t.real("soil.initial_porosity");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "suffusion/common/config.hpp"
+#include "suffusion/predictor/critical_state.hpp"
 
 namespace suffusion {
 
@@ -34,6 +35,7 @@ struct FemScene {
   double lateral_stress_ratio = 0.0;  // K_0 of the initial geostatic stress
   bool suffusion_strains = true;      // strains of erosion from the critical-state model
   bool critical_state_skeleton = false;  // its response to loading too (else linear elasticity)
+  CriticalStateParams critical_state;    // of both ([critical_state]; the dam's: thesis Table 7.1)
   double solid_density_kg_m3 = 0.0, fluid_density_kg_m3 = 0.0;
   double initial_porosity = 0.0, initial_fines_content = 0.0;
   std::string permeability_law;       // "porosity" (Eq 7.10) or "fines_content" (Eq 6.16)
