@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "suffusion/common/format.hpp"
+
 namespace suffusion::fem {
 
 namespace {
@@ -43,7 +45,10 @@ Mesh block_mesh(const std::vector<MeshBlock>& blocks, const std::map<std::string
   Mesh mesh;
   NodeTable nodes(mesh);
   for (const MeshBlock& b : blocks) {
-    if (b.nx < 1 || b.ny < 1) throw std::invalid_argument("block mesh: a block needs nx, ny >= 1");
+    if (b.nx < 1 || b.ny < 1) {
+      throw std::invalid_argument("block mesh: a block of nx = " + std::to_string(b.nx) + ", ny = " + std::to_string(b.ny) +
+                                  "; accepted >= 1");
+    }
     const int columns = 2 * b.nx + 1, rows = 2 * b.ny + 1;
     std::vector<int> id(static_cast<std::size_t>(columns * rows), -1);
     for (int j = 0; j < rows; ++j) {
@@ -101,7 +106,10 @@ Mesh dam_mesh(const DamMeshSpec& s) {
   const double toe_x = s.toe_x_m();
   if (!(s.element_size_m > 0.0) || !(s.crest_half_width_m > 0.0) || !(s.dam_height_m > 0.0) ||
       !(s.foundation_height_m > 0.0) || !(s.slope_run_per_rise > 0.0)) {
-    throw std::invalid_argument("dam mesh: sizes and the slope must be > 0");
+    throw std::invalid_argument("dam mesh: element size " + format_number(s.element_size_m) + " m, crest half width " +
+                                format_number(s.crest_half_width_m) + " m, dam height " + format_number(s.dam_height_m) +
+                                " m, foundation height " + format_number(s.foundation_height_m) + " m, slope " +
+                                format_number(s.slope_run_per_rise) + "; accepted > 0");
   }
   if (!(toe_x < s.length_m)) {
     throw std::invalid_argument("dam mesh: the slope's toe (x = " + std::to_string(toe_x) +

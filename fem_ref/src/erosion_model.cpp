@@ -6,6 +6,7 @@
 #include <span>
 #include <sstream>
 
+#include "suffusion/common/format.hpp"
 #include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
@@ -36,8 +37,11 @@ std::string at_time(double time_s) {
 ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threads)
     : mesh_(std::move(mesh)), material_(material), dofs_(mesh_, erosion_corner_fields), threads_(threads) {
   check_mesh(mesh_);
-  if (threads_ < 1) throw std::invalid_argument("erosion model: threads must be >= 1");
-  if (!material_.skeleton.valid()) throw std::invalid_argument("erosion model: accepted E > 0 and -1 < nu < 0.5");
+  if (threads_ < 1) throw std::invalid_argument("erosion model: threads = " + std::to_string(threads_) + "; accepted >= 1");
+  if (!material_.skeleton.valid()) {
+    throw std::invalid_argument("erosion model: E = " + format_number(material_.skeleton.young_modulus_Pa) + " Pa, nu = " +
+                                format_number(material_.skeleton.poisson_ratio) + "; accepted E > 0 and -1 < nu < 0.5");
+  }
   for (const ParameterCheck& problem : {check(material_.permeability), check(material_.erosion)}) {
     if (!problem) continue;
     char message[256];
@@ -45,15 +49,23 @@ ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threa
     throw std::invalid_argument(std::string("erosion model: ") + message);
   }
   if (!(material_.erosion.velocity_exponent >= 1.0)) {
-    throw std::invalid_argument("erosion model: erosion velocity exponent a_e must be >= 1 (its Jacobian is infinite at q = 0 below 1)");
+    throw std::invalid_argument("erosion model: erosion velocity exponent a_e = " +
+                                format_number(material_.erosion.velocity_exponent) +
+                                "; accepted >= 1 (its Jacobian is infinite at q = 0 below 1)");
   }
   if (!(material_.initial_porosity > 0.0 && material_.initial_porosity < 1.0) ||
       !(material_.initial_fines_content >= 0.0 && material_.initial_fines_content < 1.0)) {
-    throw std::invalid_argument("erosion model: accepted 0 < initial porosity < 1 and 0 <= initial fines content < 1");
+    throw std::invalid_argument("erosion model: initial porosity " + format_number(material_.initial_porosity) +
+                                ", initial fines content " + format_number(material_.initial_fines_content) +
+                                "; accepted 0 < initial porosity < 1 and 0 <= initial fines content < 1");
   }
   if (!(material_.solid_density_kg_m3 > 0.0 && material_.fluid_density_kg_m3 > 0.0 && material_.gravity_m_s2 > 0.0 &&
         material_.fines_dispersion_m2_s >= 0.0)) {
-    throw std::invalid_argument("erosion model: accepted densities > 0, gravity > 0, fines dispersion >= 0");
+    throw std::invalid_argument("erosion model: densities " + format_number(material_.solid_density_kg_m3) + " and " +
+                                format_number(material_.fluid_density_kg_m3) + " kg/m^3, gravity " +
+                                format_number(material_.gravity_m_s2) + " m/s^2, fines dispersion " +
+                                format_number(material_.fines_dispersion_m2_s) +
+                                " m^2/s; accepted densities > 0, gravity > 0, fines dispersion >= 0");
   }
   const auto elements = mesh_.element_count();
   element_dofs_.resize(elements);
@@ -255,7 +267,7 @@ bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, double mer
 }
 
 ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& newton) {
-  if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt must be >= 0 s");
+  if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt = " + format_number(dt_s) + " s; accepted >= 0 s");
   using clock = std::chrono::steady_clock;
   const Eigen::VectorXd start = now_;
   ErosionStepReport report;
@@ -289,10 +301,16 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
     }
     const auto t = clock::now();
     Eigen::VectorXd correction;
-    if (!newton_correction(residual, merit(), newton, report, correction)) fail("the Jacobian is singular");
+    if (!newton_correction(residual, merit(), newton, report, correction)) {
+      fail("the Jacobian of " + std::to_string(jacobian_.rows()) + " equations is singular (Newton iteration " +
+           std::to_string(report.iterations + 1) + ")");
+    }
     report.solve_s += seconds_since(t);
     ++report.iterations;
-    if (!correction.allFinite()) fail("the Newton correction is not finite");
+    if (!correction.allFinite()) {
+      fail("the correction of Newton iteration " + std::to_string(report.iterations) + " has " +
+           std::to_string((!correction.array().isFinite()).count()) + " entries not finite");
+    }
     // Backtracking: halve the step until the largest scaled residual falls.
     const Eigen::VectorXd base = now_;
     const double before = merit();
@@ -311,7 +329,10 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
       length *= 0.5;
       ++report.line_search_cuts;
     }
-    if (!std::isfinite(merit())) fail("the residual is not finite after the line search");
+    if (!std::isfinite(merit())) {
+      fail("the residual of Newton iteration " + std::to_string(report.iterations) + " is not finite after " +
+           std::to_string(newton.line_search_halvings) + " halvings of the line search");
+    }
     if (newton.on_iteration) newton.on_iteration(report.iterations, merit());
   }
   try {
@@ -593,7 +614,9 @@ double advance(ErosionModel& model, double end_time_s, double dt_s, const Adapti
                const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step) {
   if (!(steps.min_dt_s > 0.0 && steps.min_dt_s <= steps.max_dt_s && steps.cut > 0.0 && steps.cut < 1.0 &&
         steps.growth >= 1.0)) {
-    throw std::invalid_argument("adaptive steps: accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
+    throw std::invalid_argument("adaptive steps: min_dt " + format_number(steps.min_dt_s) + " s, max_dt " +
+                                format_number(steps.max_dt_s) + " s, cut " + format_number(steps.cut) + ", growth " +
+                                format_number(steps.growth) + "; accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
   }
   dt_s = std::clamp(dt_s, steps.min_dt_s, steps.max_dt_s);
   while (model.time_s() < end_time_s) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "suffusion/common/format.hpp"
+
 namespace suffusion::fem {
 
 namespace {
@@ -20,11 +22,17 @@ void givens(double a, double b, double& c, double& s) {
 GmresReport gmres(const LinearOperator& apply_A, const LinearOperator& apply_M_inverse, const Eigen::VectorXd& b,
                   Eigen::VectorXd& x, const GmresSettings& settings) {
   if (!(settings.restart >= 1 && settings.max_iterations >= 0 && settings.relative_tolerance > 0.0)) {
-    throw std::invalid_argument("gmres: accepted restart >= 1, max_iterations >= 0, relative_tolerance > 0");
+    throw std::invalid_argument("gmres: restart " + std::to_string(settings.restart) + ", max_iterations " +
+                                std::to_string(settings.max_iterations) + ", relative_tolerance " +
+                                format_number(settings.relative_tolerance) +
+                                "; accepted restart >= 1, max_iterations >= 0, relative_tolerance > 0");
   }
   const Eigen::Index n = b.size();
   if (x.size() == 0) x = Eigen::VectorXd::Zero(n);
-  if (x.size() != n) throw std::invalid_argument("gmres: the initial guess and the right-hand side differ in size");
+  if (x.size() != n) {
+    throw std::invalid_argument("gmres: the initial guess has " + std::to_string(x.size()) + " entries, the right-hand side " +
+                                std::to_string(n));
+  }
 
   GmresReport report;
   const double b_norm = b.norm();

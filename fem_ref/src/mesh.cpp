@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "suffusion/common/format.hpp"
 #include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
@@ -57,11 +58,16 @@ const std::vector<Edge>& Mesh::edge_group(const std::string& name) const {
 }
 
 Mesh rectangle_mesh(const RectangleMeshSpec& spec) {
-  if (spec.nx < 1 || spec.ny < 1) throw std::invalid_argument("rectangle mesh: nx and ny must be >= 1");
+  if (spec.nx < 1 || spec.ny < 1) {
+    throw std::invalid_argument("rectangle mesh: nx = " + std::to_string(spec.nx) + ", ny = " + std::to_string(spec.ny) +
+                                "; accepted >= 1");
+  }
   if (!(spec.width_m > 0.0 && spec.height_m > 0.0))
-    throw std::invalid_argument("rectangle mesh: width and height must be > 0 m");
+    throw std::invalid_argument("rectangle mesh: width " + format_number(spec.width_m) + " m, height " +
+                                format_number(spec.height_m) + " m; accepted > 0 m");
   if (!(spec.x_ratio > 0.0 && spec.y_ratio > 0.0))
-    throw std::invalid_argument("rectangle mesh: grading ratios must be > 0");
+    throw std::invalid_argument("rectangle mesh: grading ratios " + format_number(spec.x_ratio) + " and " +
+                                format_number(spec.y_ratio) + "; accepted > 0");
   const std::vector<double> xs = graded_stations(spec.width_m, spec.nx, spec.x_ratio);
   const std::vector<double> ys = graded_stations(spec.height_m, spec.ny, spec.y_ratio);
   const int columns = 2 * spec.nx + 1, rows = 2 * spec.ny + 1;

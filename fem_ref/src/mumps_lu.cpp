@@ -58,7 +58,8 @@ struct MumpsLU::Instance {
     dmumps_c(&mumps);
   }
   [[noreturn]] void fail(const char* phase) const {
-    throw std::runtime_error(std::string("MUMPS ") + phase + " failed: INFOG(1) = " +
+    throw std::runtime_error(std::string("MUMPS ") + phase + " of " + std::to_string(mumps.n) + " equations (" +
+                             std::to_string(mumps.nnz) + " entries) failed: INFOG(1) = " +
                              std::to_string(infog(mumps, 1)) + ", INFOG(2) = " +
                              std::to_string(infog(mumps, 2)));
   }
@@ -103,7 +104,10 @@ MumpsLU& MumpsLU::operator=(MumpsLU&&) noexcept = default;
 
 bool MumpsLU::factorize(const Matrix& matrix) {
   Instance& s = *instance_;
-  if (matrix.rows() != matrix.cols()) throw std::invalid_argument("MumpsLU: the matrix is not square");
+  if (matrix.rows() != matrix.cols()) {
+    throw std::invalid_argument("MumpsLU: the matrix is " + std::to_string(matrix.rows()) + " x " +
+                                std::to_string(matrix.cols()) + ", not square");
+  }
   const bool new_pattern = s.gather(matrix);
   DMUMPS_STRUC_C& m = s.mumps;
   m.n = static_cast<MUMPS_INT>(matrix.rows());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "suffusion/common/format.hpp"
 #include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/inverted_element.hpp"
@@ -14,11 +15,14 @@ namespace suffusion::fem {
 PoroelasticModel::PoroelasticModel(Mesh mesh, const PoroelasticMaterial& material, int threads)
     : mesh_(std::move(mesh)), material_(material), dofs_(mesh_), threads_(threads) {
   check_mesh(mesh_);
-  if (threads_ < 1) throw std::invalid_argument("poroelastic model: threads must be >= 1");
+  if (threads_ < 1) throw std::invalid_argument("poroelastic model: threads = " + std::to_string(threads_) + "; accepted >= 1");
   if (!(material_.young_modulus_Pa > 0.0) || !(material_.poisson_ratio > -1.0 && material_.poisson_ratio < 0.5) ||
       !(material_.hydraulic_conductivity_m_s >= 0.0) || !(material_.storage_1_Pa >= 0.0)) {
-    throw std::invalid_argument(
-        "poroelastic model: accepted E > 0, -1 < nu < 0.5, hydraulic conductivity >= 0, storage >= 0");
+    throw std::invalid_argument("poroelastic model: E = " + format_number(material_.young_modulus_Pa) + " Pa, nu = " +
+                                format_number(material_.poisson_ratio) + ", hydraulic conductivity = " +
+                                format_number(material_.hydraulic_conductivity_m_s) + " m/s, storage = " +
+                                format_number(material_.storage_1_Pa) +
+                                " 1/Pa; accepted E > 0, -1 < nu < 0.5, hydraulic conductivity >= 0, storage >= 0");
   }
   element_dofs_.resize(mesh_.element_count());
   for (std::size_t e = 0; e < mesh_.element_count(); ++e) {
@@ -158,7 +162,7 @@ void PoroelasticModel::number_equations() {
 }
 
 StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
-  if (!(dt_s >= 0.0)) throw std::invalid_argument("poroelastic step: dt must be >= 0 s");
+  if (!(dt_s >= 0.0)) throw std::invalid_argument("poroelastic step: dt = " + format_number(dt_s) + " s; accepted >= 0 s");
   if (!pattern_analysed_) number_equations();  // before the parallel assembly reads them
   const Eigen::VectorXd start = now_;
   Eigen::VectorXd residual, magnitude;
@@ -188,8 +192,9 @@ StepReport PoroelasticModel::step(double dt_s, const NewtonSettings& newton) {
     const auto solve_start = clock::now();
     if (!solver_.factorize(jacobian_)) {
       now_ = start;
-      throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) +
-                             " s: the Jacobian is singular (a body free to move?)");
+      throw NewtonDivergence("poroelastic step at t = " + std::to_string(time_s_) + " s, dt = " + std::to_string(dt_s) +
+                             " s: the Jacobian of " + std::to_string(jacobian_.rows()) +
+                             " equations is singular (a body free to move?)");
     }
     const Eigen::VectorXd rhs = -residual.cwiseProduct(equation_scale_);
     const Eigen::VectorXd correction = solver_.solve(rhs).cwiseProduct(equation_scale_);
