@@ -3,12 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <span>
 #include <sstream>
 
+#include "suffusion/common/format.hpp"
 #include "suffusion/fem/assembly.hpp"
 #include "suffusion/fem/free_equation_assembler_impl.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/element_geometry.hpp"
+#include "suffusion/fem/inverted_element.hpp"
 #include "suffusion/predictor/critical_state_tensor.hpp"
 
 namespace suffusion::fem {
@@ -34,8 +37,11 @@ std::string at_time(double time_s) {
 ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threads)
     : mesh_(std::move(mesh)), material_(material), dofs_(mesh_, erosion_corner_fields), threads_(threads) {
   check_mesh(mesh_);
-  if (threads_ < 1) throw std::invalid_argument("erosion model: threads must be >= 1");
-  if (!material_.skeleton.valid()) throw std::invalid_argument("erosion model: accepted E > 0 and -1 < nu < 0.5");
+  if (threads_ < 1) throw std::invalid_argument("erosion model: threads = " + std::to_string(threads_) + "; accepted >= 1");
+  if (!material_.skeleton.valid()) {
+    throw std::invalid_argument("erosion model: E = " + format_number(material_.skeleton.young_modulus_Pa) + " Pa, nu = " +
+                                format_number(material_.skeleton.poisson_ratio) + "; accepted E > 0 and -1 < nu < 0.5");
+  }
   for (const ParameterCheck& problem : {check(material_.permeability), check(material_.erosion)}) {
     if (!problem) continue;
     char message[256];
@@ -43,15 +49,23 @@ ErosionModel::ErosionModel(Mesh mesh, const ErosionMaterial& material, int threa
     throw std::invalid_argument(std::string("erosion model: ") + message);
   }
   if (!(material_.erosion.velocity_exponent >= 1.0)) {
-    throw std::invalid_argument("erosion model: erosion velocity exponent a_e must be >= 1 (its Jacobian is infinite at q = 0 below 1)");
+    throw std::invalid_argument("erosion model: erosion velocity exponent a_e = " +
+                                format_number(material_.erosion.velocity_exponent) +
+                                "; accepted >= 1 (its Jacobian is infinite at q = 0 below 1)");
   }
   if (!(material_.initial_porosity > 0.0 && material_.initial_porosity < 1.0) ||
       !(material_.initial_fines_content >= 0.0 && material_.initial_fines_content < 1.0)) {
-    throw std::invalid_argument("erosion model: accepted 0 < initial porosity < 1 and 0 <= initial fines content < 1");
+    throw std::invalid_argument("erosion model: initial porosity " + format_number(material_.initial_porosity) +
+                                ", initial fines content " + format_number(material_.initial_fines_content) +
+                                "; accepted 0 < initial porosity < 1 and 0 <= initial fines content < 1");
   }
   if (!(material_.solid_density_kg_m3 > 0.0 && material_.fluid_density_kg_m3 > 0.0 && material_.gravity_m_s2 > 0.0 &&
         material_.fines_dispersion_m2_s >= 0.0)) {
-    throw std::invalid_argument("erosion model: accepted densities > 0, gravity > 0, fines dispersion >= 0");
+    throw std::invalid_argument("erosion model: densities " + format_number(material_.solid_density_kg_m3) + " and " +
+                                format_number(material_.fluid_density_kg_m3) + " kg/m^3, gravity " +
+                                format_number(material_.gravity_m_s2) + " m/s^2, fines dispersion " +
+                                format_number(material_.fines_dispersion_m2_s) +
+                                " m^2/s; accepted densities > 0, gravity > 0, fines dispersion >= 0");
   }
   const auto elements = mesh_.element_count();
   element_dofs_.resize(elements);
@@ -156,8 +170,12 @@ void ErosionModel::assemble(double dt_s, Eigen::VectorXd& residual, Eigen::Vecto
       dofs_, element_dofs_, threads_, Eigen::VectorXd(),
       [&](int e) {
         const auto k = static_cast<std::size_t>(e);
-        return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
-                               skeleton_[k], outflow_sides_[k]);
+        try {
+          return erosion_element(element_coordinates(mesh_, e), material_, gather(now_, e), gather(old_, e), dt_s,
+                                 skeleton_[k], outflow_sides_[k]);
+        } catch (const InvertedElement& inverted) {
+          throw inverted.located(e, time_s_);
+        }
       },
       residual, magnitude, jacobian_);
   for (int k = 0; k < dofs_.size(); ++k) {
@@ -249,7 +267,7 @@ bool ErosionModel::newton_correction(const Eigen::VectorXd& residual, double mer
 }
 
 ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& newton) {
-  if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt must be >= 0 s");
+  if (!(dt_s >= 0.0)) throw std::invalid_argument("erosion step: dt = " + format_number(dt_s) + " s; accepted >= 0 s");
   using clock = std::chrono::steady_clock;
   const Eigen::VectorXd start = now_;
   ErosionStepReport report;
@@ -283,10 +301,16 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
     }
     const auto t = clock::now();
     Eigen::VectorXd correction;
-    if (!newton_correction(residual, merit(), newton, report, correction)) fail("the Jacobian is singular");
+    if (!newton_correction(residual, merit(), newton, report, correction)) {
+      fail("the Jacobian of " + std::to_string(jacobian_.rows()) + " equations is singular (Newton iteration " +
+           std::to_string(report.iterations + 1) + ")");
+    }
     report.solve_s += seconds_since(t);
     ++report.iterations;
-    if (!correction.allFinite()) fail("the Newton correction is not finite");
+    if (!correction.allFinite()) {
+      fail("the correction of Newton iteration " + std::to_string(report.iterations) + " has " +
+           std::to_string((!correction.array().isFinite()).count()) + " entries not finite");
+    }
     // Backtracking: halve the step until the largest scaled residual falls.
     const Eigen::VectorXd base = now_;
     const double before = merit();
@@ -298,14 +322,17 @@ ErosionStepReport ErosionModel::step(double dt_s, const ErosionNewtonSettings& n
       }
       try {
         residual = assemble_and_measure();
-      } catch (const std::runtime_error&) {  // an element inverted by a too long step
+      } catch (const InvertedElement&) {  // a too long step: a shorter one may not
         report.residual.fill(HUGE_VAL);
       }
       if (merit() < before || cut == newton.line_search_halvings) break;
       length *= 0.5;
       ++report.line_search_cuts;
     }
-    if (!std::isfinite(merit())) fail("the residual is not finite after the line search");
+    if (!std::isfinite(merit())) {
+      fail("the residual of Newton iteration " + std::to_string(report.iterations) + " is not finite after " +
+           std::to_string(newton.line_search_halvings) + " halvings of the line search");
+    }
     if (newton.on_iteration) newton.on_iteration(report.iterations, merit());
   }
   try {
@@ -466,51 +493,67 @@ double ErosionModel::plastic_shear_strain(int element, int g) const {
   return history_[static_cast<std::size_t>(element)][static_cast<std::size_t>(g)].plastic_shear_strain;
 }
 
-// Per point: stress (3 + 1), strain of erosion (3), p', J, K_t, tangent (12), elastic K and G,
-// history (4).
-constexpr std::size_t values_per_point = 28;
+namespace {
+
+std::span<double> values(double& x) { return {&x, 1}; }
+std::span<const double> values(const double& x) { return {&x, 1}; }
+template <class Derived>
+std::span<double> values(Eigen::PlainObjectBase<Derived>& m) { return {m.data(), static_cast<std::size_t>(m.size())}; }
+template <class Derived>
+std::span<const double> values(const Eigen::PlainObjectBase<Derived>& m) {
+  return {m.data(), static_cast<std::size_t>(m.size())};
+}
+
+// A Gauss point's restart values, each field once, in the order of point_history(): its
+// SkeletonPoint and its history. Point and History const to save, non-const to restore.
+template <class Point, class History>
+auto point_values(Point& p, History& h) {
+  return std::array{values(p.effective_stress_Pa), values(p.out_of_plane_stress_Pa),
+                    values(p.suffusion_strain_increment), values(p.mean_stress_Pa),
+                    values(p.volume_ratio), values(p.bulk_modulus_Pa),
+                    values(p.tangent_Pa), values(p.elastic_bulk_Pa),
+                    values(p.elastic_shear_Pa), values(h.void_ratio),
+                    values(h.fines_content), values(h.shear_strain),
+                    values(h.plastic_shear_strain)};
+}
+
+template <class History>
+std::size_t values_per_point() {
+  SkeletonPoint p;
+  History h{};
+  std::size_t count = 0;
+  for (const auto field : point_values(p, h)) count += field.size();
+  return count;
+}
+
+}  // namespace
 
 std::vector<double> ErosionModel::point_history() const {
   std::vector<double> out;
-  out.reserve(history_.size() * 9 * values_per_point);
+  out.reserve(history_.size() * 9 * values_per_point<PointHistory>());
   for (std::size_t e = 0; e < history_.size(); ++e) {
     for (std::size_t g = 0; g < 9; ++g) {
-      const SkeletonPoint& p = skeleton_[e][g];
-      const PointHistory& h = history_[e][g];
-      out.insert(out.end(), p.effective_stress_Pa.data(), p.effective_stress_Pa.data() + 3);
-      out.push_back(p.out_of_plane_stress_Pa);
-      out.insert(out.end(), p.suffusion_strain_increment.data(), p.suffusion_strain_increment.data() + 3);
-      out.insert(out.end(), {p.mean_stress_Pa, p.volume_ratio, p.bulk_modulus_Pa});
-      out.insert(out.end(), p.tangent_Pa.data(), p.tangent_Pa.data() + 12);
-      out.insert(out.end(), {p.elastic_bulk_Pa, p.elastic_shear_Pa});
-      out.insert(out.end(), {h.void_ratio, h.fines_content, h.shear_strain, h.plastic_shear_strain});
+      for (const auto field : point_values(skeleton_[e][g], history_[e][g])) out.insert(out.end(), field.begin(), field.end());
     }
   }
   return out;
 }
 
 void ErosionModel::restore_point_history(const std::vector<double>& history, long failed_points) {
-  if (history.size() != history_.size() * 9 * values_per_point) {
+  const std::size_t per_point = values_per_point<PointHistory>();
+  if (history.size() != history_.size() * 9 * per_point) {
     throw std::invalid_argument("erosion model: restored point history has " + std::to_string(history.size()) +
-                                " values, the mesh needs " + std::to_string(history_.size() * 9 * values_per_point) +
-                                " (" + std::to_string(values_per_point) +
+                                " values, the mesh needs " + std::to_string(history_.size() * 9 * per_point) +
+                                " (" + std::to_string(per_point) +
                                 " per Gauss point; a checkpoint of another mesh or of an older version)");
   }
   const double* v = history.data();
   for (std::size_t e = 0; e < history_.size(); ++e) {
     for (std::size_t g = 0; g < 9; ++g) {
-      SkeletonPoint& p = skeleton_[e][g];
-      p.effective_stress_Pa = Eigen::Map<const Eigen::Vector3d>(v);
-      p.out_of_plane_stress_Pa = v[3];
-      p.suffusion_strain_increment = Eigen::Map<const Eigen::Vector3d>(v + 4);
-      p.mean_stress_Pa = v[7];
-      p.volume_ratio = v[8];
-      p.bulk_modulus_Pa = v[9];
-      p.tangent_Pa = Eigen::Map<const SkeletonTangent>(v + 10);
-      p.elastic_bulk_Pa = v[22];
-      p.elastic_shear_Pa = v[23];
-      history_[e][g] = {v[24], v[25], v[26], v[27]};
-      v += values_per_point;
+      for (const auto field : point_values(skeleton_[e][g], history_[e][g])) {
+        std::copy_n(v, field.size(), field.begin());
+        v += field.size();
+      }
     }
   }
   failed_points_ = failed_points;
@@ -571,23 +614,33 @@ double advance(ErosionModel& model, double end_time_s, double dt_s, const Adapti
                const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step) {
   if (!(steps.min_dt_s > 0.0 && steps.min_dt_s <= steps.max_dt_s && steps.cut > 0.0 && steps.cut < 1.0 &&
         steps.growth >= 1.0)) {
-    throw std::invalid_argument("adaptive steps: accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
+    throw std::invalid_argument("adaptive steps: min_dt " + format_number(steps.min_dt_s) + " s, max_dt " +
+                                format_number(steps.max_dt_s) + " s, cut " + format_number(steps.cut) + ", growth " +
+                                format_number(steps.growth) + "; accepted 0 < min_dt <= max_dt, 0 < cut < 1, growth >= 1");
   }
   dt_s = std::clamp(dt_s, steps.min_dt_s, steps.max_dt_s);
   while (model.time_s() < end_time_s) {
     const double remaining = end_time_s - model.time_s();
     const bool last = dt_s >= remaining * (1.0 - 1e-12);
     const double dt = last ? remaining : dt_s;
-    try {
-      const ErosionStepReport report = model.step(dt, newton);
-      if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
-      if (on_step) on_step(report, dt, dt_s);
-    } catch (const std::runtime_error& failure) {  // NewtonDivergence or ErosionStateError
+    // A failure that a shorter step may not meet cuts the step; any other error ends the run.
+    auto cut_back = [&](const std::runtime_error& failure) {
       if (dt <= steps.min_dt_s) {
         throw StepFailure(std::string(failure.what()) + "; the time step cannot be cut below " +
                           std::to_string(steps.min_dt_s) + " s");
       }
       dt_s = std::max(dt * steps.cut, steps.min_dt_s);
+    };
+    try {
+      const ErosionStepReport report = model.step(dt, newton);
+      if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
+      if (on_step) on_step(report, dt, dt_s);
+    } catch (const NewtonDivergence& failure) {
+      cut_back(failure);
+    } catch (const ErosionStateError& failure) {
+      cut_back(failure);
+    } catch (const InvertedElement& failure) {
+      cut_back(failure);
     }
   }
   return dt_s;
