@@ -26,6 +26,8 @@ forbid() {
 forbid "the predictor includes nothing of ours but its own headers and the units" \
   predictor '^suffusion/' '^suffusion/(predictor/|predictor\.h$|version\.h$|assert\.hpp$)'
 forbid "dem_ref never includes fem_ref" dem_ref '^suffusion/fem/'
+forbid "dem_ref takes its inputs through interfaces of its own, not the predictor's" \
+  dem_ref '^suffusion/predictor/' '^suffusion/predictor/conventions\.hpp$'
 forbid "fem_ref never includes dem_ref" fem_ref '^suffusion/(dem|cfd)/'
 for part in predictor common dem_ref fem_ref; do
   forbid "$part does not include the training pipeline" "$part" '^suffusion/training/'
