@@ -18,7 +18,7 @@ add_executable(suffusion
   suffusion/report_rve.cpp
   suffusion/report_fidelity.cpp
   suffusion/report_trends.cpp
-  suffusion/rve_runs.cpp
+  suffusion/ensemble_options.cpp
   suffusion/scene_summary.cpp
 )
 # training first, so that its MPI (train sweep's ranks) is linked ahead of fem_ref: the sequential

@@ -1,5 +1,6 @@
 # training: calibration of the laws in predictor/ to reference runs, and the pipeline steps of
-# `suffusion train` (sweep, fit, report) with the charts and parameter files they write.
+# `suffusion train` (sweep, fit, report) with the charts and parameter files they write, and the
+# ensemble reports of `suffusion report` (rve, trends, fidelity).
 add_library(suffusion_training
   src/chart.cpp
   src/critical_state_fit.cpp
@@ -9,7 +10,12 @@ add_library(suffusion_training
   src/params_text.cpp
   src/print_to.cpp
   src/replicate_mean.cpp
+  src/report_fidelity.cpp
+  src/report_rve.cpp
+  src/report_trends.cpp
+  src/rve_runs.cpp
   src/run_cases.cpp
+  src/scene_files.cpp
   src/sweep_cases.cpp
   src/train_fit.cpp
   src/train_fit_critical_state.cpp

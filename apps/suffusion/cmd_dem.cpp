@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "suffusion/dem/run_driver.hpp"
 #include "suffusion/predictor/gradient_schedule.hpp"
+#include "suffusion/training/scene_files.hpp"
 
 namespace suffusion::cli {
 
@@ -28,8 +29,6 @@ dem::HydraulicGradientPath gradient_path(const DemScene& scene) {
 }
 }  // namespace
 
-DemScene load_dem_scene(const std::string& file) { return make_dem_scene(load_kind(file, "dem")); }
-
 void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   auto* command = app.add_subcommand("dem", "prepare a DEM sample (and test it) as a `dem` scene says");
   auto options = std::make_shared<DemOptions>();
@@ -50,7 +49,7 @@ void add_dem(CLI::App& app, const GlobalOptions& global, int& exit_code) {
                   "         suffusion dem configs/scenes/dem/t1-d0-cp50-full.toml --resume");
   command->callback([options, &global, &exit_code] {
     check_run_file_option("dem", options->out);
-    DemScene scene = load_dem_scene(options->scene_file);
+    DemScene scene = training::load_dem_scene(options->scene_file);
     if (options->fidelity != -1) {
       if (options->fidelity < 1 || options->fidelity > 1000) {
         throw BadInput("dem: --fidelity " + std::to_string(options->fidelity) + ": accepted 1 to 1000");

@@ -20,11 +20,6 @@ inline constexpr int exit_bad_input = 2;
 // BadInput unless `out` (a run file option of `command`) is empty or ends in .h5.
 void check_run_file_option(const std::string& command, const std::string& out);
 
-// The validated scene in `file`; BadInput when it is of another kind.
-config::SceneTable load_kind(const std::string& file, const std::string& kind);
-// The `dem` scene in `file` (cmd_dem.cpp).
-DemScene load_dem_scene(const std::string& file);
-
 struct GlobalOptions {
   bool quiet = false;
 };

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "suffusion/common/config.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/training/scene_files.hpp"
 
 #ifndef SUFFUSION_VERSION
 #define SUFFUSION_VERSION "unknown"
@@ -65,25 +66,17 @@ void check_run_file_option(const std::string& command, const std::string& out) {
   }
 }
 
-config::SceneTable load_kind(const std::string& file, const std::string& kind) {
-  config::SceneTable table = config::load_scene(file);
-  if (table.schema().kind != kind) {
-    throw BadInput(file + " is a '" + table.schema().kind + "' file; a '" + kind + "' file is needed here");
-  }
-  return table;
-}
-
 ElementParamsFile load_params(const std::string& option_file, const ElementScene& scene) {
   const std::string& file = option_file.empty() ? scene.parameters_file : option_file;
   if (file.empty()) {
     return {"hk_cdg_thesis_table6_4 (built in)", "thesis Table 6.4", thesis_table_6_4_laboratory(),
             thesis_table_6_4_critical_state()};
   }
-  return make_element_params(load_kind(file, "element_params"));
+  return make_element_params(training::load_kind(file, "element_params"));
 }
 
 ElementScene load_element_scene(const std::string& file) {
-  return make_element_scene(load_kind(file, "element"));
+  return make_element_scene(training::load_kind(file, "element"));
 }
 
 ElementParams element_params(const ElementScene& scene, const ElementParamsFile& set) {

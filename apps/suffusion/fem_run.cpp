@@ -9,6 +9,7 @@
 #include "chart.hpp"
 #include "commands.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/training/scene_files.hpp"
 
 namespace suffusion::cli {
 
@@ -45,7 +46,7 @@ void draw_dam_charts(const std::string& scene_name, const fem::DamRunResult& run
 
 }  // namespace
 
-FemScene load_fem_scene(const std::string& file) { return make_fem_scene(load_kind(file, "fem")); }
+FemScene load_fem_scene(const std::string& file) { return make_fem_scene(training::load_kind(file, "fem")); }
 
 void run_fem_scene(const FemScene& scene, const FemRunOptions& options, std::ostream& out) {
   fem::DamRunResult run;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "suffusion/training/scene_files.hpp"
 #include "suffusion/training/train_report.hpp"
 
 namespace suffusion::cli {
@@ -22,7 +23,7 @@ void add_train_report(CLI::App& train, int& exit_code) {
                  "runs/sweeps/table6-2-fidelity4/table6-2-fidelity4.csv --compare "
                  "runs/sweeps/table6-2-fidelity1/table6-2-fidelity1.csv --out-dir docs/figures/train-hk_cdg_dem_fidelity4");
   report->callback([o, &exit_code] {
-    training::write_train_report(*o, load_kind(o->params_file, "element_params"), std::cout, std::cerr);
+    training::write_train_report(*o, training::load_kind(o->params_file, "element_params"), std::cout, std::cerr);
     exit_code = exit_ok;
   });
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "suffusion/training/scene_files.hpp"
 #include "suffusion/training/train_sweep.hpp"
 
 namespace suffusion::cli {
@@ -11,7 +12,7 @@ namespace suffusion::cli {
 namespace {
 
 int train_sweep(const std::string& file, std::int64_t processes_option) {
-  const SweepFile sweep = make_sweep(load_kind(file, "sweep"));
+  const SweepFile sweep = make_sweep(training::load_kind(file, "sweep"));
   const training::SweepOutcome outcome = training::run_sweep(sweep, processes_option, std::cerr);
   const int result = outcome.complete ? exit_ok : exit_run_failed;
   if (!outcome.speaks_for_sweep) return result;

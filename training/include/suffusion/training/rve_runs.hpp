@@ -3,13 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-namespace suffusion::cli {
+namespace suffusion::training {
 
 struct RveOutcome {
   std::string scene;
@@ -20,19 +19,20 @@ struct RveOutcome {
 };
 
 // Runs every (scene file, seed) at `fidelity` as `suffusion dem` processes, `processes` at a time,
-// with the pool's progress and catalogue (run_dir/NAME.csv; sweep_cases.hpp), run files named by
-// scene, fidelity, seed and, where a run overrides it, the settling window; the outcomes in the
-// order given. Every run starts afresh unless `resume`: then a run file that this build made (the
-// same git describe) from the same scene text is kept when complete and resumed from its
-// checkpoint when partial, so that a report killed part way loses only what its runs in progress
-// did since their last checkpoint. Throws std::runtime_error when a run fails.
+// with the pool's progress on `progress` and its catalogue (run_dir/NAME.csv; sweep_cases.hpp),
+// run files named by scene, fidelity, seed and, where a run overrides it, the settling window; the
+// outcomes in the order given. Every run starts afresh unless `resume`: then a run file that this
+// build made (the same git describe) from the same scene text is kept when complete and resumed
+// from its checkpoint when partial, so that a report killed part way loses only what its runs in
+// progress did since their last checkpoint. Throws std::runtime_error when a run fails.
 struct RveRun {
   std::string scene_file;
   std::int64_t seed = 1;
   std::optional<double> settling_window_s;  // none: the scene's
 };
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
-                                 std::int64_t processes, const std::string& name, bool resume);
+                                 std::int64_t processes, const std::string& name, bool resume,
+                                 std::ostream& progress);
 
 // Mean, range and standard error of the mean (0 for one value) of `values`.
 struct Spread {
@@ -48,8 +48,5 @@ struct EnsembleOptions {
   std::string out_dir = "docs/figures";
   bool resume = false;  // keep what this build ran before (run_rves)
 };
-void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir);
-// The --resume flag of a report that runs through run_rves.
-void add_resume_flag(CLI::App& command, bool& resume);
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

@@ -1,20 +1,18 @@
-#include "rve_runs.hpp"
+#include "suffusion/training/rve_runs.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <stdexcept>
 
-#include "commands.hpp"
-#include "suffusion/common/dem_scene.hpp"
-#include "suffusion/training/sweep_cases.hpp"
 #include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/git_describe.hpp"
+#include "suffusion/training/scene_files.hpp"
+#include "suffusion/training/sweep_cases.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -54,14 +52,15 @@ RveOutcome outcome_of(const std::string& run_file, const std::string& scene, std
 }  // namespace
 
 std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t fidelity, const std::string& run_dir,
-                                 std::int64_t processes, const std::string& name, bool resume) {
+                                 std::int64_t processes, const std::string& name, bool resume,
+                                 std::ostream& progress) {
   const SweepFile pool{name, "", 0, fidelity, run_dir, processes};
-  std::vector<training::SweepCase> cases;
+  std::vector<SweepCase> cases;
   std::vector<std::string> names;  // of the scenes, as the outcomes carry them
   for (const RveRun& r : runs) {
     const DemScene scene = load_dem_scene(r.scene_file);
     names.push_back(scene.name);
-    training::SweepCase c;
+    SweepCase c;
     c.scene_file = r.scene_file;
     c.seed = r.seed;
     c.run_file = rve_run_file(run_dir, names.back(), fidelity, r);
@@ -73,7 +72,7 @@ std::vector<RveOutcome> run_rves(const std::vector<RveRun>& runs, std::int64_t f
     }
     cases.push_back(c);
   }
-  if (run_in_pool(pool, cases, processes, std::cerr) > 0) {
+  if (run_in_pool(pool, cases, processes, progress) > 0) {
     throw std::runtime_error(name + ": " + std::to_string(count(cases, "failed")) + " of " +
                              std::to_string(cases.size()) + " runs failed (their logs beside the run files in " +
                              run_dir + ")");
@@ -100,22 +99,4 @@ Spread spread(const std::vector<double>& values) {
   return s;
 }
 
-void add_ensemble_options(CLI::App& command, EnsembleOptions& options, const std::string& run_dir) {
-  command.add_option("--seeds", options.seeds, "runs per scene, seeds 1..N (default 3)")->check(CLI::Range(1, 100));
-  command.add_option("--fidelity", options.fidelity, "run the scenes with F times their coarse grains (default 1)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000}));
-  command.add_option("--processes", options.processes, "runs at a time, one core each (default 1)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{256}));
-  command.add_option("--out-dir", options.out_dir,
-                     "where the table and CSV go (default: docs/figures; the run files go to " + run_dir + ")");
-  add_resume_flag(command, options.resume);
-}
-
-void add_resume_flag(CLI::App& command, bool& resume) {
-  command.add_flag("--resume", resume,
-                   "keep the run files this build made before from the same scene (same git describe and scene "
-                   "text): complete ones as they are, partial ones resumed from their checkpoints; default: every "
-                   "run afresh");
-}
-
-}  // namespace suffusion::cli
+}  // namespace suffusion::training
