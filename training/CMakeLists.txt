@@ -1,6 +1,6 @@
 # training: calibration of the laws in predictor/ to reference runs, and the pipeline steps of
 # `suffusion train` (sweep, fit, report) with the charts and parameter files they write, and the
-# ensemble reports of `suffusion report` (rve, trends, fidelity).
+# reports of `suffusion report` (thesis, integrators, rve, trends, fidelity).
 add_library(suffusion_training
   src/chart.cpp
   src/critical_state_fit.cpp
@@ -11,7 +11,9 @@ add_library(suffusion_training
   src/print_to.cpp
   src/replicate_mean.cpp
   src/report_fidelity.cpp
+  src/report_integrators.cpp
   src/report_rve.cpp
+  src/report_thesis.cpp
   src/report_trends.cpp
   src/rve_runs.cpp
   src/run_cases.cpp
@@ -24,7 +26,7 @@ add_library(suffusion_training
 )
 add_library(suffusion::training ALIAS suffusion_training)
 target_include_directories(suffusion_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_training PUBLIC suffusion::predictor suffusion::common PRIVATE NLopt::nlopt GSL::gsl)
+target_link_libraries(suffusion_training PUBLIC suffusion::predictor suffusion::common PRIVATE suffusion::predictor_cvode NLopt::nlopt GSL::gsl)
 if(MPI_C_FOUND)
   target_sources(suffusion_training PRIVATE src/sweep_mpi.cpp)
   # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.
