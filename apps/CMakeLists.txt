@@ -14,7 +14,6 @@ add_executable(suffusion
   suffusion/train_fit.cpp
   suffusion/train_report.cpp
   suffusion/train_sweep.cpp
-  suffusion/element_run.cpp
   suffusion/report_rve.cpp
   suffusion/report_fidelity.cpp
   suffusion/report_trends.cpp

@@ -4,6 +4,7 @@
 add_library(suffusion_training
   src/chart.cpp
   src/critical_state_fit.cpp
+  src/element_run.cpp
   src/erosion_calibration.cpp
   src/erosion_fit.cpp
   src/least_squares.cpp
@@ -33,4 +34,6 @@ if(MPI_C_FOUND)
   target_compile_definitions(suffusion_training PRIVATE SUFFUSION_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
   target_link_libraries(suffusion_training PRIVATE MPI::MPI_C)
 endif()
+# The solver text of the element run files (element_run.cpp).
+target_compile_definitions(suffusion_training PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion_training)

@@ -7,9 +7,9 @@
 
 #include "chart.hpp"
 #include "commands.hpp"
-#include "element_run.hpp"
 #include "scene_summary.hpp"
 #include "suffusion/common/series_csv.hpp"
+#include "suffusion/training/element_run.hpp"
 
 namespace suffusion::cli {
 
@@ -19,7 +19,7 @@ struct PredictOptions {
   std::string out;
   std::string params;
   std::string plot;
-  Integrator integrator = Integrator::rk4;
+  training::Integrator integrator = training::Integrator::rk4;
 };
 
 // Mass loss and axial strain in percent, and the gradient, against time in minutes.
@@ -50,11 +50,11 @@ void add_predict(CLI::App& app, int& exit_code) {
   auto* command = app.add_subcommand("predict", "predict the erosion and strains of a scene");
   auto options = std::make_shared<PredictOptions>();
   command->add_option("scene", options->scene_file, "scene file (TOML)")->required();
-  const std::map<std::string, Integrator> integrators{
-      {"rk4", Integrator::rk4},
-      {"exponential", Integrator::exponential},
-      {"rosenbrock", Integrator::rosenbrock},
-      {"cvode", Integrator::cvode}};
+  const std::map<std::string, training::Integrator> integrators{
+      {"rk4", training::Integrator::rk4},
+      {"exponential", training::Integrator::exponential},
+      {"rosenbrock", training::Integrator::rosenbrock},
+      {"cvode", training::Integrator::cvode}};
   command->add_option("--integrator", options->integrator,
                       "rk4 (1-min steps, default), exponential (1-min steps, exact erosion update), "
                       "rosenbrock (ROS2, 1-min steps) or cvode (BDF, rtol 1e-8)")
@@ -76,19 +76,18 @@ void add_predict(CLI::App& app, int& exit_code) {
     if (!options->plot.empty() && !ends_with(options->plot, ".png")) {
       throw BadInput("predict: --plot must end in .png, got '" + options->plot + "'");
     }
-    const ElementScene scene = load_element_scene(options->scene_file);
-    const ElementParamsFile set = load_params(options->params, scene);
+    const ElementScene scene = training::load_element_scene(options->scene_file);
+    const ElementParamsFile set = training::load_params(options->params, scene);
     print_summary(scene, options->scene_file, std::cout);
     std::cout << "parameters   " << set.name << '\n';
-    const ElementModel model(element_params(scene, set));
-    const ElementSeries series = run_element(model, scene, options->integrator);
+    const ElementModel model(training::element_params(scene, set));
+    const ElementSeries series = training::run_element(model, scene, options->integrator);
     // The run file: --out FILE.h5, beside --out FILE.csv, or where the scene says.
     std::string run_file = scene.run_file;
     if (ends_with(options->out, ".h5")) run_file = options->out;
     if (ends_with(options->out, ".csv")) run_file = options->out.substr(0, options->out.size() - 4) + ".h5";
-    write_element_run(run_file, scene, series,
-                      integrator_name(options->integrator), set);
-    print_prediction(scene, series, std::cout);
+    training::write_element_run(run_file, scene, series, training::integrator_name(options->integrator), set);
+    training::print_prediction(scene, series, std::cout);
     std::cout << "run file     " << run_file << '\n';
     if (!options->plot.empty()) {
       draw_png(prediction_chart(scene, series), options->plot);

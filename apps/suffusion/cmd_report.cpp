@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "element_run.hpp"
+#include "suffusion/training/element_run.hpp"
 #include "suffusion/training/report_integrators.hpp"
 #include "suffusion/training/report_thesis.hpp"
 
@@ -47,8 +47,8 @@ void add_report(CLI::App& app, int& exit_code) {
   integrators->footer("Example: suffusion report integrators configs/default.toml --out-dir docs/figures");
   report->footer("Example: suffusion report integrators");
   integrators->callback([options, &exit_code] {
-    const ElementScene scene = load_element_scene(options->scene_file);
-    const ElementModel model(element_params(scene, load_params(options->params, scene)));
+    const ElementScene scene = training::load_element_scene(options->scene_file);
+    const ElementModel model(training::element_params(scene, training::load_params(options->params, scene)));
     training::report_integrators(model, scene, options->out_dir, std::cout);
     exit_code = exit_ok;
   });

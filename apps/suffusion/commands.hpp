@@ -18,7 +18,11 @@ inline constexpr int exit_run_failed = 1;
 inline constexpr int exit_bad_input = 2;
 
 // BadInput unless `out` (a run file option of `command`) is empty or ends in .h5.
-void check_run_file_option(const std::string& command, const std::string& out);
+inline void check_run_file_option(const std::string& command, const std::string& out) {
+  if (!out.empty() && (out.size() < 4 || out.compare(out.size() - 3, 3, ".h5") != 0)) {
+    throw BadInput(command + ": --out must end in .h5, got '" + out + "'");
+  }
+}
 
 struct GlobalOptions {
   bool quiet = false;

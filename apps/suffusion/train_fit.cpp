@@ -8,8 +8,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "element_run.hpp"
 #include "suffusion/common/progress.hpp"
+#include "suffusion/training/element_run.hpp"
 #include "suffusion/training/train_fit.hpp"
 #include "suffusion/training/train_fit_critical_state.hpp"
 
@@ -80,10 +80,10 @@ void add_train_fit(CLI::App& train, int& exit_code) {
       return;
     }
     check_params_out(o->out);
-    exit_code = exit_for(training::fit_critical_state_to_runs({o->inputs, o->out, load_params(*base, ElementScene{}),
-                                                                *curves, o->hold_out, o->seed, o->accept_bounds,
-                                                                o->cross_validation},
-                                                               std::cout, std::cerr));
+    exit_code = exit_for(training::fit_critical_state_to_runs(
+        {o->inputs, o->out, training::load_params(*base, ElementScene{}), *curves, o->hold_out, o->seed,
+         o->accept_bounds, o->cross_validation},
+        std::cout, std::cerr));
   });
 }
 

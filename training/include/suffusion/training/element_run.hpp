@@ -10,7 +10,7 @@
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/predictor/element_integrators.hpp"
 
-namespace suffusion::cli {
+namespace suffusion::training {
 
 enum class Integrator { rk4, exponential, rosenbrock, cvode };
 
@@ -18,7 +18,7 @@ const char* integrator_name(Integrator integrator);
 
 // The parameter set of a run: `option_file` (a --params option) when given, else the scene's
 // `parameters` file, else thesis Table 6.4 (built in). Throws BadInput for a file of another
-// kind; ConfigError for an invalid one.
+// kind (scene_files.hpp); ConfigError for an invalid one.
 ElementParamsFile load_params(const std::string& option_file, const ElementScene& scene);
 
 // The predictor's parameters for `scene`: the set's erosion law and critical-state model with
@@ -36,4 +36,4 @@ ElementScene load_element_scene(const std::string& file);
 
 void print_prediction(const ElementScene& scene, const ElementSeries& series, std::ostream& out);
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training

@@ -1,19 +1,14 @@
-#include "element_run.hpp"
+#include "suffusion/training/element_run.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 
-#include "commands.hpp"
-#include "suffusion/common/config.hpp"
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/training/scene_files.hpp"
 
-#ifndef SUFFUSION_VERSION
-#define SUFFUSION_VERSION "unknown"
-#endif
-
-namespace suffusion::cli {
+namespace suffusion::training {
 
 namespace {
 
@@ -60,23 +55,17 @@ double peak_permeability(const ElementSeries& s) {
 
 }  // namespace
 
-void check_run_file_option(const std::string& command, const std::string& out) {
-  if (!out.empty() && (out.size() < 4 || out.compare(out.size() - 3, 3, ".h5") != 0)) {
-    throw BadInput(command + ": --out must end in .h5, got '" + out + "'");
-  }
-}
-
 ElementParamsFile load_params(const std::string& option_file, const ElementScene& scene) {
   const std::string& file = option_file.empty() ? scene.parameters_file : option_file;
   if (file.empty()) {
     return {"hk_cdg_thesis_table6_4 (built in)", "thesis Table 6.4", thesis_table_6_4_laboratory(),
             thesis_table_6_4_critical_state()};
   }
-  return make_element_params(training::load_kind(file, "element_params"));
+  return make_element_params(load_kind(file, "element_params"));
 }
 
 ElementScene load_element_scene(const std::string& file) {
-  return make_element_scene(training::load_kind(file, "element"));
+  return make_element_scene(load_kind(file, "element"));
 }
 
 ElementParams element_params(const ElementScene& scene, const ElementParamsFile& set) {
@@ -182,4 +171,4 @@ void print_prediction(const ElementScene& scene, const ElementSeries& series, st
   }
 }
 
-}  // namespace suffusion::cli
+}  // namespace suffusion::training
