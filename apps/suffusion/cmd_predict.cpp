@@ -5,10 +5,10 @@
 #include <iostream>
 #include <map>
 
-#include "chart.hpp"
 #include "commands.hpp"
 #include "scene_summary.hpp"
 #include "suffusion/common/series_csv.hpp"
+#include "suffusion/training/chart.hpp"
 #include "suffusion/training/element_run.hpp"
 
 namespace suffusion::cli {
@@ -23,10 +23,10 @@ struct PredictOptions {
 };
 
 // Mass loss and axial strain in percent, and the gradient, against time in minutes.
-Chart prediction_chart(const ElementScene& scene, const ElementSeries& series) {
-  Chart chart{scene.name + ": predicted suffusion", "time [min]", "mass loss [%], axial strain [0.1 %], i [-]",
-              false, false, {}};
-  ChartSeries loss{"mass loss ratio [%]", {}, {}}, strain{"axial strain [0.1 %]", {}, {}},
+training::Chart prediction_chart(const ElementScene& scene, const ElementSeries& series) {
+  training::Chart chart{scene.name + ": predicted suffusion", "time [min]",
+                        "mass loss [%], axial strain [0.1 %], i [-]", false, false, {}};
+  training::ChartSeries loss{"mass loss ratio [%]", {}, {}}, strain{"axial strain [0.1 %]", {}, {}},
       gradient{"hydraulic gradient [-]", {}, {}};
   for (std::size_t k = 0; k < series.rows.size(); ++k) {
     const double minutes = series.time_s[k] / 60.0;
@@ -90,7 +90,7 @@ void add_predict(CLI::App& app, int& exit_code) {
     training::print_prediction(scene, series, std::cout);
     std::cout << "run file     " << run_file << '\n';
     if (!options->plot.empty()) {
-      draw_png(prediction_chart(scene, series), options->plot);
+      training::draw_png(prediction_chart(scene, series), options->plot);
       std::cout << "chart        " << options->plot << '\n';
     }
     if (ends_with(options->out, ".csv")) {

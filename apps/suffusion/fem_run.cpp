@@ -6,9 +6,9 @@
 #include <iostream>
 #include <ostream>
 
-#include "chart.hpp"
 #include "commands.hpp"
 #include "suffusion/predictor/conventions.hpp"
+#include "suffusion/training/chart.hpp"
 #include "suffusion/training/scene_files.hpp"
 
 namespace suffusion::cli {
@@ -22,21 +22,24 @@ void draw_dam_charts(const std::string& scene_name, const fem::DamRunResult& run
   std::transform(run.t_s.begin(), run.t_s.end(), days.begin(), [](double s) { return s / units::day; });
   std::filesystem::path base = run.run_file;
   base.replace_extension();
-  Chart fines{scene_name + ": fines content at the watched nodes", "time [d]", "f_c [-]", false, false, {}, "top right"};
-  Chart settlement{scene_name + ": settlement at the watched nodes", "time [d]", "settlement [mm]", false, false, {}, "top left"};
+  training::Chart fines{scene_name + ": fines content at the watched nodes", "time [d]", "f_c [-]", false, false, {},
+                        "top right"};
+  training::Chart settlement{scene_name + ": settlement at the watched nodes", "time [d]", "settlement [mm]", false,
+                             false, {}, "top left"};
   for (std::size_t k = 0; k < fem::watched_count; ++k) {
     fines.series.push_back({fem::watched_points[k], days, run.fines_content[k]});
     std::vector<double> mm = run.settlement_m[k];
     for (double& v : mm) v *= 1e3;
     settlement.series.push_back({fem::watched_points[k], days, mm});
   }
-  draw_png(fines, base.string() + "-fines.png");
-  draw_png(settlement, base.string() + "-settlement.png");
+  training::draw_png(fines, base.string() + "-fines.png");
+  training::draw_png(settlement, base.string() + "-settlement.png");
   if (run.corner_fines_content.empty()) return;
   const std::string day = std::to_string(static_cast<int>(std::lround(run.t_s.back() / units::day)));
   auto draw_map = [&](const std::string& title, const std::string& label, const std::vector<double>& value,
                       const std::string& png_path) {
-    draw_field_png({scene_name + ": " + title, "x [m]", "y [m]", label, run.corner_x_m, run.corner_y_m, value}, png_path);
+    training::draw_field_png({scene_name + ": " + title, "x [m]", "y [m]", label, run.corner_x_m, run.corner_y_m, value},
+                             png_path);
   };
   draw_map("fines content at day " + day, "f_c", run.corner_fines_content, base.string() + "-fines-map.png");
   draw_map("plastic shear strain at day " + day, "eps_d^p", run.corner_plastic_shear_strain,
