@@ -24,6 +24,7 @@ add_library(suffusion_training
   src/train_fit_critical_state.cpp
   src/train_report.cpp
   src/train_sweep.cpp
+  src/trend_design.cpp
 )
 add_library(suffusion::training ALIAS suffusion_training)
 target_include_directories(suffusion_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
