@@ -4,7 +4,6 @@
 // multiplies back to the same double (tests/common checks it for every fixed factor).
 #pragma once
 
-#include <cmath>
 #include <cstring>
 #include <string>
 

@@ -15,6 +15,7 @@ struct AcceptedRange {
   bool min_inclusive = false;
   bool max_inclusive = false;
 
+  // x - x is 0 only for finite x (NaN and inf give NaN); std::isfinite is not constexpr.
   constexpr bool contains(double x) const {
     return x - x == 0.0 && (min_inclusive ? x >= min : x > min) && (max_inclusive ? x <= max : x < max);
   }
