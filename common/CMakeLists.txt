@@ -1,16 +1,12 @@
-# common: scene configs (TOML), run files (HDF5), checkpoints, units, progress reporting.
+# common: infrastructure only, no physics: the config engine (TOML) with its schema registry, run
+# files (HDF5), checkpoints, progress reporting, atomic files, CSV. Each solver declares its own
+# scene schemas.
 add_library(suffusion_common
   src/atomic_file.cpp
   src/checkpoint.cpp
   src/config.cpp
   src/config_docs.cpp
   src/config_schema.cpp
-  src/dem_scene.cpp
-  src/fem_scene.cpp
-  src/sweep_file.cpp
-  src/element_params_file.cpp
-  src/element_scene.cpp
-  src/parameter_keys.cpp
   src/format.cpp
   src/h5_util.cpp
   src/progress.cpp
@@ -22,7 +18,5 @@ add_dependencies(suffusion_common suffusion_git_describe)
 target_include_directories(suffusion_common
   PUBLIC include ${SUFFUSION_GENERATED_DIR}
   PRIVATE src)
-target_link_libraries(suffusion_common
-  PUBLIC suffusion::predictor
-  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+target_link_libraries(suffusion_common PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 suffusion_warnings(suffusion_common)

@@ -35,6 +35,14 @@ suffusion_warnings(suffusion_dem)
 # differently in the two forms. PUBLIC: the law's headers compile in their users too.
 target_compile_options(suffusion_dem PUBLIC -ffp-contract=off)
 
+# The `dem` scene's schema and its validated scene (dem_scene.hpp), with no solver: what reads or
+# writes a `dem` scene (the run driver, the training pipeline's sweeps) links this alone.
+add_library(suffusion_dem_scene src/dem_scene.cpp)
+add_library(suffusion::dem_scene ALIAS suffusion_dem_scene)
+target_include_directories(suffusion_dem_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(suffusion_dem_scene PUBLIC suffusion::conventions suffusion::common)
+suffusion_warnings(suffusion_dem_scene)
+
 # The run driver of a `dem` scene (run_driver.hpp): the scene's settings, its phases, the run
 # file with its checkpoints and the analysis output, over the solver above.
 add_library(suffusion_dem_run
@@ -43,6 +51,6 @@ add_library(suffusion_dem_run
   src/scene_settings.cpp
 )
 add_library(suffusion::dem_run ALIAS suffusion_dem_run)
-target_link_libraries(suffusion_dem_run PUBLIC suffusion::dem suffusion::common)
+target_link_libraries(suffusion_dem_run PUBLIC suffusion::dem suffusion::dem_scene suffusion::common)
 target_compile_definitions(suffusion_dem_run PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion_dem_run)

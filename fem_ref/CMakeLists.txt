@@ -8,6 +8,14 @@ find_library(DMUMPS_SEQ_LIBRARY dmumps_seq REQUIRED)
 find_library(MUMPS_COMMON_SEQ_LIBRARY mumps_common_seq REQUIRED)
 find_library(MPISEQ_SEQ_LIBRARY mpiseq_seq REQUIRED)
 
+# The `fem` scene's schema and its validated scene (fem_scene.hpp), with no solver: the training
+# pipeline and the CLI's `check` read a `fem` scene with this alone.
+add_library(suffusion_fem_scene src/fem_scene.cpp)
+add_library(suffusion::fem_scene ALIAS suffusion_fem_scene)
+target_include_directories(suffusion_fem_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(suffusion_fem_scene PUBLIC suffusion::element_files suffusion::common)
+suffusion_warnings(suffusion_fem_scene)
+
 add_library(suffusion_fem
   src/assembly.cpp
   src/block_mesh.cpp
@@ -33,7 +41,7 @@ add_library(suffusion_fem
 )
 add_library(suffusion::fem ALIAS suffusion_fem)
 target_include_directories(suffusion_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor suffusion::common PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX
+target_link_libraries(suffusion_fem PUBLIC Eigen3::Eigen suffusion::predictor suffusion::fem_scene suffusion::common PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX
   ${DMUMPS_SEQ_LIBRARY} ${MUMPS_COMMON_SEQ_LIBRARY} ${MPISEQ_SEQ_LIBRARY})
 target_include_directories(suffusion_fem SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 suffusion_warnings(suffusion_fem)

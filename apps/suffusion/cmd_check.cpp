@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "suffusion/common/config.hpp"
+#include "suffusion/training/scene_kinds.hpp"
 
 namespace suffusion::cli {
 
@@ -15,7 +16,7 @@ void add_check(CLI::App& app, int& exit_code) {
     exit_code = exit_ok;
     for (const std::string& file : *files) {
       try {
-        const config::SceneTable table = config::load_scene(file);
+        const config::SceneTable table = config::load_scene(file, training::scene_kinds());
         std::cout << "ok      " << file << "  (" << table.schema().kind << " \""
                   << table.text("name") << "\")\n";
       } catch (const config::ConfigError& error) {

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "suffusion/common/config.hpp"
 #include "suffusion/common/config_docs.hpp"
+#include "suffusion/training/scene_kinds.hpp"
 
 namespace suffusion::cli {
 
@@ -14,14 +15,14 @@ void add_keys(CLI::App& app, int& exit_code) {
   command->footer("Example: suffusion keys element");
   command->callback([kind, &exit_code] {
     bool found = false;
-    for (const config::SceneSchema* schema : config::scene_schemas()) {
+    for (const config::SceneSchema* schema : training::scene_kinds().schemas()) {
       if (!kind->empty() && schema->kind != *kind) continue;
       std::cout << config::markdown_key_table(*schema);
       found = true;
     }
     if (!found) {
       std::string kinds;
-      for (const config::SceneSchema* schema : config::scene_schemas()) kinds += " " + schema->kind;
+      for (const config::SceneSchema* schema : training::scene_kinds().schemas()) kinds += " " + schema->kind;
       throw BadInput("unknown scene kind '" + *kind + "'; accepted:" + kinds);
     }
     exit_code = exit_ok;

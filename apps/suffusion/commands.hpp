@@ -8,7 +8,7 @@
 
 #include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/config.hpp"
-#include "suffusion/common/dem_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
 
 namespace suffusion::cli {
 

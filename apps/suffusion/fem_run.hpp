@@ -6,7 +6,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "suffusion/common/fem_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
 #include "suffusion/fem/dam_run.hpp"
 
 namespace suffusion::cli {

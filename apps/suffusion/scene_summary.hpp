@@ -3,7 +3,7 @@
 
 #include <iosfwd>
 
-#include "suffusion/common/element_scene.hpp"
+#include "suffusion/element_files/element_scene.hpp"
 
 namespace suffusion::cli {
 

@@ -10,11 +10,6 @@
 
 #include <toml++/toml.h>
 
-#include "suffusion/common/dem_scene.hpp"
-#include "suffusion/common/fem_scene.hpp"
-#include "suffusion/common/sweep_file.hpp"
-#include "suffusion/common/element_params_file.hpp"
-#include "suffusion/common/element_scene.hpp"
 #include "suffusion/common/format.hpp"
 
 namespace suffusion::config {
@@ -274,9 +269,9 @@ class Validator {
 };
 
 const SceneSchema* select_schema(const toml::table& root, const std::string& file,
-                                 std::vector<Diagnostic>& diagnostics) {
+                                 const SchemaRegistry& registry, std::vector<Diagnostic>& diagnostics) {
   std::vector<std::string> kinds;
-  for (const SceneSchema* schema : scene_schemas()) kinds.push_back(schema->kind);
+  for (const SceneSchema* schema : registry.schemas()) kinds.push_back(schema->kind);
   const toml::node* node = root.get("kind");
   if (!node) {
     diagnostics.push_back(
@@ -286,9 +281,7 @@ const SceneSchema* select_schema(const toml::table& root, const std::string& fil
   const SourcePosition where = position_of(node->source());
   const auto* text = node->as_string();
   if (text) {
-    for (const SceneSchema* schema : scene_schemas()) {
-      if (schema->kind == text->get()) return schema;
-    }
+    if (const SceneSchema* schema = registry.find(text->get())) return schema;
   }
   diagnostics.push_back({file, where, "kind",
                          "key 'kind' = " + show(*node) + ": unknown scene kind; accepted: " +
@@ -363,13 +356,23 @@ Diagnostic SceneTable::diagnose(const std::string& path, std::string message) co
 
 void SceneTable::set(const std::string& path, Entry entry) { entries_[path] = std::move(entry); }
 
-const std::vector<const SceneSchema*>& scene_schemas() {
-  static const std::vector<const SceneSchema*> schemas = {&element_schema(), &element_params_schema(),
-                                                           &dem_schema(), &fem_schema(), &sweep_schema()};
-  return schemas;
+SchemaRegistry::SchemaRegistry(std::initializer_list<const SceneSchema*> schemas) {
+  for (const SceneSchema* schema : schemas) add(*schema);
 }
 
-SceneTable parse_scene(const std::string& text, const std::string& file) {
+void SchemaRegistry::add(const SceneSchema& schema) {
+  if (find(schema.kind)) throw std::logic_error("two scene schemas of kind '" + schema.kind + "'");
+  schemas_.push_back(&schema);
+}
+
+const SceneSchema* SchemaRegistry::find(const std::string& kind) const {
+  for (const SceneSchema* schema : schemas_) {
+    if (schema->kind == kind) return schema;
+  }
+  return nullptr;
+}
+
+SceneTable parse_scene(const std::string& text, const std::string& file, const SchemaRegistry& kinds) {
   toml::table root;
   try {
     root = toml::parse(text, file);
@@ -378,7 +381,7 @@ SceneTable parse_scene(const std::string& text, const std::string& file) {
                         "TOML syntax error: " + std::string(error.description())}});
   }
   std::vector<Diagnostic> diagnostics;
-  const SceneSchema* schema = select_schema(root, file, diagnostics);
+  const SceneSchema* schema = select_schema(root, file, kinds, diagnostics);
   if (!schema) throw ConfigError(std::move(diagnostics));
 
   SceneTable table(file, text, *schema);
@@ -397,7 +400,7 @@ SceneTable parse_scene(const std::string& text, const std::string& file) {
   return table;
 }
 
-SceneTable load_scene(const std::string& path) {
+SceneTable load_scene(const std::string& path, const SchemaRegistry& kinds) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw ConfigError({{path, {}, "", "cannot read the scene file: " +
@@ -405,7 +408,7 @@ SceneTable load_scene(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), path);
+  return parse_scene(text.str(), path, kinds);
 }
 
 }  // namespace suffusion::config

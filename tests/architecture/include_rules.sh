@@ -8,12 +8,14 @@ set -uo pipefail
 cd "${1:-$(dirname "$0")/../..}" || exit 2
 status=0
 
-# forbid RULE DIRECTORY PATTERN [ALLOWED]: no include of DIRECTORY's sources matches PATTERN
+# forbid RULE DIRECTORIES PATTERN [ALLOWED]: no include of the sources in DIRECTORIES (one or more,
+# space separated) matches PATTERN
 # (an extended regular expression on the included path), except those matching ALLOWED.
 forbid() {
   local rule=$1 directory=$2 pattern=$3 allowed=${4:-^$}
   local hits
-  hits=$(grep -rnE --include='*.hpp' --include='*.cpp' --include='*.h' '^#include "suffusion/' "$directory" |
+  # shellcheck disable=SC2086 # DIRECTORY may name several folders
+  hits=$(grep -rnE --include='*.hpp' --include='*.cpp' --include='*.h' '^#include "suffusion/' $directory |
          sed -E 's/^([^:]*:[0-9]+):#include "([^"]*)".*/\1 \2/' |
          awk -v pattern="$pattern" -v allowed="$allowed" '$2 ~ pattern && $2 !~ allowed')
   if [ -n "$hits" ]; then
@@ -23,8 +25,10 @@ forbid() {
   fi
 }
 
-forbid "the predictor includes nothing of ours but its own headers and the units" \
-  predictor '^suffusion/' '^suffusion/(predictor/|predictor\.h$|version\.h$|assert\.hpp$)'
+forbid "the predictor's core includes nothing of ours but its own headers and the units" \
+  "predictor/include predictor/src" '^suffusion/' '^suffusion/(predictor/|predictor\.h$|version\.h$|assert\.hpp$)'
+forbid "the predictor's files read scenes through common, and include no solver" \
+  predictor/files '^suffusion/(dem|cfd|fem)/'
 forbid "dem_ref never includes fem_ref" dem_ref '^suffusion/fem/'
 forbid "dem_ref takes its inputs through interfaces of its own, not the predictor's" \
   dem_ref '^suffusion/predictor/' '^suffusion/predictor/conventions\.hpp$'
@@ -32,7 +36,8 @@ forbid "fem_ref never includes dem_ref" fem_ref '^suffusion/(dem|cfd)/'
 for part in predictor common dem_ref fem_ref; do
   forbid "$part does not include the training pipeline" "$part" '^suffusion/training/'
 done
-forbid "common includes no solver" common '^suffusion/(dem|cfd|fem)/'
+forbid "common is infrastructure: it includes nothing but its own headers (no physics, no solver)" \
+  common '^suffusion/' '^suffusion/(common/|git_describe\.hpp$)'
 
 [ "$status" -eq 0 ] && echo "include rules: all hold"
 exit "$status"

@@ -1,13 +1,13 @@
 # The `suffusion` executable end to end: exit codes, help, scenes, export, the predictor, dem and
 # fem commands, kill and resume, sweeps, reports.
-suffusion_test(cli_test regression SOURCES cli_test.cpp LIBRARIES suffusion::common)
+suffusion_test(cli_test regression SOURCES cli_test.cpp LIBRARIES suffusion::training)
 target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>"
                                             SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test suffusion)
 suffusion_test(fem_cli_test regression SOURCES fem_cli_test.cpp LIBRARIES suffusion::common Eigen3::Eigen hdf5::hdf5)
 target_compile_definitions(fem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
 add_dependencies(fem_cli_test suffusion)
-suffusion_test(dem_cli_test regression SOURCES dem_cli_test.cpp LIBRARIES suffusion::common)
+suffusion_test(dem_cli_test regression SOURCES dem_cli_test.cpp LIBRARIES suffusion::common suffusion::predictor)
 target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(dem_cli_test PRIVATE SUFFUSION_MPIEXEC="${MPIEXEC_EXECUTABLE}")

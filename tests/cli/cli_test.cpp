@@ -14,8 +14,9 @@
 
 #include "suffusion/common/config.hpp"
 #include "suffusion/common/config_docs.hpp"
-#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/training/scene_kinds.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion {
@@ -89,6 +90,17 @@ TEST(Cli, BadSceneIsExitCodeTwoWithTheMessage) {
   EXPECT_EQ(run("check " + (dir / "bad.toml").string()).exit_code, 2);
 }
 
+// `check` reads every kind the product declares: the registry of training::scene_kinds().
+TEST(Cli, CheckNamesEveryKindTheProductReads) {
+  testing::TempDir dir;
+  std::ofstream(dir / "no-kind.toml") << "name = \"x\"\n";
+  const Result r = run("check " + (dir / "no-kind.toml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("missing required key 'kind'; accepted: \"element\", \"element_params\", \"dem\", "
+                          "\"fem\", \"sweep\""),
+            std::string::npos) << r.output;
+}
+
 TEST(Cli, UsageErrorsAreExitCodeTwo) {
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
@@ -144,10 +156,11 @@ TEST(Cli, ExportAndInfoOfARunFile) {
 
 // The shipped parameter files load to the built-in thesis sets (relative 1e-14).
 TEST(Cli, ParameterFilesMatchTheBuiltInThesisSets) {
+  const config::SchemaRegistry params_kind = {&config::element_params_schema()};
   const ElementParamsFile t64 =
-      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_4.toml"));
+      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_4.toml", params_kind));
   const ElementParamsFile t63 =
-      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_3.toml"));
+      make_element_params(config::load_scene("configs/params/hk_cdg_thesis_table6_3.toml", params_kind));
   auto same = [](double a, double b) { return std::fabs(a - b) <= 1e-14 * std::fabs(b); };
   for (const auto& [file, built_in] : {std::pair{t64.erosion, thesis_table_6_4_laboratory()},
                                        std::pair{t63.erosion, thesis_table_6_3_cfd_dem()}}) {
@@ -219,7 +232,7 @@ TEST(Cli, TrainFitRefusesRunsItCannotFit) {
 // configs/README.md carries the generated key tables; scripts/update-config-docs.sh rewrites them.
 TEST(Cli, ConfigReadmeMatchesTheSchema) {
   const std::string readme = read_file("configs/README.md");
-  for (const config::SceneSchema* schema : config::scene_schemas()) {
+  for (const config::SceneSchema* schema : training::scene_kinds().schemas()) {
     EXPECT_NE(readme.find(config::markdown_key_table(*schema)), std::string::npos)
         << "configs/README.md is out of date for kind '" << schema->kind
         << "'; run scripts/update-config-docs.sh";

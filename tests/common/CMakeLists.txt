@@ -1,9 +1,10 @@
 # The common layer: scene configs, progress, run files, and a run file's checkpoint surviving
 # SIGKILL at random moments.
-suffusion_test(config_errors_test unit SOURCES config_errors_test.cpp LIBRARIES suffusion::common)
+suffusion_test(config_errors_test unit SOURCES config_errors_test.cpp
+               LIBRARIES suffusion::element_files suffusion::dem_scene)
 suffusion_test(progress_test unit SOURCES progress_test.cpp LIBRARIES suffusion::common)
 suffusion_test(parameter_file_round_trip_test unit SOURCES parameter_file_round_trip_test.cpp
-               LIBRARIES suffusion::common)
+               LIBRARIES suffusion::element_files)
 suffusion_test(run_file_test verification SOURCES run_file_test.cpp LIBRARIES suffusion::common hdf5::hdf5)
 target_compile_definitions(run_file_test PRIVATE SUFFUSION_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_run_file.py")
 

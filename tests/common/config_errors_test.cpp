@@ -6,11 +6,14 @@
 #include <string>
 
 #include "suffusion/common/config.hpp"
-#include "suffusion/common/dem_scene.hpp"
-#include "suffusion/common/element_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
+#include "suffusion/element_files/element_scene.hpp"
 
 namespace suffusion::config {
 namespace {
+
+// The config engine over two of the product's scene kinds.
+const SchemaRegistry kinds = {&element_schema(), &dem_schema()};
 
 constexpr const char* base = R"(kind = "element"
 name = "t1"
@@ -19,7 +22,7 @@ name = "t1"
 // The joined diagnostics of `text`, or "" when it validates.
 std::string errors_of(const std::string& text) {
   try {
-    parse_scene(text, "scene.toml");
+    parse_scene(text, "scene.toml", kinds);
     return "";
   } catch (const ConfigError& error) {
     return error.what();
@@ -28,7 +31,7 @@ std::string errors_of(const std::string& text) {
 
 std::vector<Diagnostic> diagnostics_of(const std::string& text) {
   try {
-    parse_scene(text, "scene.toml");
+    parse_scene(text, "scene.toml", kinds);
   } catch (const ConfigError& error) {
     return error.diagnostics();
   }
@@ -37,10 +40,10 @@ std::vector<Diagnostic> diagnostics_of(const std::string& text) {
 
 TEST(ConfigErrors, TheFidelityMultipliesTheCoarseGrains) {
   const std::string dem = "kind = \"dem\"\nname = \"d\"\n[sample]\ncoarse_grains = 40\n";
-  const DemScene scaled = make_dem_scene(parse_scene(dem, "d.toml"));
+  const DemScene scaled = make_dem_scene(parse_scene(dem, "d.toml", kinds));
   EXPECT_EQ(scaled.fidelity, 1);
   EXPECT_EQ(scaled.coarse_grains, 40);
-  const DemScene doubled = make_dem_scene(parse_scene(dem + "fidelity = 2\n", "d.toml"));
+  const DemScene doubled = make_dem_scene(parse_scene(dem + "fidelity = 2\n", "d.toml", kinds));
   EXPECT_EQ(doubled.coarse_grains, 80);
   EXPECT_EQ(at_fidelity(doubled, 3).coarse_grains, 120);
   EXPECT_EQ(at_fidelity(doubled, 3).fidelity, 3);
@@ -49,7 +52,7 @@ TEST(ConfigErrors, TheFidelityMultipliesTheCoarseGrains) {
 }
 
 TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {
-  const SceneTable table = parse_scene(std::string(base) + "[stress]\nconfining = 50\n", "s.toml");
+  const SceneTable table = parse_scene(std::string(base) + "[stress]\nconfining = 50\n", "s.toml", kinds);
   const ElementScene scene = make_element_scene(table);
   EXPECT_DOUBLE_EQ(scene.element.confining_stress_Pa, 50.0e3);  // kPa in the file
   EXPECT_DOUBLE_EQ(scene.output_interval_s, 60.0);      // 1 min default
@@ -63,7 +66,7 @@ TEST(ConfigErrors, MinimalSceneIsValidAndConvertedToSI) {
 // [1 - f_c0 (1 - phi_0)]^(3 m_k), here 7.5e-5 (1 - 0.35 (1 - 0.53/1.53))^12 = 3.3216e-6 m/s.
 TEST(ConfigErrors, PrintedPermeabilityCoefficientGivesTheInitialConductivity) {
   const ElementScene scene = make_element_scene(
-      parse_scene(std::string(base) + "[permeability]\nk_ref = 7.5e-5\nm_k = 4\n", "s.toml"));
+      parse_scene(std::string(base) + "[permeability]\nk_ref = 7.5e-5\nm_k = 4\n", "s.toml", kinds));
   const double phi0 = 0.53 / 1.53;
   EXPECT_NEAR(scene.element.permeability.initial_m_s, 7.5e-5 * std::pow(1.0 - 0.35 * (1.0 - phi0), 12.0), 1e-18);
   EXPECT_NEAR(scene.element.permeability.initial_m_s, 3.3216e-6, 1e-10);
@@ -152,13 +155,20 @@ TEST(ConfigErrors, MissingRequiredKey) {
                "files");
 }
 
+// The kinds accepted are those of the registry the file is read with.
 TEST(ConfigErrors, MissingOrUnknownKind) {
-  EXPECT_EQ(errors_of("name = \"x\"\n"),
-            "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"element_params\", \"dem\", "
-            "\"fem\", \"sweep\"");
+  EXPECT_EQ(errors_of("name = \"x\"\n"), "scene.toml:1:1: missing required key 'kind'; accepted: \"element\", \"dem\"");
   EXPECT_EQ(errors_of("kind = \"dam\"\nname = \"x\"\n"),
-            "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\", "
-            "\"element_params\", \"dem\", \"fem\", \"sweep\"");
+            "scene.toml:1:8: key 'kind' = \"dam\": unknown scene kind; accepted: \"element\", \"dem\"");
+  EXPECT_NE(errors_of("kind = \"element_params\"\nname = \"x\"\n").find("unknown scene kind"), std::string::npos);
+}
+
+TEST(ConfigErrors, ARegistryRefusesASecondSchemaOfOneKind) {
+  SchemaRegistry registry = {&element_schema()};
+  EXPECT_EQ(registry.find("element"), &element_schema());
+  EXPECT_EQ(registry.find("dem"), nullptr);
+  EXPECT_THROW(registry.add(element_schema()), std::logic_error);
+  EXPECT_EQ(registry.schemas().size(), 1u);
 }
 
 TEST(ConfigErrors, ScheduleTimesMustIncrease) {
@@ -218,7 +228,7 @@ TEST(ConfigErrors, EveryProblemIsReportedAtOnce) {
 
 TEST(ConfigErrors, UnreadableFile) {
   try {
-    load_scene("no/such/scene.toml");
+    load_scene("no/such/scene.toml", kinds);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& error) {
     EXPECT_STREQ(error.what(), "no/such/scene.toml: cannot read the scene file: No such file or "

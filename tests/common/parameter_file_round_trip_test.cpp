@@ -10,11 +10,13 @@
 #include <string>
 
 #include "suffusion/common/config.hpp"
-#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
 
 namespace suffusion {
 namespace {
+
+const config::SchemaRegistry params_kind = {&config::element_params_schema()};
 
 template <class Entry, std::size_t N, class T>
 void expect_same_bits(const Entry (&table)[N], const T& read, const T& again, const std::string& file) {
@@ -30,11 +32,11 @@ TEST(ParameterFiles, EveryShippedFileRoundTripsReadWriteReadToTheSameBits) {
     if (entry.path().extension() != ".toml") continue;
     ++files;
     const std::string file = entry.path().string();
-    const ElementParamsFile read = make_element_params(config::load_scene(file));
+    const ElementParamsFile read = make_element_params(config::load_scene(file, params_kind));
     const std::string written = "kind = \"element_params\"\nname = \"" + read.name +
                                 "\"\n\n[provenance]\nsource = \"written back\"\n\n" + erosion_tables(read.erosion) +
                                 "\n" + critical_state_table(read.soil);
-    const ElementParamsFile again = make_element_params(config::parse_scene(written, file + " (written back)"));
+    const ElementParamsFile again = make_element_params(config::parse_scene(written, file + " (written back)", params_kind));
     expect_same_bits(erosion_parameters, read.erosion, again.erosion, file);
     expect_same_bits(critical_state_parameters, read.soil, again.soil, file);
   }

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "suffusion/common/fem_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
 #include "suffusion/fem/dam_checkpoint.hpp"
 #include "suffusion/fem/dam_scene.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
@@ -14,7 +14,7 @@ namespace suffusion::fem {
 namespace {
 
 FemScene scene(const std::string& extra = "") {
-  return make_fem_scene(config::parse_scene("kind = \"fem\"\nname = \"dam\"\n" + extra, "dam.toml"));
+  return make_fem_scene(config::parse_scene("kind = \"fem\"\nname = \"dam\"\n" + extra, "dam.toml", {&config::fem_schema()}));
 }
 
 TEST(FemDamScene, CriticalStateSetIsTheScenes) {

@@ -1,11 +1,12 @@
 #include "suffusion/training/scene_files.hpp"
 
 #include "suffusion/common/bad_input.hpp"
+#include "suffusion/training/scene_kinds.hpp"
 
 namespace suffusion::training {
 
 config::SceneTable load_kind(const std::string& file, const std::string& kind) {
-  config::SceneTable table = config::load_scene(file);
+  config::SceneTable table = config::load_scene(file, scene_kinds());
   if (table.schema().kind != kind) {
     throw BadInput(file + " is a '" + table.schema().kind + "' file; a '" + kind + "' file is needed here");
   }

@@ -11,7 +11,7 @@
 
 #include "print_to.hpp"
 #include "suffusion/common/bad_input.hpp"
-#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/training/chart.hpp"
 #include "suffusion/training/erosion_calibration.hpp"
 #include "suffusion/training/run_cases.hpp"

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -76,13 +77,28 @@ class SceneTable {
   std::map<std::string, Entry> entries_;
 };
 
-// Every scene kind this build knows, selected by the file's top-level `kind` key.
-const std::vector<const SceneSchema*>& scene_schemas();
+// The scene kinds a program reads, each selected by a file's top-level `kind` key. The config
+// engine knows no kind of its own: each solver declares its schemas, and a program adds those
+// it runs.
+class SchemaRegistry {
+ public:
+  SchemaRegistry() = default;
+  SchemaRegistry(std::initializer_list<const SceneSchema*> schemas);
 
-// Parses and validates TOML text; `file` names it in messages. Throws ConfigError.
-SceneTable parse_scene(const std::string& text, const std::string& file);
+  // std::logic_error when another schema already has this kind.
+  void add(const SceneSchema& schema);
+  const SceneSchema* find(const std::string& kind) const;  // nullptr: no such kind
+  const std::vector<const SceneSchema*>& schemas() const { return schemas_; }
+
+ private:
+  std::vector<const SceneSchema*> schemas_;
+};
+
+// Parses and validates TOML text against the schema of its kind; `file` names it in messages.
+// Throws ConfigError.
+SceneTable parse_scene(const std::string& text, const std::string& file, const SchemaRegistry& kinds);
 
 // Reads and validates a scene file. Throws ConfigError (also for an unreadable file).
-SceneTable load_scene(const std::string& path);
+SceneTable load_scene(const std::string& path, const SchemaRegistry& kinds);
 
 }  // namespace suffusion::config

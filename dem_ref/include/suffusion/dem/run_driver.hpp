@@ -8,7 +8,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "suffusion/common/dem_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
 #include "suffusion/common/progress.hpp"
 #include "suffusion/dem/scene_input_error.hpp"
 #include "suffusion/dem/seepage_erosion.hpp"

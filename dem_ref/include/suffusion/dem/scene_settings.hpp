@@ -2,7 +2,7 @@
 // suffusion tests, and the system of the scene's dispersed grains.
 #pragma once
 
-#include "suffusion/common/dem_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
 #include "suffusion/dem/sample_preparation.hpp"
 #include "suffusion/dem/seepage_erosion.hpp"
 #include "suffusion/dem/system.hpp"

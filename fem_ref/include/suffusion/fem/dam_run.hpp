@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "suffusion/common/fem_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
 #include "suffusion/common/progress.hpp"
 #include "suffusion/fem/dam_scene.hpp"
 

@@ -1,5 +1,5 @@
 // The dam-on-foundation half model of thesis §7.4 (Fig 7.2) as a `fem` scene describes it
-// (suffusion/common/fem_scene.hpp): its material, its mesh with the seepage point, its
+// (suffusion/fem/fem_scene.hpp): its material, its mesh with the seepage point, its
 // constraints, loads and geostatic state, and the places its series watch.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "suffusion/common/fem_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
 #include "suffusion/fem/block_mesh.hpp"
 #include "suffusion/fem/erosion_model.hpp"
 

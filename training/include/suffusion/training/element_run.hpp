@@ -5,8 +5,8 @@
 #include <iosfwd>
 #include <string>
 
-#include "suffusion/common/element_params_file.hpp"
-#include "suffusion/common/element_scene.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
+#include "suffusion/element_files/element_scene.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/predictor/element_integrators.hpp"
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "suffusion/common/element_params_file.hpp"
-#include "suffusion/common/parameter_keys.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 
 namespace suffusion::training {
 

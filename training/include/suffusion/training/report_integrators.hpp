@@ -8,7 +8,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "suffusion/common/element_scene.hpp"
+#include "suffusion/element_files/element_scene.hpp"
 #include "suffusion/predictor/element_model.hpp"
 
 namespace suffusion::training {

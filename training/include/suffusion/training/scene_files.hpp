@@ -1,11 +1,11 @@
-// Scene files as the pipeline steps read them: the kind a step needs, or BadInput naming the
+// Scene files (of the kinds in scene_kinds.hpp) as the pipeline steps read them: the kind a step needs, or BadInput naming the
 // file's kind.
 #pragma once
 
 #include <string>
 
 #include "suffusion/common/config.hpp"
-#include "suffusion/common/dem_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
 
 namespace suffusion::training {
 

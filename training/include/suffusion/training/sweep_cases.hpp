@@ -1,4 +1,4 @@
-// The cases of a sweep (common/sweep_file.hpp) and what runs one: each case is a
+// The cases of a sweep (sweep_file.hpp) and what runs one: each case is a
 // `suffusion -q dem` process on one scene and seed, its output in RUN.log, resuming a partial run
 // file from its checkpoint; the catalogue OUT_DIR/NAME.csv lists every case with its inputs,
 // status, worker, wall time and summary. Shared by the process pool and the MPI ranks.
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "suffusion/common/sweep_file.hpp"
+#include "suffusion/training/sweep_file.hpp"
 
 namespace suffusion::training {
 

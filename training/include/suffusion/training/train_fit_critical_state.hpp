@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
 
 namespace suffusion::training {
 

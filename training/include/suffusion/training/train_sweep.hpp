@@ -1,4 +1,4 @@
-// The `train sweep` step: the reference runs of a sweep file (common/sweep_file.hpp), each a
+// The `train sweep` step: the reference runs of a sweep file (sweep_file.hpp), each a
 // `suffusion dem` process (sweep_cases.hpp). On one machine, a pool of N processes, one core
 // each; under `mpirun -np N` (a build with MPI, SUFFUSION_WITH_MPI), one case at a time per rank.
 // A complete run file is kept; an incomplete one resumes from its checkpoint (or restarts when
@@ -10,7 +10,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "suffusion/common/sweep_file.hpp"
+#include "suffusion/training/sweep_file.hpp"
 #include "suffusion/training/sweep_cases.hpp"
 
 namespace suffusion::training {

@@ -1,4 +1,4 @@
-#include "suffusion/common/sweep_file.hpp"
+#include "suffusion/training/sweep_file.hpp"
 
 namespace suffusion {
 

@@ -1,9 +1,9 @@
-#include "suffusion/common/fem_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
 
 #include <limits>
 
 #include "suffusion/common/format.hpp"
-#include "suffusion/common/parameter_keys.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
 

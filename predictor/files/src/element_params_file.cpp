@@ -1,10 +1,10 @@
-#include "suffusion/common/element_params_file.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-#include "suffusion/common/parameter_keys.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
 

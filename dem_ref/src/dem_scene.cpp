@@ -1,4 +1,4 @@
-#include "suffusion/common/dem_scene.hpp"
+#include "suffusion/dem/dem_scene.hpp"
 
 #include <algorithm>
 #include <cctype>

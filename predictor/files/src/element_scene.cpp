@@ -1,4 +1,4 @@
-#include "suffusion/common/element_scene.hpp"
+#include "suffusion/element_files/element_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
-#include "suffusion/common/parameter_keys.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
 

@@ -1,4 +1,4 @@
-#include "suffusion/common/parameter_keys.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 
 #include <cstdio>
 

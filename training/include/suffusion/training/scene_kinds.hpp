@@ -1,0 +1,12 @@
+// Every scene kind the product reads, from the schemas each part declares: the predictor's
+// `element` scenes and `element_params` files, dem_ref's `dem` scenes, fem_ref's `fem` scenes and
+// the pipeline's `sweep` files.
+#pragma once
+
+#include "suffusion/common/config.hpp"
+
+namespace suffusion::training {
+
+const config::SchemaRegistry& scene_kinds();
+
+}  // namespace suffusion::training

@@ -1,0 +1,18 @@
+#include "suffusion/training/scene_kinds.hpp"
+
+#include "suffusion/dem/dem_scene.hpp"
+#include "suffusion/element_files/element_params_file.hpp"
+#include "suffusion/element_files/element_scene.hpp"
+#include "suffusion/fem/fem_scene.hpp"
+#include "suffusion/training/sweep_file.hpp"
+
+namespace suffusion::training {
+
+const config::SchemaRegistry& scene_kinds() {
+  static const config::SchemaRegistry kinds = {&config::element_schema(), &config::element_params_schema(),
+                                               &config::dem_schema(), &config::fem_schema(),
+                                               &config::sweep_schema()};
+  return kinds;
+}
+
+}  // namespace suffusion::training
