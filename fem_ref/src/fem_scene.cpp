@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/scene_binding.hpp"
 #include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
@@ -15,104 +16,109 @@ namespace {
 // [critical_state]: the parameters of the suffusion strains and of the critical-state skeleton,
 // the parameter table's keys with the dam's set of thesis Table 7.1 as the default (Table 6.4
 // but for e_hc_cr0, e_hf_cr0, xi and lambda).
-void add_critical_state_keys(std::vector<KeySpec>& keys) {
+void add_critical_state_keys(std::vector<BoundKey<FemScene>>& keys) {
   const CriticalStateParams dam = thesis_table_7_1_critical_state();
   for (const CriticalStateParameterEntry& p : critical_state_parameters) {
     KeySpec key = key_spec(p);
     key.fallback = dam.*p.member / p.to_si;
-    keys.push_back(key);
+    keys.push_back({key, by_hand});  // into FemScene::critical_state through the table's members
   }
 }
 
-std::vector<KeySpec> fem_keys() {
+std::vector<BoundKey<FemScene>> make_fem_keys() {
   using K = ValueKind;
   using namespace units;
   constexpr double megapascal = 1e6;
-  std::vector<KeySpec> keys{
-      {"kind", K::text, "-", 1.0, {}, true, {}, {"fem"}, "scene kind"},
-      {"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"},
-      {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
-      {"threads", K::integer, "-", 1.0, std::int64_t{2}, false, closed(1, 256), {},
-       "OpenMP threads of the assembly; results are bit-identical for a given count"},
+  std::vector<BoundKey<FemScene>> keys{
+      {{"kind", K::text, "-", 1.0, {}, true, {}, {"fem"}, "scene kind"}, by_hand},
+      {{"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &FemScene::name},
+      {{"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"}, &FemScene::description},
+      {{"threads", K::integer, "-", 1.0, std::int64_t{2}, false, closed(1, 256), {},
+        "OpenMP threads of the assembly; results are bit-identical for a given count"}, &FemScene::threads},
 
-      {"dam.length", K::real, "m", 1.0, 34.0, false, left_open(0.0, 1e4), {},
-       "model length from the symmetry plane (thesis §7.4: 34)"},
-      {"dam.foundation_height", K::real, "m", 1.0, 4.5, false, left_open(0.0, 1e3), {}, "foundation (thesis: 4.5)"},
-      {"dam.height", K::real, "m", 1.0, 6.0, false, left_open(0.0, 1e3), {}, "dam above the foundation (thesis: 6)"},
-      {"dam.crest_half_width", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
-       "half the crest (the thesis shows it only in Fig 7.2; 4 m is our reading)"},
-      {"dam.slope", K::real, "-", 1.0, 2.0, false, left_open(0.0, 20.0), {},
-       "slope run per rise (Fig 7.2 read as 1:2)"},
-      {"mesh.element_size", K::real, "m", 1.0, 1.0, false, closed(0.01, 10.0), {},
-       "target element size of the built-in mesher (1 m: 266 elements; 0.05 m: 99,600)"},
+      {{"dam.length", K::real, "m", 1.0, 34.0, false, left_open(0.0, 1e4), {},
+        "model length from the symmetry plane (thesis §7.4: 34)"}, &FemScene::length_m},
+      {{"dam.foundation_height", K::real, "m", 1.0, 4.5, false, left_open(0.0, 1e3), {}, "foundation (thesis: 4.5)"}, &FemScene::foundation_height_m},
+      {{"dam.height", K::real, "m", 1.0, 6.0, false, left_open(0.0, 1e3), {}, "dam above the foundation (thesis: 6)"}, &FemScene::dam_height_m},
+      {{"dam.crest_half_width", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
+        "half the crest (the thesis shows it only in Fig 7.2; 4 m is our reading)"}, &FemScene::crest_half_width_m},
+      {{"dam.slope", K::real, "-", 1.0, 2.0, false, left_open(0.0, 20.0), {},
+        "slope run per rise (Fig 7.2 read as 1:2)"}, &FemScene::slope_run_per_rise},
+      {{"mesh.element_size", K::real, "m", 1.0, 1.0, false, closed(0.01, 10.0), {},
+        "target element size of the built-in mesher (1 m: 266 elements; 0.05 m: 99,600)"}, &FemScene::element_size_m},
 
-      {"seepage.width", K::real, "m", 1.0, 1.0, false, left_open(0.0, 1e3), {},
-       "the seepage point: bottom nodes with x at most this (thesis: nodes of high permeability "
-       "at the foundation bottom next to the symmetry plane)"},
-      {"seepage.head_drop", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
-       "head at the seepage point below the ground surface's (the surface is drained, head 0)"},
+      {{"seepage.width", K::real, "m", 1.0, 1.0, false, left_open(0.0, 1e3), {},
+        "the seepage point: bottom nodes with x at most this (thesis: nodes of high permeability "
+        "at the foundation bottom next to the symmetry plane)"}, &FemScene::seepage_width_m},
+      {{"seepage.head_drop", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
+        "head at the seepage point below the ground surface's (the surface is drained, head 0)"}, &FemScene::seepage_head_drop_m},
 
-      {"soil.young_modulus", K::real, "MPa", megapascal, 45.0, false, left_open(0.0, 1e6), {},
-       "drained Young's modulus (Table 7.1's K_0 = 50 MPa, G_0 = 16.7 MPa give 45 MPa)"},
-      {"soil.poisson_ratio", K::real, "-", 1.0, 0.35, false, open(-1.0, 0.5), {},
-       "drained Poisson's ratio (from K_0, G_0 of Table 7.1: 0.35)"},
-      {"soil.lateral_stress_ratio", K::real, "-", 1.0, 0.5, false, left_open(0.0, 3.0), {},
-       "K_0 = sigma'_h / sigma'_v of the initial geostatic stress"},
-      {"soil.suffusion_strains", K::boolean, "-", 1.0, true, false, {}, {},
-       "erosion deforms the skeleton: the strains at constant stress of the critical-state model "
-       "(thesis Eqs 6.41-6.43, the [critical_state] parameters) at every Gauss point; false: none"},
-      {"soil.skeleton", K::text, "-", 1.0, std::string("elastic"), false, {}, {"elastic", "critical_state"},
-       "the skeleton's response to loading: elastic (young_modulus, poisson_ratio) or critical_state "
-       "(thesis Eqs 6.31-6.39 with the [critical_state] parameters: the tangent at each Gauss point's state)"},
-      {"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
-       "rho_s (Table 7.1: 2.65 g/cm^3)"},
-      {"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
-       "rho_f (Table 7.1: 1.00 g/cm^3)"},
-      {"soil.initial_porosity", K::real, "-", 1.0, 0.375, false, open(0.0, 1.0), {},
-       "phi_0 (Table 7.1: e_0 = 0.6)"},
-      {"soil.initial_fines_content", K::real, "-", 1.0, 0.4, false, open(0.0, 1.0), {}, "f_c0 (Table 7.1: 0.4)"},
-      {"soil.permeability_law", K::text, "-", 1.0, std::string("porosity"), false, {}, {"porosity", "fines_content"},
-       "porosity: Eq 7.10 (Ch. 7); fines_content: Eq 6.16 (Ch. 6)"},
-      {"soil.permeability", K::real, "m/s", metre_per_second, 7.5e-5, false, left_open(0.0, 1.0), {},
-       "k_0: hydraulic conductivity of the initial state (Table 7.1)"},
-      {"soil.porosity_exponent", K::real, "-", 1.0, 3.0, false, closed(0.0, 20.0), {}, "k_1 of Eq 7.10 (Table 7.1: 3)"},
-      {"soil.solid_fraction_exponent", K::real, "-", 1.0, 2.0, false, closed(0.0, 20.0), {},
-       "k_2 of Eq 7.10 (Table 7.1: 2)"},
-      {"soil.pore_geometry_index", K::real, "-", 1.0, 0.9, false, closed(0.0, 20.0), {}, "m_k of Eq 6.16"},
+      {{"soil.young_modulus", K::real, "MPa", megapascal, 45.0, false, left_open(0.0, 1e6), {},
+        "drained Young's modulus (Table 7.1's K_0 = 50 MPa, G_0 = 16.7 MPa give 45 MPa)"}, &FemScene::young_modulus_Pa},
+      {{"soil.poisson_ratio", K::real, "-", 1.0, 0.35, false, open(-1.0, 0.5), {},
+        "drained Poisson's ratio (from K_0, G_0 of Table 7.1: 0.35)"}, &FemScene::poisson_ratio},
+      {{"soil.lateral_stress_ratio", K::real, "-", 1.0, 0.5, false, left_open(0.0, 3.0), {},
+        "K_0 = sigma'_h / sigma'_v of the initial geostatic stress"}, &FemScene::lateral_stress_ratio},
+      {{"soil.suffusion_strains", K::boolean, "-", 1.0, true, false, {}, {},
+        "erosion deforms the skeleton: the strains at constant stress of the critical-state model "
+        "(thesis Eqs 6.41-6.43, the [critical_state] parameters) at every Gauss point; false: none"}, &FemScene::suffusion_strains},
+      {{"soil.skeleton", K::text, "-", 1.0, std::string("elastic"), false, {}, {"elastic", "critical_state"},
+        "the skeleton's response to loading: elastic (young_modulus, poisson_ratio) or critical_state "
+        "(thesis Eqs 6.31-6.39 with the [critical_state] parameters: the tangent at each Gauss point's state)"}, by_hand},
+      {{"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
+        "rho_s (Table 7.1: 2.65 g/cm^3)"}, &FemScene::solid_density_kg_m3},
+      {{"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
+        "rho_f (Table 7.1: 1.00 g/cm^3)"}, &FemScene::fluid_density_kg_m3},
+      {{"soil.initial_porosity", K::real, "-", 1.0, 0.375, false, open(0.0, 1.0), {},
+        "phi_0 (Table 7.1: e_0 = 0.6)"}, &FemScene::initial_porosity},
+      {{"soil.initial_fines_content", K::real, "-", 1.0, 0.4, false, open(0.0, 1.0), {}, "f_c0 (Table 7.1: 0.4)"}, &FemScene::initial_fines_content},
+      {{"soil.permeability_law", K::text, "-", 1.0, std::string("porosity"), false, {}, {"porosity", "fines_content"},
+        "porosity: Eq 7.10 (Ch. 7); fines_content: Eq 6.16 (Ch. 6)"}, &FemScene::permeability_law},
+      {{"soil.permeability", K::real, "m/s", metre_per_second, 7.5e-5, false, left_open(0.0, 1.0), {},
+        "k_0: hydraulic conductivity of the initial state (Table 7.1)"}, &FemScene::permeability_m_s},
+      {{"soil.porosity_exponent", K::real, "-", 1.0, 3.0, false, closed(0.0, 20.0), {}, "k_1 of Eq 7.10 (Table 7.1: 3)"}, &FemScene::porosity_exponent},
+      {{"soil.solid_fraction_exponent", K::real, "-", 1.0, 2.0, false, closed(0.0, 20.0), {},
+        "k_2 of Eq 7.10 (Table 7.1: 2)"}, &FemScene::solid_fraction_exponent},
+      {{"soil.pore_geometry_index", K::real, "-", 1.0, 0.9, false, closed(0.0, 20.0), {}, "m_k of Eq 6.16"}, &FemScene::pore_geometry_index},
 
-      {"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, left_open(0.0, 1e20), {},
-       "lambda_e of Eq 7.42 for v_f in m/s and time in s. Table 7.1's 1.1e-7 states no units; the "
-       "default brings the slope crest and toe to f_rhs near day 300, as the thesis' Fig 7.5 shows"},
-      {"erosion.velocity_exponent", K::real, "-", 1.0, 2.0, false, closed(1.0, 10.0), {},
-       "a_e (Table 7.1: 2; at least 1, or the Jacobian is infinite at q = 0)"},
-      {"erosion.stress_exponent", K::real, "-", 1.0, 0.5, false, closed(0.0, 10.0), {}, "b_e (Table 7.1: 0.5)"},
-      {"erosion.reference_stress", K::real, "kPa", kilopascal, 30.0, false, left_open(0.0, 1e5), {},
-       "p_ref (Table 7.1: 30 kPa)"},
-      {"erosion.residual_fines_content", K::real, "-", 1.0, 0.2, false, closed(0.0, 1.0), {},
-       "f_rhs: no erosion below it (thesis §7.4: 0.2)"},
-      {"erosion.fines_dispersion", K::real, "m^2/s", 1.0, 1e-6, false, closed(0.0, 1.0), {},
-       "D_0: the flux-independent part of the dispersion of the suspended fines (not in the thesis)"},
-      {"erosion.dispersivity", K::real, "m", 1.0, 1.0, false, closed(0.0, 100.0), {},
-       "alpha_L: dispersion D = D_0 + alpha_L |q| (about a tenth of the flow path, the field-scale "
-       "rule; at least half the element size keeps the Galerkin fines concentration from undershooting)"},
+      {{"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, left_open(0.0, 1e20), {},
+        "lambda_e of Eq 7.42 for v_f in m/s and time in s. Table 7.1's 1.1e-7 states no units; the "
+        "default brings the slope crest and toe to f_rhs near day 300, as the thesis' Fig 7.5 shows"}, &FemScene::rate_coefficient},
+      {{"erosion.velocity_exponent", K::real, "-", 1.0, 2.0, false, closed(1.0, 10.0), {},
+        "a_e (Table 7.1: 2; at least 1, or the Jacobian is infinite at q = 0)"}, &FemScene::velocity_exponent},
+      {{"erosion.stress_exponent", K::real, "-", 1.0, 0.5, false, closed(0.0, 10.0), {}, "b_e (Table 7.1: 0.5)"}, &FemScene::stress_exponent},
+      {{"erosion.reference_stress", K::real, "kPa", kilopascal, 30.0, false, left_open(0.0, 1e5), {},
+        "p_ref (Table 7.1: 30 kPa)"}, &FemScene::reference_stress_Pa},
+      {{"erosion.residual_fines_content", K::real, "-", 1.0, 0.2, false, closed(0.0, 1.0), {},
+        "f_rhs: no erosion below it (thesis §7.4: 0.2)"}, &FemScene::residual_fines_content},
+      {{"erosion.fines_dispersion", K::real, "m^2/s", 1.0, 1e-6, false, closed(0.0, 1.0), {},
+        "D_0: the flux-independent part of the dispersion of the suspended fines (not in the thesis)"}, &FemScene::fines_dispersion_m2_s},
+      {{"erosion.dispersivity", K::real, "m", 1.0, 1.0, false, closed(0.0, 100.0), {},
+        "alpha_L: dispersion D = D_0 + alpha_L |q| (about a tenth of the flow path, the field-scale "
+        "rule; at least half the element size keeps the Galerkin fines concentration from undershooting)"}, &FemScene::dispersivity_m},
 
-      {"time.duration", K::real, "d", day, 350.0, false, left_open(0.0, 1e5), {}, "simulated time (thesis: 350 days)"},
-      {"time.initial_step", K::real, "s", second, 10.0, false, left_open(0.0, 1e9), {},
-       "first drained step (the seepage transient after the undrained start)"},
-      {"time.min_step", K::real, "s", second, 1e-3, false, left_open(0.0, 1e9), {},
-       "a step that fails below this ends the run"},
-      {"time.max_step", K::real, "d", day, 2.0, false, left_open(0.0, 1e5), {}, "largest step"},
-      {"output.times", K::real_list, "d", day, std::vector<double>{150.0, 250.0, 300.0, 350.0}, false,
-       closed(0.0, 1e5), {}, "days at which the fields are written (thesis Figs 7.3-7.6)"},
-      {"output.watch_radius", K::real, "m", 1.0, 0.5, false, left_open(0.0, 100.0), {},
-       "the series' f_c at a watched node (slope crest, toe, seepage point) is the mean over the soil within this "
-       "distance of it (at least its nearest Gauss point): the value at a corner of the outline is its element's "
-       "least accurate"},
-      {"output.checkpoint_steps", K::integer, "-", 1.0, std::int64_t{20}, false, closed(1, 1e9), {},
-       "commit the run file (series and restart state) every this many steps"},
-      {"output.file", K::text, "-", 1.0, std::string(), false, {}, {}, "run file (default runs/<name>.h5)"},
+      {{"time.duration", K::real, "d", day, 350.0, false, left_open(0.0, 1e5), {}, "simulated time (thesis: 350 days)"}, &FemScene::duration_s},
+      {{"time.initial_step", K::real, "s", second, 10.0, false, left_open(0.0, 1e9), {},
+        "first drained step (the seepage transient after the undrained start)"}, &FemScene::initial_step_s},
+      {{"time.min_step", K::real, "s", second, 1e-3, false, left_open(0.0, 1e9), {},
+        "a step that fails below this ends the run"}, &FemScene::min_step_s},
+      {{"time.max_step", K::real, "d", day, 2.0, false, left_open(0.0, 1e5), {}, "largest step"}, &FemScene::max_step_s},
+      {{"output.times", K::real_list, "d", day, std::vector<double>{150.0, 250.0, 300.0, 350.0}, false,
+        closed(0.0, 1e5), {}, "days at which the fields are written (thesis Figs 7.3-7.6)"}, &FemScene::output_times_s},
+      {{"output.watch_radius", K::real, "m", 1.0, 0.5, false, left_open(0.0, 100.0), {},
+        "the series' f_c at a watched node (slope crest, toe, seepage point) is the mean over the soil within this "
+        "distance of it (at least its nearest Gauss point): the value at a corner of the outline is its element's "
+        "least accurate"}, &FemScene::watch_radius_m},
+      {{"output.checkpoint_steps", K::integer, "-", 1.0, std::int64_t{20}, false, closed(1, 1e9), {},
+        "commit the run file (series and restart state) every this many steps"}, &FemScene::checkpoint_steps},
+      {{"output.file", K::text, "-", 1.0, std::string(), false, {}, {}, "run file (default runs/<name>.h5)"}, by_hand},
   };
   add_critical_state_keys(keys);
+  return keys;
+}
+
+const std::vector<BoundKey<FemScene>>& fem_keys() {
+  static const std::vector<BoundKey<FemScene>> keys = make_fem_keys();
   return keys;
 }
 
@@ -142,7 +148,7 @@ const SceneSchema& fem_schema() {
       "fem",
       "The dam-on-foundation half model of thesis §7.4 solved by the five-field seepage-erosion "
       "FEM: seepage toward a seepage point at the foundation bottom erodes the fines.",
-      fem_keys(), check_fem};
+      key_specs(fem_keys()), check_fem};
   return schema;
 }
 
@@ -150,46 +156,9 @@ const SceneSchema& fem_schema() {
 
 FemScene make_fem_scene(const config::SceneTable& t) {
   FemScene s;
-  s.name = t.text("name");
-  s.description = t.text("description");
-  s.threads = t.integer("threads");
-  s.length_m = t.real("dam.length");
-  s.foundation_height_m = t.real("dam.foundation_height");
-  s.dam_height_m = t.real("dam.height");
-  s.crest_half_width_m = t.real("dam.crest_half_width");
-  s.slope_run_per_rise = t.real("dam.slope");
-  s.element_size_m = t.real("mesh.element_size");
-  s.seepage_width_m = t.real("seepage.width");
-  s.seepage_head_drop_m = t.real("seepage.head_drop");
-  s.young_modulus_Pa = t.real("soil.young_modulus");
-  s.poisson_ratio = t.real("soil.poisson_ratio");
-  s.lateral_stress_ratio = t.real("soil.lateral_stress_ratio");
-  s.suffusion_strains = t.boolean("soil.suffusion_strains");
+  config::fill_members(t, config::fem_keys(), s);
   s.critical_state_skeleton = t.text("soil.skeleton") == "critical_state";
   for (const CriticalStateParameterEntry& p : critical_state_parameters) s.critical_state.*p.member = t.real(p.key);
-  s.solid_density_kg_m3 = t.real("soil.solid_density");
-  s.fluid_density_kg_m3 = t.real("soil.fluid_density");
-  s.initial_porosity = t.real("soil.initial_porosity");
-  s.initial_fines_content = t.real("soil.initial_fines_content");
-  s.permeability_law = t.text("soil.permeability_law");
-  s.permeability_m_s = t.real("soil.permeability");
-  s.porosity_exponent = t.real("soil.porosity_exponent");
-  s.solid_fraction_exponent = t.real("soil.solid_fraction_exponent");
-  s.pore_geometry_index = t.real("soil.pore_geometry_index");
-  s.rate_coefficient = t.real("erosion.rate_coefficient");
-  s.velocity_exponent = t.real("erosion.velocity_exponent");
-  s.stress_exponent = t.real("erosion.stress_exponent");
-  s.reference_stress_Pa = t.real("erosion.reference_stress");
-  s.residual_fines_content = t.real("erosion.residual_fines_content");
-  s.fines_dispersion_m2_s = t.real("erosion.fines_dispersion");
-  s.dispersivity_m = t.real("erosion.dispersivity");
-  s.duration_s = t.real("time.duration");
-  s.initial_step_s = t.real("time.initial_step");
-  s.min_step_s = t.real("time.min_step");
-  s.max_step_s = t.real("time.max_step");
-  s.output_times_s = t.reals("output.times");
-  s.watch_radius_m = t.real("output.watch_radius");
-  s.checkpoint_steps = t.integer("output.checkpoint_steps");
   s.scene_toml = t.text();
   s.run_file = t.text("output.file").empty() ? "runs/" + s.name + ".h5" : t.text("output.file");
   return s;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/scene_binding.hpp"
 #include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
@@ -19,60 +20,66 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 
 Range at_least(double min) { return {min, infinity, true, true}; }
 
-std::vector<KeySpec> element_keys() {
+std::vector<BoundKey<ElementScene>> make_element_keys() {
   using K = ValueKind;
   using namespace units;
-  std::vector<KeySpec> keys{
-      {"kind", K::text, "-", 1.0, {}, true, {}, {"element"}, "scene kind"},
-      {"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"},
-      {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
-      {"seed", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 2147483647.0), {},
-       "random seed (the element model is deterministic; kept for provenance)"},
-      {"parameters", K::text, "-", 1.0, std::string(), false, {}, {},
-       "parameter file (kind = \"element_params\", e.g. configs/params/*.toml, relative to the "
-       "working folder); empty: thesis Table 6.4, built in; `predict --params` overrides it"},
+  std::vector<BoundKey<ElementScene>> keys{
+      {{"kind", K::text, "-", 1.0, {}, true, {}, {"element"}, "scene kind"}, by_hand},
+      {{"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &ElementScene::name},
+      {{"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"}, &ElementScene::description},
+      {{"seed", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 2147483647.0), {},
+        "random seed (the element model is deterministic; kept for provenance)"}, &ElementScene::seed},
+      {{"parameters", K::text, "-", 1.0, std::string(), false, {}, {},
+        "parameter file (kind = \"element_params\", e.g. configs/params/*.toml, relative to the "
+        "working folder); empty: thesis Table 6.4, built in; `predict --params` overrides it"}, &ElementScene::parameters_file},
 
-      {"sample.solid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 2650.0, false,
-       closed(1000.0, 5000.0), {}, "grain density rho_s"},
+      {{"sample.solid_density", K::real, "kg/m^3", kilogram_per_cubic_metre, 2650.0, false,
+        closed(1000.0, 5000.0), {}, "grain density rho_s"}, &ElementScene::solid_density_kg_m3},
 
-      {"permeability.law", K::text, "-", 1.0, std::string("fines_content"), false, {},
-       {"fines_content", "porosity"},
-       "fines_content: thesis Eq 6.16, k0 [1 - f_c (1 - phi)]^(3 m_k); "
-       "porosity: thesis Eq 7.10, k0 phi^k1 / (1 - phi)^k2"},
-      {"permeability.k_ref", K::real, "m/s", metre_per_second, {}, false, left_open(0.0, 1.0), {},
-       "coefficient of the law as printed (Eq 6.16: k = k_ref [1 - f_c (1 - phi)]^(3 m_k)); "
-       "the initial conductivity is then k_ref times the bracket at the initial state"},
-      {"loading.schedule", K::text, "-", 1.0, std::string("chang-zhang"), false, {},
-       {"chang-zhang", "steps", "constant"},
-       "chang-zhang: the laboratory stages of thesis §6.4.1; steps: `times` and `gradients`; "
-       "constant: `gradient` from t = 0"},
-      {"loading.gradient", K::real, "-", 1.0, {}, false, closed(0.0, 100.0), {},
-       "hydraulic gradient i (schedule = constant only)"},
-      {"loading.times", K::real_list, "min", minute, {}, false, at_least(0.0), {},
-       "start of each stage, strictly increasing (schedule = steps only)"},
-      {"loading.gradients", K::real_list, "-", 1.0, {}, false, closed(0.0, 100.0), {},
-       "gradient each stage ramps to, one per time (schedule = steps only)"},
-      {"loading.stage_duration", K::real, "min", minute, 10.0, false, left_open(0.0, 1.0e4), {},
-       "length of each stage (schedule = chang-zhang only)"},
-      {"loading.ramp_duration", K::real, "min", minute, 2.0, false, closed(0.0, 1.0e4), {},
-       "each stage rises linearly to its level over this time (chang-zhang and steps)"},
+      {{"permeability.law", K::text, "-", 1.0, std::string("fines_content"), false, {},
+        {"fines_content", "porosity"},
+        "fines_content: thesis Eq 6.16, k0 [1 - f_c (1 - phi)]^(3 m_k); "
+        "porosity: thesis Eq 7.10, k0 phi^k1 / (1 - phi)^k2"}, by_hand},
+      {{"permeability.k_ref", K::real, "m/s", metre_per_second, {}, false, left_open(0.0, 1.0), {},
+        "coefficient of the law as printed (Eq 6.16: k = k_ref [1 - f_c (1 - phi)]^(3 m_k)); "
+        "the initial conductivity is then k_ref times the bracket at the initial state"}, by_hand},
+      {{"loading.schedule", K::text, "-", 1.0, std::string("chang-zhang"), false, {},
+        {"chang-zhang", "steps", "constant"},
+        "chang-zhang: the laboratory stages of thesis §6.4.1; steps: `times` and `gradients`; "
+        "constant: `gradient` from t = 0"}, by_hand},
+      {{"loading.gradient", K::real, "-", 1.0, {}, false, closed(0.0, 100.0), {},
+        "hydraulic gradient i (schedule = constant only)"}, by_hand},
+      {{"loading.times", K::real_list, "min", minute, {}, false, at_least(0.0), {},
+        "start of each stage, strictly increasing (schedule = steps only)"}, by_hand},
+      {{"loading.gradients", K::real_list, "-", 1.0, {}, false, closed(0.0, 100.0), {},
+        "gradient each stage ramps to, one per time (schedule = steps only)"}, by_hand},
+      {{"loading.stage_duration", K::real, "min", minute, 10.0, false, left_open(0.0, 1.0e4), {},
+        "length of each stage (schedule = chang-zhang only)"}, by_hand},
+      {{"loading.ramp_duration", K::real, "min", minute, 2.0, false, closed(0.0, 1.0e4), {},
+        "each stage rises linearly to its level over this time (chang-zhang and steps)"}, by_hand},
 
-      {"events.onset_mass_loss", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
-       "erosion onset: this fraction of the fines eroded"},
-      {"events.mass_loss", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
-       "alarm when the mass loss ratio reaches this fraction"},
-      {"events.axial_strain", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
-       "alarm when the axial strain reaches this value (compression positive)"},
+      {{"events.onset_mass_loss", K::real, "-", 1.0, 0.01, false, open(0.0, 1.0), {},
+        "erosion onset: this fraction of the fines eroded"}, &ElementScene::onset_mass_loss},
+      {{"events.mass_loss", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
+        "alarm when the mass loss ratio reaches this fraction"}, by_hand},
+      {{"events.axial_strain", K::real, "-", 1.0, {}, false, open(0.0, 1.0), {},
+        "alarm when the axial strain reaches this value (compression positive)"}, by_hand},
 
-      {"output.end_time", K::real, "min", minute, 300.0, false, left_open(0.0, 1.0e6), {},
-       "duration of the test"},
-      {"output.interval", K::real, "min", minute, 1.0, false, left_open(0.0, 1.0e6), {},
-       "time between output rows"},
-      {"output.file", K::text, "-", 1.0, std::string(), false, {}, {},
-       "run file to write; empty: runs/<name>.h5"},
+      {{"output.end_time", K::real, "min", minute, 300.0, false, left_open(0.0, 1.0e6), {},
+        "duration of the test"}, &ElementScene::end_time_s},
+      {{"output.interval", K::real, "min", minute, 1.0, false, left_open(0.0, 1.0e6), {},
+        "time between output rows"}, &ElementScene::output_interval_s},
+      {{"output.file", K::text, "-", 1.0, std::string(), false, {}, {},
+        "run file to write; empty: runs/<name>.h5"}, by_hand},
   };
-  for (const ElementParameterEntry& p : element_parameters) keys.push_back(key_spec(p));
-  for (const PermeabilityParameterEntry& p : permeability_parameters) keys.push_back(key_spec(p));
+  // Into ElementScene::element through the tables' members.
+  for (const ElementParameterEntry& p : element_parameters) keys.push_back({key_spec(p), by_hand});
+  for (const PermeabilityParameterEntry& p : permeability_parameters) keys.push_back({key_spec(p), by_hand});
+  return keys;
+}
+
+const std::vector<BoundKey<ElementScene>>& element_keys() {
+  static const std::vector<BoundKey<ElementScene>> keys = make_element_keys();
   return keys;
 }
 
@@ -194,7 +201,7 @@ const SceneSchema& element_schema() {
       "element",
       "Triaxial suffusion test on one soil element at constant effective stresses under a "
       "hydraulic-gradient schedule (thesis Ch. 6.3-6.4).",
-      element_keys(), check_element};
+      key_specs(element_keys()), check_element};
   return schema;
 }
 
@@ -202,14 +209,11 @@ const SceneSchema& element_schema() {
 
 ElementScene make_element_scene(const config::SceneTable& table) {
   ElementScene scene;
-  scene.name = table.text("name");
-  scene.description = table.text("description");
-  scene.seed = table.integer("seed");
+  config::fill_members(table, config::element_keys(), scene);
   for (const ElementParameterEntry& p : element_parameters) scene.element.*p.member = table.real(p.key);
   for (const PermeabilityParameterEntry& p : permeability_parameters) {
     scene.element.permeability.*p.member = table.real(p.key);
   }
-  scene.solid_density_kg_m3 = table.real("sample.solid_density");
   scene.element.permeability.law = table.text("permeability.law") == "porosity"
                                ? PermeabilityLaw::porosity
                                : PermeabilityLaw::fines_content;
@@ -219,11 +223,8 @@ ElementScene make_element_scene(const config::SceneTable& table) {
         table.real("permeability.k_ref") *
         printed_law_factor(scene.element.permeability, porosity0, scene.element.initial_fines_content);
   }
-  scene.onset_mass_loss = table.real("events.onset_mass_loss");
   scene.alarm_mass_loss = table.given("events.mass_loss") ? table.real("events.mass_loss") : NAN;
   scene.alarm_axial_strain = table.given("events.axial_strain") ? table.real("events.axial_strain") : NAN;
-  scene.end_time_s = table.real("output.end_time");
-  scene.output_interval_s = table.real("output.interval");
 
   const std::string& schedule = table.text("loading.schedule");
   const double ramp_s = table.real("loading.ramp_duration");
@@ -237,7 +238,6 @@ ElementScene make_element_scene(const config::SceneTable& table) {
                                                    scene.end_time_s);
   }
   scene.scene_toml = table.text();
-  scene.parameters_file = table.text("parameters");
   scene.run_file = table.text("output.file").empty() ? "runs/" + scene.name + ".h5"
                                                      : table.text("output.file");
   return scene;
