@@ -7,6 +7,7 @@ add_library(suffusion_common
   src/config.cpp
   src/config_docs.cpp
   src/config_schema.cpp
+  src/toml_limits.cpp
   src/format.cpp
   src/h5_util.cpp
   src/progress.cpp

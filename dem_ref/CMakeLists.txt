@@ -34,6 +34,12 @@ suffusion_warnings(suffusion_dem)
 # is fused: a build for a processor with FMA (-march=native) would otherwise contract them
 # differently in the two forms. PUBLIC: the law's headers compile in their users too.
 target_compile_options(suffusion_dem PUBLIC -ffp-contract=off)
+# The lanes pass four-wide vectors by value between inline functions; GCC notes, where it does
+# not inline them (the debug build), that AVX would pass them otherwise. Every translation unit
+# is compiled for the same instruction set, so no call crosses that difference.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(suffusion_dem PUBLIC -Wno-psabi)
+endif()
 
 # The `dem` scene's schema and its validated scene (dem_scene.hpp), with no solver: what reads or
 # writes a `dem` scene (the run driver, the training pipeline's sweeps) links this alone.

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "suffusion/common/config.hpp"
+#include "suffusion/common/format.hpp"
 #include "suffusion/training/scene_kinds.hpp"
 
 namespace suffusion::cli {
@@ -17,11 +18,11 @@ void add_check(CLI::App& app, int& exit_code) {
     for (const std::string& file : *files) {
       try {
         const config::SceneTable table = config::load_scene(file, training::scene_kinds());
-        std::cout << "ok      " << file << "  (" << table.schema().kind << " \""
-                  << table.text("name") << "\")\n";
+        std::cout << "ok      " << printable(file) << "  (" << table.schema().kind << " \""
+                  << printable(table.text("name")) << "\")\n";
       } catch (const config::ConfigError& error) {
-        std::cout << "invalid " << file << '\n';
-        std::cerr << error.what() << '\n';
+        std::cout << "invalid " << printable(file) << '\n';
+        std::cerr << error.what() << '\n';  // escaped: Diagnostic::format
         exit_code = exit_bad_input;
       }
     }

@@ -4,7 +4,23 @@
 
 #include "commands.hpp"
 #include "suffusion/common/config.hpp"
+#include "suffusion/common/format.hpp"
 #include "suffusion/git_describe.hpp"
+
+namespace {
+
+// A message to stderr with its control characters escaped line by line: text from input files
+// reaches the terminal as characters.
+void print_error(const std::string& prefix, const std::string& message) {
+  std::string text = prefix;
+  std::size_t start = 0;
+  for (std::size_t end; (end = message.find('\n', start)) != std::string::npos; start = end + 1) {
+    text += suffusion::printable(std::string_view(message).substr(start, end - start)) + '\n';
+  }
+  std::cerr << text << suffusion::printable(std::string_view(message).substr(start)) << '\n';
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace suffusion::cli;
@@ -36,13 +52,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);  // prints help, version or the parse error
     return code == 0 ? exit_ok : exit_bad_input;
   } catch (const suffusion::config::ConfigError& error) {
-    std::cerr << error.what() << '\n';
+    print_error("", error.what());
     return exit_bad_input;
   } catch (const suffusion::BadInput& error) {
-    std::cerr << "suffusion: " << error.what() << '\n';
+    print_error("suffusion: ", error.what());
     return exit_bad_input;
   } catch (const std::exception& error) {
-    std::cerr << "suffusion: error: " << error.what() << '\n';
+    print_error("suffusion: error: ", error.what());
     return exit_run_failed;
   }
   return exit_code;

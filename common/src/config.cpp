@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "suffusion/common/format.hpp"
+#include "toml_limits.hpp"
 
 namespace suffusion::config {
 
@@ -123,6 +125,9 @@ std::string unknown_table_message(const SceneSchema& schema, const std::string& 
   return message;
 }
 
+// Problems listed per file; past them, only their count.
+constexpr std::size_t max_diagnostics = 50;
+
 class Validator {
  public:
   Validator(const SceneSchema& schema, SceneTable& table, std::vector<Diagnostic>& diagnostics)
@@ -134,15 +139,16 @@ class Validator {
                                               : prefix + "." + std::string(toml_key.str());
       seen_.insert(path);
       const SourcePosition where = position_of(toml_key.source());
+      const bool known_table = is_table_path(schema_, path);
       if (const KeySpec* key = schema_.find(path)) {
         check_value(*key, node, where);
-      } else if (is_table_path(schema_, path)) {
-        if (const auto* sub = node.as_table()) {
-          walk(*sub, path);
-        } else {
-          report(where, path, "'" + path + "' = " + show(node) + ": expected a table [" + path +
-                                  "], got " + kind_article(node));
-        }
+      } else if (known_table && node.is_table()) {
+        walk(*node.as_table(), path);
+      } else if (diagnostics_.size() >= max_diagnostics) {
+        ++unreported_;  // not even the message is built: a file of unknown keys costs no more
+      } else if (known_table) {
+        report(where, path, "'" + path + "' = " + show(node) + ": expected a table [" + path +
+                                "], got " + kind_article(node));
       } else if (node.is_table()) {
         report(where, path, unknown_table_message(schema_, path));
       } else {
@@ -150,6 +156,8 @@ class Validator {
       }
     }
   }
+
+  std::size_t unreported() const { return unreported_; }
 
   void fill_defaults() {
     for (const KeySpec& key : schema_.keys) {
@@ -173,6 +181,10 @@ class Validator {
   }
 
   void report(SourcePosition where, const std::string& key, std::string message) {
+    if (diagnostics_.size() >= max_diagnostics) {
+      ++unreported_;
+      return;
+    }
     diagnostics_.push_back({table_.file(), where, key, std::move(message)});
   }
 
@@ -266,6 +278,7 @@ class Validator {
   SceneTable& table_;
   std::vector<Diagnostic>& diagnostics_;
   std::set<std::string> seen_;
+  std::size_t unreported_ = 0;
 };
 
 const SceneSchema* select_schema(const toml::table& root, const std::string& file,
@@ -292,9 +305,9 @@ const SceneSchema* select_schema(const toml::table& root, const std::string& fil
 }  // namespace
 
 std::string Diagnostic::format() const {
-  std::string text = file;
+  std::string text = printable(file);
   if (where.line > 0) text += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
-  return text + ": " + message;
+  return text + ": " + printable(message);
 }
 
 namespace {
@@ -373,6 +386,11 @@ const SceneSchema* SchemaRegistry::find(const std::string& kind) const {
 }
 
 SceneTable parse_scene(const std::string& text, const std::string& file, const SchemaRegistry& kinds) {
+  if (text.size() > max_scene_bytes) {
+    throw ConfigError({{file, {}, "", "the scene is " + std::to_string(text.size()) + " bytes; scene files are at most " +
+                                          std::to_string(max_scene_bytes) + " bytes (1 MiB)"}});
+  }
+  if (const auto limit = exceeded_toml_limit(text)) throw ConfigError({{file, limit->where, "", limit->message}});
   toml::table root;
   try {
     root = toml::parse(text, file);
@@ -395,20 +413,37 @@ SceneTable parse_scene(const std::string& text, const std::string& file, const S
                        return std::tie(a.where.line, a.where.column) <
                               std::tie(b.where.line, b.where.column);
                      });
+    if (validator.unreported() > 0) {
+      diagnostics.push_back({file, {}, "", "and " + std::to_string(validator.unreported()) +
+                                               " more problems (the first " + std::to_string(max_diagnostics) +
+                                               " are shown)"});
+    }
     throw ConfigError(std::move(diagnostics));
   }
   return table;
 }
 
 SceneTable load_scene(const std::string& path, const SchemaRegistry& kinds) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError({{path, {}, "", "cannot read the scene file: " +
-                                          std::string(std::strerror(errno))}});
+  auto refuse = [&](const std::string& why) { return ConfigError({{path, {}, "", why}}); };
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (status.type() == std::filesystem::file_type::not_found) throw refuse("no such scene file");
+  if (status.type() == std::filesystem::file_type::directory) {
+    throw refuse("is a directory; a scene is a TOML file");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), path, kinds);
+  if (!error && status.type() != std::filesystem::file_type::regular) {
+    throw refuse("is not a regular file (a device, pipe or socket); a scene is a TOML file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw refuse("cannot read the scene file: " + std::string(std::strerror(errno)));
+  // At most one byte past the limit is read, whatever the file grows to meanwhile.
+  std::string text(max_scene_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_scene_bytes) {
+    throw refuse("is larger than " + std::to_string(max_scene_bytes) + " bytes (1 MiB), the largest scene file accepted");
+  }
+  return parse_scene(text, path, kinds);
 }
 
 }  // namespace suffusion::config

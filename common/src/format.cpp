@@ -29,6 +29,30 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+      continue;
+    }
+    switch (c) {
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      case '\0': out += "\\0"; break;
+      default: {
+        char escape[5];
+        std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+        out += escape;
+      }
+    }
+  }
+  return out;
+}
+
 std::string format_fixed(double x, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);

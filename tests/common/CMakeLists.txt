@@ -2,6 +2,8 @@
 # SIGKILL at random moments.
 suffusion_test(config_errors_test unit SOURCES config_errors_test.cpp
                LIBRARIES suffusion::element_files suffusion::dem_scene)
+suffusion_test(scene_input_limits_test unit SOURCES scene_input_limits_test.cpp
+               LIBRARIES suffusion::element_files)
 suffusion_test(scene_binding_test unit SOURCES scene_binding_test.cpp LIBRARIES suffusion::common)
 suffusion_test(progress_test unit SOURCES progress_test.cpp LIBRARIES suffusion::common)
 suffusion_test(parameter_file_round_trip_test unit SOURCES parameter_file_round_trip_test.cpp

@@ -231,8 +231,7 @@ TEST(ConfigErrors, UnreadableFile) {
     load_scene("no/such/scene.toml", kinds);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& error) {
-    EXPECT_STREQ(error.what(), "no/such/scene.toml: cannot read the scene file: No such file or "
-                               "directory");
+    EXPECT_STREQ(error.what(), "no/such/scene.toml: no such scene file");
   }
 }
 
