@@ -236,10 +236,16 @@ class Validator {
         table_.set(key.path, {b->get(), where, true});
         return;
       }
-      case ValueKind::text: {
+      case ValueKind::text:
+      case ValueKind::name: {
         const auto* s = node.as_string();
         if (!s) return wrong_type(key, node, where);
         const std::string& value = s->get();
+        if (key.kind == ValueKind::name && !is_file_name(value)) {
+          return report(where, key.path,
+                        "key '" + key.path + "' = " + quoted(value) +
+                            ": use 1 to 64 letters, digits, '.', '_' and '-' (the name becomes a file name)");
+        }
         if (!key.choices.empty() &&
             std::find(key.choices.begin(), key.choices.end(), value) == key.choices.end()) {
           return report(where, key.path,

@@ -32,6 +32,7 @@ std::string show_accepted(const KeySpec& key) {
     for (const std::string& c : key.choices) text += (text.empty() ? "" : ", ") + ("`\"" + c + "\"`");
     return text;
   }
+  if (key.kind == ValueKind::name) return "1 to 64 of: letters, digits, `.`, `_`, `-`";
   if (key.kind == ValueKind::text || key.kind == ValueKind::boolean) return "any";
   const std::string name = key.kind == ValueKind::real_list ? "x[k]" : "x";
   return key.range.describe(name, "-");

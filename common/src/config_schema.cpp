@@ -1,5 +1,7 @@
 #include "suffusion/common/config_schema.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "suffusion/common/format.hpp"
@@ -37,6 +39,14 @@ const KeySpec* SceneSchema::find(const std::string& path) const {
   return nullptr;
 }
 
+bool is_file_name(const std::string& name) {
+  const auto allowed = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+  };
+  return !name.empty() && name.size() <= 64 && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), allowed);
+}
+
 std::string to_string(ValueKind kind) {
   switch (kind) {
     case ValueKind::real: return "real number";
@@ -44,6 +54,7 @@ std::string to_string(ValueKind kind) {
     case ValueKind::boolean: return "boolean";
     case ValueKind::text: return "string";
     case ValueKind::real_list: return "array of real numbers";
+    case ValueKind::name: return "string";  // its characters are stated where they are refused
   }
   return "?";
 }

@@ -24,7 +24,7 @@ const std::vector<BoundKey<DemScene>>& dem_keys() {
   using namespace units;
   static const std::vector<BoundKey<DemScene>> keys = {
       {{"kind", K::text, "-", 1.0, {}, true, {}, {"dem"}, "scene kind"}, by_hand},
-      {{"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &DemScene::name},
+      {{"name", K::name, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &DemScene::name},
       {{"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"}, &DemScene::description},
       {{"seed", K::integer, "-", 1.0, std::int64_t{1}, false, closed(0, 2147483647.0), {},
         "random seed of the grain dispersal; with it and the thread count a scene fixes its run"}, &DemScene::seed},
@@ -164,15 +164,6 @@ const std::vector<BoundKey<DemScene>>& dem_keys() {
 }
 
 void check_dem(const SceneTable& table, std::vector<Diagnostic>& out) {
-  const std::string& name = table.text("name");
-  if (name.empty() || name == "." || name == ".." ||
-      !std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-      })) {
-    out.push_back(table.diagnose("name", "key 'name' = \"" + name +
-                                             "\": use letters, digits, '.', '_' and '-' only "
-                                             "(the name becomes the run file's name)"));
-  }
   auto ordered = [&](const std::string& low, const std::string& high) {
     if (table.real(low) > table.real(high)) {
       out.push_back(table.diagnose(high, "key '" + high + "' = " + format_number(table.real(high) / millimetre) +

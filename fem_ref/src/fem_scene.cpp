@@ -31,7 +31,7 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
   constexpr double megapascal = 1e6;
   std::vector<BoundKey<FemScene>> keys{
       {{"kind", K::text, "-", 1.0, {}, true, {}, {"fem"}, "scene kind"}, by_hand},
-      {{"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &FemScene::name},
+      {{"name", K::name, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &FemScene::name},
       {{"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"}, &FemScene::description},
       {{"threads", K::integer, "-", 1.0, std::int64_t{2}, false, closed(1, 256), {},
         "OpenMP threads of the assembly; results are bit-identical for a given count"}, &FemScene::threads},

@@ -237,8 +237,14 @@ TEST(ConfigErrors, UnreadableFile) {
 
 TEST(ConfigErrors, SceneNameMustBeUsableAsAFileName) {
   const std::string e = errors_of("kind = \"element\"\nname = \"a/b\"\n");
-  EXPECT_EQ(e, "scene.toml:2:1: key 'name' = \"a/b\": use letters, digits, '.', '_' and '-' "
-               "only (the name becomes the run file's name)");
+  EXPECT_EQ(e, "scene.toml:2:1: key 'name' = \"a/b\": use 1 to 64 letters, digits, '.', '_' and '-' "
+               "(the name becomes a file name)");
+  for (const char* escape : {"..", ".", "", "../../x", "a b", "x\\\\y"}) {
+    EXPECT_NE(errors_of(std::string("kind = \"dem\"\nname = \"") + escape + "\"\n").find("key 'name'"), std::string::npos)
+        << escape;
+  }
+  EXPECT_NE(errors_of("kind = \"dem\"\nname = \"" + std::string(65, 'a') + "\"\n").find("1 to 64"), std::string::npos);
+  EXPECT_EQ(errors_of("kind = \"dem\"\nname = \"" + std::string(64, 'a') + "\"\n"), "");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ const SceneSchema& sweep_schema() {
       "Reference runs for training: every `dem` scene the pattern matches, seeds 1..N, at one fidelity.",
       {
           {"kind", K::text, "-", 1.0, {}, true, {}, {"sweep"}, "file kind"},
-          {"name", K::text, "-", 1.0, {}, true, {}, {}, "sweep name; its catalogue is OUT_DIR/NAME.csv"},
+          {"name", K::name, "-", 1.0, {}, true, {}, {}, "sweep name; its catalogue is OUT_DIR/NAME.csv"},
           {"scenes", K::text, "-", 1.0, {}, true, {}, {},
            "dem scene files: a path whose file name may hold one '*', e.g. configs/scenes/rve/hk-table6-2-*.toml"},
           {"seeds", K::integer, "-", 1.0, std::int64_t{1}, false, counts, {}, "runs per scene, seeds 1..N"},

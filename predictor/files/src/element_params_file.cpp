@@ -34,7 +34,7 @@ std::vector<KeySpec> keys() {
   using K = ValueKind;
   std::vector<KeySpec> keys{
       {"kind", K::text, "-", 1.0, {}, true, {}, {"element_params"}, "parameter file kind"},
-      {"name", K::text, "-", 1.0, {}, true, {}, {}, "name of the set, written into run files"},
+      {"name", K::name, "-", 1.0, {}, true, {}, {}, "name of the set, written into run files"},
       {"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"},
       {"provenance.source", K::text, "-", 1.0, {}, true, {}, {}, "where the values come from"},
       {"provenance.fitted_to", K::text, "-", 1.0, std::string(), false, {}, {}, "data they were fitted to"},

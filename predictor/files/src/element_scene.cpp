@@ -25,7 +25,7 @@ std::vector<BoundKey<ElementScene>> make_element_keys() {
   using namespace units;
   std::vector<BoundKey<ElementScene>> keys{
       {{"kind", K::text, "-", 1.0, {}, true, {}, {"element"}, "scene kind"}, by_hand},
-      {{"name", K::text, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &ElementScene::name},
+      {{"name", K::name, "-", 1.0, {}, true, {}, {}, "scene name, written into run files"}, &ElementScene::name},
       {{"description", K::text, "-", 1.0, std::string(), false, {}, {}, "free text"}, &ElementScene::description},
       {{"seed", K::integer, "-", 1.0, std::int64_t{0}, false, closed(0, 2147483647.0), {},
         "random seed (the element model is deterministic; kept for provenance)"}, &ElementScene::seed},
@@ -135,22 +135,7 @@ void check_steps(const SceneTable& table, std::vector<Diagnostic>& out) {
   }
 }
 
-void check_name(const SceneTable& table, std::vector<Diagnostic>& out) {
-  const std::string& name = table.text("name");
-  const bool usable = !name.empty() && name != "." && name != ".." &&
-                      std::all_of(name.begin(), name.end(), [](char c) {
-                        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' ||
-                               c == '_' || c == '-';
-                      });
-  if (!usable) {
-    out.push_back(table.diagnose("name", "key 'name' = \"" + name +
-                                             "\": use letters, digits, '.', '_' and '-' only "
-                                             "(the name becomes the run file's name)"));
-  }
-}
-
 void check_element(const SceneTable& table, std::vector<Diagnostic>& out) {
-  check_name(table, out);
   const std::string law = "permeability.law";
   only_with(table, "permeability.m_k", law, "fines_content", out);
   only_with(table, "permeability.k1", law, "porosity", out);

@@ -15,7 +15,12 @@
 
 namespace suffusion::config {
 
-enum class ValueKind { real, integer, boolean, text, real_list };
+// `name`: a text that becomes part of a file name (a run file, a catalogue): 1 to 64 letters,
+// digits, '.', '_' and '-', not "." or "..", so that no name reaches outside its folder.
+enum class ValueKind { real, integer, boolean, text, real_list, name };
+
+// Whether `name` is accepted as a ValueKind::name.
+bool is_file_name(const std::string& name);
 
 // A key's value after loading; reals and real lists are already in SI.
 using Value = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;

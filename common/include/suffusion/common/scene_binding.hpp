@@ -41,7 +41,8 @@ std::vector<KeySpec> key_specs(const std::vector<BoundKey<Scene>>& keys) {
   specs.reserve(keys.size());
   for (const BoundKey<Scene>& key : keys) {
     const std::size_t alternative = key.member.index();
-    if (alternative != 0 && detail::bound_kinds[alternative - 1] != key.spec.kind) {
+    const ValueKind kind = key.spec.kind == ValueKind::name ? ValueKind::text : key.spec.kind;
+    if (alternative != 0 && detail::bound_kinds[alternative - 1] != kind) {
       throw std::logic_error("scene key '" + key.spec.path + "' is of kind " + to_string(key.spec.kind) + ","
                              " bound to a member of another type");
     }
