@@ -16,6 +16,7 @@ find_package(CLI11 2 REQUIRED)                        # CLI11::CLI11
 # Debian installs serial and MPI builds of HDF5 side by side; the run files use the serial one.
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 1.10 REQUIRED COMPONENTS C)         # hdf5::hdf5
+find_package(ZLIB REQUIRED)                           # ZLIB::ZLIB (run-file checksums)
 if(HDF5_IS_PARALLEL)
   message(FATAL_ERROR "Found a parallel HDF5 (${HDF5_INCLUDE_DIRS}); suffusion needs the serial "
                       "build (Debian: libhdf5-dev, /usr/lib/<arch>/hdf5/serial).")

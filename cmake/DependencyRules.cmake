@@ -25,7 +25,7 @@ function(suffusion_check_dependency_rules)
   suffusion_allow_links(suffusion_predictor suffusion::conventions Eigen3::Eigen)
   if(TARGET suffusion_common)
     # Infrastructure: no physics (not even the units), no solver, no training.
-    suffusion_allow_links(suffusion_common tomlplusplus::tomlplusplus hdf5::hdf5)
+    suffusion_allow_links(suffusion_common tomlplusplus::tomlplusplus hdf5::hdf5 ZLIB::ZLIB)
     # The reference solvers never link each other, nor the training pipeline.
     get_target_property(dem_links suffusion_dem LINK_LIBRARIES)
     get_target_property(fem_links suffusion_fem LINK_LIBRARIES)

@@ -12,6 +12,7 @@ add_library(suffusion_common
   src/h5_util.cpp
   src/progress.cpp
   src/run_file.cpp
+  src/run_file_seal.cpp
   src/series_csv.cpp
 )
 add_library(suffusion::common ALIAS suffusion_common)
@@ -19,5 +20,5 @@ add_dependencies(suffusion_common suffusion_git_describe)
 target_include_directories(suffusion_common
   PUBLIC include ${SUFFUSION_GENERATED_DIR}
   PRIVATE src)
-target_link_libraries(suffusion_common PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+target_link_libraries(suffusion_common PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 ZLIB::ZLIB)
 suffusion_warnings(suffusion_common)

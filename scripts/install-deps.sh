@@ -14,6 +14,7 @@ packages=(
   libsundials-dev                       # CVODE/KINSOL/IDA (pulls an MPI/PETSc tree)
   libnlopt-cxx-dev                      # calibration
   libhdf5-dev                           # run files (serial build)
+  zlib1g-dev                            # run-file checksums (CRC-32)
   libgsl-dev                            # splines, RNG, least-squares covariance
   libtomlplusplus-dev                   # scene configs
   libcli11-dev                          # command line

@@ -62,9 +62,11 @@ void check_status(herr_t status, const std::string& what) {
 
 void silence_error_printing() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-Handle create_file(const std::string& path, bool truncate) {
+Handle create_file(const std::string& path, bool truncate, hsize_t userblock_bytes) {
   silence_error_printing();
-  return {check(H5Fcreate(path.c_str(), truncate ? H5F_ACC_TRUNC : H5F_ACC_EXCL, H5P_DEFAULT,
+  Handle create(check(H5Pcreate(H5P_FILE_CREATE), "file creation list"), H5Pclose);
+  if (userblock_bytes > 0) check_status(H5Pset_userblock(create.get(), userblock_bytes), "user block");
+  return {check(H5Fcreate(path.c_str(), truncate ? H5F_ACC_TRUNC : H5F_ACC_EXCL, create.get(),
                           H5P_DEFAULT),
                 "cannot create HDF5 file " + path),
           H5Fclose};

@@ -46,7 +46,8 @@ void check_status(herr_t status, const std::string& what);
 // HDF5 prints its error stack to stderr by default; suffusion reports errors itself.
 void silence_error_printing();
 
-Handle create_file(const std::string& path, bool truncate);
+// `userblock_bytes`: bytes before the HDF5 content that HDF5 leaves alone (0, or a power of 2 >= 512).
+Handle create_file(const std::string& path, bool truncate, hsize_t userblock_bytes = 0);
 Handle open_file(const std::string& path, bool writable);
 Handle create_group(hid_t parent, const std::string& name);  // tracks link creation order
 Handle open_group(hid_t parent, const std::string& name);

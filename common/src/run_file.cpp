@@ -9,6 +9,7 @@
 #include "suffusion/common/atomic_file.hpp"
 #include "checkpoint_io.hpp"
 #include "h5_util.hpp"
+#include "run_file_seal.hpp"
 #include "suffusion/git_describe.hpp"
 
 namespace suffusion {
@@ -88,31 +89,36 @@ struct RunWriter::Impl {
 
   void write_file(bool complete) const {
     replace_atomically(path, [&](const std::filesystem::path& temporary) {
-      h5::Handle file = h5::create_file(temporary.string(), true);
-      const hid_t root = file.get();
-      h5::write_attribute(root, "schema_version", run_file_schema_version);
-      h5::write_attribute(root, "solver", info.solver);
-      h5::write_attribute(root, "solver_version", info.solver_version);
-      h5::write_attribute(root, "git_describe", std::string(SUFFUSION_GIT_DESCRIBE));
-      h5::write_attribute(root, "scene", info.scene);
-      h5::write_attribute(root, "scene_toml", info.scene_toml);
-      h5::write_attribute(root, "seed", info.seed);
-      h5::write_attribute(root, "threads", info.threads);
-      h5::write_attribute(root, "created_utc", created_utc);
-      h5::write_attribute(root, "wall_seconds", wall_seconds());
-      h5::write_attribute(root, "complete", std::int64_t{complete ? 1 : 0});
-
-      h5::Handle series = h5::create_group(root, "series");
-      write_series(series.get(), "t", columns[0], options.chunk_rows, "s", "time");
-      for (std::size_t c = 0; c < specs.size(); ++c) {
-        write_series(series.get(), specs[c].name, columns[c + 1], options.chunk_rows,
-                     specs[c].units, specs[c].description);
-      }
-      h5::Handle summary_group = h5::create_group(root, "summary");
-      for (const SummaryValue& entry : summary) write_scalar(summary_group.get(), entry);
-      if (checkpoint) h5::write_checkpoint_group(root, "checkpoint", *checkpoint);
-      h5::check_status(H5Fclose(file.release()), "closing " + temporary.string());
+      write_hdf5(temporary, complete);
+      run_file_seal::seal(temporary);  // once every handle is closed and HDF5 wrote its last byte
     });
+  }
+
+  void write_hdf5(const std::filesystem::path& temporary, bool complete) const {
+    h5::Handle file = h5::create_file(temporary.string(), true, run_file_seal::header_bytes);
+    const hid_t root = file.get();
+    h5::write_attribute(root, "schema_version", run_file_schema_version);
+    h5::write_attribute(root, "solver", info.solver);
+    h5::write_attribute(root, "solver_version", info.solver_version);
+    h5::write_attribute(root, "git_describe", std::string(SUFFUSION_GIT_DESCRIBE));
+    h5::write_attribute(root, "scene", info.scene);
+    h5::write_attribute(root, "scene_toml", info.scene_toml);
+    h5::write_attribute(root, "seed", info.seed);
+    h5::write_attribute(root, "threads", info.threads);
+    h5::write_attribute(root, "created_utc", created_utc);
+    h5::write_attribute(root, "wall_seconds", wall_seconds());
+    h5::write_attribute(root, "complete", std::int64_t{complete ? 1 : 0});
+
+    h5::Handle series = h5::create_group(root, "series");
+    write_series(series.get(), "t", columns[0], options.chunk_rows, "s", "time");
+    for (std::size_t c = 0; c < specs.size(); ++c) {
+      write_series(series.get(), specs[c].name, columns[c + 1], options.chunk_rows,
+                   specs[c].units, specs[c].description);
+    }
+    h5::Handle summary_group = h5::create_group(root, "summary");
+    for (const SummaryValue& entry : summary) write_scalar(summary_group.get(), entry);
+    if (checkpoint) h5::write_checkpoint_group(root, "checkpoint", *checkpoint);
+    h5::check_status(H5Fclose(file.release()), "closing " + temporary.string());
   }
 };
 
@@ -246,21 +252,73 @@ struct RunReader::Impl {
   h5::Handle file;
 };
 
+namespace {
+
+// The layout RunWriter writes, checked on open: root attributes of their types, /series of
+// equal-length 1-D doubles with their labels, /summary of labelled scalar doubles.
+void check_layout(hid_t root, const std::string& file) {
+  auto require = [&](bool holds, const std::string& what) {
+    if (!holds) throw RunFileError(file + " is not a run file of this layout: " + what);
+  };
+  auto has_class = [](hid_t object, const std::string& name, H5T_class_t type_class) {
+    if (!h5::has_attribute(object, name)) return false;
+    h5::Handle attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+    if (attribute.get() < 0) return false;
+    h5::Handle type(H5Aget_type(attribute.get()), H5Tclose);
+    return type.get() >= 0 && H5Tget_class(type.get()) == type_class;
+  };
+  require(has_class(root, "schema_version", H5T_INTEGER), "no integer attribute 'schema_version'");
+  const std::int64_t version = h5::read_integer_attribute(root, "schema_version");
+  require(version == run_file_schema_version, "run-file schema version " + std::to_string(version) +
+                                                  "; this build reads version " +
+                                                  std::to_string(run_file_schema_version));
+  for (const char* name : {"seed", "threads", "complete"}) {
+    require(has_class(root, name, H5T_INTEGER), std::string("no integer attribute '") + name + "'");
+  }
+  for (const char* name : {"solver", "solver_version", "scene", "scene_toml", "created_utc"}) {
+    require(has_class(root, name, H5T_STRING), std::string("no text attribute '") + name + "'");
+  }
+  auto check_dataset = [&](hid_t group, const std::string& path, const std::string& name, int rank) {
+    h5::Handle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+    require(dataset.get() >= 0, path + " is not a dataset");
+    h5::Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    h5::Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    require(type.get() >= 0 && H5Tget_class(type.get()) == H5T_FLOAT && H5Tget_size(type.get()) == 8,
+            path + " does not hold doubles");
+    require(space.get() >= 0 && H5Sget_simple_extent_ndims(space.get()) == rank,
+            path + " is not " + (rank == 0 ? "a scalar" : "one-dimensional"));
+    require(has_class(dataset.get(), "units", H5T_STRING) && has_class(dataset.get(), "description", H5T_STRING),
+            path + " has no text attributes 'units' and 'description'");
+    return H5Sget_simple_extent_npoints(space.get());
+  };
+  for (const char* group_name : {"series", "summary"}) {
+    require(H5Lexists(root, group_name, H5P_DEFAULT) > 0, std::string("no group /") + group_name);
+  }
+  h5::Handle series = h5::open_group(root, "series");
+  require(H5Lexists(series.get(), "t", H5P_DEFAULT) > 0, "no series /series/t");
+  const hssize_t rows = check_dataset(series.get(), "/series/t", "t", 1);
+  for (const std::string& name : h5::link_names(series.get())) {
+    require(check_dataset(series.get(), "/series/" + name, name, 1) == rows,
+            "/series/" + name + " has another length than /series/t");
+  }
+  h5::Handle summary = h5::open_group(root, "summary");
+  for (const std::string& name : h5::link_names(summary.get())) {
+    check_dataset(summary.get(), "/summary/" + name, name, 0);
+  }
+}
+
+}  // namespace
+
 RunReader::RunReader(const std::filesystem::path& file) : impl_(std::make_unique<Impl>()) {
   impl_->path = file;
-  if (!std::filesystem::exists(file)) {
-    throw std::runtime_error("run file " + file.string() + " does not exist");
-  }
-  impl_->file = h5::open_file(file.string(), false);
-  const hid_t root = impl_->file.get();
-  if (!h5::has_attribute(root, "schema_version")) {
-    throw std::runtime_error(file.string() + " is not a suffusion run file (no schema_version)");
-  }
-  const std::int64_t version = h5::read_integer_attribute(root, "schema_version");
-  if (version < 1 || version > run_file_schema_version) {
-    throw std::runtime_error(file.string() + " has run-file schema version " +
-                             std::to_string(version) + "; this build reads versions 1 to " +
-                             std::to_string(run_file_schema_version));
+  run_file_seal::verify(file);
+  try {
+    impl_->file = h5::open_file(file.string(), false);
+    check_layout(impl_->file.get(), file.string());
+  } catch (const RunFileError&) {
+    throw;
+  } catch (const std::runtime_error& error) {  // an HDF5 call refused the (sealed) file
+    throw RunFileError(file.string() + " is not a readable run file: " + error.what());
   }
 }
 
@@ -288,8 +346,7 @@ SeriesData RunReader::series(const std::string& name) const {
   if (H5Lexists(group.get(), name.c_str(), H5P_DEFAULT) <= 0) {
     std::string known;
     for (const std::string& n : h5::link_names(group.get())) known += " " + n;
-    throw std::runtime_error("run file " + impl_->path.string() + " has no series '" + name +
-                             "'; it has:" + known);
+    throw RunFileError("run file " + impl_->path.string() + " has no series '" + name + "'; it has:" + known);
   }
   h5::Handle dataset = h5::open_dataset(group.get(), name);
   h5::Handle space(h5::check(H5Dget_space(dataset.get()), "dataspace"), H5Sclose);

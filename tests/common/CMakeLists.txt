@@ -8,7 +8,7 @@ suffusion_test(scene_binding_test unit SOURCES scene_binding_test.cpp LIBRARIES 
 suffusion_test(progress_test unit SOURCES progress_test.cpp LIBRARIES suffusion::common)
 suffusion_test(parameter_file_round_trip_test unit SOURCES parameter_file_round_trip_test.cpp
                LIBRARIES suffusion::element_files)
-suffusion_test(run_file_test verification SOURCES run_file_test.cpp LIBRARIES suffusion::common hdf5::hdf5)
+suffusion_test(run_file_test verification SOURCES run_file_test.cpp LIBRARIES suffusion::common hdf5::hdf5 ZLIB::ZLIB)
 target_compile_definitions(run_file_test PRIVATE SUFFUSION_H5PY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/read_run_file.py")
 
 add_executable(checkpoint_crash_writer checkpoint_crash_writer.cpp)

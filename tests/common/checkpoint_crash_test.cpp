@@ -144,9 +144,8 @@ TEST(CheckpointCrash, ChangedCheckpointValueIsReportedNotReturned) {
   try {
     RunReader(file).checkpoint();
     FAIL() << "a changed checkpoint was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("checkpoint is damaged (checksum mismatch)"),
-              std::string::npos) << e.what();
+  } catch (const RunFileError& e) {  // the file's seal, before HDF5 reads the changed checkpoint
+    EXPECT_NE(std::string(e.what()).find("is damaged: its CRC-32 is"), std::string::npos) << e.what();
   }
 }
 

@@ -10,7 +10,7 @@ import h5py
 path, rows = sys.argv[1], int(sys.argv[2])
 with h5py.File(path, "r") as f:
     attrs = f.attrs
-    assert attrs["schema_version"] == 1, attrs["schema_version"]
+    assert attrs["schema_version"] == 2, attrs["schema_version"]
     assert attrs["solver"] == "test", attrs["solver"]
     assert attrs["scene"] == "round-trip"
     assert attrs["seed"] == 42 and attrs["threads"] == 2

@@ -3,12 +3,14 @@
 // reader's refusal of files that are not run files.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "deterministic_checkpoint.hpp"
 #include "python_check.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/common/series_csv.hpp"
@@ -180,26 +182,31 @@ TEST(RunFile, ExistingFileIsNotOverwrittenUnlessAsked) {
   EXPECT_EQ(RunReader(file).series_names(), std::vector<std::string>{"t"});
 }
 
-TEST(RunFile, ReaderRefusesOtherFiles) {
-  TempDir dir;
+// The message of the RunFileError that reading `file` throws; "" when it reads.
+std::string refusal(const std::filesystem::path& file) {
   try {
-    RunReader missing(dir / "none.h5");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+    RunReader reader(file);
+  } catch (const RunFileError& e) {
+    return e.what();
   }
-  std::ofstream(dir / "text.h5") << "not hdf5";
-  try {
-    RunReader text(dir / "text.h5");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open HDF5 file"), std::string::npos) << e.what();
-  }
+  return "";
 }
 
-// Writes an HDF5 file that has only a schema_version attribute (none when version < 0).
-void write_foreign_file(const std::filesystem::path& file, std::int64_t version) {
-  const hid_t h5 = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+TEST(RunFile, ReaderRefusesOtherFiles) {
+  TempDir dir;
+  EXPECT_NE(refusal(dir / "none.h5").find("does not exist"), std::string::npos);
+  EXPECT_NE(refusal(dir.path()).find("is not a regular file"), std::string::npos);
+  std::ofstream(dir / "text.h5") << "not hdf5";
+  EXPECT_NE(refusal(dir / "text.h5").find("has no run-file header"), std::string::npos) << refusal(dir / "text.h5");
+}
+
+// An HDF5 file with a run-file header written here from its documented format (run_file.hpp)
+// and only a schema_version attribute (none when version < 0); unsealed: no header at all.
+void write_foreign_file(const std::filesystem::path& file, std::int64_t version, bool sealed) {
+  const hid_t create = H5Pcreate(H5P_FILE_CREATE);
+  if (sealed) H5Pset_userblock(create, 512);
+  const hid_t h5 = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT);
+  H5Pclose(create);
   ASSERT_GE(h5, 0);
   if (version >= 0) {
     const hid_t space = H5Screate(H5S_SCALAR);
@@ -210,27 +217,60 @@ void write_foreign_file(const std::filesystem::path& file, std::int64_t version)
     H5Sclose(space);
   }
   H5Fclose(h5);
+  if (!sealed) return;
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string content = bytes.substr(512);
+  const auto crc = crc32_z(0L, reinterpret_cast<const Bytef*>(content.data()), content.size());
+  char header[512] = {};
+  std::snprintf(header, sizeof header, "suffusion run file\ncrc32 %08lx\nbytes %zu\n", crc, content.size());
+  std::fstream(file, std::ios::in | std::ios::out | std::ios::binary).write(header, sizeof header);
 }
 
 TEST(RunFile, ReaderRefusesForeignAndNewerFiles) {
   TempDir dir;
-  write_foreign_file(dir / "plain.h5", -1);
-  write_foreign_file(dir / "newer.h5", run_file_schema_version + 1);
-  try {
-    RunReader plain(dir / "plain.h5");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("is not a suffusion run file (no schema_version)"),
-              std::string::npos) << e.what();
+  write_foreign_file(dir / "plain.h5", 1, false);
+  write_foreign_file(dir / "no-version.h5", -1, true);
+  write_foreign_file(dir / "newer.h5", run_file_schema_version + 1, true);
+  EXPECT_NE(refusal(dir / "plain.h5").find("has no run-file header: it was not written by suffusion"),
+            std::string::npos) << refusal(dir / "plain.h5");
+  EXPECT_NE(refusal(dir / "no-version.h5").find("is not a run file of this layout: no integer attribute "
+                                                "'schema_version'"),
+            std::string::npos) << refusal(dir / "no-version.h5");
+  EXPECT_NE(refusal(dir / "newer.h5").find("run-file schema version 3; this build reads version 2"),
+            std::string::npos) << refusal(dir / "newer.h5");
+}
+
+// CRC-32 detects every change of one byte: each of 300 spread over a run file, the header's
+// included, is refused as damage (or a header no longer read), never read and never a crash.
+TEST(RunFile, EveryChangedByteIsRefusedBeforeHdf5ReadsTheFile) {
+  TempDir dir;
+  const auto file = dir / "run.h5";
+  {
+    RunWriter writer(file, {"test", "1", "bytes", "kind = \"element\"", 1, 1}, {{"loss", "-", "loss"}});
+    for (int k = 0; k < 50; ++k) writer.append(k, std::vector<double>{0.01 * k});
+    writer.write_summary("final", 0.5, "-", "final loss");
+    writer.commit(testing::deterministic_checkpoint(2));
+    writer.close();
   }
-  try {
-    RunReader newer(dir / "newer.h5");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("has run-file schema version 2; this build reads "
-                                         "versions 1 to 1"),
-              std::string::npos) << e.what();
+  std::ifstream in(file, std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(original.size(), 2000u);
+  const auto changed = dir / "changed.h5";
+  int refused = 0;
+  for (std::size_t k = 0; k < 300; ++k) {
+    const std::size_t at = k * (original.size() - 1) / 299;
+    std::string bytes = original;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x5a);
+    std::ofstream(changed, std::ios::binary | std::ios::trunc) << bytes;
+    const std::string why = refusal(changed);
+    const bool named = why.find("is damaged") != std::string::npos || why.find("has no run-file header") != std::string::npos;
+    EXPECT_TRUE(named) << "byte " << at << ": " << (why.empty() ? "read as if intact" : why);
+    refused += named;
   }
+  EXPECT_EQ(refused, 300);
+  std::ofstream(changed, std::ios::binary | std::ios::trunc) << original.substr(0, original.size() - 1);
+  EXPECT_NE(refusal(changed).find("bytes follow its header, which records"), std::string::npos) << refusal(changed);
 }
 
 // An independent implementation (h5py) reads what the writer wrote.

@@ -1,5 +1,7 @@
 // Run files: one HDF5 file per reference or predictor run.
 //
+//   bytes 0-511       a text header (an HDF5 user block): the CRC-32 and length of the rest,
+//                     written at every commit and checked before HDF5 reads the file
 //   /                 attributes: schema_version, solver, solver_version, git_describe, scene,
 //                     scene_toml, seed, threads, created_utc, wall_seconds, complete (0 or 1)
 //   /series/t         time [s], 1-D, extendible, chunked
@@ -23,11 +25,20 @@
 #include <string>
 #include <vector>
 
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/checkpoint.hpp"
 
 namespace suffusion {
 
-inline constexpr std::int64_t run_file_schema_version = 1;
+// 2: the checksummed header (schema 1 files had none, and are refused as unverifiable).
+inline constexpr std::int64_t run_file_schema_version = 2;
+
+// A run file that cannot be read as one: missing, not sealed, damaged, or of another layout.
+// Input the user can fix (exit code 2), never a crash inside HDF5.
+class RunFileError : public BadInput {
+ public:
+  using BadInput::BadInput;
+};
 
 struct RunInfo {
   std::string solver;          // "predictor", "dem_ref", "fem_ref"
@@ -105,7 +116,9 @@ struct SummaryValue {
 // Read access for training, export and tests.
 class RunReader {
  public:
-  explicit RunReader(const std::filesystem::path& file);  // throws std::runtime_error
+  // Verifies the header's checksum, then the layout (root attributes, /series of equal-length
+  // 1-D doubles with their labels, /summary of scalars); throws RunFileError naming the problem.
+  explicit RunReader(const std::filesystem::path& file);
   ~RunReader();
   RunReader(const RunReader&) = delete;
   RunReader& operator=(const RunReader&) = delete;
