@@ -18,6 +18,7 @@ add_library(suffusion_training
   src/report_trends.cpp
   src/rve_runs.cpp
   src/run_cases.cpp
+  src/run_inputs.cpp
   src/scene_files.cpp
   src/scene_kinds.cpp
   src/sweep_cases.cpp

@@ -205,6 +205,11 @@ class Validator {
   }
 
   bool in_range(const KeySpec& key, double x, const std::string& element, SourcePosition where) {
+    if (key.range.contains(x) && !std::isfinite(x * key.to_si)) {
+      report(where, key.path, "key '" + key.path + element + "' = " + with_unit(format_number(x), key) +
+                                  ": too large to hold in SI");
+      return false;
+    }
     if (key.range.contains(x)) return true;
     const std::string name = key.path + (element.empty() ? "" : "[k]");
     report(where, key.path,
@@ -393,7 +398,7 @@ const SceneSchema* SchemaRegistry::find(const std::string& kind) const {
 
 SceneTable parse_scene(const std::string& text, const std::string& file, const SchemaRegistry& kinds) {
   if (text.size() > max_scene_bytes) {
-    throw ConfigError({{file, {}, "", "the scene is " + std::to_string(text.size()) + " bytes; scene files are at most " +
+    throw ConfigError({{file, {}, "", "the text is " + std::to_string(text.size()) + " bytes; TOML files are at most " +
                                           std::to_string(max_scene_bytes) + " bytes (1 MiB)"}});
   }
   if (const auto limit = exceeded_toml_limit(text)) throw ConfigError({{file, limit->where, "", limit->message}});
@@ -433,21 +438,21 @@ SceneTable load_scene(const std::string& path, const SchemaRegistry& kinds) {
   auto refuse = [&](const std::string& why) { return ConfigError({{path, {}, "", why}}); };
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (status.type() == std::filesystem::file_type::not_found) throw refuse("no such scene file");
+  if (status.type() == std::filesystem::file_type::not_found) throw refuse("no such file");
   if (status.type() == std::filesystem::file_type::directory) {
-    throw refuse("is a directory; a scene is a TOML file");
+    throw refuse("is a directory; a TOML file is expected");
   }
   if (!error && status.type() != std::filesystem::file_type::regular) {
-    throw refuse("is not a regular file (a device, pipe or socket); a scene is a TOML file");
+    throw refuse("is not a regular file (a device, pipe or socket); a TOML file is expected");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw refuse("cannot read the scene file: " + std::string(std::strerror(errno)));
+  if (!in) throw refuse("cannot read the file: " + std::string(std::strerror(errno)));
   // At most one byte past the limit is read, whatever the file grows to meanwhile.
   std::string text(max_scene_bytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > max_scene_bytes) {
-    throw refuse("is larger than " + std::to_string(max_scene_bytes) + " bytes (1 MiB), the largest scene file accepted");
+    throw refuse("is larger than " + std::to_string(max_scene_bytes) + " bytes (1 MiB), the largest TOML file accepted");
   }
   return parse_scene(text, path, kinds);
 }

@@ -195,6 +195,10 @@ void RunWriter::append(double time_s, std::span<const double> values) {
                                 std::to_string(s.specs.size()) + " series");
   }
   const std::vector<double>& t = s.columns[0];
+  if (t.size() >= max_series_rows) {
+    throw std::length_error("run file " + s.path.string() + ": more than " + std::to_string(max_series_rows) +
+                            " rows; the scene's output settings should have been refused");
+  }
   if (!std::isfinite(time_s) || (!t.empty() && time_s < t.back())) {
     throw std::invalid_argument("RunWriter::append: time " + std::to_string(time_s) +
                                 " s is not finite or earlier than the previous row");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/output_bounds.hpp"
 #include "suffusion/common/scene_binding.hpp"
 #include "suffusion/predictor/conventions.hpp"
 
@@ -152,7 +153,7 @@ const std::vector<BoundKey<DemScene>>& dem_keys() {
 
       {{"output.interval", K::integer, "-", 1.0, std::int64_t{1000}, false, closed(1, 1e9), {},
         "steps between the triaxial test's series rows"}, &DemScene::output_interval},
-      {{"output.snapshots", K::integer, "-", 1.0, std::int64_t{10}, false, closed(0, 1e6), {},
+      {{"output.snapshots", K::integer, "-", 1.0, std::int64_t{10}, false, closed(0, 1000), {},
         "ParaView snapshots over the triaxial test (one is also written at the end of each "
         "preparation stage)"}, &DemScene::snapshots},
       {{"output.checkpoint_interval", K::real, "s", second, 60.0, false, left_open(0.0, 1e6), {},
@@ -186,6 +187,20 @@ void check_dem(const SceneTable& table, std::vector<Diagnostic>& out) {
                                               "' applies only when test.type = \"drained_triaxial\""));
       }
     }
+  }
+  // The series rows each test writes: one every output.interval steps (of the DEM in the
+  // triaxial test, of the fluid in the suffusion test).
+  const double interval = static_cast<double>(table.integer("output.interval"));
+  if (table.text("test.type") == "drained_triaxial") {
+    const double steps = table.real("test.final_axial_strain") / (table.real("test.axial_strain_rate") * table.real("time.step"));
+    check_series_rows(table, "output.interval", steps / interval,
+                      "test.final_axial_strain / (test.axial_strain_rate x time.step) / output.interval", out);
+  }
+  if (table.text("test.type") == "suffusion") {
+    const double fluid_steps = table.real("erosion.duration") /
+                               (table.real("time.step") * static_cast<double>(table.integer("erosion.dem_steps_per_fluid_step")));
+    check_series_rows(table, "output.interval", fluid_steps / interval,
+                      "erosion.duration / (time.step x erosion.dem_steps_per_fluid_step) / output.interval", out);
   }
   if (table.text("test.type") == "suffusion") {
     if (table.real("erosion.sieve_opening") <= table.real("sample.fine_diameter_max")) {

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <ostream>
 
+#include "suffusion/common/format.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/fem/critical_state_skeleton.hpp"
 #include "suffusion/fem/dam_checkpoint.hpp"
@@ -83,6 +84,12 @@ class DamRun {
           const double step_wall_s = std::chrono::duration<double>(now - step_start_).count();
           step_start_ = now;
           dt_s_ = next_dt;
+          if (writer_.rows() >= static_cast<std::uint64_t>(scene_.max_steps)) {
+            throw std::runtime_error("fem " + scene_.name + ": " + std::to_string(scene_.max_steps) +
+                                     " steps (time.max_steps) taken by day " +
+                                     format_number(model_.time_s() / units::day) +
+                                     "; raise time.max_steps or time.min_step");
+          }
           append_row(dt, report, step_wall_s);
           if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
           progress.update(model_.time_s() / units::day);

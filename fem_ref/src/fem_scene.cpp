@@ -53,7 +53,7 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
       {{"seepage.head_drop", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
         "head at the seepage point below the ground surface's (the surface is drained, head 0)"}, &FemScene::seepage_head_drop_m},
 
-      {{"soil.young_modulus", K::real, "MPa", megapascal, 45.0, false, left_open(0.0, 1e6), {},
+      {{"soil.young_modulus", K::real, "MPa", megapascal, 45.0, false, left_open(0.0, 1e5), {},
         "drained Young's modulus (Table 7.1's K_0 = 50 MPa, G_0 = 16.7 MPa give 45 MPa)"}, &FemScene::young_modulus_Pa},
       {{"soil.poisson_ratio", K::real, "-", 1.0, 0.35, false, open(-1.0, 0.5), {},
         "drained Poisson's ratio (from K_0, G_0 of Table 7.1: 0.35)"}, &FemScene::poisson_ratio},
@@ -65,9 +65,9 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
       {{"soil.skeleton", K::text, "-", 1.0, std::string("elastic"), false, {}, {"elastic", "critical_state"},
         "the skeleton's response to loading: elastic (young_modulus, poisson_ratio) or critical_state "
         "(thesis Eqs 6.31-6.39 with the [critical_state] parameters: the tangent at each Gauss point's state)"}, by_hand},
-      {{"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, left_open(0.0, 2e4), {},
+      {{"soil.solid_density", K::real, "kg/m^3", 1.0, 2650.0, false, closed(1000.0, 5000.0), {},
         "rho_s (Table 7.1: 2.65 g/cm^3)"}, &FemScene::solid_density_kg_m3},
-      {{"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, left_open(0.0, 2e4), {},
+      {{"soil.fluid_density", K::real, "kg/m^3", 1.0, 1000.0, false, closed(500.0, 2000.0), {},
         "rho_f (Table 7.1: 1.00 g/cm^3)"}, &FemScene::fluid_density_kg_m3},
       {{"soil.initial_porosity", K::real, "-", 1.0, 0.375, false, open(0.0, 1.0), {},
         "phi_0 (Table 7.1: e_0 = 0.6)"}, &FemScene::initial_porosity},
@@ -103,6 +103,8 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
       {{"time.min_step", K::real, "s", second, 1e-3, false, left_open(0.0, 1e9), {},
         "a step that fails below this ends the run"}, &FemScene::min_step_s},
       {{"time.max_step", K::real, "d", day, 2.0, false, left_open(0.0, 1e5), {}, "largest step"}, &FemScene::max_step_s},
+      {{"time.max_steps", K::integer, "-", 1.0, std::int64_t{100000}, false, closed(1, 1e6), {},
+        "the run stops, failed, after this many steps (one series row each): the bound on its run file"}, &FemScene::max_steps},
       {{"output.times", K::real_list, "d", day, std::vector<double>{150.0, 250.0, 300.0, 350.0}, false,
         closed(0.0, 1e5), {}, "days at which the fields are written (thesis Figs 7.3-7.6)"}, &FemScene::output_times_s},
       {{"output.watch_radius", K::real, "m", 1.0, 0.5, false, left_open(0.0, 100.0), {},
@@ -131,6 +133,12 @@ void check_fem(const SceneTable& table, std::vector<Diagnostic>& out) {
                                                        format_number(table.real("time.duration") / units::day) + " d)"));
       break;
     }
+  }
+  constexpr std::size_t max_output_times = 100;  // each writes the whole mesh's fields
+  if (times.size() > max_output_times) {
+    out.push_back(table.diagnose("output.times", "key 'output.times' holds " + std::to_string(times.size()) +
+                                                     " days; at most " + std::to_string(max_output_times) +
+                                                     " are accepted (each writes the fields of the whole mesh)"));
   }
   if (table.real("time.min_step") > table.real("time.max_step") ||
       table.real("time.initial_step") > table.real("time.max_step")) {

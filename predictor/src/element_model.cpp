@@ -29,7 +29,8 @@ ParameterCheck check(const ElementParams& p) {
   const double peak = strength_ratios(p.soil, initial).peak;
   if (!(eta < peak)) {
     return ParameterProblem{"deviatoric_stress_Pa", p.deviatoric_stress_Pa,
-                            "a stress ratio q/p' below the initial peak ratio M_p"};
+                            "a stress ratio q/p' below the initial peak ratio M_p (Eq 6.36, of e_0 and f_c0)",
+                            "stress.deviatoric", {}, "Pa"};
   }
   return std::nullopt;
 }

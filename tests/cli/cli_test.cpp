@@ -17,35 +17,16 @@
 #include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/common/run_file.hpp"
 #include "suffusion/training/scene_kinds.hpp"
+#include "cli_run.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion {
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using testing::read_file;
+using testing::Result;
 
-Result run(const std::string& arguments) {
-  const std::string command = std::string(SUFFUSION_CLI) + " " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+Result run(const std::string& arguments) { return testing::run_cli(SUFFUSION_CLI, arguments); }
 
 TEST(Cli, PredictDefaultSceneWritesItsRunFile) {
   testing::TempDir dir;

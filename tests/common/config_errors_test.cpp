@@ -231,7 +231,7 @@ TEST(ConfigErrors, UnreadableFile) {
     load_scene("no/such/scene.toml", kinds);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& error) {
-    EXPECT_STREQ(error.what(), "no/such/scene.toml: no such scene file");
+    EXPECT_STREQ(error.what(), "no/such/scene.toml: no such file");
   }
 }
 

@@ -42,9 +42,9 @@ std::string repeated(const std::string& part, int times) {
 
 TEST(SceneInputLimits, ADirectoryOrADeviceIsRefusedBeforeItIsRead) {
   testing::TempDir dir;
-  EXPECT_EQ(load_error(dir.path().string()), dir.path().string() + ": is a directory; a scene is a TOML file");
+  EXPECT_EQ(load_error(dir.path().string()), dir.path().string() + ": is a directory; a TOML file is expected");
   EXPECT_EQ(load_error("/dev/zero"),
-            "/dev/zero: is not a regular file (a device, pipe or socket); a scene is a TOML file");
+            "/dev/zero: is not a regular file (a device, pipe or socket); a TOML file is expected");
 }
 
 TEST(SceneInputLimits, AFileOverOneMebibyteIsRefusedReadingOneByteMore) {
@@ -52,7 +52,7 @@ TEST(SceneInputLimits, AFileOverOneMebibyteIsRefusedReadingOneByteMore) {
   const auto big = dir / "big.toml";
   std::ofstream(big) << "kind = \"element\"\nname = \"x\"\n" << std::string(1 << 20, '#') << '\n';
   EXPECT_EQ(load_error(big.string()),
-            big.string() + ": is larger than 1048576 bytes (1 MiB), the largest scene file accepted");
+            big.string() + ": is larger than 1048576 bytes (1 MiB), the largest TOML file accepted");
 }
 
 TEST(SceneInputLimits, DeepDottedKeysAndHeadersAreRefusedWhereTheyStand) {

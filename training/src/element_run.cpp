@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "suffusion/common/bad_input.hpp"
+#include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/training/scene_files.hpp"
 
@@ -73,9 +74,7 @@ ElementParams element_params(const ElementScene& scene, const ElementParamsFile&
   p.erosion = set.erosion;
   p.soil = set.soil;
   if (const ParameterCheck problem = check(p)) {
-    char message[256];
-    format_problem(*problem, message, sizeof message);
-    throw BadInput(std::string("scene ") + scene.name + ": " + message);
+    throw BadInput("scene " + scene.name + " with parameters " + set.name + ": " + config::file_message(*problem));
   }
   return p;
 }

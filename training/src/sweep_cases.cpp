@@ -78,8 +78,10 @@ bool keep_if_complete(SweepCase& c) {
   return true;
 }
 
+std::vector<std::string> sweep_scene_files(const SweepFile& sweep) { return matching_files(sweep.scenes); }
+
 std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
-  const std::vector<std::string> scenes = matching_files(sweep.scenes);
+  const std::vector<std::string> scenes = sweep_scene_files(sweep);
   std::vector<SweepCase> cases;
   for (std::int64_t seed = 1; seed <= sweep.seeds; ++seed) {
     for (const std::string& scene : scenes) {

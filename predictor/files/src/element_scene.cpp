@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/output_bounds.hpp"
 #include "suffusion/common/scene_binding.hpp"
 #include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
@@ -177,6 +178,9 @@ void check_element(const SceneTable& table, std::vector<Diagnostic>& out) {
                                format_number(table.real("output.end_time") / units::minute) +
                                " min; accepted: output.interval <= output.end_time"));
   }
+  check_series_rows(table, "output.interval",
+                    std::floor(table.real("output.end_time") / table.real("output.interval")) + 1.0,
+                    "output.end_time / output.interval + 1", out);
 }
 
 }  // namespace

@@ -40,6 +40,10 @@ class RunFileError : public BadInput {
   using BadInput::BadInput;
 };
 
+// The most rows a run file's series hold: scenes are refused, before the run, when their output
+// settings would write more, and RunWriter::append refuses the row past it.
+inline constexpr std::uint64_t max_series_rows = 1'000'000;
+
 struct RunInfo {
   std::string solver;          // "predictor", "dem_ref", "fem_ref"
   std::string solver_version;
@@ -78,7 +82,8 @@ class RunWriter {
   RunWriter& operator=(const RunWriter&) = delete;
 
   // One row: the time [s] and one value per series, in the order given at creation.
-  // Times must not decrease. Throws std::invalid_argument on a wrong row.
+  // Times must not decrease. Throws std::invalid_argument on a wrong row, std::length_error
+  // past max_series_rows.
   void append(double time_s, std::span<const double> values);
 
   void write_summary(const std::string& name, double value, const std::string& units,

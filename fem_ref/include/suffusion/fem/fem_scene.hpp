@@ -52,6 +52,7 @@ struct FemScene {
   // Time.
   double duration_s = 0.0;
   double initial_step_s = 0.0, min_step_s = 0.0, max_step_s = 0.0;
+  std::int64_t max_steps = 0;          // the run fails past this many steps (rows)
   std::vector<double> output_times_s;  // fields written at these times
   double watch_radius_m = 0.0;         // the watched nodes' f_c: mean within this distance
 

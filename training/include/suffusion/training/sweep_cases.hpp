@@ -37,6 +37,8 @@ bool keep_if_complete(SweepCase& c);
 // leaves whole seeds of the design); complete run files are marked complete with their summary.
 // Throws BadInput when the pattern names no scene.
 std::vector<SweepCase> sweep_cases(const SweepFile& sweep);
+// The scene files the sweep's pattern names, sorted; BadInput when none.
+std::vector<std::string> sweep_scene_files(const SweepFile& sweep);
 
 // Starts the case's process, this program (`suffusion`) run again; the caller waits for it and
 // hands its exit status to finish(). The process gets SIGTERM when its caller dies.

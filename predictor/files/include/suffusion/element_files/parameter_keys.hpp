@@ -15,11 +15,25 @@ namespace suffusion::config {
 // x to 17 significant digits, which read back to the same double.
 std::string toml_number(double x);
 
+// A problem the predictor's check found, in the terms of the file it came from: "key
+// 'stress.deviatoric' = 0 kPa: accepted ..." in the key's unit where it has a fixed one (in SI
+// otherwise); the C ABI's terms where the problem names no key.
+std::string file_message(const ParameterProblem& problem);
+
+// The largest value a file may give a key in kPa or MPa that the laws take without bound (1e5:
+// 100 MPa of stress, 100 GPa of modulus): a value in Pa under such a key lands beyond it. The
+// C ABI keeps the laws' own ranges.
+inline constexpr double plausible_max_in_kPa_or_MPa = 1e5;
+
 template <class Cpp, class C>
 KeySpec key_spec(const Parameter<Cpp, C>& p) {
   const bool fixed = p.scale == FileScale::fixed;
-  KeySpec key{p.key, ValueKind::real, p.unit, fixed ? p.to_si : 1.0, {}, p.required(),
-              Range{p.accepted.min, p.accepted.max, p.accepted.min_inclusive, p.accepted.max_inclusive}, {},
+  Range range{p.accepted.min, p.accepted.max, p.accepted.min_inclusive, p.accepted.max_inclusive};
+  if ((std::strcmp(p.unit, "kPa") == 0 || std::strcmp(p.unit, "MPa") == 0) && range.max > plausible_max_in_kPa_or_MPa) {
+    range.max = plausible_max_in_kPa_or_MPa;
+    range.max_inclusive = true;
+  }
+  KeySpec key{p.key, ValueKind::real, p.unit, fixed ? p.to_si : 1.0, {}, p.required(), range, {},
               std::string(p.doc) + ", " + p.equation + " (C ABI: suffusion_params." + p.c_field + ")"};
   if (!p.required()) key.fallback = p.default_si / p.to_si;
   return key;
