@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SUFFUSION_WERROR "Treat compiler warnings as errors" OFF)
 option(SUFFUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUFFUSION_BUILD_TESTS "Build the test suite" ON)
+option(SUFFUSION_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(SUFFUSION_WITH_MPI "Spread train sweep over MPI ranks when MPI is found" ON)
 # The predictor library alone, for packaging and devices (docs/embedded.md): it needs only Eigen.
 option(SUFFUSION_PREDICTOR_ONLY "Build only the embeddable predictor library" OFF)
@@ -44,6 +45,16 @@ if(SUFFUSION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SUFFUSION_ENABLE_ASSERTS)  # and in a sanitized build of any type
+endif()
+# Everything instrumented for libFuzzer's coverage and checked by ASan and UBSan; the fuzz
+# targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+if(SUFFUSION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SUFFUSION_FUZZ needs clang (the fuzz preset sets it): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SUFFUSION_ENABLE_ASSERTS)
 endif()
 
 add_subdirectory(predictor)

@@ -25,6 +25,7 @@ add_subdirectory(fem)
 add_subdirectory(training)
 add_subdirectory(common)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # The include rules of the dependency direction (the link rules stop the configure instead).
 add_test(NAME architecture_include_rules COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_rules.sh

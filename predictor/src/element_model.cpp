@@ -188,6 +188,9 @@ ElementResponse ElementModel::response(const ElementState& y, double gradient) c
   r.peak_stress_ratio = peak;
   r.volumetric_strain = volumetric_strain(y);
   r.shear_strain = shear_potential_at_peak(y.void_ratio, peak) - initial_shear_potential_;
+  // At or past M_p the hyperbola of Eq 6.35 has no finite strain: the sample has failed, and its
+  // shear strain is reported as the failure strain, so that no output is infinite.
+  if (!std::isfinite(r.shear_strain)) r.shear_strain = params_.failure_shear_strain;
   r.axial_strain = r.volumetric_strain / 3.0 + r.shear_strain;
   r.radial_strain = r.volumetric_strain / 3.0 - r.shear_strain / 2.0;
   return r;

@@ -16,7 +16,8 @@
 // When erosion lowers the peak ratio M_p toward the applied eta, the shear strain grows
 // without bound (the log of Eq 6.41, slowly: still about 2 % at M_p = 1.00001 eta). The
 // sample counts as failed once its shear strain reaches failure_shear_strain (default 10 %)
-// or eta comes within 0.1 % of M_p; failed() reports it.
+// or eta comes within 0.1 % of M_p; failed() reports it. At or past M_p, where the log has no
+// finite value, the response reports the failure strain.
 //
 // Changing stresses (monitoring readings): the stresses are held between readings and
 // change_stresses() applies a step change. Eq 6.41 telescopes, so eps_d = S(now) - S(start)
