@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that suffusion's build and tests need, and nothing else.
 # Idempotent: when every package is already present it prints one line and changes nothing.
-# Usage: scripts/install-deps.sh [cross]   (as root, or with sudo available)
+# Usage: scripts/install-deps.sh [cross|fuzz]   (as root, or with sudo available)
 #   cross: also what scripts/cross-aarch64.sh needs, the aarch64 cross compiler and QEMU
+#   fuzz: also what scripts/fuzz.sh needs, clang and its libFuzzer
 set -euo pipefail
 
 packages=(
@@ -22,6 +23,11 @@ packages=(
   python3-h5py                          # test: a run file opens in h5py
   gnuplot-nox                           # charts of `suffusion report`
 )
+if [ "${1:-}" = fuzz ]; then
+  packages+=(
+    clang-14 libclang-rt-14-dev         # libFuzzer and the sanitizers (scripts/fuzz.sh)
+  )
+fi
 if [ "${1:-}" = cross ]; then
   packages+=(
     g++-aarch64-linux-gnu               # the predictor for 64-bit Arm
