@@ -8,6 +8,7 @@
 #include "suffusion/common/config.hpp"
 #include "suffusion/dem/dem_scene.hpp"
 #include "suffusion/element_files/element_scene.hpp"
+#include "scene_diagnostics.hpp"
 
 namespace suffusion::config {
 namespace {
@@ -29,14 +30,7 @@ std::string errors_of(const std::string& text) {
   }
 }
 
-std::vector<Diagnostic> diagnostics_of(const std::string& text) {
-  try {
-    parse_scene(text, "scene.toml", kinds);
-  } catch (const ConfigError& error) {
-    return error.diagnostics();
-  }
-  return {};
-}
+std::vector<Diagnostic> diagnostics_of(const std::string& text) { return testing::diagnostics_of(text, kinds); }
 
 TEST(ConfigErrors, TheFidelityMultipliesTheCoarseGrains) {
   const std::string dem = "kind = \"dem\"\nname = \"d\"\n[sample]\ncoarse_grains = 40\n";

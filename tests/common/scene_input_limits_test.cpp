@@ -9,6 +9,7 @@
 
 #include "suffusion/common/config.hpp"
 #include "suffusion/element_files/element_scene.hpp"
+#include "scene_diagnostics.hpp"
 #include "temp_dir.hpp"
 
 namespace suffusion::config {
@@ -16,14 +17,7 @@ namespace {
 
 const SchemaRegistry kinds = {&element_schema()};
 
-std::vector<Diagnostic> diagnostics_of(const std::string& text) {
-  try {
-    parse_scene(text, "scene.toml", kinds);
-  } catch (const ConfigError& error) {
-    return error.diagnostics();
-  }
-  return {};
-}
+std::vector<Diagnostic> diagnostics_of(const std::string& text) { return testing::diagnostics_of(text, kinds); }
 
 std::string load_error(const std::string& path) {
   try {
