@@ -8,14 +8,18 @@ include(GoogleTest)
 set(suffusion_test_support ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # suffusion_test(NAME TIER SOURCES file... LIBRARIES target... [PROPERTIES ctest properties...]):
-# the tests of one executable, labelled by their tier and run from the repository root.
+# the tests of one executable, labelled by their tier (and by the directory's
+# suffusion_extra_labels) and run from the repository root.
 function(suffusion_test name tier)
   cmake_parse_arguments(PARSE_ARGV 2 test "" "" "SOURCES;LIBRARIES;PROPERTIES")
   add_executable(${name} ${test_SOURCES})
   target_link_libraries(${name} PRIVATE ${test_LIBRARIES} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${suffusion_test_support})
   suffusion_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${tier} ${test_PROPERTIES}
+  if("sanitized" IN_LIST suffusion_extra_labels)
+    set_property(GLOBAL APPEND PROPERTY suffusion_sanitized_targets ${name})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${tier};${suffusion_extra_labels}" ${test_PROPERTIES}
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -26,6 +30,12 @@ add_subdirectory(training)
 add_subdirectory(common)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+
+# What the sanitized tier builds (scripts/run-sanitized-tests.sh): the executables of the tests
+# labelled sanitized.
+get_property(sanitized_targets GLOBAL PROPERTY suffusion_sanitized_targets)
+add_custom_target(sanitized_tests)
+add_dependencies(sanitized_tests ${sanitized_targets})
 
 # The include rules of the dependency direction (the link rules stop the configure instead).
 add_test(NAME architecture_include_rules COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_rules.sh

@@ -1,5 +1,9 @@
 # The common layer: scene configs, progress, run files, and a run file's checkpoint surviving
 # SIGKILL at random moments.
+
+# The embeddable predictor and the readers of every input: also run under ASan and UBSan by
+# scripts/run-tests.sh (label sanitized, the asan preset).
+set(suffusion_extra_labels sanitized)
 suffusion_test(config_errors_test unit SOURCES config_errors_test.cpp
                LIBRARIES suffusion::element_files suffusion::dem_scene)
 suffusion_test(scene_input_limits_test unit SOURCES scene_input_limits_test.cpp

@@ -1,6 +1,10 @@
 # The predictor: erosion and permeability laws, critical state, element model and integrators,
 # drained triaxial driver, thesis cases, gradient schedules, the C ABI. Linked to the embeddable
 # library alone (or with its CVODE reference integrator).
+
+# The embeddable predictor and the readers of every input: also run under ASan and UBSan by
+# scripts/run-tests.sh (label sanitized, the asan preset).
+set(suffusion_extra_labels sanitized)
 suffusion_test(erosion_laws_test unit SOURCES erosion_laws_test.cpp LIBRARIES suffusion::predictor)
 suffusion_test(erosion_derivatives_test verification SOURCES erosion_derivatives_test.cpp
                LIBRARIES suffusion::predictor)
