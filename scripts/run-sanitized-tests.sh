@@ -9,5 +9,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake --preset asan >/dev/null
-cmake --build --preset asan --target sanitized_tests
+cmake --build --preset asan --target sanitized_tests >/dev/null
 ctest --preset asan -L sanitized "$@"

@@ -8,8 +8,9 @@ include(GoogleTest)
 set(suffusion_test_support ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # suffusion_test(NAME TIER SOURCES file... LIBRARIES target... [PROPERTIES ctest properties...]):
-# the tests of one executable, labelled by their tier (and by the directory's
-# suffusion_extra_labels) and run from the repository root.
+# the tests of one executable, labelled by their tier and run from the repository root. In a
+# directory whose suffusion_extra_labels holds "sanitized", the sanitized tier builds and runs
+# them too.
 function(suffusion_test name tier)
   cmake_parse_arguments(PARSE_ARGV 2 test "" "" "SOURCES;LIBRARIES;PROPERTIES")
   add_executable(${name} ${test_SOURCES})
@@ -19,7 +20,13 @@ function(suffusion_test name tier)
   if("sanitized" IN_LIST suffusion_extra_labels)
     set_property(GLOBAL APPEND PROPERTY suffusion_sanitized_targets ${name})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${tier};${suffusion_extra_labels}" ${test_PROPERTIES}
+  # One label (gtest_discover_tests cannot pass a list): "unit-sanitized" is matched by both
+  # `ctest -L unit` and `ctest -L sanitized` (-L takes a regular expression).
+  set(label ${tier})
+  if("sanitized" IN_LIST suffusion_extra_labels)
+    set(label ${tier}-sanitized)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${test_PROPERTIES}
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
