@@ -9,5 +9,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake --preset asan >/dev/null
-cmake --build --preset asan --target sanitized_tests >/dev/null
+cmake --build --preset asan --target sanitized_tests
 ctest --preset asan -L sanitized "$@"
