@@ -105,14 +105,20 @@ bool valid_path(const suffusion_reading* path, size_t n, double after) {
   return true;
 }
 
+enum class MarchEnd {
+  done,          // t_end reached, or visit stopped the march
+  failed,        // the sample failed; y is the last state before
+  out_of_steps,  // SUFFUSION_MAX_STEPS_PER_CALL steps taken; y and t where they stopped
+};
+
 // Marches (model, y) from t to t_end along `path` in RK4 steps of at most max_step (and within
 // the stability limit of the erosion rate), not crossing path points, where the stresses
 // change; calls visit(t_before, y_before, t_after, y_after) after each step and stops when it
-// returns false or the sample fails. Returns whether the sample failed; y is then the last
-// state before failure.
+// returns false, the sample fails, or `steps_left` (the call's budget, shared by its marches)
+// runs out.
 template <class Visit>
-bool march(const suffusion_settings& settings, ElementModel& model, ElementState& y, double& t,
-           double t_end, const Path& path, Visit visit) {
+MarchEnd march(const suffusion_settings& settings, ElementModel& model, ElementState& y, double& t,
+               double t_end, const Path& path, long& steps_left, Visit visit) {
   const auto gradient_at = [&path](double time) { return path.at(time); };
   const auto broken = [&model](const ElementState& s) {
     return !std::isfinite(s.mass_loss) || !std::isfinite(s.void_ratio) || model.failed(s);
@@ -122,6 +128,7 @@ bool march(const suffusion_settings& settings, ElementModel& model, ElementState
     const bool reaches_point = point != nullptr && point->time_s <= t_end;
     const double segment_end = reaches_point ? point->time_s : t_end;
     while (t < segment_end) {
+      if (steps_left-- <= 0) return MarchEnd::out_of_steps;
       const ElementState before = y;
       const double t_before = t;
       const double step = rk4_step_size(model, y, t, segment_end, settings.max_step_s, gradient_at);
@@ -130,18 +137,20 @@ bool march(const suffusion_settings& settings, ElementModel& model, ElementState
       if (broken(y)) {
         y = before;
         t = t_before;
-        return true;
+        return MarchEnd::failed;
       }
-      if (!visit(t_before, before, t, y)) return false;
+      if (!visit(t_before, before, t, y)) return MarchEnd::done;
     }
     if (reaches_point) {
       const ElementState changed = model.change_stresses(y, stresses_of(*point));
-      if (broken(changed)) return true;
+      if (broken(changed)) return MarchEnd::failed;
       y = changed;
     }
   }
-  return false;
+  return MarchEnd::done;
 }
+
+const auto keep_going = [](double, const ElementState&, double, const ElementState&) { return true; };
 
 }  // namespace
 }  // namespace suffusion
@@ -203,9 +212,15 @@ suffusion_status suffusion_step(suffusion_predictor* h, const suffusion_reading*
   if (!(target.time_s > h->time_s)) return SUFFUSION_ERROR_TIME_NOT_INCREASING;
   if (!h->failed) {
     const Path path{h->time_s, h->gradient, &target, 1};
+    ElementModel model = h->model;  // the handle changes only when the step completes
+    ElementState y = h->state;
     double t = h->time_s;
-    h->failed = march(h->settings, h->model, h->state, t, target.time_s, path,
-                      [](double, const ElementState&, double, const ElementState&) { return true; });
+    long steps_left = SUFFUSION_MAX_STEPS_PER_CALL;
+    const MarchEnd end = march(h->settings, model, y, t, target.time_s, path, steps_left, keep_going);
+    if (end == MarchEnd::out_of_steps) return SUFFUSION_ERROR_TOO_MANY_STEPS;
+    h->model = model;
+    h->state = y;
+    h->failed = end == MarchEnd::failed;
   }
   h->time_s = target.time_s;
   h->gradient = target.hydraulic_gradient;
@@ -241,12 +256,14 @@ suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusio
   ElementState y = h->state;
   double t = h->time_s;
   bool failed = h->failed;
+  long steps_left = SUFFUSION_MAX_STEPS_PER_CALL;
   outputs[0] = output_of(*h, model, y, t, h->gradient, failed);
   for (size_t k = 1; k < rows; ++k) {
     const double target = h->time_s + static_cast<double>(k) * output_interval_s;
     if (!failed) {
-      failed = march(h->settings, model, y, t, target, p,
-                     [](double, const ElementState&, double, const ElementState&) { return true; });
+      const MarchEnd end = march(h->settings, model, y, t, target, p, steps_left, keep_going);
+      if (end == MarchEnd::out_of_steps) return SUFFUSION_ERROR_TOO_MANY_STEPS;  // *written stays 0
+      failed = end == MarchEnd::failed;
     }
     outputs[k] = output_of(*h, model, y, target, p.at(target), failed);
   }
@@ -273,13 +290,15 @@ suffusion_status suffusion_time_to_threshold(const suffusion_predictor* h, const
   ElementModel model = h->model;
   ElementState y = h->state;
   double t = h->time_s;
-  march(h->settings, model, y, t, h->time_s + horizon_s, p,
-        [&](double ta, const ElementState& ya, double tb, const ElementState& yb) {
-          if (yb.mass_loss < mass_loss_threshold) return true;
-          *time_s = ta + (tb - ta) * (mass_loss_threshold - ya.mass_loss) / (yb.mass_loss - ya.mass_loss);
-          return false;
-        });
-  return SUFFUSION_OK;
+  long steps_left = SUFFUSION_MAX_STEPS_PER_CALL;
+  const MarchEnd end = march(h->settings, model, y, t, h->time_s + horizon_s, p, steps_left,
+                             [&](double ta, const ElementState& ya, double tb, const ElementState& yb) {
+                               if (yb.mass_loss < mass_loss_threshold) return true;
+                               *time_s = ta + (tb - ta) * (mass_loss_threshold - ya.mass_loss) /
+                                                  (yb.mass_loss - ya.mass_loss);
+                               return false;
+                             });
+  return end == MarchEnd::out_of_steps ? SUFFUSION_ERROR_TOO_MANY_STEPS : SUFFUSION_OK;
 }
 
 const char* suffusion_status_message(suffusion_status status) {

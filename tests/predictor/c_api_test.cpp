@@ -136,6 +136,33 @@ TEST(CApi, BadReadingsAndNullArguments) {
             SUFFUSION_ERROR_INVALID_PATH);
 }
 
+// Each call's work is bounded: a reading, forecast or search too far ahead for max_step_s is
+// refused after SUFFUSION_MAX_STEPS_PER_CALL steps, and the handle is left as it was (the
+// next reading steps from where the handle stood). A fuzzed input with a reading 1e300 s ahead
+// ran without end before.
+TEST(CApi, ACallTooFarAheadIsRefusedAndChangesNothing) {
+  Handle h;
+  suffusion_output out;
+  suffusion_reading r = reading(60.0, 0.0);
+  ASSERT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
+  const suffusion_output before = out;
+  r = reading(1e300, 0.0);  // no gradient: nothing erodes or fails, and the march goes on
+  EXPECT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_ERROR_TOO_MANY_STEPS);
+  const double beyond_budget_s = 60.0 * (SUFFUSION_MAX_STEPS_PER_CALL + 10.0);  // max_step_s = 60
+  const suffusion_reading far[] = {reading(60.0 + beyond_budget_s, 0.0)};
+  double time_s = 0.0;
+  EXPECT_EQ(suffusion_time_to_threshold(h.p, far, 1, beyond_budget_s, 0.99, &time_s), SUFFUSION_ERROR_TOO_MANY_STEPS);
+  suffusion_output buffer[3];
+  size_t written = 99;
+  EXPECT_EQ(suffusion_forecast(h.p, far, 1, beyond_budget_s, beyond_budget_s / 2, buffer, 3, &written),
+            SUFFUSION_ERROR_TOO_MANY_STEPS);
+  EXPECT_EQ(written, 0u);
+  r = reading(120.0, 0.5);
+  ASSERT_EQ(suffusion_step(h.p, &r, &out), SUFFUSION_OK);
+  EXPECT_DOUBLE_EQ(out.time_s, 120.0);
+  EXPECT_GT(out.mass_loss_ratio, before.mass_loss_ratio);
+}
+
 // Readings every minute follow the schedule exactly (its breakpoints fall on whole minutes),
 // so stepping the handle reproduces integrate_rk4 at 60-s steps.
 TEST(CApi, SteppingMatchesTheCxxIntegrator) {

@@ -40,7 +40,15 @@ extern "C" {
   X(SUFFUSION_ERROR_TIME_NOT_INCREASING, 4, "a time is not later than the one before it")     \
   X(SUFFUSION_ERROR_BUFFER_TOO_SMALL, 5, "the output buffer cannot hold the forecast")        \
   X(SUFFUSION_ERROR_INVALID_PATH, 6, "an input path is empty, not finite, or goes back in time") \
-  X(SUFFUSION_ERROR_OUT_OF_MEMORY, 7, "the handle could not be allocated")
+  X(SUFFUSION_ERROR_OUT_OF_MEMORY, 7, "the handle could not be allocated")                   \
+  X(SUFFUSION_ERROR_TOO_MANY_STEPS, 8,                                                         \
+    "the call needs more than SUFFUSION_MAX_STEPS_PER_CALL integration steps (a time or horizon " \
+    "too far ahead for settings.max_step_s); nothing was changed")
+
+/* The most integration steps one call takes (about half a second on a desktop core): a step,
+ * forecast or search that would need more returns SUFFUSION_ERROR_TOO_MANY_STEPS. At the
+ * default max_step_s of 60 s it spans 1.9 years. */
+#define SUFFUSION_MAX_STEPS_PER_CALL 1000000L
 
 typedef enum suffusion_status {
 #define SUFFUSION_STATUS_ENUM(name, value, message) name = value,
