@@ -50,6 +50,15 @@ void perturb(Bytes& in, Struct& s) {
   }
 }
 
+// A time or span from the input: as it is when it is not a finite positive number (the ABI
+// must refuse it), else folded into 1000 steps of max_step_s, so that most calls take
+// microseconds and the fuzzer explores the states, not the step budget (its bound has a test).
+double span(Bytes& in, double max_step_s) {
+  const double x = in.take<double>();
+  if (!(x > 0.0) || !std::isfinite(x) || !(max_step_s > 0.0) || !std::isfinite(max_step_s)) return x;
+  return std::fmod(x, 1000.0 * max_step_s);
+}
+
 void require_finite(const suffusion_output& o) {
   const double values[] = {o.time_s,           o.hydraulic_gradient, o.mass_loss_ratio, o.void_ratio,
                            o.porosity,         o.fines_content,      o.permeability_m_s, o.seepage_velocity_m_s,
@@ -78,20 +87,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   suffusion_output output;
   suffusion_output outputs[16];
   suffusion_reading path[4];
+  double now_s = 0.0;  // the handle's time
   for (int call = 0; call < 32 && !in.empty(); ++call) {
     const auto which = in.take<std::uint8_t>() % 4;
     if (which == 0) {
-      const suffusion_reading r{in.take<double>(), in.take<double>(), in.take<double>(), in.take<double>()};
-      if (suffusion_step(predictor, &r, &output) == SUFFUSION_OK) require_finite(output);
+      const suffusion_reading r{now_s + span(in, settings.max_step_s), in.take<double>(), in.take<double>(),
+                                in.take<double>()};
+      if (suffusion_step(predictor, &r, &output) == SUFFUSION_OK) {
+        require_finite(output);
+        now_s = r.time_s;
+      }
     } else if (which == 1) {
-      const suffusion_flux_reading r{in.take<double>(), in.take<double>(), in.take<double>(), in.take<double>()};
-      if (suffusion_step_flux(predictor, &r, &output) == SUFFUSION_OK) require_finite(output);
+      const suffusion_flux_reading r{now_s + span(in, settings.max_step_s), in.take<double>(), in.take<double>(),
+                                     in.take<double>()};
+      if (suffusion_step_flux(predictor, &r, &output) == SUFFUSION_OK) {
+        require_finite(output);
+        now_s = r.time_s;
+      }
     } else {
       const std::size_t length = in.take<std::uint8_t>() % 5;
+      double path_s = now_s;
       for (std::size_t k = 0; k < length; ++k) {
-        path[k] = {in.take<double>(), in.take<double>(), in.take<double>(), in.take<double>()};
+        path_s += span(in, settings.max_step_s);
+        path[k] = {path_s, in.take<double>(), in.take<double>(), in.take<double>()};
       }
-      const double horizon = in.take<double>(), second = in.take<double>();
+      const double horizon = span(in, settings.max_step_s), second = in.take<double>();
       if (which == 2) {
         std::size_t written = 0;
         const auto status = suffusion_forecast(predictor, path, length, horizon, second, outputs, 16, &written);
