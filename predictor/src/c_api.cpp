@@ -248,8 +248,10 @@ suffusion_status suffusion_forecast(const suffusion_predictor* h, const suffusio
   if (!(horizon_s >= 0.0) || !(output_interval_s > 0.0) || !std::isfinite(horizon_s)) {
     return SUFFUSION_ERROR_INVALID_PATH;
   }
-  const auto rows = static_cast<size_t>(std::floor(horizon_s / output_interval_s + 1e-9)) + 1;
-  if (capacity < rows) return SUFFUSION_ERROR_BUFFER_TOO_SMALL;
+  // Compared as a double first: horizon / interval may be beyond any size_t (a tiny interval).
+  const double rows_needed = std::floor(horizon_s / output_interval_s + 1e-9) + 1.0;
+  if (!(rows_needed <= static_cast<double>(capacity))) return SUFFUSION_ERROR_BUFFER_TOO_SMALL;
+  const auto rows = static_cast<size_t>(rows_needed);
 
   const Path p{h->time_s, h->gradient, path, path_length};
   ElementModel model = h->model;

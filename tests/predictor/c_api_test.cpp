@@ -131,6 +131,9 @@ TEST(CApi, BadReadingsAndNullArguments) {
   const suffusion_reading ahead[] = {reading(1000.0, 1.0)};
   EXPECT_EQ(suffusion_forecast(h.p, ahead, 1, 600.0, 60.0, buffer, 4, &written),
             SUFFUSION_ERROR_BUFFER_TOO_SMALL);
+  // An interval so small that the rows overflow any integer: too small a buffer, not undefined
+  // behaviour (found by fuzzing).
+  EXPECT_EQ(suffusion_forecast(h.p, ahead, 1, 600.0, 1e-320, buffer, 4, &written), SUFFUSION_ERROR_BUFFER_TOO_SMALL);
   const suffusion_reading no_confinement[] = {reading(1000.0, 1.0, 0.0)};
   EXPECT_EQ(suffusion_forecast(h.p, no_confinement, 1, 180.0, 60.0, buffer, 4, &written),
             SUFFUSION_ERROR_INVALID_PATH);
