@@ -63,10 +63,16 @@ ElementStresses stresses_of(const suffusion_reading& r) {
   return {r.confining_stress_Pa, r.deviatoric_stress_Pa};
 }
 
+// The stresses of a reading are held to the ranges of the initial ones (the element table's:
+// sigma'_r in (0, 10 MPa], q in [0, 10 MPa]); beyond them the critical-state model's peak
+// ratio is not a number. A gradient beyond max_reading_gradient is no soil's.
+constexpr double max_reading_gradient = 1000.0;
+
 bool valid_reading(const suffusion_reading& r) {
-  return std::isfinite(r.time_s) && std::isfinite(r.hydraulic_gradient) && r.hydraulic_gradient >= 0.0 &&
-         std::isfinite(r.confining_stress_Pa) && r.confining_stress_Pa > 0.0 &&
-         std::isfinite(r.deviatoric_stress_Pa) && r.deviatoric_stress_Pa >= 0.0;
+  static constexpr AcceptedRange confining = accepted_si(*find_parameter(element_parameters, "stress.confining"));
+  static constexpr AcceptedRange deviatoric = accepted_si(*find_parameter(element_parameters, "stress.deviatoric"));
+  return std::isfinite(r.time_s) && r.hydraulic_gradient >= 0.0 && r.hydraulic_gradient <= max_reading_gradient &&
+         confining.contains(r.confining_stress_Pa) && deviatoric.contains(r.deviatoric_stress_Pa);
 }
 
 // The inputs along a path that starts at (t0, i0) and continues through `path`: the gradient

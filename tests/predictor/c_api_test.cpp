@@ -102,7 +102,8 @@ TEST(CApi, BadReadingsAndNullArguments) {
   for (const suffusion_reading& bad :
        {reading(60.0, NAN), reading(INFINITY, 1.0), reading(60.0, -0.5), reading(60.0, 0.5, 0.0),
         reading(60.0, 0.5, -1e3), reading(60.0, 0.5, NAN), reading(60.0, 0.5, 50e3, -1.0),
-        reading(60.0, 0.5, 50e3, INFINITY)}) {
+        reading(60.0, 0.5, 50e3, INFINITY), reading(60.0, 0.5, 6.8e38), reading(60.0, 0.5, 50e3, 2e7),
+        reading(60.0, 1e4)}) {
     EXPECT_EQ(suffusion_step(h.p, &bad, &out), SUFFUSION_ERROR_INVALID_READING)
         << bad.time_s << " " << bad.hydraulic_gradient << " " << bad.confining_stress_Pa << " "
         << bad.deviatoric_stress_Pa;

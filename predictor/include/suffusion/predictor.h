@@ -36,7 +36,9 @@ extern "C" {
   X(SUFFUSION_OK, 0, "ok")                                                                     \
   X(SUFFUSION_ERROR_NULL_ARGUMENT, 1, "a required pointer argument is NULL")                  \
   X(SUFFUSION_ERROR_INVALID_PARAMETER, 2, "a parameter is outside its accepted range")        \
-  X(SUFFUSION_ERROR_INVALID_READING, 3, "a reading is not finite, is negative, or has sigma'_r <= 0")         \
+  X(SUFFUSION_ERROR_INVALID_READING, 3,                                                        \
+    "a reading is not finite, is negative, has sigma'_r <= 0, or lies beyond what a soil sees "  \
+    "(sigma'_r or q above 10 MPa, a gradient above 1000)")                                     \
   X(SUFFUSION_ERROR_TIME_NOT_INCREASING, 4, "a time is not later than the one before it")     \
   X(SUFFUSION_ERROR_BUFFER_TOO_SMALL, 5, "the output buffer cannot hold the forecast")        \
   X(SUFFUSION_ERROR_INVALID_PATH, 6, "an input path is empty, not finite, or goes back in time") \
