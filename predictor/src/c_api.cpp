@@ -126,8 +126,12 @@ template <class Visit>
 MarchEnd march(const suffusion_settings& settings, ElementModel& model, ElementState& y, double& t,
                double t_end, const Path& path, long& steps_left, Visit visit) {
   const auto gradient_at = [&path](double time) { return path.at(time); };
+  // A state outside the physical range (m_e outside [0, 1], e not positive) is a breakdown of
+  // the integration, which parameters far from any calibration cause: it ends the march as a
+  // failure does, at the last state inside the range.
   const auto broken = [&model](const ElementState& s) {
-    return !std::isfinite(s.mass_loss) || !std::isfinite(s.void_ratio) || model.failed(s);
+    return !(s.mass_loss >= 0.0 && s.mass_loss <= 1.0) || !(s.void_ratio > 0.0 && std::isfinite(s.void_ratio)) ||
+           model.failed(s);
   };
   while (t < t_end) {
     const suffusion_reading* point = path.next_point(t);

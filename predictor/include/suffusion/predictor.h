@@ -59,7 +59,9 @@ typedef enum suffusion_status {
 } suffusion_status;
 
 /* Flags of an output: the state of the prediction, not errors. */
-#define SUFFUSION_FLAG_FAILED 1u              /* the sample has failed (eta at M_p, or shear strain limit) */
+#define SUFFUSION_FLAG_FAILED 1u              /* the sample has failed (eta at M_p, or shear strain limit),
+                                                 or its integration broke down (a state with m_e outside
+                                                 [0, 1] or e <= 0: parameters far from any calibration) */
 #define SUFFUSION_FLAG_OUTSIDE_CALIBRATION 2u /* the gradient is outside settings' calibrated range */
 
 typedef enum suffusion_permeability_law {
