@@ -51,12 +51,12 @@ void perturb(Bytes& in, Struct& s) {
 }
 
 // A time or span from the input: as it is when it is not a finite positive number (the ABI
-// must refuse it), else folded into 1000 steps of max_step_s, so that most calls take
+// must refuse it), else folded into 100 steps of max_step_s, so that most calls take
 // microseconds and the fuzzer explores the states, not the step budget (its bound has a test).
 double span(Bytes& in, double max_step_s) {
   const double x = in.take<double>();
   if (!(x > 0.0) || !std::isfinite(x) || !(max_step_s > 0.0) || !std::isfinite(max_step_s)) return x;
-  return std::fmod(x, 1000.0 * max_step_s);
+  return std::fmod(x, 100.0 * max_step_s);
 }
 
 void require_finite(const suffusion_output& o) {
