@@ -55,6 +55,10 @@ if(SUFFUSION_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SUFFUSION_ENABLE_ASSERTS)
+  # A call's step budget of 10^4 (10^6 in a product build): the fuzzer spends its time on states,
+  # not on calls that run to the budget (which CApi.ACallTooFarAheadIsRefusedAndChangesNothing
+  # tests at the product's).
+  add_compile_definitions(SUFFUSION_MAX_STEPS_PER_CALL=10000L)
 endif()
 
 add_subdirectory(predictor)

@@ -49,8 +49,11 @@ extern "C" {
 
 /* The most integration steps one call takes (about half a second on a desktop core): a step,
  * forecast or search that would need more returns SUFFUSION_ERROR_TOO_MANY_STEPS. At the
- * default max_step_s of 60 s it spans 1.9 years. */
+ * default max_step_s of 60 s it spans 1.9 years. A build of the library may lower it for a
+ * tighter real-time budget (-DSUFFUSION_MAX_STEPS_PER_CALL=N); the fuzz build does. */
+#ifndef SUFFUSION_MAX_STEPS_PER_CALL
 #define SUFFUSION_MAX_STEPS_PER_CALL 1000000L
+#endif
 
 typedef enum suffusion_status {
 #define SUFFUSION_STATUS_ENUM(name, value, message) name = value,
