@@ -144,7 +144,7 @@ class Validator {
         check_value(*key, node, where);
       } else if (known_table && node.is_table()) {
         walk(*node.as_table(), path);
-      } else if (diagnostics_.size() >= max_diagnostics) {
+      } else if (full()) {
         ++unreported_;  // not even the message is built: a file of unknown keys costs no more
       } else if (known_table) {
         report(where, path, "'" + path + "' = " + show(node) + ": expected a table [" + path +
@@ -180,8 +180,10 @@ class Validator {
     return value;
   }
 
+  bool full() const { return diagnostics_.size() >= max_diagnostics; }
+
   void report(SourcePosition where, const std::string& key, std::string message) {
-    if (diagnostics_.size() >= max_diagnostics) {
+    if (full()) {
       ++unreported_;
       return;
     }
@@ -205,18 +207,19 @@ class Validator {
   }
 
   bool in_range(const KeySpec& key, double x, const std::string& element, SourcePosition where) {
-    if (key.range.contains(x) && !std::isfinite(x * key.to_si)) {
-      report(where, key.path, "key '" + key.path + element + "' = " + with_unit(format_number(x), key) +
-                                  ": too large to hold in SI");
+    const std::string given = "key '" + key.path + element + "' = " + with_unit(format_number(x), key);
+    if (!key.range.contains(x)) {
+      const std::string name = key.path + (element.empty() ? "" : "[k]");
+      report(where, key.path,
+             given + (std::isfinite(x) ? ": out of range" : ": not a finite number") +
+                 "; accepted: " + key.range.describe(name, key.unit));
       return false;
     }
-    if (key.range.contains(x)) return true;
-    const std::string name = key.path + (element.empty() ? "" : "[k]");
-    report(where, key.path,
-           "key '" + key.path + element + "' = " + with_unit(format_number(x), key) +
-               (std::isfinite(x) ? ": out of range" : ": not a finite number") +
-               "; accepted: " + key.range.describe(name, key.unit));
-    return false;
+    if (!std::isfinite(x * key.to_si)) {
+      report(where, key.path, given + ": too large to hold in SI");
+      return false;
+    }
+    return true;
   }
 
   void check_value(const KeySpec& key, const toml::node& node, SourcePosition where) {

@@ -122,6 +122,14 @@ bool has_attribute(hid_t object, const std::string& name) {
   return H5Aexists(object, name.c_str()) > 0;
 }
 
+bool has_attribute_of_class(hid_t object, const std::string& name, H5T_class_t type_class) {
+  if (!has_attribute(object, name)) return false;
+  Handle attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attribute.valid()) return false;
+  Handle type(H5Aget_type(attribute.get()), H5Tclose);
+  return type.valid() && H5Tget_class(type.get()) == type_class;
+}
+
 std::string read_text_attribute(hid_t object, const std::string& name) {
   Handle attribute = open_attribute(object, name);
   Handle stored(check(H5Aget_type(attribute.get()), "attribute type"), H5Tclose);

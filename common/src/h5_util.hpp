@@ -59,6 +59,8 @@ void write_attribute(hid_t object, const std::string& name, std::uint64_t value)
 void write_attribute(hid_t object, const std::string& name, double value);
 
 bool has_attribute(hid_t object, const std::string& name);
+// Whether `object` has an attribute `name` of type class `type_class` (H5T_INTEGER, H5T_STRING, ...).
+bool has_attribute_of_class(hid_t object, const std::string& name, H5T_class_t type_class);
 std::string read_text_attribute(hid_t object, const std::string& name);
 std::int64_t read_integer_attribute(hid_t object, const std::string& name);
 std::uint64_t read_unsigned_attribute(hid_t object, const std::string& name);

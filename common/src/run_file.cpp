@@ -264,23 +264,16 @@ void check_layout(hid_t root, const std::string& file) {
   auto require = [&](bool holds, const std::string& what) {
     if (!holds) throw RunFileError(file + " is not a run file of this layout: " + what);
   };
-  auto has_class = [](hid_t object, const std::string& name, H5T_class_t type_class) {
-    if (!h5::has_attribute(object, name)) return false;
-    h5::Handle attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-    if (attribute.get() < 0) return false;
-    h5::Handle type(H5Aget_type(attribute.get()), H5Tclose);
-    return type.get() >= 0 && H5Tget_class(type.get()) == type_class;
-  };
-  require(has_class(root, "schema_version", H5T_INTEGER), "no integer attribute 'schema_version'");
+  require(h5::has_attribute_of_class(root, "schema_version", H5T_INTEGER), "no integer attribute 'schema_version'");
   const std::int64_t version = h5::read_integer_attribute(root, "schema_version");
   require(version == run_file_schema_version, "run-file schema version " + std::to_string(version) +
                                                   "; this build reads version " +
                                                   std::to_string(run_file_schema_version));
   for (const char* name : {"seed", "threads", "complete"}) {
-    require(has_class(root, name, H5T_INTEGER), std::string("no integer attribute '") + name + "'");
+    require(h5::has_attribute_of_class(root, name, H5T_INTEGER), std::string("no integer attribute '") + name + "'");
   }
   for (const char* name : {"solver", "solver_version", "scene", "scene_toml", "created_utc"}) {
-    require(has_class(root, name, H5T_STRING), std::string("no text attribute '") + name + "'");
+    require(h5::has_attribute_of_class(root, name, H5T_STRING), std::string("no text attribute '") + name + "'");
   }
   auto check_dataset = [&](hid_t group, const std::string& path, const std::string& name, int rank) {
     h5::Handle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
@@ -291,7 +284,8 @@ void check_layout(hid_t root, const std::string& file) {
             path + " does not hold doubles");
     require(space.get() >= 0 && H5Sget_simple_extent_ndims(space.get()) == rank,
             path + " is not " + (rank == 0 ? "a scalar" : "one-dimensional"));
-    require(has_class(dataset.get(), "units", H5T_STRING) && has_class(dataset.get(), "description", H5T_STRING),
+    require(h5::has_attribute_of_class(dataset.get(), "units", H5T_STRING) &&
+                h5::has_attribute_of_class(dataset.get(), "description", H5T_STRING),
             path + " has no text attributes 'units' and 'description'");
     return H5Sget_simple_extent_npoints(space.get());
   };

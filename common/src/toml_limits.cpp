@@ -89,7 +89,8 @@ class Scanner {
   // (the parser reports it).
   void skip_string() {
     const char quote = text_[i_];
-    const bool multi_line = text_.substr(i_, 3) == std::string_view(quote == '"' ? "\"\"\"" : "'''");
+    const std::string_view triple = quote == '"' ? "\"\"\"" : "'''";
+    const bool multi_line = text_.substr(i_, 3) == triple;
     const std::size_t opening = multi_line ? 3 : 1;
     for (std::size_t k = 0; k < opening; ++k) advance();
     while (i_ < text_.size()) {
@@ -100,7 +101,7 @@ class Scanner {
         continue;
       }
       if (c == '\n' && !multi_line) return;
-      if (c == quote && (!multi_line || text_.substr(i_, 3) == std::string_view(quote == '"' ? "\"\"\"" : "'''"))) {
+      if (c == quote && (!multi_line || text_.substr(i_, 3) == triple)) {
         for (std::size_t k = 0; k < opening; ++k) advance();
         return;
       }
