@@ -14,6 +14,7 @@ add_library(suffusion_common
   src/run_file.cpp
   src/run_file_seal.cpp
   src/series_csv.cpp
+  src/table_csv.cpp
 )
 add_library(suffusion::common ALIAS suffusion_common)
 add_dependencies(suffusion_common suffusion_git_describe)

@@ -26,11 +26,11 @@ void draw_dam_charts(const std::string& scene_name, const fem::DamRunResult& run
                         "top right"};
   training::Chart settlement{scene_name + ": settlement at the watched nodes", "time [d]", "settlement [mm]", false,
                              false, {}, "top left"};
-  for (std::size_t k = 0; k < fem::watched_count; ++k) {
-    fines.series.push_back({fem::watched_points[k], days, run.fines_content[k]});
+  for (std::size_t k = 0; k < run.watched.size(); ++k) {
+    fines.series.push_back({run.watched[k], days, run.fines_content[k]});
     std::vector<double> mm = run.settlement_m[k];
     for (double& v : mm) v *= 1e3;
-    settlement.series.push_back({fem::watched_points[k], days, mm});
+    settlement.series.push_back({run.watched[k], days, mm});
   }
   training::draw_png(fines, base.string() + "-fines.png");
   training::draw_png(settlement, base.string() + "-settlement.png");

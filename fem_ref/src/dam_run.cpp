@@ -17,18 +17,25 @@
 #include "suffusion/predictor.h"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/critical_state_tensor.hpp"
+#include "suffusion/fem/shape_functions.hpp"
 
 namespace suffusion::fem {
 
 namespace {
 
-std::vector<SeriesSpec> dam_series() {
-  std::vector<SeriesSpec> series;
-  for (const char* key : watched_keys) {
-    series.push_back({std::string("fines_content_") + key, "-",
-                      std::string("f_c at the ") + key + ": its mean within output.watch_radius"});
-    series.push_back({std::string("settlement_") + key, "m", std::string("downward displacement at the ") + key +
-                                                              " since the undrained start"});
+std::vector<SeriesSpec> dam_series(const FemScene& scene) {
+  std::vector<SeriesSpec> series{{"head_drop", "m", "the head drop at the seepage point (the scene's history)"},
+                                 {"discharge", "m^2/s", "water out through the seepage point, per metre of dam"}};
+  for (const FemScene::WatchedPoint& p : scene.watched) {
+    const std::string at = " at " + p.name;
+    series.push_back({"settlement_" + p.name, "m", "downward displacement" + at + " since the undrained start"});
+    series.push_back({"horizontal_displacement_" + p.name, "m",
+                      "displacement away from the symmetry plane" + at + " since the undrained start"});
+    series.push_back({"piezometer_head_" + p.name, "m", "excess pore pressure" + at + " over rho_f g (below 0: drawn down)"});
+    series.push_back({"fines_content_" + p.name, "-", "f_c" + at + ": its mean within output.watch_radius"});
+    series.push_back({"gradient_" + p.name, "-", "|q| / k" + at + ": its mean within output.watch_radius"});
+    series.push_back({"mean_stress_" + p.name, "Pa", "p' (compression positive)" + at + ": its mean within output.watch_radius"});
+    series.push_back({"deviatoric_stress_" + p.name, "Pa", "q" + at + ": its mean within output.watch_radius"});
   }
   series.push_back({"eroded_fraction", "-", "fines detached from the skeleton over the initial fines"});
   series.push_back({"discharged_fraction", "-", "fines out through the seepage point over the initial fines"});
@@ -40,6 +47,11 @@ std::vector<SeriesSpec> dam_series() {
   series.push_back({"step_wall_s", "s", "wall time of the step, failed tries included"});
   return series;
 }
+
+// The soil around a watched point: area-weighted means of its Gauss points' state.
+struct SoilMeans {
+  double fines_content = 0.0, gradient = 0.0, mean_stress_Pa = 0.0, deviatoric_stress_Pa = 0.0;
+};
 
 class DamRun {
  public:
@@ -53,9 +65,13 @@ class DamRun {
         sites_(corner_sites(model_.mesh())),
         writer_(open_writer()) {
     set_up_dam(scene_, model_);
-    for (const char* point : watched_points) {
-      watched_.push_back(nearest_corner(model_.mesh(), model_.mesh().node_group(point).front()));
-      watched_soil_.push_back(soil_near(model_.mesh(), node_m(watched_.back()), scene_.watch_radius_m));
+    for (const char* point : outline_points) {
+      outline_.push_back(nearest_corner(model_.mesh(), model_.mesh().node_group(point).front()));
+    }
+    watched_ = watched_nodes(scene_, model_.mesh());
+    for (const int node : watched_) {
+      watched_corner_.push_back(nearest_corner(model_.mesh(), node));
+      watched_soil_.push_back(soil_near(model_.mesh(), node_m(node), scene_.watch_radius_m));
     }
   }
 
@@ -73,8 +89,14 @@ class DamRun {
     }
     Progress progress("fem " + scene_.name, scene_.duration_s / units::day, "d", options_.progress, progress_out_);
     const auto start = std::chrono::steady_clock::now();
+    // The steps land on the output days and on the head history's corners.
     std::vector<double> stops = scene_.output_times_s;
+    for (const double t : scene_.head_drop_m.x) {
+      if (t > 0.0 && t < scene_.duration_s) stops.push_back(t);
+    }
     stops.push_back(scene_.duration_s);
+    std::sort(stops.begin(), stops.end());
+    stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
     for (const double stop : stops) {
       if (stop <= model_.time_s()) continue;
       step_start_ = std::chrono::steady_clock::now();  // the stretch's first step starts here
@@ -93,6 +115,8 @@ class DamRun {
           append_row(dt, report, step_wall_s);
           if (++steps_since_commit_ >= scene_.checkpoint_steps) commit();
           progress.update(model_.time_s() / units::day);
+        }, [this](double step_end_s) {
+          model_.prescribe_pressure("seepage", seepage_pressure_Pa(scene_, model_.material(), step_end_s));
         });
       } catch (const StepFailure&) {
         keep_last_converged_state();
@@ -117,10 +141,10 @@ class DamRun {
     const RunInfo info{"fem_ref", std::string(suffusion_version()) + " FEM (five-field seepage-erosion, Q8/Q4)",
                        scene_.name, scene_.scene_toml, 0, scene_.threads};
     std::filesystem::create_directories(std::filesystem::absolute(file_).parent_path());
-    if (options_.resume) return RunWriter(file_, info, dam_series(), RunWriter::ResumeAtCheckpoint{});
+    if (options_.resume) return RunWriter(file_, info, dam_series(scene_), RunWriter::ResumeAtCheckpoint{});
     RunWriterOptions w;
     w.overwrite = true;
-    return RunWriter(file_, info, dam_series(), w);
+    return RunWriter(file_, info, dam_series(scene_), w);
   }
 
   // A step of a large mesh can take minutes: after 30 s in one step, a line per Newton
@@ -171,25 +195,49 @@ class DamRun {
     const NodeSite& site = sites_[static_cast<std::size_t>(node)];
     return model_.point_fields(site.element, site.xi).fines_content;
   }
-  double mean_fines_content(const std::vector<SoilPoint>& soil) const {
-    double sum = 0.0, area = 0.0;
+  SoilMeans soil_means(const std::vector<SoilPoint>& soil) const {
+    SoilMeans sum;
+    double area = 0.0;
     for (const SoilPoint& p : soil) {
-      sum += p.area_m2 * model_.point_fields(p.element, p.xi).fines_content;
+      const ErosionPointFields f = model_.point_fields(p.element, p.xi);
+      const PointStressState stress = model_.effective_stress(p.element, nearest_gauss_point(3, p.xi));
+      const StressInvariants pq = invariants(compression_tensor(stress.in_plane_Pa, stress.out_of_plane_Pa));
+      sum.fines_content += p.area_m2 * f.fines_content;
+      sum.gradient += p.area_m2 * f.flux_m_s / f.permeability_m_s;
+      sum.mean_stress_Pa += p.area_m2 * pq.mean_stress_Pa;
+      sum.deviatoric_stress_Pa += p.area_m2 * pq.deviatoric_stress_Pa;
       area += p.area_m2;
     }
-    return sum / area;
+    return {sum.fines_content / area, sum.gradient / area, sum.mean_stress_Pa / area, sum.deviatoric_stress_Pa / area};
   }
-  double settlement_m(int node) const {
-    const int dof = model_.dofs().displacement(node, 1);
-    return -(model_.unknowns()[dof] - reference_[dof]);
+  // The water leaving through the seepage point's sides (the bottom: outward normal -y), with
+  // the flux linear between their corners.
+  double discharge_m2_s() const {
+    double q = 0.0;
+    for (const Edge& e : model_.mesh().edge_group("seepage")) {
+      const std::array<int, 3> n = model_.mesh().edge_nodes(e);
+      const double length_m = (node_m(n[2]) - node_m(n[0])).norm();
+      q -= 0.5 * length_m * (model_.value(n[0], flux_y) + model_.value(n[2], flux_y));
+    }
+    return q;
   }
-
+  double displacement_since_start_m(int node, int component) const {
+    const int dof = model_.dofs().displacement(node, component);
+    return model_.unknowns()[dof] - reference_[dof];
+  }
   void append_row(double dt, const ErosionStepReport& report, double step_wall_s) {
     ++step_;
-    std::vector<double> row;
+    const double unit_weight = scene_.fluid_density_kg_m3 * model_.material().gravity_m_s2;
+    std::vector<double> row{scene_.head_drop_m.at(model_.time_s()), discharge_m2_s()};
     for (std::size_t k = 0; k < watched_.size(); ++k) {
-      row.push_back(mean_fines_content(watched_soil_[k]));
-      row.push_back(settlement_m(watched_[k]));
+      const SoilMeans soil = soil_means(watched_soil_[k]);
+      row.push_back(-displacement_since_start_m(watched_[k], 1));
+      row.push_back(displacement_since_start_m(watched_[k], 0));
+      row.push_back(model_.value(watched_corner_[k], pore_pressure) / unit_weight);
+      row.push_back(soil.fines_content);
+      row.push_back(soil.gradient);
+      row.push_back(soil.mean_stress_Pa);
+      row.push_back(soil.deviatoric_stress_Pa);
     }
     const FinesBudget b = model_.fines();
     row.push_back(1.0 - b.attached_m2 / b.initial_m2);
@@ -287,14 +335,14 @@ class DamRun {
   }
 
   double eroded_level() const { return fem::eroded_level(scene_.initial_fines_content, scene_.residual_fines_content); }
-  const Eigen::Vector2d& seepage_point_m() const { return node_m(watched_[seepage_point]); }
+  const Eigen::Vector2d& seepage_point_m() const { return node_m(outline_[seepage_point]); }
 
   // The mean plastic shear strain of the corner nodes within 1 m of the straight path from the
   // seepage point to the slope crest (toe), over its mean in the eroded zone.
   void summarise_shear_paths(int day, const std::vector<double>& shear, const std::vector<double>& fines) {
     for (std::size_t k = 0; k < 2; ++k) {
-      const double ratio = path_ratio(model_.mesh(), shear, fines, eroded_level(), seepage_point_m(), node_m(watched_[k]));
-      writer_.write_summary(std::string("shear_path_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
+      const double ratio = path_ratio(model_.mesh(), shear, fines, eroded_level(), seepage_point_m(), node_m(outline_[k]));
+      writer_.write_summary(std::string("shear_path_ratio_") + outline_keys[k] + "_day" + std::to_string(day), ratio, "-",
                             "mean plastic shear strain within 1 m of the path from the seepage point to the node, over its mean in the eroded zone");
     }
   }
@@ -307,10 +355,10 @@ class DamRun {
     std::vector<double> growth(shear.size());
     for (std::size_t n = 0; n < shear.size(); ++n) growth[n] = shear[n] - last_plastic_shear_[n];
     for (std::size_t k = 0; k < 2; ++k) {
-      const Eigen::Vector2d& site = node_m(watched_[k]);
+      const Eigen::Vector2d& site = node_m(outline_[k]);
       const double ratio = ratio_to_eroded_zone(model_.mesh(), growth, fines, eroded_level(),
                                                 [&](const Eigen::Vector2d& x) { return (x - site).norm() <= 2.5; });
-      writer_.write_summary(std::string("shear_growth_ratio_") + watched_keys[k] + "_day" + std::to_string(day), ratio, "-",
+      writer_.write_summary(std::string("shear_growth_ratio_") + outline_keys[k] + "_day" + std::to_string(day), ratio, "-",
                             "mean plastic shear-strain growth since the last output day within 2.5 m of the node, over its mean in the eroded zone");
     }
   }
@@ -331,18 +379,15 @@ class DamRun {
 
   void write_summary(double wall_s) {
     const FinesBudget b = model_.fines();
-    for (std::size_t k = 0; k < watched_count; ++k) {
-      writer_.write_summary(std::string("distance_to_seepage_point_") + watched_keys[k],
-                            (node_m(watched_[k]) - seepage_point_m()).norm(), "m",
-                            "distance of the watched node from the seepage point");
-    }
     // Does the displacement lag the fines loss? The days to 90 % of each's change at the end.
     const std::vector<double>& t = writer_.values("t");
-    for (const char* key : {"slope_crest", "slope_toe"}) {
-      const std::string node(key);
-      writer_.write_summary("t90_fines_loss_" + node, time_to_fraction(t, writer_.values("fines_content_" + node), 0.9) / units::day,
+    for (std::size_t k = 0; k < watched_.size(); ++k) {
+      const std::string& name = scene_.watched[k].name;
+      writer_.write_summary("distance_to_seepage_point_" + name, (node_m(watched_[k]) - seepage_point_m()).norm(), "m",
+                            "distance of the watched node from the seepage point");
+      writer_.write_summary("t90_fines_loss_" + name, time_to_fraction(t, writer_.values("fines_content_" + name), 0.9) / units::day,
                             "d", "time to 90 % of the final fines loss at the node");
-      writer_.write_summary("t90_settlement_" + node, time_to_fraction(t, writer_.values("settlement_" + node), 0.9) / units::day,
+      writer_.write_summary("t90_settlement_" + name, time_to_fraction(t, writer_.values("settlement_" + name), 0.9) / units::day,
                             "d", "time to 90 % of the final settlement at the node");
     }
     writer_.write_summary("eroded_fraction", 1.0 - b.attached_m2 / b.initial_m2, "-",
@@ -370,9 +415,10 @@ class DamRun {
     DamRunResult r;
     r.run_file = file_;
     r.t_s = writer_.values("t");
-    for (std::size_t k = 0; k < watched_count; ++k) {
-      r.fines_content[k] = writer_.values(std::string("fines_content_") + watched_keys[k]);
-      r.settlement_m[k] = writer_.values(std::string("settlement_") + watched_keys[k]);
+    for (const FemScene::WatchedPoint& p : scene_.watched) {
+      r.watched.push_back(p.name);
+      r.fines_content.push_back(writer_.values("fines_content_" + p.name));
+      r.settlement_m.push_back(writer_.values("settlement_" + p.name));
     }
     if (last_fines_.empty()) return r;
     const Mesh& mesh = model_.mesh();
@@ -395,8 +441,10 @@ class DamRun {
   ErosionModel model_;
   std::vector<NodeSite> sites_;
   RunWriter writer_;
-  std::vector<int> watched_;
-  std::vector<std::vector<SoilPoint>> watched_soil_;  // per watched node, the soil its f_c averages
+  std::vector<int> outline_;         // the nodes of outline_points
+  std::vector<int> watched_;         // the nodes of the scene's watched points
+  std::vector<int> watched_corner_;  // their nearest corners (the pressure lives on corners)
+  std::vector<std::vector<SoilPoint>> watched_soil_;  // per watched node, the soil its means are over
   Eigen::VectorXd reference_;  // the unknowns after the undrained start
   std::vector<double> last_fines_, last_plastic_shear_;  // of the last output day
   std::chrono::steady_clock::time_point step_start_, last_iteration_note_;

@@ -70,8 +70,8 @@ void set_up_dam(const FemScene& s, ErosionModel& model) {
   model.fix_displacement("bottom", 0);
   model.fix_displacement("bottom", 1);
   for (const char* surface : {"ground", "slope", "crest"}) model.fix_pressure(surface, 0.0);
+  model.fix_pressure("seepage", seepage_pressure_Pa(s, model.material(), 0.0));
   const double gravity = model.material().gravity_m_s2;
-  model.fix_pressure("seepage", -s.fluid_density_kg_m3 * gravity * s.seepage_head_drop_m);
   model.set_fines_outflow("seepage");
   if (s.suffusion_strains) model.enable_suffusion_strains(s.critical_state);
   // Excess pore pressure: the skeleton carries its buoyant weight.
@@ -86,6 +86,38 @@ void set_up_dam(const FemScene& s, ErosionModel& model) {
   if (s.critical_state_skeleton) model.enable_critical_state_skeleton(s.critical_state);
 }
 
+double seepage_pressure_Pa(const FemScene& s, const ErosionMaterial& material, double t_s) {
+  return -s.fluid_density_kg_m3 * material.gravity_m_s2 * s.head_drop_m.at(t_s);
+}
+
+int nearest_node(const Mesh& mesh, const Eigen::Vector2d& x, bool corners_only) {
+  const std::vector<bool> corner = mesh.corner_nodes();
+  int best = -1;
+  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+    if ((corner[n] || !corners_only) &&
+        (best < 0 || (mesh.nodes_m[n] - x).squaredNorm() < (mesh.nodes_m[static_cast<std::size_t>(best)] - x).squaredNorm())) {
+      best = static_cast<int>(n);
+    }
+  }
+  return best;
+}
+
+std::vector<int> watched_nodes(const FemScene& s, const Mesh& mesh) {
+  std::vector<int> nodes;
+  for (const FemScene::WatchedPoint& p : s.watched) {
+    const Eigen::Vector2d x(p.x_m, p.y_m);
+    const int node = nearest_node(mesh, x, false);
+    const double off_m = (mesh.nodes_m[static_cast<std::size_t>(node)] - x).norm();
+    if (off_m > s.element_size_m) {
+      throw DamSceneError("fem: watched point '" + p.name + "' at (" + format_number(p.x_m) + ", " + format_number(p.y_m) +
+                          ") m is " + format_number(off_m) + " m from the nearest node of the dam; accepted: a point "
+                          "in the dam or its foundation (within mesh.element_size of a node)");
+    }
+    nodes.push_back(node);
+  }
+  return nodes;
+}
+
 std::vector<NodeSite> corner_sites(const Mesh& mesh) {
   std::vector<NodeSite> sites(mesh.node_count(), NodeSite{-1, Eigen::Vector2d::Zero()});
   for (std::size_t e = 0; e < mesh.element_count(); ++e) {
@@ -98,15 +130,7 @@ std::vector<NodeSite> corner_sites(const Mesh& mesh) {
 }
 
 int nearest_corner(const Mesh& mesh, int node) {
-  const std::vector<bool> corner = mesh.corner_nodes();
-  const Eigen::Vector2d& x = mesh.nodes_m[static_cast<std::size_t>(node)];
-  int best = -1;
-  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
-    if (corner[n] && (best < 0 || (mesh.nodes_m[n] - x).squaredNorm() < (mesh.nodes_m[static_cast<std::size_t>(best)] - x).squaredNorm())) {
-      best = static_cast<int>(n);
-    }
-  }
-  return best;
+  return nearest_node(mesh, mesh.nodes_m[static_cast<std::size_t>(node)], true);
 }
 
 std::vector<SoilPoint> soil_near(const Mesh& mesh, const Eigen::Vector2d& x, double radius_m) {

@@ -130,6 +130,20 @@ void ErosionModel::fix_pressure(const std::string& node_group, double value_Pa) 
   }
 }
 
+void ErosionModel::prescribe_pressure(const std::string& node_group, double value_Pa) {
+  const std::vector<bool> corner = mesh_.corner_nodes();
+  for (const int n : mesh_.node_group(node_group)) {
+    if (!corner[static_cast<std::size_t>(n)]) continue;
+    const int dof = dofs_.pressure(n);
+    if (!dofs_.fixed(dof)) {
+      throw std::invalid_argument("erosion model: the pressure of node " + std::to_string(n) + " in '" + node_group +
+                                  "' is not fixed; fix_pressure first");
+    }
+    dofs_.fix(dof, value_Pa);
+    now_[dof] = value_Pa;
+  }
+}
+
 void ErosionModel::add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa) {
   add_traction_forces(mesh_, dofs_, edge_group, traction_Pa, external_);
 }
@@ -611,7 +625,8 @@ FinesBudget ErosionModel::fines() const {
 
 double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
                const ErosionNewtonSettings& newton,
-               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step) {
+               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step,
+               const std::function<void(double step_end_s)>& before_step) {
   if (!(steps.min_dt_s > 0.0 && steps.min_dt_s <= steps.max_dt_s && steps.cut > 0.0 && steps.cut < 1.0 &&
         steps.growth >= 1.0)) {
     throw std::invalid_argument("adaptive steps: min_dt " + format_number(steps.min_dt_s) + " s, max_dt " +
@@ -632,6 +647,7 @@ double advance(ErosionModel& model, double end_time_s, double dt_s, const Adapti
       dt_s = std::max(dt * steps.cut, steps.min_dt_s);
     };
     try {
+      if (before_step) before_step(model.time_s() + dt);
       const ErosionStepReport report = model.step(dt, newton);
       if (report.iterations <= steps.easy_iterations && !last) dt_s = std::min(dt_s * steps.growth, steps.max_dt_s);
       if (on_step) on_step(report, dt, dt_s);

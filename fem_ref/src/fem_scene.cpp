@@ -1,8 +1,13 @@
 #include "suffusion/fem/fem_scene.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <limits>
+#include <sstream>
 
+#include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/format.hpp"
+#include "suffusion/common/table_csv.hpp"
 #include "suffusion/common/scene_binding.hpp"
 #include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
@@ -12,6 +17,109 @@ namespace suffusion {
 
 namespace config {
 namespace {
+
+constexpr const char* default_watch_names = "crest slope_crest slope_toe seepage_point";
+constexpr std::size_t max_watched_points = 64;
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  for (std::string name; in >> name;) names.push_back(name);
+  return names;
+}
+
+std::string history_path(const SceneTable& table) {
+  const std::filesystem::path file(table.text("seepage.history_file"));
+  return file.is_absolute() ? file.string() : (std::filesystem::path(table.file()).parent_path() / file).string();
+}
+
+// The head history of a table's keys: seepage.history_file, the history lists or the constant
+// seepage.head_drop. The first problem is thrown as BadInput naming the key, or the file, line
+// and value.
+PiecewiseLinear head_history(const SceneTable& table) {
+  PiecewiseLinear history;
+  std::vector<std::string> where;  // per point, what names it in a message
+  if (!table.text("seepage.history_file").empty()) {
+    const std::string path = history_path(table);
+    const CsvTable csv = read_csv_table(path, {"time_d", "head_m"});
+    history.x = csv_column(csv, "time_d");
+    history.y = csv_column(csv, "head_m");
+    for (double& t : history.x) t *= units::day;
+    for (const std::size_t line : csv.lines) where.push_back(printable(path) + ":" + std::to_string(line));
+  } else if (!table.reals("seepage.history_times").empty() || !table.reals("seepage.history_heads").empty()) {
+    history.x = table.reals("seepage.history_times");
+    history.y = table.reals("seepage.history_heads");
+    if (history.x.size() != history.y.size()) {
+      throw BadInput("key 'seepage.history_heads' holds " + std::to_string(history.y.size()) +
+                     " heads for the " + std::to_string(history.x.size()) + " days of seepage.history_times; accepted: one per day");
+    }
+    for (std::size_t k = 0; k < history.x.size(); ++k) where.push_back("key 'seepage.history_times[" + std::to_string(k) + "]'");
+  } else {
+    return {{0.0}, {table.real("seepage.head_drop")}};
+  }
+  if (history.x.empty()) throw BadInput(printable(history_path(table)) + ": no readings; accepted: at least one row");
+  for (std::size_t k = 0; k < history.x.size(); ++k) {
+    if (k > 0 && history.x[k] <= history.x[k - 1]) {
+      throw BadInput(where[k] + ": time " + format_number(history.x[k] / units::day) + " d is not after the previous " +
+                     format_number(history.x[k - 1] / units::day) + " d; accepted: increasing times");
+    }
+    if (!(history.x[k] >= 0.0)) {
+      throw BadInput(where[k] + ": time " + format_number(history.x[k] / units::day) + " d; accepted: >= 0");
+    }
+    if (!(history.y[k] >= 0.0 && history.y[k] <= 1e3)) {
+      throw BadInput(where[k] + ": head " + format_number(history.y[k]) +
+                     " m; accepted: 0 to 1000 m (the head drop at the seepage point: water flows toward it)");
+    }
+  }
+  return history;
+}
+
+void check_head_history(const SceneTable& table, std::vector<Diagnostic>& out) {
+  const bool lists = !table.reals("seepage.history_times").empty() || !table.reals("seepage.history_heads").empty();
+  const bool file = !table.text("seepage.history_file").empty();
+  if (lists && file) {
+    out.push_back(table.diagnose("seepage.history_file", "keys 'seepage.history_file' and 'seepage.history_times' "
+                                                         "both give a head history; accepted: one of them"));
+    return;
+  }
+  if ((lists || file) && table.given("seepage.head_drop")) {
+    out.push_back(table.diagnose("seepage.head_drop", "key 'seepage.head_drop' and a head history are both given; "
+                                                      "accepted: one of them"));
+    return;
+  }
+  try {
+    head_history(table);
+  } catch (const BadInput& e) {
+    out.push_back(table.diagnose(file ? "seepage.history_file" : "seepage.history_times", e.what()));
+  }
+}
+
+void check_watched_points(const SceneTable& table, std::vector<Diagnostic>& out) {
+  const std::vector<std::string> names = split_names(table.text("output.watch_names"));
+  const std::size_t xs = table.reals("output.watch_x").size(), ys = table.reals("output.watch_y").size();
+  if (names.empty() || names.size() > max_watched_points) {
+    out.push_back(table.diagnose("output.watch_names", "key 'output.watch_names' names " + std::to_string(names.size()) +
+                                                           " points; accepted: 1 to " + std::to_string(max_watched_points)));
+    return;
+  }
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const bool repeated = std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(k), names[k]) !=
+                          names.begin() + static_cast<std::ptrdiff_t>(k);
+    if (!is_file_name(names[k]) || names[k].find('.') != std::string::npos || repeated) {
+      out.push_back(table.diagnose("output.watch_names", "key 'output.watch_names': '" + printable(names[k]) +
+                                                             "'" + (repeated ? " is named twice" : "") +
+                                                             "; accepted: distinct names of 1 to 64 letters, digits, '_' and '-'"));
+      return;
+    }
+  }
+  const bool defaults = xs == 0 && ys == 0 && table.text("output.watch_names") == default_watch_names;
+  if (!defaults && (xs != names.size() || ys != names.size())) {
+    out.push_back(table.diagnose("output.watch_x", "keys 'output.watch_x' and 'output.watch_y' hold " + std::to_string(xs) +
+                                                       " and " + std::to_string(ys) + " coordinates for " +
+                                                       std::to_string(names.size()) +
+                                                       " watched points; accepted: one x and one y per name"));
+  }
+}
 
 // [critical_state]: the parameters of the suffusion strains and of the critical-state skeleton,
 // the parameter table's keys with the dam's set of thesis Table 7.1 as the default (Table 6.4
@@ -51,7 +159,15 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
         "the seepage point: bottom nodes with x at most this (thesis: nodes of high permeability "
         "at the foundation bottom next to the symmetry plane)"}, &FemScene::seepage_width_m},
       {{"seepage.head_drop", K::real, "m", 1.0, 4.0, false, left_open(0.0, 1e3), {},
-        "head at the seepage point below the ground surface's (the surface is drained, head 0)"}, &FemScene::seepage_head_drop_m},
+        "a constant head at the seepage point below the ground surface's (the surface is drained, head 0); "
+        "or give a history (seepage.history_times and history_heads, or seepage.history_file)"}, by_hand},
+      {{"seepage.history_times", K::real_list, "d", day, std::vector<double>{}, false, closed(0.0, 1e5), {},
+        "a head history: its days, increasing (the head is linear between them and held outside)"}, by_hand},
+      {{"seepage.history_heads", K::real_list, "m", 1.0, std::vector<double>{}, false, closed(0.0, 1e3), {},
+        "the head drop at the seepage point at each of seepage.history_times"}, by_hand},
+      {{"seepage.history_file", K::text, "-", 1.0, std::string(), false, {}, {},
+        "a head history as CSV, columns time_d and head_m (a header row, then one row per reading; its path "
+        "relative to the scene file)"}, by_hand},
 
       {{"soil.young_modulus", K::real, "MPa", megapascal, 45.0, false, left_open(0.0, 1e5), {},
         "drained Young's modulus (Table 7.1's K_0 = 50 MPa, G_0 = 16.7 MPa give 45 MPa)"}, &FemScene::young_modulus_Pa},
@@ -81,9 +197,10 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
         "k_2 of Eq 7.10 (Table 7.1: 2)"}, &FemScene::solid_fraction_exponent},
       {{"soil.pore_geometry_index", K::real, "-", 1.0, 0.9, false, closed(0.0, 20.0), {}, "m_k of Eq 6.16"}, &FemScene::pore_geometry_index},
 
-      {{"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, left_open(0.0, 1e20), {},
+      {{"erosion.rate_coefficient", K::real, "1/s/(m/s)^a_e", 1.0, 2.5e3, false, closed(0.0, 1e20), {},
         "lambda_e of Eq 7.42 for v_f in m/s and time in s. Table 7.1's 1.1e-7 states no units; the "
-        "default brings the slope crest and toe to f_rhs near day 300, as the thesis' Fig 7.5 shows"}, &FemScene::rate_coefficient},
+        "default brings the slope crest and toe to f_rhs near day 300, as the thesis' Fig 7.5 shows. "
+        "0: no erosion (the run that separates the consolidation from the erosion's share)"}, &FemScene::rate_coefficient},
       {{"erosion.velocity_exponent", K::real, "-", 1.0, 2.0, false, closed(1.0, 10.0), {},
         "a_e (Table 7.1: 2; at least 1, or the Jacobian is infinite at q = 0)"}, &FemScene::velocity_exponent},
       {{"erosion.stress_exponent", K::real, "-", 1.0, 0.5, false, closed(0.0, 10.0), {}, "b_e (Table 7.1: 0.5)"}, &FemScene::stress_exponent},
@@ -111,6 +228,15 @@ std::vector<BoundKey<FemScene>> make_fem_keys() {
         "the series' f_c at a watched node (slope crest, toe, seepage point) is the mean over the soil within this "
         "distance of it (at least its nearest Gauss point): the value at a corner of the outline is its element's "
         "least accurate"}, &FemScene::watch_radius_m},
+      {{"output.watch_names", K::text, "-", 1.0, std::string(default_watch_names), false, {}, {},
+        "the watched points' names, separated by spaces (each 1 to 64 letters, digits, '_' and '-'): their series "
+        "are settlement_<name>, horizontal_displacement_<name>, piezometer_head_<name>, fines_content_<name>, "
+        "gradient_<name>, mean_stress_<name> and deviatoric_stress_<name>"}, by_hand},
+      {{"output.watch_x", K::real_list, "m", 1.0, std::vector<double>{}, false, closed(0.0, 1e4), {},
+        "the watched points' x (from the symmetry plane), one per name; empty: the crest, slope crest, slope toe "
+        "and seepage point of the outline"}, by_hand},
+      {{"output.watch_y", K::real_list, "m", 1.0, std::vector<double>{}, false, closed(0.0, 1e4), {},
+        "the watched points' y (from the foundation bottom), one per name"}, by_hand},
       {{"output.checkpoint_steps", K::integer, "-", 1.0, std::int64_t{20}, false, closed(1, 1e9), {},
         "commit the run file (series and restart state) every this many steps"}, &FemScene::checkpoint_steps},
       {{"output.file", K::text, "-", 1.0, std::string(), false, {}, {}, "run file (default runs/<name>.h5)"}, by_hand},
@@ -147,6 +273,8 @@ void check_fem(const SceneTable& table, std::vector<Diagnostic>& out) {
   if (table.real("seepage.width") >= table.real("dam.length")) {
     out.push_back(table.diagnose("seepage.width", "key 'seepage.width' must be below dam.length"));
   }
+  check_head_history(table, out);
+  check_watched_points(table, out);
 }
 
 }  // namespace
@@ -167,6 +295,18 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   config::fill_members(t, config::fem_keys(), s);
   s.critical_state_skeleton = t.text("soil.skeleton") == "critical_state";
   for (const CriticalStateParameterEntry& p : critical_state_parameters) s.critical_state.*p.member = t.real(p.key);
+  s.head_drop_m = config::head_history(t);
+  const std::vector<std::string> names = config::split_names(t.text("output.watch_names"));
+  const std::vector<double>& xs = t.reals("output.watch_x");
+  const std::vector<double>& ys = t.reals("output.watch_y");
+  if (xs.empty()) {  // the outline's points (check_watched_points allows this for the default names only)
+    const double top = s.foundation_height_m + s.dam_height_m;
+    const double toe = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
+    s.watched = {{"crest", 0.0, top}, {"slope_crest", s.crest_half_width_m, top},
+                 {"slope_toe", toe, s.foundation_height_m}, {"seepage_point", 0.5 * s.seepage_width_m, 0.0}};
+  } else {
+    for (std::size_t k = 0; k < names.size(); ++k) s.watched.push_back({names[k], xs[k], ys[k]});
+  }
   s.scene_toml = t.text();
   s.run_file = t.text("output.file").empty() ? "runs/" + s.name + ".h5" : t.text("output.file");
   return s;

@@ -7,7 +7,9 @@
 namespace suffusion {
 
 ParameterCheck check(const ResidualFinesErosionParams& p) {
-  if (auto e = require_positive("residual_fines_erosion.rate_coefficient", p.rate_coefficient)) return e;
+  if (auto e = require_non_negative("residual_fines_erosion.rate_coefficient", p.rate_coefficient)) {
+    return e;  // 0: no erosion
+  }
   if (auto e = require_non_negative("residual_fines_erosion.velocity_exponent", p.velocity_exponent)) {
     return e;
   }

@@ -1,7 +1,8 @@
 // Running a `fem` scene: the dam half model (dam_scene.hpp) meshed, its geostatic state, the
 // undrained start, then adaptive backward-Euler steps of the five-field erosion model to the
-// scene's duration. Outputs: the run file (series at the slope crest, slope toe and seepage
-// point, the fines budget, Newton's effort; summaries of dam_metrics.hpp; checkpoints every
+// scene's duration under its head history. Outputs: the run file (the head and the seepage
+// discharge; at each watched point settlement, horizontal displacement, piezometer head, f_c,
+// gradient and stresses; the fines budget, Newton's effort; summaries of dam_metrics.hpp; checkpoints every
 // output.checkpoint_steps steps, so that a killed run resumes), and one XDMF + HDF5 pair of
 // fields per output time beside it (and of the last converged state when a step cannot be
 // taken).
@@ -28,7 +29,8 @@ struct DamRunOptions {
 struct DamRunResult {
   std::string run_file;
   std::vector<double> t_s;  // the rows of the series, over the whole run
-  std::array<std::vector<double>, watched_count> fines_content, settlement_m;  // per watched point
+  std::vector<std::string> watched;                                // the watched points' names
+  std::vector<std::vector<double>> fines_content, settlement_m;    // per watched point
   // At the corner nodes, the fields of this process' last output day (empty if it had none).
   std::vector<double> corner_x_m, corner_y_m, corner_fines_content, corner_plastic_shear_strain;
 };

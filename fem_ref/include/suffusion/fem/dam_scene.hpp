@@ -1,6 +1,6 @@
 // The dam-on-foundation half model of thesis §7.4 (Fig 7.2) as a `fem` scene describes it
 // (suffusion/fem/fem_scene.hpp): its material, its mesh with the seepage point, its
-// constraints, loads and geostatic state, and the places its series watch.
+// constraints, loads and geostatic state, its head history, and the places its series watch.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,12 +31,19 @@ Mesh dam_model_mesh(const FemScene& scene);
 // and fines outflow; buoyant weight with its K_0 geostatic stress; the skeleton of the scene.
 void set_up_dam(const FemScene& scene, ErosionModel& model);
 
-// The nodes whose series the run file keeps (thesis Fig 7.5): their mesh groups, and the keys
-// of their series.
-inline constexpr const char* watched_points[] = {"slope crest", "slope toe", "seepage point"};
-inline constexpr const char* watched_keys[] = {"slope_crest", "slope_toe", "seepage_point"};
-inline constexpr std::size_t watched_count = std::size(watched_points);
-inline constexpr std::size_t seepage_point = 2;  // of watched_points
+// The excess pore pressure of the seepage point at time t_s: the scene's head history.
+double seepage_pressure_Pa(const FemScene& scene, const ErosionMaterial& material, double t_s);
+
+// The places the run's summaries describe (thesis Fig 7.5): their mesh groups and keys.
+inline constexpr const char* outline_points[] = {"slope crest", "slope toe", "seepage point"};
+inline constexpr const char* outline_keys[] = {"slope_crest", "slope_toe", "seepage_point"};
+inline constexpr std::size_t outline_count = std::size(outline_points);
+inline constexpr std::size_t seepage_point = 2;  // of outline_points
+
+// The node nearest to x (among the corner nodes only, or all).
+int nearest_node(const Mesh& mesh, const Eigen::Vector2d& x, bool corners_only);
+// The nodes of the scene's watched points; throws DamSceneError for a point outside the mesh.
+std::vector<int> watched_nodes(const FemScene& scene, const Mesh& mesh);
 
 // An element with a node as a corner, and the corner's reference point.
 struct NodeSite {

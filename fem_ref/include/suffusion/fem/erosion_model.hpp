@@ -117,6 +117,8 @@ class ErosionModel {
   // first): the step sees the change, where fix_displacement sets the state.
   void prescribe_displacement(const std::string& node_group, int component, double value_m);
   void fix_pressure(const std::string& node_group, double value_Pa = 0.0);
+  // A fixed pressure moved to value_Pa over the next step (a head history; fix_pressure first).
+  void prescribe_pressure(const std::string& node_group, double value_Pa);
   // Loads, held from the next step on.
   void add_traction(const std::string& edge_group, const Eigen::Vector2d& traction_Pa);
   void add_body_force(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& force_N_m3);
@@ -224,9 +226,11 @@ struct StepFailure : std::runtime_error {
 // Advances the model to end_time_s (landing on it exactly), calling on_step after every
 // converged step with the step taken and the one to take next (a checkpoint stores the
 // latter, so that a resumed run steps as the uninterrupted one); returns the step size to
-// continue with. Throws StepFailure.
+// continue with. before_step, if given, is called with the end time of every step tried (a
+// boundary value that changes in time set for it). Throws StepFailure.
 double advance(ErosionModel& model, double end_time_s, double dt_s, const AdaptiveStepSettings& steps,
                const ErosionNewtonSettings& newton,
-               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step = {});
+               const std::function<void(const ErosionStepReport&, double dt_taken_s, double dt_next_s)>& on_step = {},
+               const std::function<void(double step_end_s)>& before_step = {});
 
 }  // namespace suffusion::fem

@@ -1,6 +1,8 @@
 // The `fem` scene: the dam-on-foundation half model of thesis §7.4 (Fig 7.2, Table 7.1) solved
 // by fem_ref's five-field erosion model: seepage from the ground surface toward a seepage point
-// at the foundation bottom, erosion of the fines where the flow is fast, outputs at given days.
+// at the foundation bottom under a head history, erosion of the fines where the flow is fast,
+// series at watched points (a dam monitor's settlement points and piezometers), fields at given
+// days.
 //
 // Keys, units and ranges are declared once in fem_scene.cpp; `suffusion keys fem` prints them.
 // The struct holds them in SI.
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "suffusion/common/config.hpp"
+#include "suffusion/common/piecewise_linear.hpp"
 #include "suffusion/predictor/critical_state.hpp"
 
 namespace suffusion {
@@ -26,9 +29,10 @@ struct FemScene {
   double element_size_m = 0.0;
 
   // Seepage point: bottom nodes with x <= seepage_width_m, held at the excess pore pressure of
-  // a head seepage_head_drop_m below the ground surface's.
+  // a head below the ground surface's: head_drop_m [m] against time [s], linear between its
+  // points, held outside them (one point: a constant head, seepage.head_drop).
   double seepage_width_m = 0.0;
-  double seepage_head_drop_m = 0.0;
+  PiecewiseLinear head_drop_m;
 
   // Soil (Table 7.1).
   double young_modulus_Pa = 0.0, poisson_ratio = 0.0;
@@ -55,6 +59,11 @@ struct FemScene {
   std::int64_t max_steps = 0;          // the run fails past this many steps (rows)
   std::vector<double> output_times_s;  // fields written at these times
   double watch_radius_m = 0.0;         // the watched nodes' f_c: mean within this distance
+  struct WatchedPoint {
+    std::string name;  // of its series: settlement_<name>, ...
+    double x_m, y_m;   // where it is (the nearest node reports)
+  };
+  std::vector<WatchedPoint> watched;   // the crest, slope crest, slope toe and seepage point by default
 
   std::int64_t checkpoint_steps = 0;  // commit the run file every this many steps
   std::string run_file;
