@@ -12,6 +12,10 @@ add_library(suffusion_predictor
   src/c_api.cpp
   src/critical_state.cpp
   src/critical_state_tensor.cpp
+  src/dam_c_api.cpp
+  src/dam_check.cpp
+  src/dam_forecast.cpp
+  src/dam_model.cpp
   src/drained_triaxial.cpp
   src/element_events.cpp
   src/element_fixed_step.cpp

@@ -187,28 +187,35 @@ InvariantTangent invariant_tangent(const CriticalStateParams& p, const SoilState
   return {k, -k * d, eta * k, 3.0 * moduli.shear_Pa * (1.0 - eta / m.peak) - eta * k * d};
 }
 
-namespace {
-// M_p / G_eta ln[(M_p - eta) / M_p]: minus the shear strain that mobilises eta (Eq 6.24
+// M_p / G_eta ln[(M_p - eta) / M_p] is minus the shear strain that mobilises eta (Eq 6.24
 // integrated at fixed stiffness and strength).
-double mobilised_shear_term(const CriticalStateParams& p, const SoilState& s) {
-  const double eta = s.deviatoric_stress_Pa / s.mean_stress_Pa;
-  const double m_p = strength_ratios(p, s).peak;
-  if (eta >= m_p) return -std::numeric_limits<double>::infinity();
-  const double g_eta = 3.0 * elastic_moduli(p, s).shear_Pa / s.mean_stress_Pa;
-  return m_p / g_eta * std::log((m_p - eta) / m_p);
+ConstantStressTerms constant_stress_terms(const CriticalStateAtStress& c, double e, double f_c) {
+  const double eta = c.deviatoric_stress_Pa / c.mean_stress_Pa;
+  const StrengthRatios m = strength_ratios(c, e, f_c);
+  const ElasticModuli moduli = elastic_moduli(c, e);
+  // D from eta, as the parameter form always computed it: fem_ref's dam is compared bit for bit.
+  const double d = dilatancy(c.params, eta, m.phase_transition);
+  if (eta >= m.peak) return {-std::numeric_limits<double>::infinity(), moduli.bulk_Pa, d};
+  const double g_eta = 3.0 * moduli.shear_Pa / c.mean_stress_Pa;
+  return {m.peak / g_eta * std::log((m.peak - eta) / m.peak), moduli.bulk_Pa, d};
 }
-}  // namespace
 
+StrainIncrement constant_stress_strain_increment(const CriticalStateAtStress& c, const ConstantStressTerms& before,
+                                                 const ConstantStressTerms& after) {
+  const double shear = -after.mobilised_shear + before.mobilised_shear;
+  const double k_before = before.bulk_modulus_Pa, k_after = after.bulk_modulus_Pa;
+  const double volumetric = -c.mean_stress_Pa / (k_after * k_after) * (k_after - k_before) + after.dilatancy * shear;
+  return {volumetric, shear};
+}
+
+// Each state's terms at its own stresses (the contract has them equal; fem_ref's points do).
 StrainIncrement constant_stress_strain_increment(const CriticalStateParams& p,
                                                  const SoilState& before, const SoilState& after) {
-  const double shear = -mobilised_shear_term(p, after) + mobilised_shear_term(p, before);
-  const double k_before = elastic_moduli(p, before).bulk_Pa;
-  const double k_after = elastic_moduli(p, after).bulk_Pa;
-  const double eta = after.deviatoric_stress_Pa / after.mean_stress_Pa;
-  const double d = dilatancy(p, eta, strength_ratios(p, after).phase_transition);
-  const double volumetric =
-      -after.mean_stress_Pa / (k_after * k_after) * (k_after - k_before) + d * shear;
-  return {volumetric, shear};
+  const CriticalStateAtStress at_before = at_stress(p, before.mean_stress_Pa, before.deviatoric_stress_Pa);
+  const CriticalStateAtStress at_after = at_stress(p, after.mean_stress_Pa, after.deviatoric_stress_Pa);
+  return constant_stress_strain_increment(
+      at_after, constant_stress_terms(at_before, before.void_ratio, before.fines_content),
+      constant_stress_terms(at_after, after.void_ratio, after.fines_content));
 }
 
 }  // namespace suffusion

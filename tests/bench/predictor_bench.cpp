@@ -1,6 +1,7 @@
 // Predictor speed, as monitoring software sees it: one sensor update (suffusion_step, one
 // minute of the laboratory schedule), one full forecast (the GS-C-5 schedule over 5 h with
-// 1-min outputs), and the memory of a handle.
+// 1-min outputs), and the memory of a handle; for the dam model (suffusion/dam.h), one daily
+// head reading and a 350-day forecast of the thesis §7.4 dam.
 //
 // Run: build/release/tests/predictor_bench   (build the release preset first)
 #include <benchmark/benchmark.h>
@@ -8,6 +9,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "../predictor/dam_test_params.hpp"
+#include "suffusion/dam.h"
 #include "suffusion/predictor.h"
 #include "suffusion/predictor/gradient_schedule.hpp"
 
@@ -69,15 +72,59 @@ void BM_ForecastGsC5(benchmark::State& state) {
   state.counters["outputs"] = static_cast<double>(written);
 }
 
+suffusion_dam* make_dam(int cells) {
+  const suffusion_dam_params params = dam_test::to_c(dam_test::thesis_dam(cells));
+  suffusion_dam* dam = nullptr;
+  suffusion_dam_create(&params, nullptr, &dam, nullptr, 0);
+  return dam;
+}
+
+constexpr double day_s = 86400.0;
+
+// Daily head readings through the thesis dam's 350 days (the head swinging around 4 m), a
+// fresh handle each iteration, so that every step erodes as the dam does: ns_per_step =
+// iteration time / 350, ns_per_cell = that / N.
+void BM_DamDailyStep(benchmark::State& state) {
+  const auto cells = static_cast<int>(state.range(0));
+  std::vector<suffusion_dam_reading> readings;
+  for (int d = 1; d <= 350; ++d) readings.push_back({d * day_s, 4.0 + 0.3 * (d % 7) / 7.0});
+  suffusion_dam_output out;
+  for (auto _ : state) {
+    suffusion_dam* dam = make_dam(cells);
+    for (const suffusion_dam_reading& r : readings) benchmark::DoNotOptimize(suffusion_dam_step(dam, &r, &out));
+    suffusion_dam_destroy(dam);
+  }
+  const double steps = static_cast<double>(readings.size()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_step"] = benchmark::Counter(steps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell"] =
+      benchmark::Counter(steps * cells * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The 350-day forecast with daily outputs under a constant 4-m head, from the start.
+void BM_DamForecast350Days(benchmark::State& state) {
+  suffusion_dam* dam = make_dam(static_cast<int>(state.range(0)));
+  const suffusion_dam_reading path[] = {{350 * day_s, 4.0}};
+  std::vector<suffusion_dam_output> outputs(351);
+  size_t written = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        suffusion_dam_forecast(dam, path, 1, 350 * day_s, day_s, outputs.data(), outputs.size(), &written));
+  }
+  suffusion_dam_destroy(dam);
+  state.counters["outputs"] = static_cast<double>(written);
+}
+
 BENCHMARK(BM_StepOneMinute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepOneMinuteStressChange)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForecastGsC5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DamDailyStep)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DamForecast350Days)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  std::printf("bytes per handle: %zu\n", suffusion_handle_size());
+  std::printf("bytes per handle: %zu (dam: %zu)\n", suffusion_handle_size(), suffusion_dam_handle_size());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

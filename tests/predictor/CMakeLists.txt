@@ -19,12 +19,26 @@ suffusion_test(c_api_test unit SOURCES c_api_test.cpp LIBRARIES suffusion::predi
 target_compile_definitions(c_api_test PRIVATE SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 suffusion_test(parameter_tables_test unit SOURCES parameter_tables_test.cpp LIBRARIES suffusion::predictor)
 suffusion_test(stress_readings_test verification SOURCES stress_readings_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(dam_model_test verification SOURCES dam_model_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(dam_c_api_test unit SOURCES dam_c_api_test.cpp LIBRARIES suffusion::predictor)
+# The dam's C ABI from a program compiled as C (suffusion/dam.h is a C header); named like the
+# gtest cases so that `ctest -R Dam` runs it with them.
+add_executable(dam_c_program dam_c_program.c)
+target_link_libraries(dam_c_program PRIVATE suffusion::predictor)
+set_target_properties(dam_c_program PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+suffusion_warnings(dam_c_program)
+set_property(GLOBAL APPEND PROPERTY suffusion_sanitized_targets dam_c_program)
+add_test(NAME DamCApi.FromAPlainCProgram COMMAND dam_c_program)
+set_tests_properties(DamCApi.FromAPlainCProgram PROPERTIES LABELS unit-sanitized)
 
 # Not in the asan preset: interposing malloc conflicts with the sanitizers' allocator, and the
 # installed library of a sanitizer build needs the sanitizer runtime in its consumer too.
 if(NOT SUFFUSION_SANITIZE)
   suffusion_test(c_api_alloc_test verification
                  SOURCES c_api_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
+                 LIBRARIES suffusion::predictor)
+  suffusion_test(dam_c_api_alloc_test verification
+                 SOURCES dam_c_api_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
                  LIBRARIES suffusion::predictor)
   suffusion_test(cvode_alloc_test verification
                  SOURCES cvode_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp

@@ -18,6 +18,7 @@
 #include "suffusion/common/atomic_file.hpp"
 #include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/run_file.hpp"
+#include "suffusion/training/scene_kinds.hpp"
 
 namespace suffusion::training {
 
@@ -87,9 +88,16 @@ std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
     for (const std::string& scene : scenes) {
       SweepCase c;
       c.scene_file = scene;
+      c.kind = config::load_scene(scene, scene_kinds()).schema().kind;
+      if (c.kind != "dem" && c.kind != "fem") {
+        throw BadInput("train sweep: " + scene + " is a '" + c.kind + "' scene; accepted: dem and fem scenes");
+      }
+      if (c.kind == "fem" && seed > 1) continue;  // deterministic: one run a scene
       c.seed = seed;
-      c.run_file = fs::path(sweep.out_dir) / (fs::path(scene).stem().string() + "-fidelity" +
-                                              std::to_string(sweep.fidelity) + "-seed" + std::to_string(seed) + ".h5");
+      const std::string stem = fs::path(scene).stem().string();
+      c.run_file = fs::path(sweep.out_dir) /
+                   (c.kind == "fem" ? stem + ".h5"
+                                    : stem + "-fidelity" + std::to_string(sweep.fidelity) + "-seed" + std::to_string(seed) + ".h5");
       keep_if_complete(c);
       cases.push_back(c);
     }
@@ -97,7 +105,7 @@ std::vector<SweepCase> sweep_cases(const SweepFile& sweep) {
   return cases;
 }
 
-// Starts `suffusion -q dem` on the case, its output in RUN.log; resumes a partial run file.
+// Starts `suffusion -q dem` (or `fem`) on the case, its output in RUN.log; resumes a partial run file.
 pid_t launch(const SweepCase& c, std::int64_t fidelity) {
   bool resume = false;
   if (fs::exists(c.run_file)) {
@@ -108,8 +116,12 @@ pid_t launch(const SweepCase& c, std::int64_t fidelity) {
     }
     if (!resume) fs::remove(c.run_file);
   }
-  std::vector<std::string> args{"suffusion", "-q", "dem", c.scene_file, "--fidelity", std::to_string(fidelity),
-                                "--seed", std::to_string(c.seed), "--out", c.run_file.string()};
+  std::vector<std::string> args{"suffusion", "-q", c.kind, c.scene_file, "--out", c.run_file.string()};
+  if (c.kind == "dem") {
+    for (const std::string& a : {std::string("--fidelity"), std::to_string(fidelity), std::string("--seed"), std::to_string(c.seed)}) {
+      args.push_back(a);
+    }
+  }
   args.insert(args.end(), c.dem_arguments.begin(), c.dem_arguments.end());
   if (resume) args.push_back("--resume");
   const std::string log = c.run_file.string() + ".log";

@@ -137,4 +137,19 @@ struct StrainIncrement {
 StrainIncrement constant_stress_strain_increment(const CriticalStateParams& params,
                                                  const SoilState& before, const SoilState& after);
 
+// The same at stresses held fixed (CriticalStateAtStress), from the terms of each state: a
+// march at fixed p', q (the dam model's cells) computes a state's terms once and reuses a
+// step's `after` as the next step's `before`.
+struct ConstantStressTerms {
+  double mobilised_shear;  // M_p/G_eta ln[(M_p - eta)/M_p]; -inf at or past M_p
+  double bulk_modulus_Pa;  // K
+  double dilatancy;        // D at the state's M_pt
+};
+ConstantStressTerms constant_stress_terms(const CriticalStateAtStress& at, double void_ratio,
+                                          double fines_content);
+// `after` at the stresses of `at` (p' of Eq 6.42).
+StrainIncrement constant_stress_strain_increment(const CriticalStateAtStress& at,
+                                                 const ConstantStressTerms& before,
+                                                 const ConstantStressTerms& after);
+
 }  // namespace suffusion

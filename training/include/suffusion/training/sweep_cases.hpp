@@ -19,6 +19,7 @@ namespace suffusion::training {
 
 struct SweepCase {
   std::string scene_file;
+  std::string kind = "dem";  // the scene's: dem (seeds and a fidelity) or fem (one run)
   std::int64_t seed = 1;
   std::filesystem::path run_file;
   std::vector<std::string> dem_arguments;  // passed on to `suffusion dem` after the case's own
