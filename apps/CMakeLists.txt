@@ -12,6 +12,7 @@ add_executable(suffusion
   suffusion/cmd_report.cpp
   suffusion/cmd_train.cpp
   suffusion/train_fit.cpp
+  suffusion/train_fit_dam.cpp
   suffusion/train_report.cpp
   suffusion/train_sweep.cpp
   suffusion/report_rve.cpp

@@ -4,6 +4,9 @@
 add_library(suffusion_training
   src/chart.cpp
   src/critical_state_fit.cpp
+  src/dam_fit.cpp
+  src/dam_runs.cpp
+  src/dam_report.cpp
   src/element_run.cpp
   src/erosion_calibration.cpp
   src/erosion_fit.cpp

@@ -11,6 +11,7 @@ void add_train(CLI::App& app, int& exit_code) {
                 "         suffusion train fit runs/sweeps/table6-2-fidelity1/table6-2-fidelity1.csv -o fitted.toml");
   add_train_sweep(*train, exit_code);
   add_train_fit(*train, exit_code);
+  add_train_fit_dam(*train, exit_code);
   add_train_report(*train, exit_code);
 }
 

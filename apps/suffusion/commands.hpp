@@ -40,6 +40,7 @@ void add_fem(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void add_train(CLI::App& app, int& exit_code);
 void add_train_sweep(CLI::App& train, int& exit_code);  // `train sweep`, under `train`
 void add_train_fit(CLI::App& train, int& exit_code);    // `train fit`, under `train`
+void add_train_fit_dam(CLI::App& train, int& exit_code);  // `train fit-dam`, under `train`
 void add_train_report(CLI::App& train, int& exit_code); // `train report`, under `train`
 void add_report_rve(CLI::App& report, int& exit_code);  // `report rve`, under `report`
 void add_report_trends(CLI::App& report, int& exit_code);  // `report trends`, under `report`
