@@ -271,19 +271,22 @@ class DamFitter {
     for (const DamRunPair& r : runs_) {
       const DamSoilParams soil = dam_soil(r.eroding.scene);
       const std::vector<double>& h = r.eroding.at("head_drop");
-      const std::vector<double>& discharge = r.eroding.at("discharge");
       const double k0 = soil.permeability.initial_m_s;
       for (std::size_t k = first_row; k < h.size(); ++k) {
-        if (!(h[k] > 0.0 && discharge[k] > 0.0)) continue;
+        if (!(h[k] > 0.0)) continue;
         std::array<double, dam_max_cells + 1> row{};
+        std::array<double, dam_max_cells> k_i{};
         for (std::size_t i = 0; i < kept.size(); ++i) {
           const double fc = series(r.eroding, "fines_content", kept[i])[k];
-          const double k_i = permeability(soil.permeability, porosity_of(soil, fc), fc, soil.initial_porosity,
-                                          soil.initial_fines_content);
-          row[i] = k0 / k_i - 1.0;
+          k_i[i] = permeability(soil.permeability, porosity_of(soil, fc), fc, soil.initial_porosity, soil.initial_fines_content);
+          row[i] = k0 / k_i[i] - 1.0;
         }
-        row[dam_max_cells] = m.discharge_shape_factor * k0 * h[k] / discharge[k] - 1.0;
-        rows.push_back(row);
+        for (std::size_t j = 0; j < kept.size(); ++j) {
+          const double g = series(r.eroding, "gradient", kept[j])[k];
+          if (!(g > 0.0)) continue;
+          row[dam_max_cells] = m.cells[j].gradient_per_head * h[k] * k0 / (k_i[j] * g) - 1.0;
+          rows.push_back(row);
+        }
       }
     }
     Eigen::MatrixXd A(rows.size(), kept.size());
@@ -386,7 +389,9 @@ class DamFitter {
       for (std::size_t i = 0; i < rows[k].size(); ++i) A(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = rows[k][i];
       y[static_cast<Eigen::Index>(k)] = b[k];
     }
-    const Eigen::VectorXd w = solve_least_squares(A, y, false);
+    // Settlement from compaction and shear below a point is downward: its weights are not
+    // negative (unbounded ones trade the cells against each other and overshoot held-out runs).
+    const Eigen::VectorXd w = solve_least_squares(A, y, what == "settlement");
     if (misfit) *misfit = (A * w - y).squaredNorm() / std::max(y.squaredNorm(), 1e-300);
     return w;
   }

@@ -74,6 +74,7 @@ PointSeries model_series(const DamFit& fit, const std::vector<DamOutput>& full, 
 struct RunFigures {
   std::string run;
   std::map<std::string, double> settlement_error, share_error, fines_error;  // per point
+  std::map<std::string, double> final_settlement_error;                    // on the last day
   double sum_squares_m2 = 0.0;  // settlement at the crest and toe, over days
   std::size_t samples = 0;
   double wall_s = 0.0;
@@ -102,6 +103,7 @@ RunFigures measure(const DamFit& fit, const DamRunPair& pair, PointSeries* keep)
     for (std::size_t k = 0; k < fem.size(); ++k) fem_share[k] = fem[k] - fem_off[k];
     f.settlement_error[p] = max_relative_error(m.settlement.at(p), fem);
     f.share_error[p] = max_relative_error(m.share.at(p), fem_share);
+    f.final_settlement_error[p] = std::abs(m.settlement.at(p).back() - fem.back()) / std::max(std::abs(fem.back()), 1e-300);
     f.fines_error[p] = max_abs_error(m.fines.at(p), pair.eroding.at("fines_content_" + p));
     if (std::find(settlement_points.begin(), settlement_points.end(), p) != settlement_points.end()) {
       f.sum_squares_m2 += sum_squares(m.settlement.at(p), fem);
@@ -177,7 +179,32 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
 
   // Per held-out run: the figures of the written fit, and its curves with fem_ref's.
   std::ofstream table(fs::path(o.report_dir) / "dam-held-out.csv");
-  table << "run,point,settlement_error,erosion_share_error,fines_content_error\n";
+  table << "run,point,settlement_error,erosion_share_error,fines_content_error,final_settlement_error\n";
+  std::ofstream cells(fs::path(o.report_dir) / "dam-cells.csv");
+  cells << "run,cell,fines_content_error,fem_day_half_loss,model_day_half_loss";
+  const std::size_t gradient_days[] = {1, 5, 10, 20, 40, 80};
+  for (const std::size_t day : gradient_days) cells << ",gradient_ratio_day" << day;  // the model's over fem_ref's
+  cells << '\n';
+  for (const DamRunPair& p : testing) {
+    const DamPrediction prediction = predict_dam_run(written, p.eroding);
+    for (std::size_t i = 0; i < written.cell_names.size(); ++i) {
+      const std::vector<double>& fem = p.eroding.at("fines_content_" + written.cell_names[i]);
+      std::vector<double> model;
+      for (const DamOutput& out_k : prediction.outputs) model.push_back(out_k.cell_fines_content[i]);
+      auto half_day = [&](const std::vector<double>& f) {
+        const double half = 0.5 * (f.front() + p.eroding.scene.residual_fines_content);
+        for (std::size_t k = 0; k < f.size(); ++k) {
+          if (f[k] <= half) return static_cast<double>(k);
+        }
+        return HUGE_VAL;
+      };
+      cells << p.eroding.name << ',' << written.cell_names[i] << ',' << max_abs_error(model, fem) << ',' << half_day(fem)
+            << ',' << half_day(model);
+      const std::vector<double>& g = p.eroding.at("gradient_" + written.cell_names[i]);
+      for (const std::size_t day : gradient_days) cells << ',' << prediction.outputs[day].cell_gradient[i] / g[day];
+      cells << '\n';
+    }
+  }
   double fem_coarse_sum = 0.0, fem_fine_wall = 0.0, model_fine_sum = 0.0, fem_coarse_wall = 0.0;
   std::size_t fine_samples = 0;
   for (const DamRunPair& p : testing) {
@@ -185,7 +212,7 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
     const RunFigures f = measure(written, p, &m);
     for (const std::string& point : written.point_names) {
       table << f.run << ',' << point << ',' << f.settlement_error.at(point) << ',' << f.share_error.at(point) << ','
-            << f.fines_error.at(point) << '\n';
+            << f.fines_error.at(point) << ',' << f.final_settlement_error.at(point) << '\n';
     }
     const std::vector<double> days = days_of(p.eroding);
     Chart settlement{p.eroding.name + ": settlement, dam model (" + std::to_string(written.model.cell_count) +
