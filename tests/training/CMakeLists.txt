@@ -7,3 +7,4 @@ suffusion_test(erosion_fit_test verification SOURCES erosion_fit_test.cpp
 suffusion_test(critical_state_fit_test verification SOURCES critical_state_fit_test.cpp LIBRARIES suffusion::training)
 suffusion_test(erosion_calibration_test verification SOURCES erosion_calibration_test.cpp
                LIBRARIES suffusion::training)
+suffusion_test(dam_fit_test verification SOURCES dam_fit_test.cpp LIBRARIES suffusion::training)
