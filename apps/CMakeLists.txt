@@ -9,6 +9,7 @@ add_executable(suffusion
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
   suffusion/cmd_predict.cpp
+  suffusion/dam_predict.cpp
   suffusion/cmd_report.cpp
   suffusion/cmd_train.cpp
   suffusion/train_fit.cpp

@@ -7,8 +7,8 @@
 
 #include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/format.hpp"
-#include "suffusion/common/table_csv.hpp"
 #include "suffusion/common/scene_binding.hpp"
+#include "suffusion/element_files/head_history.hpp"
 #include "suffusion/element_files/parameter_keys.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
@@ -37,41 +37,17 @@ std::string history_path(const SceneTable& table) {
 // seepage.head_drop. The first problem is thrown as BadInput naming the key, or the file, line
 // and value.
 PiecewiseLinear head_history(const SceneTable& table) {
-  PiecewiseLinear history;
-  std::vector<std::string> where;  // per point, what names it in a message
-  if (!table.text("seepage.history_file").empty()) {
-    const std::string path = history_path(table);
-    const CsvTable csv = read_csv_table(path, {"time_d", "head_m"});
-    history.x = csv_column(csv, "time_d");
-    history.y = csv_column(csv, "head_m");
-    for (double& t : history.x) t *= units::day;
-    for (const std::size_t line : csv.lines) where.push_back(printable(path) + ":" + std::to_string(line));
-  } else if (!table.reals("seepage.history_times").empty() || !table.reals("seepage.history_heads").empty()) {
-    history.x = table.reals("seepage.history_times");
-    history.y = table.reals("seepage.history_heads");
-    if (history.x.size() != history.y.size()) {
-      throw BadInput("key 'seepage.history_heads' holds " + std::to_string(history.y.size()) +
-                     " heads for the " + std::to_string(history.x.size()) + " days of seepage.history_times; accepted: one per day");
-    }
-    for (std::size_t k = 0; k < history.x.size(); ++k) where.push_back("key 'seepage.history_times[" + std::to_string(k) + "]'");
-  } else {
-    return {{0.0}, {table.real("seepage.head_drop")}};
+  if (!table.text("seepage.history_file").empty()) return read_head_history_csv(history_path(table));
+  const std::vector<double>& times = table.reals("seepage.history_times");
+  const std::vector<double>& heads = table.reals("seepage.history_heads");
+  if (times.empty() && heads.empty()) return {{0.0}, {table.real("seepage.head_drop")}};
+  if (times.size() != heads.size()) {
+    throw BadInput("key 'seepage.history_heads' holds " + std::to_string(heads.size()) + " heads for the " +
+                   std::to_string(times.size()) + " days of seepage.history_times; accepted: one per day");
   }
-  if (history.x.empty()) throw BadInput(printable(history_path(table)) + ": no readings; accepted: at least one row");
-  for (std::size_t k = 0; k < history.x.size(); ++k) {
-    if (k > 0 && history.x[k] <= history.x[k - 1]) {
-      throw BadInput(where[k] + ": time " + format_number(history.x[k] / units::day) + " d is not after the previous " +
-                     format_number(history.x[k - 1] / units::day) + " d; accepted: increasing times");
-    }
-    if (!(history.x[k] >= 0.0)) {
-      throw BadInput(where[k] + ": time " + format_number(history.x[k] / units::day) + " d; accepted: >= 0");
-    }
-    if (!(history.y[k] >= 0.0 && history.y[k] <= 1e3)) {
-      throw BadInput(where[k] + ": head " + format_number(history.y[k]) +
-                     " m; accepted: 0 to 1000 m (the head drop at the seepage point: water flows toward it)");
-    }
-  }
-  return history;
+  std::vector<std::string> where;
+  for (std::size_t k = 0; k < times.size(); ++k) where.push_back("key 'seepage.history_times[" + std::to_string(k) + "]'");
+  return checked_head_history(times, heads, where);
 }
 
 void check_head_history(const SceneTable& table, std::vector<Diagnostic>& out) {

@@ -66,3 +66,10 @@ add_test(NAME long_predictor_on_aarch64_prints_the_x86_64_outputs
                  -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
 set_tests_properties(long_predictor_on_aarch64_prints_the_x86_64_outputs
                      PROPERTIES LABELS long TIMEOUT 900 PROCESSORS 2 RUN_SERIAL TRUE)
+
+# `predict` on dam scenes and `export --c-header`, with the dam model's test set
+# (tests/predictor/dam_test_params.hpp).
+suffusion_test(dam_predict_test regression SOURCES dam_predict_test.cpp LIBRARIES suffusion::element_files)
+target_include_directories(dam_predict_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/predictor)
+target_compile_definitions(dam_predict_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+add_dependencies(dam_predict_test suffusion)

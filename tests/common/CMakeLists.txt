@@ -23,3 +23,6 @@ suffusion_test(checkpoint_crash_test verification SOURCES checkpoint_crash_test.
                LIBRARIES suffusion::common hdf5::hdf5)
 target_compile_definitions(checkpoint_crash_test PRIVATE SUFFUSION_CRASH_WRITER="$<TARGET_FILE:checkpoint_crash_writer>")
 add_dependencies(checkpoint_crash_test checkpoint_crash_writer)
+# Dam parameter files, with the dam model's test set (tests/predictor/dam_test_params.hpp).
+suffusion_test(dam_params_file_test unit SOURCES dam_params_file_test.cpp LIBRARIES suffusion::element_files)
+target_include_directories(dam_params_file_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/predictor)

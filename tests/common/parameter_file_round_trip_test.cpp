@@ -1,6 +1,6 @@
 // Every shipped parameter file (configs/params/*.toml) reads, writes back through the table-driven
-// writer (erosion_tables, critical_state_table) and reads again to the same bits, whatever the
-// units it was written in.
+// writer (erosion_tables, critical_state_table; the dam model's dam_params_toml) and reads again
+// to the same bits, whatever the units it was written in.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "suffusion/common/config.hpp"
+#include "suffusion/element_files/dam_params_file.hpp"
 #include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/predictor/parameter_tables.hpp"
 
@@ -17,6 +18,7 @@ namespace suffusion {
 namespace {
 
 const config::SchemaRegistry params_kind = {&config::element_params_schema()};
+const config::SchemaRegistry any_params_kind = {&config::element_params_schema(), &config::dam_params_schema()};
 
 template <class Entry, std::size_t N, class T>
 void expect_same_bits(const Entry (&table)[N], const T& read, const T& again, const std::string& file) {
@@ -32,6 +34,12 @@ TEST(ParameterFiles, EveryShippedFileRoundTripsReadWriteReadToTheSameBits) {
     if (entry.path().extension() != ".toml") continue;
     ++files;
     const std::string file = entry.path().string();
+    if (config::load_scene(file, any_params_kind).schema().kind == "dam_params") {
+      const std::string written = dam_params_toml(read_dam_params_file(file));
+      const DamParamsFile again = make_dam_params(config::parse_scene(written, file + " (written back)", {&config::dam_params_schema()}));
+      EXPECT_EQ(dam_params_toml(again), written) << file;  // every double written with 17 digits: the same text, the same bits
+      continue;
+    }
     const ElementParamsFile read = make_element_params(config::load_scene(file, params_kind));
     const std::string written = "kind = \"element_params\"\nname = \"" + read.name +
                                 "\"\n\n[provenance]\nsource = \"written back\"\n\n" + erosion_tables(read.erosion) +

@@ -7,7 +7,9 @@
 #   embedded  without exceptions and RTTI (SUFFUSION_EMBEDDED), whose objects must neither
 #             throw, catch nor carry type information.
 # Against each, a plain C consumer is built with pkg-config and with find_package and run: all
-# must print the same outputs, all digits, and VERSION.
+# must print the same outputs, all digits, and VERSION. So is the dam consumer, with the C header
+# that BUILD_DIR's `suffusion export --c-header` makes of its parameter file: its final crest
+# settlement must be `suffusion predict`'s on the same readings.
 # Usage: installed_consumer.sh BUILD_DIR SOURCE_DIR VERSION shared|embedded [CMAKE_OPTION...]
 #   (the CMAKE_OPTIONs configure the second build: BUILD_DIR's compiler and build type)
 set -euo pipefail
@@ -23,7 +25,10 @@ trap 'rm -rf "$work"' EXIT
 
 mkdir "$work/static" "$work/$kind"
 cmake --install "$build" --prefix "$work/static/prefix" >/dev/null
+cli=$build/apps/suffusion
+[ -x "$cli" ] || { echo "installed_consumer: $cli not found; build the suffusion target first" >&2; exit 1; }
 consumer_outputs "$source" "$work/static/prefix" "$work/static" "$version"
+dam_consumer_outputs "$source" "$work/static/prefix" "$work/static" "$cli"
 
 case $kind in
   shared) option=-DSUFFUSION_PREDICTOR_SHARED=ON ;;
@@ -32,11 +37,14 @@ case $kind in
 esac
 predictor_alone "$source" "$build/predictor-$kind" "$work/$kind/prefix" "$option" "$@"
 consumer_outputs "$source" "$work/$kind/prefix" "$work/$kind" "$version"
-if ! cmp -s "$work/static/outputs" "$work/$kind/outputs"; then
-  echo "the $kind predictor's outputs differ from the static one's:" >&2
-  diff "$work/static/outputs" "$work/$kind/outputs" | head -5 >&2
-  exit 1
-fi
+dam_consumer_outputs "$source" "$work/$kind/prefix" "$work/$kind" "$cli"
+for outputs in outputs dam-outputs; do
+  if ! cmp -s "$work/static/$outputs" "$work/$kind/$outputs"; then
+    echo "the $kind predictor's $outputs differ from the static one's:" >&2
+    diff "$work/static/$outputs" "$work/$kind/$outputs" | head -5 >&2
+    exit 1
+  fi
+done
 
 if [ "$kind" = shared ]; then
   library=$(find "$work/shared/prefix" -name 'libsuffusion_predictor.so.*.*.*')
@@ -66,4 +74,5 @@ else
     exit 1
   fi
 fi
-echo "installed consumer: static and $kind predictors, pkg-config and find_package builds, same outputs"
+echo "installed consumer: static and $kind predictors, pkg-config and find_package builds, same outputs;" \
+  "the dam consumer's final crest settlement is suffusion predict's"

@@ -9,9 +9,12 @@
 #include <ostream>
 
 #include "suffusion/common/bad_input.hpp"
+#include "suffusion/element_files/dam_params_file.hpp"
+#include "suffusion/git_describe.hpp"
 #include "suffusion/predictor/conventions.hpp"
 #include "suffusion/training/chart.hpp"
 #include "suffusion/training/dam_fit.hpp"
+#include "suffusion/training/params_text.hpp"
 #include "suffusion/training/scene_files.hpp"
 #include "suffusion/training/sweep_file.hpp"
 
@@ -125,6 +128,37 @@ std::vector<double> scaled(std::vector<double> v, double factor) {
   return v;
 }
 
+std::string names_of(const std::vector<DamRunPair>& runs) {
+  std::string names;
+  for (const DamRunPair& p : runs) names += (names.empty() ? "" : ", ") + p.eroding.name;
+  return names;
+}
+
+void write_params(const DamFitOptions& o, const SweepFile& sweep, const DamFit& fit, const std::vector<DamRunPair>& training,
+                  const std::vector<DamRunPair>& testing, const CellFigures& figures) {
+  DamParamsFile file;
+  file.name = fs::path(o.out).stem().string();
+  // The soil of the thesis dam (fem_ref's defaults), which the factors were fitted around; a user's
+  // dam edits [soil] and [erosion] of the file.
+  const FemScene thesis_dam = make_fem_scene(config::parse_scene("kind = \"fem\"\nname = \"dam\"\n", "thesis dam", {&config::fem_schema()}));
+  file.model = fit.model;
+  file.model.soil = dam_soil(thesis_dam);
+  file.model.total_fines_m2 = dam_section_fines_m2(thesis_dam);
+  file.model.initial_head_m = 0.0;
+  file.settings = fit.settings;
+  file.point_names = fit.point_names;
+  file.training_runs = names_of(training);
+  file.held_out_runs = names_of(testing);
+  file.sweep = sweep.name;
+  file.git_describe = SUFFUSION_GIT_DESCRIBE;
+  file.created_utc = utc_now();
+  file.quality = {{"held_out_rms_settlement_m", figures.rms_m},
+                  {"held_out_worst_settlement_error", figures.worst_settlement},
+                  {"held_out_worst_erosion_share_error", figures.worst_share},
+                  {"held_out_worst_fines_content_error", figures.worst_fines}};
+  write_dam_params_file(o.out, file);
+}
+
 }  // namespace
 
 int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
@@ -176,6 +210,14 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
     if (n == o.written_cells) written = fit;
   }
   if (written.model.cell_count == 0) throw BadInput("train fit-dam: --cells " + std::to_string(o.written_cells) + " is not among the fitted counts");
+  write_params(o, sweep, written, training, testing, *std::find_if(figures.begin(), figures.end(), [&](const CellFigures& c) {
+    return c.cells == o.written_cells;
+  }));
+  out << "parameters   " << o.out << " (" << o.written_cells << " cells: " << [&] {
+    std::string names;
+    for (const std::string& c : written.cell_names) names += (names.empty() ? "" : " ") + c;
+    return names;
+  }() << ")\n";
 
   // Per held-out run: the figures of the written fit, and its curves with fem_ref's.
   std::ofstream table(fs::path(o.report_dir) / "dam-held-out.csv");

@@ -1,6 +1,8 @@
 #include "suffusion/training/scene_kinds.hpp"
 
 #include "suffusion/dem/dem_scene.hpp"
+#include "suffusion/element_files/dam_params_file.hpp"
+#include "suffusion/element_files/dam_scene.hpp"
 #include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/element_files/element_scene.hpp"
 #include "suffusion/fem/fem_scene.hpp"
@@ -11,7 +13,8 @@ namespace suffusion::training {
 const config::SchemaRegistry& scene_kinds() {
   static const config::SchemaRegistry kinds = {&config::element_schema(), &config::element_params_schema(),
                                                &config::dem_schema(), &config::fem_schema(),
-                                               &config::sweep_schema()};
+                                               &config::sweep_schema(), &config::dam_schema(),
+                                               &config::dam_params_schema()};
   return kinds;
 }
 
