@@ -247,8 +247,6 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
       cells << '\n';
     }
   }
-  double fem_coarse_sum = 0.0, fem_fine_wall = 0.0, model_fine_sum = 0.0, fem_coarse_wall = 0.0;
-  std::size_t fine_samples = 0;
   for (const DamRunPair& p : testing) {
     PointSeries m;
     const RunFigures f = measure(written, p, &m);
@@ -275,15 +273,26 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
     }
     draw_png(settlement, (fs::path(o.report_dir) / (p.eroding.name + "-settlement.png")).string());
     draw_png(fines, (fs::path(o.report_dir) / (p.eroding.name + "-fines.png")).string());
-    if (const auto it = fine.find(p.eroding.name); it != fine.end()) {
-      for (const std::string& point : settlement_points) {
-        fem_coarse_sum += sum_squares(p.eroding.at("settlement_" + point), it->second.eroding.at("settlement_" + point));
-        model_fine_sum += sum_squares(m.settlement.at(point), it->second.eroding.at("settlement_" + point));
-        fine_samples += days.size() - 1;
-      }
-      fem_fine_wall += it->second.eroding.wall_s;
-      fem_coarse_wall += p.eroding.wall_s;
+  }
+
+  // The coarse mesh's own error: fem_ref 1 m against 0.5 m wherever a fine twin ran, and the dam
+  // model against the fine mesh on the same runs (fitted or held out).
+  double fem_coarse_sum = 0.0, model_fine_sum = 0.0, fem_coarse_wall = 0.0, fem_fine_wall = 0.0;
+  std::size_t fine_samples = 0, fine_runs = 0;
+  for (const DamRunPair& p : pairs) {
+    const auto it = fine.find(p.eroding.name);
+    if (it == fine.end()) continue;
+    PointSeries m;
+    measure(written, p, &m);
+    for (const std::string& point : settlement_points) {
+      const std::vector<double>& reference = it->second.eroding.at("settlement_" + point);
+      fem_coarse_sum += sum_squares(p.eroding.at("settlement_" + point), reference);
+      model_fine_sum += sum_squares(m.settlement.at(point), reference);
+      fine_samples += reference.size() - 1;
     }
+    fem_coarse_wall += p.eroding.wall_s;
+    fem_fine_wall += it->second.eroding.wall_s;
+    ++fine_runs;
   }
 
   // Speed against accuracy: the model at each cell count against fem_ref coarse on the held-out
@@ -302,12 +311,17 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
   for (const DamRunPair& p : testing) fem_wall += p.eroding.wall_s / static_cast<double>(testing.size());
   out << "fem_ref 1 m  " << fem_wall << " s a run (held-out runs' own wall time)\n";
   if (fine_samples > 0) {
-    const double runs = static_cast<double>(fine.size());
+    const double runs = static_cast<double>(fine_runs);
     const double coarse_rms = std::sqrt(fem_coarse_sum / static_cast<double>(fine_samples));
     const double model_rms = std::sqrt(model_fine_sum / static_cast<double>(fine_samples));
     speed.series.push_back({"fem_ref 1 m vs 0.5 m", {fem_coarse_wall / runs}, {coarse_rms}, true, 2});
-    speed.series.push_back({"dam model vs 0.5 m", {figures.back().wall_s}, {model_rms}, true, 3});
-    out << "fem_ref 0.5 m " << fem_fine_wall / runs << " s a run; fem_ref 1 m against it: rms " << coarse_rms * 1e3
+    const double written_wall_s = std::find_if(figures.begin(), figures.end(), [&](const CellFigures& c) {
+                                    return c.cells == o.written_cells;
+                                  })->wall_s;
+    speed.series.push_back({"dam model (" + std::to_string(o.written_cells) + " cells) vs 0.5 m", {written_wall_s}, {model_rms},
+                            true, 3});
+    out << "fem_ref 0.5 m " << fem_fine_wall / runs << " s a run (" << fine_runs << " runs; fem_ref 1 m on them "
+        << fem_coarse_wall / runs << " s); fem_ref 1 m against it: rms " << coarse_rms * 1e3
         << " mm; the dam model against it: rms " << model_rms * 1e3 << " mm\n";
   }
   draw_png(speed, (fs::path(o.report_dir) / "dam-speed-accuracy.png").string());
