@@ -42,6 +42,16 @@ double tanh_of(double x) { return 1.0 - 2.0 / (std::exp(2.0 * x) + 1.0); }
 
 using detail::integer_aware_pow;
 
+// 1 - exp(-d eta) of Eq 6.38 from eta (CriticalStateAtStress's factor takes -d q / p' instead,
+// another rounding): the constant-stress terms use this one, fem_ref's dam being compared bit for bit.
+double dilatancy_factor_of(const CriticalStateParams& p, double eta) {
+  return 1.0 - std::exp(-p.dilatancy_rate * eta);
+}
+// D of Eq 6.38 from eta and that factor.
+double dilatancy_of(const CriticalStateParams& p, double eta, double factor, double m_pt) {
+  return p.dilatancy_magnitude * (m_pt - eta) * factor;
+}
+
 // 6 sin phi / (3 - sin phi) for tan phi = x, with sin(atan x) = x / sqrt(1 + x^2); and its
 // slope in x.
 double stress_ratio_from_tangent(double x) {
@@ -171,11 +181,11 @@ PeakRatioSlopes peak_ratio_slopes(const CriticalStateParams& p, const SoilState&
 
 double dilatancy(const CriticalStateAtStress& c, double m_pt) {
   const double eta = c.deviatoric_stress_Pa / c.mean_stress_Pa;
-  return c.params.dilatancy_magnitude * (m_pt - eta) * c.dilatancy_factor;
+  return dilatancy_of(c.params, eta, c.dilatancy_factor, m_pt);
 }
 
 double dilatancy(const CriticalStateParams& p, double eta, double m_pt) {
-  return p.dilatancy_magnitude * (m_pt - eta) * (1.0 - std::exp(-p.dilatancy_rate * eta));
+  return dilatancy_of(p, eta, dilatancy_factor_of(p, eta), m_pt);
 }
 
 InvariantTangent invariant_tangent(const CriticalStateParams& p, const SoilState& s) {
@@ -187,17 +197,33 @@ InvariantTangent invariant_tangent(const CriticalStateParams& p, const SoilState
   return {k, -k * d, eta * k, 3.0 * moduli.shear_Pa * (1.0 - eta / m.peak) - eta * k * d};
 }
 
+namespace {
 // M_p / G_eta ln[(M_p - eta) / M_p] is minus the shear strain that mobilises eta (Eq 6.24
 // integrated at fixed stiffness and strength).
-ConstantStressTerms constant_stress_terms(const CriticalStateAtStress& c, double e, double f_c) {
-  const double eta = c.deviatoric_stress_Pa / c.mean_stress_Pa;
+ConstantStressTerms terms_of(const CriticalStateAtStress& c, double eta, double dilatancy_factor, double e,
+                             double f_c) {
   const StrengthRatios m = strength_ratios(c, e, f_c);
   const ElasticModuli moduli = elastic_moduli(c, e);
-  // D from eta, as the parameter form always computed it: fem_ref's dam is compared bit for bit.
-  const double d = dilatancy(c.params, eta, m.phase_transition);
+  const double d = dilatancy_of(c.params, eta, dilatancy_factor, m.phase_transition);
   if (eta >= m.peak) return {-std::numeric_limits<double>::infinity(), moduli.bulk_Pa, d};
   const double g_eta = 3.0 * moduli.shear_Pa / c.mean_stress_Pa;
   return {m.peak / g_eta * std::log((m.peak - eta) / m.peak), moduli.bulk_Pa, d};
+}
+}  // namespace
+
+ConstantStressTerms constant_stress_terms(const CriticalStateAtStress& c, double e, double f_c) {
+  const double eta = c.deviatoric_stress_Pa / c.mean_stress_Pa;
+  return terms_of(c, eta, dilatancy_factor_of(c.params, eta), e, f_c);
+}
+
+ConstantStressAtStress constant_stress_at(const CriticalStateParams& p, double mean_stress_Pa,
+                                          double deviatoric_stress_Pa) {
+  const double eta = deviatoric_stress_Pa / mean_stress_Pa;
+  return {at_stress(p, mean_stress_Pa, deviatoric_stress_Pa), eta, dilatancy_factor_of(p, eta)};
+}
+
+ConstantStressTerms constant_stress_terms(const ConstantStressAtStress& c, double e, double f_c) {
+  return terms_of(c.at, c.stress_ratio, c.dilatancy_factor, e, f_c);
 }
 
 StrainIncrement constant_stress_strain_increment(const CriticalStateAtStress& c, const ConstantStressTerms& before,

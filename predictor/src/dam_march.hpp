@@ -20,7 +20,9 @@ inline bool valid_reading(const DamReading& r) {
 template <class Visit>
 DamModel::MarchEnd DamModel::advance(State& s, double t_end, double h_end, long& steps_left, Visit visit) const {
   // Compared as a double first: a span far ahead needs more sub-steps than any integer holds.
-  const double needed = std::ceil((t_end - s.time_s) / settings_.max_step_s);
+  // At least one: a span far below max_step_s divides to 0 (a march would stand still).
+  const double quotient = std::ceil((t_end - s.time_s) / settings_.max_step_s);
+  const double needed = quotient < 1.0 ? 1.0 : quotient;
   if (!(needed <= static_cast<double>(steps_left))) return MarchEnd::out_of_steps;
   const auto n = static_cast<long>(needed);
   steps_left -= n;

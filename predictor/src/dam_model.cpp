@@ -12,54 +12,67 @@ namespace {
 // e of a porosity.
 double void_ratio_of(double porosity) { return porosity / (1.0 - porosity); }
 
-// x_lag at the end of a sub-step of the filter tau dx_lag/dt = x - x_lag with x linear from x0
-// to x1: x1 + (x_lag0 - x0) E - (x1 - x0) tau/dt (1 - E), E = exp(-dt/tau). tau = 0: x1.
-struct LagStep {
-  double decay;  // E
-  double ramp;   // tau/dt (1 - E): 1 - E as expm1, so that it stays exact for dt << tau
-
-  LagStep(double tau_s, double dt_s)
-      : decay(tau_s > 0.0 ? std::exp(-dt_s / tau_s) : 0.0),
-        ramp(tau_s > 0.0 ? -tau_s / dt_s * std::expm1(-dt_s / tau_s) : 0.0) {}
-  double operator()(double lagged, double x0, double x1) const {
-    return x1 + (lagged - x0) * decay - (x1 - x0) * ramp;
-  }
-};
-
 }  // namespace
+
+// x1 + (x_lag0 - x0) E - (x1 - x0) (1 - E)/x, E = exp(-x), x = dt/tau; tau = 0: x1. The ramp
+// (1 - E)/x takes 1 - E as expm1, so that it stays exact for dt << tau, and divides by x rather
+// than multiplying by tau/dt, which overflows for a reading a subnormal time after the last (its
+// limit at x = 0 is 1).
+DamModel::LagStep DamModel::LagStep::of(double tau_s, double dt_s) {
+  if (!(tau_s > 0.0)) return {0.0, 0.0};
+  const double x = dt_s / tau_s;
+  return {std::exp(-x), x > 0.0 ? -std::expm1(-x) / x : 1.0};
+}
+
+double DamModel::LagStep::operator()(double lagged, double x0, double x1) const {
+  return x1 + (lagged - x0) * decay - (x1 - x0) * ramp;
+}
 
 DamModel::DamModel(const DamModelParams& params, const DamSettings& settings)
     : params_(params),
       settings_(settings),
-      soil_at_stress_{},
+      cell_constants_{},
       stable_solid_((1.0 - params.soil.initial_porosity) * (1.0 - params.soil.initial_fines_content)),
       initial_fines_volume_((1.0 - params.soil.initial_porosity) * params.soil.initial_fines_content),
       free_share_(1.0),
-      state_{0.0, params.initial_head_m, 0.0, {}} {
+      decay_per_rate_(params.erosion_scale * params.soil.initial_fines_content / stable_solid_),
+      state_{0.0, params.initial_head_m, 0.0, 0.0, {}, {}} {
   const DamSoilParams& soil = params_.soil;
+  const double k_0 = soil.permeability.initial_m_s;
   const double e_0 = void_ratio_of(soil.initial_porosity);
   for (int i = 0; i < params_.cell_count; ++i) {
     const DamCellParams& cell = params_.cells[i];
     free_share_ -= cell.resistance_share;
-    soil_at_stress_[i] = at_stress(soil.critical_state, cell.mean_stress_Pa, cell.deviatoric_stress_Pa);
+    CellConstants& constants = cell_constants_[i];
+    constants.erosion = at_stress(soil.erosion, cell.mean_stress_Pa);
+    constants.velocity_per_unit_head = cell.gradient_per_head * k_0;
+    constants.resistance_per_unit_k = cell.resistance_share * k_0;
     CellState& c = state_.cells[i];
     c.fines_content = soil.initial_fines_content;
     c.porosity = soil.initial_porosity;
-    c.permeability_m_s = permeability(soil.permeability, c.porosity, c.fines_content, soil.initial_porosity,
-                                      soil.initial_fines_content);
+    c.permeability_m_s = permeability_at(c.porosity, c.fines_content);
     if (soil.suffusion_strains) {
-      c.strain_terms = constant_stress_terms(soil_at_stress_[i], e_0, soil.initial_fines_content);
+      constants.soil = constant_stress_at(soil.critical_state, cell.mean_stress_Pa, cell.deviatoric_stress_Pa);
+      c.strain_terms = constant_stress_terms(constants.soil, e_0, soil.initial_fines_content);
     }
   }
+  state_.resistance = resistance(state_);
 }
 
 double DamModel::resistance(const State& s) const {
-  const double k_0 = params_.soil.permeability.initial_m_s;
   double r = free_share_;
   for (int i = 0; i < params_.cell_count; ++i) {
-    r += params_.cells[i].resistance_share * k_0 / s.cells[i].permeability_m_s;
+    r += cell_constants_[i].resistance_per_unit_k / s.cells[i].permeability_m_s;
   }
   return r;
+}
+
+// The stable solid, Eq 7.8.
+double DamModel::porosity_at(double fines_content) const { return 1.0 - stable_solid_ / (1.0 - fines_content); }
+
+double DamModel::permeability_at(double porosity, double fines_content) const {
+  const DamSoilParams& soil = params_.soil;
+  return permeability(soil.permeability, porosity, fines_content, soil.initial_porosity, soil.initial_fines_content);
 }
 
 double DamModel::gradient(int i, double permeability_m_s, double head_m, double resistance_share_sum) const {
@@ -68,53 +81,53 @@ double DamModel::gradient(int i, double permeability_m_s, double head_m, double 
 }
 
 // beta of d(f_c - f_rhs)/dt = -beta (f_c - f_rhs): n_hat (1 - f_c)^2 / A per unit of f_c - f_rhs,
-// n_hat being linear in it (0 where nothing is left to erode).
-double DamModel::decay_rate(int i, double fines_content, double permeability_m_s, double head_m,
-                            double r) const {
-  const DamSoilParams& soil = params_.soil;
-  const double erodible = fines_content - soil.erosion.residual_fines_content;
-  if (!(erodible > 0.0)) return 0.0;
-  const double velocity = permeability_m_s * gradient(i, permeability_m_s, head_m, r);
-  const double n_hat = params_.erosion_scale *
-                       volume_exchange_rate(soil.erosion, {velocity, params_.cells[i].mean_stress_Pa, fines_content,
-                                                           soil.initial_fines_content});
+// n_hat being linear in it (0 where nothing is left to erode). The flux v_i = k_i i_i does not
+// depend on the cell's own k_i: a_i k_0 h / R.
+double DamModel::decay_rate(int i, double fines_content, double head_per_resistance) const {
+  if (!(fines_content > params_.soil.erosion.residual_fines_content)) return 0.0;
+  const CellConstants& constants = cell_constants_[i];
   const double solid = 1.0 - fines_content;
-  return n_hat / erodible * solid * solid / stable_solid_;
+  return decay_per_rate_ * rate_constant(constants.erosion, constants.velocity_per_unit_head * head_per_resistance) *
+         solid * solid;
 }
 
 // The predictor-corrector of the erosion: beta at the start gives the half-step state, beta
-// there (at the midpoint head) the step from the start.
+// there (at the midpoint head) the step from the start. Of the half-step state only f_c and R
+// enter beta, so only they are kept; a cell with nothing left to erode keeps its k.
 void DamModel::erode(State& s, double dt, double h_start, double h_mid) const {
-  const DamSoilParams& soil = params_.soil;
-  const double f_rhs = soil.erosion.residual_fines_content;
-  const auto state_at = [&](CellState& c, double fines_content) {
-    c.fines_content = fines_content;
-    c.porosity = 1.0 - stable_solid_ / (1.0 - fines_content);  // the stable solid, Eq 7.8
-    c.permeability_m_s =
-        permeability(soil.permeability, c.porosity, fines_content, soil.initial_porosity, soil.initial_fines_content);
-  };
-  State half = s;
-  const double r_start = resistance(s);
+  const double f_rhs = params_.soil.erosion.residual_fines_content;
+  std::array<double, dam_max_cells> half_fines;
+  double r_half = free_share_;
+  const double start_per_resistance = h_start / s.resistance;
   for (int i = 0; i < params_.cell_count; ++i) {
     const CellState& c = s.cells[i];
-    const double beta = decay_rate(i, c.fines_content, c.permeability_m_s, h_start, r_start);
-    if (beta > 0.0) state_at(half.cells[i], f_rhs + (c.fines_content - f_rhs) * std::exp(-0.5 * beta * dt));
+    const double beta = decay_rate(i, c.fines_content, start_per_resistance);
+    half_fines[i] = beta > 0.0 ? f_rhs + (c.fines_content - f_rhs) * std::exp(-0.5 * beta * dt) : c.fines_content;
+    const double k = beta > 0.0 ? permeability_at(porosity_at(half_fines[i]), half_fines[i]) : c.permeability_m_s;
+    r_half += cell_constants_[i].resistance_per_unit_k / k;
   }
-  const double r_half = resistance(half);
+  const double mid_per_resistance = h_mid / r_half;
+  double r_end = free_share_;
   for (int i = 0; i < params_.cell_count; ++i) {
-    const CellState& h = half.cells[i];
-    const double beta = decay_rate(i, h.fines_content, h.permeability_m_s, h_mid, r_half);
+    const double beta = decay_rate(i, half_fines[i], mid_per_resistance);
     CellState& c = s.cells[i];
-    if (beta > 0.0) state_at(c, f_rhs + (c.fines_content - f_rhs) * std::exp(-beta * dt));
+    if (beta > 0.0) {
+      c.fines_content = f_rhs + (c.fines_content - f_rhs) * std::exp(-beta * dt);
+      c.porosity = porosity_at(c.fines_content);
+      c.permeability_m_s = permeability_at(c.porosity, c.fines_content);
+    }
+    r_end += cell_constants_[i].resistance_per_unit_k / c.permeability_m_s;
   }
+  s.resistance = r_end;
 }
 
 // The strains of the cell's erosion since its terms were taken (Eqs 6.41-6.43); an infinite
 // increment fails it.
 void DamModel::strain(CellState& c, int i) const {
   if (c.failed) return;
-  const ConstantStressTerms after = constant_stress_terms(soil_at_stress_[i], void_ratio_of(c.porosity), c.fines_content);
-  const StrainIncrement d = constant_stress_strain_increment(soil_at_stress_[i], c.strain_terms, after);
+  const ConstantStressAtStress& soil = cell_constants_[i].soil;
+  const ConstantStressTerms after = constant_stress_terms(soil, void_ratio_of(c.porosity), c.fines_content);
+  const StrainIncrement d = constant_stress_strain_increment(soil.at, c.strain_terms, after);
   if (!std::isfinite(d.volumetric) || !std::isfinite(d.shear)) {
     c.failed = true;
     return;
@@ -126,16 +139,20 @@ void DamModel::strain(CellState& c, int i) const {
 
 void DamModel::substep(State& s, double t_end, double h_end) const {
   const double dt = t_end - s.time_s, h_start = s.head_m;
+  std::array<double, dam_max_cells> fines_before;
+  for (int i = 0; i < params_.cell_count; ++i) fines_before[i] = s.cells[i].fines_content;
   erode(s, dt, h_start, 0.5 * (h_start + h_end));
-  const LagStep strain_lag(params_.strain_lag_s, dt);
+  if (s.lags.step_s != dt) s.lags = {dt, LagStep::of(params_.head_lag_s, dt), LagStep::of(params_.strain_lag_s, dt)};
+  const LagStep& strain_lag = s.lags.strain;
   for (int i = 0; i < params_.cell_count; ++i) {
     CellState& c = s.cells[i];
     const double volumetric_before = c.volumetric_strain, shear_before = c.shear_strain;
-    if (params_.soil.suffusion_strains) strain(c, i);
+    // An unchanged f_c (and so e) has a zero increment: a cell with nothing left to erode skips it.
+    if (params_.soil.suffusion_strains && c.fines_content != fines_before[i]) strain(c, i);
     c.lagged_volumetric_strain = strain_lag(c.lagged_volumetric_strain, volumetric_before, c.volumetric_strain);
     c.lagged_shear_strain = strain_lag(c.lagged_shear_strain, shear_before, c.shear_strain);
   }
-  s.lagged_head_m = LagStep(params_.head_lag_s, dt)(s.lagged_head_m, h_start, h_end);
+  s.lagged_head_m = s.lags.head(s.lagged_head_m, h_start, h_end);
   s.time_s = t_end;
   s.head_m = h_end;
 }
@@ -173,7 +190,7 @@ DamOutput DamModel::output_of(const State& s) const {
   DamOutput o{};
   o.time_s = s.time_s;
   o.head_m = s.head_m;
-  const double r = resistance(s);
+  const double r = s.resistance;
   bool failed = false;
   for (int i = 0; i < params_.cell_count; ++i) {
     const CellState& c = s.cells[i];

@@ -28,6 +28,14 @@ double volume_exchange_rate(const ResidualFinesErosionParams& p, const ResidualF
          (in.fines_content - p.residual_fines_content) * in.initial_fines_content;
 }
 
+ResidualFinesAtStress at_stress(const ResidualFinesErosionParams& p, double mean_stress_Pa) {
+  return {p, std::pow(mean_stress_Pa / p.reference_stress_Pa, p.stress_exponent)};
+}
+
+double rate_constant(const ResidualFinesAtStress& at, double v) {
+  return at.params.rate_coefficient * detail::power(v, at.params.velocity_exponent).value * at.stress_factor;
+}
+
 ResidualFinesRateDerivatives volume_exchange_rate_derivatives(const ResidualFinesErosionParams& p,
                                                               const ResidualFinesInputs& in) {
   const auto [velocity, dvelocity] = detail::power(in.seepage_velocity_m_s, p.velocity_exponent);

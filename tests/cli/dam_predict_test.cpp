@@ -104,6 +104,9 @@ TEST(DamPredict, AParameterFileOfAnotherKindIsRefusedNamingItsKind) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("key 'kind' = \"element_params\": unknown scene kind; accepted: \"dam_params\""),
             std::string::npos) << r.output;
+  const Result checked = run("check " + (dir / "scene.toml").string());  // check makes the same check
+  EXPECT_EQ(checked.exit_code, 2) << checked.output;
+  EXPECT_NE(checked.output.find("the parameter file it names is refused"), std::string::npos) << checked.output;
 }
 
 TEST(DamPredict, AHeadOutsideTheCalibratedRangeIsAFlagNotAnError) {

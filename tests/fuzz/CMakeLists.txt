@@ -36,3 +36,4 @@ suffusion_fuzz_target(fuzz_parameter_file LIBRARIES suffusion::element_files SEE
 suffusion_fuzz_target(fuzz_run_file LIBRARIES suffusion::common)
 suffusion_fuzz_target(fuzz_catalogue LIBRARIES suffusion::training)
 suffusion_fuzz_target(fuzz_c_api LIBRARIES suffusion::predictor)
+suffusion_fuzz_target(fuzz_dam_c_api LIBRARIES suffusion::predictor)

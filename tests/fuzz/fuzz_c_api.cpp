@@ -8,28 +8,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_bytes.hpp"
 #include "suffusion/predictor.h"
 
 namespace {
 
-// The input, consumed front to back; zeros once it is used up.
-class Bytes {
- public:
-  Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  template <class T>
-  T take() {
-    T value{};
-    const std::size_t n = size_ - at_ < sizeof(T) ? size_ - at_ : sizeof(T);
-    std::memcpy(&value, data_ + at_, n);
-    at_ += n;
-    return value;
-  }
-  bool empty() const { return at_ >= size_; }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_, at_ = 0;
-};
+using fuzz::Bytes;
+using fuzz::span;
 
 // Overwrites some 8-byte words of a struct (a byte per group of eight says which, as a bit
 // mask): its doubles, and the enum among them, so that inputs explore near the defaults as well
@@ -48,15 +33,6 @@ void perturb(Bytes& in, Struct& s) {
       }
     }
   }
-}
-
-// A time or span from the input: as it is when it is not a finite positive number (the ABI
-// must refuse it), else folded into 100 steps of max_step_s, so that most calls take
-// microseconds and the fuzzer explores the states, not the step budget (its bound has a test).
-double span(Bytes& in, double max_step_s) {
-  const double x = in.take<double>();
-  if (!(x > 0.0) || !std::isfinite(x) || !(max_step_s > 0.0) || !std::isfinite(max_step_s)) return x;
-  return std::fmod(x, 100.0 * max_step_s);
 }
 
 void require_finite(const suffusion_output& o) {

@@ -48,12 +48,28 @@ TEST(DamCApi, AnInvalidParameterIsNamedInTheMessage) {
   EXPECT_EQ(refusal([](P& p) { p.cell_count = 0; }), "parameter cell_count = 0: accepted 1 <= value <= 16");
   EXPECT_EQ(refusal([](P& p) { p.cell_count = 17; }), "parameter cell_count = 17: accepted 1 <= value <= 16");
   EXPECT_EQ(refusal([](P& p) { p.cells[2].area_m2 = -1.0; }), "parameter cells[2].area_m2 = -1: accepted > 0");
+  EXPECT_EQ(refusal([](P& p) { p.cells[2].area_m2 = 1e7; }),
+            "parameter cells[2].area_m2 = 10000000: accepted 0 < value <= 1000000 m^2");
+  EXPECT_EQ(refusal([](P& p) { p.cells[0].gradient_per_head = 1e300; }),
+            "parameter cells[0].gradient_per_head = 1.0000000000000001e+300: accepted 0 <= value <= 1000 1/m");
+  EXPECT_EQ(refusal([](P& p) { p.total_fines_m2 = 3.4e-117; }),
+            "parameter total_fines_m2 = 3.4000000000000003e-117: accepted >= 0.0001 m^2");
+  EXPECT_EQ(refusal([](P& p) { p.discharge_shape_factor = INFINITY; }),
+            "parameter discharge_shape_factor = inf: accepted 0 <= value <= 1000000");
+  EXPECT_EQ(refusal([](P& p) {
+              p.suffusion_strains = 0;
+              p.initial_fines_content = 1.0 - 1e-16;
+            }),
+            "parameter residual_fines_erosion.residual_fines_content = 0.20000000000000001: accepted a value whose "
+            "most eroded soil (f_c = f_rhs) has e < 2.97");
   EXPECT_EQ(refusal([](P& p) { p.strain_lag_s = NAN; }), "parameter strain_lag_s = nan: accepted >= 0");
   EXPECT_EQ(refusal([](P& p) { p.head_lag_s = -1.0; }), "parameter head_lag_s = -1: accepted >= 0");
   EXPECT_EQ(refusal([](P& p) { p.points[1].fines_cell = 4; }),
             "parameter points[1].fines_cell = 4: accepted -1 <= value <= 3");
   EXPECT_EQ(refusal([](P& p) { p.points[0].settlement_per_shear_strain[3] = INFINITY; }),
-            "parameter points[0].settlement_per_shear_strain = inf: accepted a finite number in every entry");
+            "parameter points[0].settlement_per_shear_strain = inf: accepted -1e6 <= value <= 1e6 in every entry");
+  EXPECT_EQ(refusal([](P& p) { p.points[1].settlement_per_head = -4e31; }),
+            "parameter points[1].settlement_per_head = -3.9999999999999999e+31: accepted -1000000 <= value <= 1000000");
   EXPECT_EQ(refusal([](P& p) { p.permeability_law = 5; }),
             "parameter permeability_law = 5: accepted 0 (fines content, Eq 6.16) or 1 (porosity, Eq 7.10)");
   EXPECT_EQ(refusal([](P& p) { p.cells[3].resistance_share = 0.6; }),
@@ -65,7 +81,11 @@ TEST(DamCApi, AnInvalidParameterIsNamedInTheMessage) {
   EXPECT_EQ(refusal([](P& p) { p.permeability_m_s = 2.0; }),
             "parameter permeability_m_s = 2: accepted 0 < value <= 1 m/s (file key permeability.k0)");
   EXPECT_EQ(refusal([](P& p) { p.initial_porosity = 0.8; }),
-            "parameter initial_porosity = 0.80000000000000004: accepted 0 < value, with e_0 = value / (1 - value) < 2.97");
+            "parameter initial_porosity = 0.80000000000000004: accepted a value with e_0 = value / (1 - value) in [0.1, "
+            "2.97)");
+  EXPECT_EQ(refusal([](P& p) { p.initial_porosity = 0.05; }),
+            "parameter initial_porosity = 0.050000000000000003: accepted a value with e_0 = value / (1 - value) in "
+            "[0.1, 2.97)");
   const std::string beyond_peak = refusal([](P& p) { p.cells[1].deviatoric_stress_Pa = 3.0 * p.cells[1].mean_stress_Pa; });
   EXPECT_EQ(beyond_peak.rfind("parameter cells[1].deviatoric_stress_Pa = 90000: accepted 0 <= value < ", 0), 0u)
       << beyond_peak;

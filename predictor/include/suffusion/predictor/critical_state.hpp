@@ -152,4 +152,17 @@ StrainIncrement constant_stress_strain_increment(const CriticalStateAtStress& at
                                                  const ConstantStressTerms& before,
                                                  const ConstantStressTerms& after);
 
+// The terms at stresses held for a whole march (the dam model's cells), with eta and D's factor
+// 1 - exp(-d eta) of Eq 6.38 also computed once, as constant_stress_terms computes them (eta
+// first, unlike CriticalStateAtStress::dilatancy_factor), so that both give the same bits.
+struct ConstantStressAtStress {
+  CriticalStateAtStress at;
+  double stress_ratio;      // eta = q/p'
+  double dilatancy_factor;  // 1 - exp(-d eta)
+};
+ConstantStressAtStress constant_stress_at(const CriticalStateParams& params, double mean_stress_Pa,
+                                          double deviatoric_stress_Pa);
+ConstantStressTerms constant_stress_terms(const ConstantStressAtStress& at, double void_ratio,
+                                          double fines_content);
+
 }  // namespace suffusion

@@ -158,9 +158,31 @@ class DamModel {
     ConstantStressTerms strain_terms;  // of (e, f_c) now: the next increment's "before"
     bool failed;
   };
+  // x_lag at the end of a sub-step of the filter tau dx_lag/dt = x - x_lag with x linear over it
+  // (dam_model.cpp).
+  struct LagStep {
+    double decay, ramp;
+    static LagStep of(double tau_s, double dt_s);
+    double operator()(double lagged, double x0, double x1) const;
+  };
+  struct LagSteps {
+    double step_s;  // the sub-step they are for (0: none yet)
+    LagStep head, strain;
+  };
   struct State {
     double time_s, head_m, lagged_head_m;
+    double resistance;  // R of the cells' permeabilities
+    // The last sub-step's lag filters, kept with the state: equal sub-steps (daily readings)
+    // reuse them instead of two exp and two expm1 each.
+    LagSteps lags;
     std::array<CellState, dam_max_cells> cells;
+  };
+  // What a cell's held stresses fix, computed at create.
+  struct CellConstants {
+    ConstantStressAtStress soil;      // for the strains
+    ResidualFinesAtStress erosion;    // n_hat per unit of (f_c - f_rhs) f_c0 at a flux
+    double velocity_per_unit_head;    // a_i k_0: v_i = k_i i_i = a_i k_0 h / R
+    double resistance_per_unit_k;     // rho_i k_0: the cell's share of R is that / k_i
   };
 
   enum class MarchEnd {
@@ -183,9 +205,10 @@ class DamModel {
   void erode(State& s, double dt, double h_start, double h_mid) const;
   void strain(CellState& cell, int i) const;
   double resistance(const State& s) const;  // R
+  double porosity_at(double fines_content) const;                       // phi by the stable solid
+  double permeability_at(double porosity, double fines_content) const;  // k
   double gradient(int i, double permeability_m_s, double head_m, double resistance) const;  // i_i
-  double decay_rate(int i, double fines_content, double permeability_m_s, double head_m,
-                    double resistance) const;  // beta [1/s]
+  double decay_rate(int i, double fines_content, double head_per_resistance) const;  // beta [1/s] at h / R
   double watched(const State& s, double per_head, const std::array<double, dam_max_cells>& per_volumetric,
                  const std::array<double, dam_max_cells>& per_shear) const;
   double eroded_fraction(const State& s) const;
@@ -194,10 +217,11 @@ class DamModel {
 
   DamModelParams params_;
   DamSettings settings_;
-  std::array<CriticalStateAtStress, dam_max_cells> soil_at_stress_;  // each cell's p', q
-  double stable_solid_;         // A = (1 - phi_0)(1 - f_c0)
-  double initial_fines_volume_; // (1 - phi_0) f_c0
-  double free_share_;           // 1 - sum_i rho_i
+  std::array<CellConstants, dam_max_cells> cell_constants_;
+  double stable_solid_;          // A = (1 - phi_0)(1 - f_c0)
+  double initial_fines_volume_;  // (1 - phi_0) f_c0
+  double free_share_;            // 1 - sum_i rho_i
+  double decay_per_rate_;        // erosion_scale f_c0 / A: beta = that n_hat / ((f_c - f_rhs) f_c0) (1 - f_c)^2
   State state_;
 };
 

@@ -45,4 +45,14 @@ double volume_exchange_rate(const ResidualFinesErosionParams& params,
 ResidualFinesRateDerivatives volume_exchange_rate_derivatives(
     const ResidualFinesErosionParams& params, const ResidualFinesInputs& inputs);
 
+// The law at a held p' with its stress factor computed once (the dam model's cells hold their
+// stresses): n_hat = rate_constant(at, v_f) (f_c - f_rhs) f_c0.
+struct ResidualFinesAtStress {
+  ResidualFinesErosionParams params;
+  double stress_factor;  // (p'/p_ref)^b_e
+};
+ResidualFinesAtStress at_stress(const ResidualFinesErosionParams& params, double mean_stress_Pa);
+// lambda_e v_f^a_e (p'/p_ref)^b_e [1/s]
+double rate_constant(const ResidualFinesAtStress& at, double seepage_velocity_m_s);
+
 }  // namespace suffusion
