@@ -18,7 +18,7 @@ cmake --build build/fuzz --target "${targets[@]}"
 # The seeds of each target: those the suite replays (tests/fuzz/CMakeLists.txt).
 seeds_of() {
   case "$1" in
-    fuzz_scene) echo configs configs/scenes/element configs/scenes/rve configs/scenes/dem configs/scenes/fem \
+    fuzz_scene) echo configs configs/scenes/element configs/scenes/rve configs/scenes/dem configs/scenes/fem configs/scenes/dam \
                      configs/params configs/sweeps ;;
     fuzz_parameter_file) echo configs/params ;;
   esac

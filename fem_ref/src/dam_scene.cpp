@@ -12,17 +12,8 @@ ErosionMaterial dam_material(const FemScene& s) {
   ErosionMaterial m;
   // Designated initialisers: a reordered member fails to compile instead of taking another's value.
   m.skeleton = {.young_modulus_Pa = s.young_modulus_Pa, .poisson_ratio = s.poisson_ratio};
-  m.permeability = {
-      .law = s.permeability_law == "porosity" ? PermeabilityLaw::porosity : PermeabilityLaw::fines_content,
-      .initial_m_s = s.permeability_m_s,
-      .pore_geometry_index = s.pore_geometry_index,
-      .porosity_exponent = s.porosity_exponent,
-      .solid_fraction_exponent = s.solid_fraction_exponent};
-  m.erosion = {.rate_coefficient = s.rate_coefficient,
-               .velocity_exponent = s.velocity_exponent,
-               .stress_exponent = s.stress_exponent,
-               .reference_stress_Pa = s.reference_stress_Pa,
-               .residual_fines_content = s.residual_fines_content};
+  m.permeability = scene_permeability(s);
+  m.erosion = scene_erosion_law(s);
   m.initial_porosity = s.initial_porosity;
   m.initial_fines_content = s.initial_fines_content;
   m.solid_density_kg_m3 = s.solid_density_kg_m3;

@@ -288,4 +288,21 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   return s;
 }
 
+PermeabilityParams scene_permeability(const FemScene& s) {
+  // Designated initialisers: a reordered member fails to compile instead of taking another's value.
+  return {.law = s.permeability_law == "porosity" ? PermeabilityLaw::porosity : PermeabilityLaw::fines_content,
+          .initial_m_s = s.permeability_m_s,
+          .pore_geometry_index = s.pore_geometry_index,
+          .porosity_exponent = s.porosity_exponent,
+          .solid_fraction_exponent = s.solid_fraction_exponent};
+}
+
+ResidualFinesErosionParams scene_erosion_law(const FemScene& s) {
+  return {.rate_coefficient = s.rate_coefficient,
+          .velocity_exponent = s.velocity_exponent,
+          .stress_exponent = s.stress_exponent,
+          .reference_stress_Pa = s.reference_stress_Pa,
+          .residual_fines_content = s.residual_fines_content};
+}
+
 }  // namespace suffusion

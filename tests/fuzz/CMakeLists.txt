@@ -30,7 +30,7 @@ function(suffusion_fuzz_target name)
 endfunction()
 
 suffusion_fuzz_target(fuzz_scene LIBRARIES suffusion::training
-  SEEDS configs configs/scenes/element configs/scenes/rve configs/scenes/dem configs/scenes/fem configs/params
+  SEEDS configs configs/scenes/element configs/scenes/rve configs/scenes/dem configs/scenes/fem configs/scenes/dam configs/params
         configs/sweeps)
 suffusion_fuzz_target(fuzz_parameter_file LIBRARIES suffusion::element_files SEEDS configs/params)
 suffusion_fuzz_target(fuzz_run_file LIBRARIES suffusion::common)

@@ -11,6 +11,8 @@
 #include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/element_files/element_scene.hpp"
 #include "suffusion/fem/fem_scene.hpp"
+#include "suffusion/element_files/dam_params_file.hpp"
+#include "suffusion/element_files/dam_scene.hpp"
 #include "suffusion/training/scene_kinds.hpp"
 #include "suffusion/training/sweep_file.hpp"
 
@@ -25,6 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (kind == "dem") make_dem_scene(table);
     if (kind == "fem") make_fem_scene(table);
     if (kind == "sweep") make_sweep(table);
+    if (kind == "dam") make_dam_scene(table);
+    if (kind == "dam_params") make_dam_params(table);
   } catch (const config::ConfigError&) {
   } catch (const BadInput&) {
   }

@@ -112,16 +112,8 @@ DamSoilParams dam_soil(const FemScene& s) {
   DamSoilParams soil;
   soil.initial_porosity = s.initial_porosity;
   soil.initial_fines_content = s.initial_fines_content;
-  soil.permeability = {.law = s.permeability_law == "porosity" ? PermeabilityLaw::porosity : PermeabilityLaw::fines_content,
-                       .initial_m_s = s.permeability_m_s,
-                       .pore_geometry_index = s.pore_geometry_index,
-                       .porosity_exponent = s.porosity_exponent,
-                       .solid_fraction_exponent = s.solid_fraction_exponent};
-  soil.erosion = {.rate_coefficient = s.rate_coefficient,
-                  .velocity_exponent = s.velocity_exponent,
-                  .stress_exponent = s.stress_exponent,
-                  .reference_stress_Pa = s.reference_stress_Pa,
-                  .residual_fines_content = s.residual_fines_content};
+  soil.permeability = scene_permeability(s);
+  soil.erosion = scene_erosion_law(s);
   soil.critical_state = s.critical_state;
   soil.suffusion_strains = s.suffusion_strains;
   return soil;

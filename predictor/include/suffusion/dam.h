@@ -41,16 +41,16 @@ typedef struct suffusion_residual_fines_erosion_params {
 
 /* A cell of the flow path: a soil element at fixed stresses. */
 typedef struct suffusion_dam_cell_params {
-  double gradient_per_head;    /* a_i [1/m]: hydraulic gradient per metre of head drop at k_0 */
+  double gradient_per_head;    /* a_i [1/m]: hydraulic gradient per metre of head drop at k_0 (<= 1000) */
   double resistance_share;     /* rho_i: its share of the path's resistance at k_0 (sum <= 1) */
   double mean_stress_Pa;       /* p' > 0, held */
   double deviatoric_stress_Pa; /* q >= 0, held (below the initial peak strength) */
-  double area_m2;              /* the soil it stands for, per metre of dam (> 0) */
+  double area_m2;              /* the soil it stands for, per metre of dam (> 0, <= 1e6) */
 } suffusion_dam_cell_params;
 
 /* A watched point (crest, toe, a piezometer). */
 typedef struct suffusion_dam_point_params {
-  double settlement_per_head;   /* c_j [m/m]: settlement per metre of lagged head drop */
+  double settlement_per_head;   /* c_j [m/m]: settlement per metre of lagged head drop (each point factor within +-1e6) */
   double displacement_per_head; /* horizontal displacement per metre of lagged head drop [m/m] */
   double piezometer_per_head;   /* b_j: excess pore-pressure head per metre of head drop */
   double settlement_per_volumetric_strain[SUFFUSION_DAM_MAX_CELLS];   /* [m], per cell */
@@ -79,7 +79,7 @@ typedef struct suffusion_dam_params {
   suffusion_dam_point_params points[SUFFUSION_DAM_MAX_POINTS];
   double erosion_scale;           /* > 0: multiplies lambda_e in every cell */
   double discharge_shape_factor;  /* S >= 0: discharge Q = S k_0 h / R [m^2/s per metre] */
-  double total_fines_m2;          /* > 0: initial fines of the section per metre */
+  double total_fines_m2;          /* >= 1e-4: initial fines of the section per metre */
   double head_lag_s;              /* tau_h >= 0: consolidation lag of the head's share (0: none) */
   double strain_lag_s;            /* tau_e >= 0: lag of the erosion strains' share (0: none) */
   double initial_head_m;          /* h at time 0 (every lagged share starts at 0) */

@@ -15,6 +15,8 @@
 #include "suffusion/common/config.hpp"
 #include "suffusion/common/piecewise_linear.hpp"
 #include "suffusion/predictor/critical_state.hpp"
+#include "suffusion/predictor/erosion_residual_fines.hpp"
+#include "suffusion/predictor/permeability.hpp"
 
 namespace suffusion {
 
@@ -75,5 +77,10 @@ const SceneSchema& fem_schema();
 }
 
 FemScene make_fem_scene(const config::SceneTable& table);
+
+// The scene's soil laws as the predictor has them: the permeability (Eq 7.10 or 6.16) and the
+// residual-fines erosion law (Eq 7.42), for fem_ref's material and the dam model alike.
+PermeabilityParams scene_permeability(const FemScene& scene);
+ResidualFinesErosionParams scene_erosion_law(const FemScene& scene);
 
 }  // namespace suffusion
