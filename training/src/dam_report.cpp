@@ -87,6 +87,7 @@ struct CellFigures {
   int cells = 0;
   std::vector<RunFigures> runs;
   double rms_m = 0.0, wall_s = 0.0, worst_settlement = 0.0, worst_share = 0.0, worst_fines = 0.0;
+  double fitted_rms_m = 0.0, worst_fitted = 0.0;  // on the runs fitted
   std::string worst_where;
 };
 
@@ -203,9 +204,19 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
       c.runs.push_back(f);
     }
     c.rms_m = std::sqrt(sum / static_cast<double>(samples));
+    double fitted_sum = 0.0;  // the same on the runs fitted: what the model's form can reach
+    std::size_t fitted_samples = 0;
+    for (const DamRunPair& p : training) {
+      const RunFigures f = measure(fit, p, nullptr);
+      fitted_sum += f.sum_squares_m2;
+      fitted_samples += f.samples;
+      for (const std::string& point : settlement_points) c.worst_fitted = std::max(c.worst_fitted, f.settlement_error.at(point));
+    }
+    c.fitted_rms_m = std::sqrt(fitted_sum / static_cast<double>(fitted_samples));
     out << "cells " << std::setw(2) << n << "     rms settlement " << std::setprecision(3) << c.rms_m * 1e3
         << " mm; worst settlement error " << 100.0 * c.worst_settlement << " % (" << c.worst_where << "), erosion's share "
-        << 100.0 * c.worst_share << " %, fines content " << c.worst_fines << "; " << c.wall_s * 1e3 << " ms a run\n";
+        << 100.0 * c.worst_share << " %, fines content " << c.worst_fines << "; " << c.wall_s * 1e3
+        << " ms a run; on the runs fitted: rms " << c.fitted_rms_m * 1e3 << " mm, worst " << 100.0 * c.worst_fitted << " %\n";
     figures.push_back(c);
     if (n == o.written_cells) written = fit;
   }
