@@ -1,6 +1,7 @@
 #include "suffusion/training/dam_fit.hpp"
 
 #include <Eigen/Dense>
+#include <nlopt.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -255,6 +256,7 @@ class DamFitter {
     fit_resistance(m, kept);
     m.total_fines_m2 = 1.0;
     m.erosion_scale = fit_erosion_scale(m, kept);
+    refine_erosion(m, kept);
     return m;
   }
 
@@ -330,6 +332,43 @@ class DamFitter {
       }
     }
     return std::exp(0.5 * (a + b));
+  }
+
+  // The resistance shares and the erosion scale together against the cells' f_c (BOBYQA from
+  // the least-squares start): the shares drive the flux the model's own erosion feeds back on.
+  void refine_erosion(DamModelParams& m, const std::vector<int>& kept) const {
+    const std::size_t n = kept.size() + 1;
+    std::vector<double> x(n), lower(n, 0.0), upper(n, 1.0);
+    for (std::size_t i = 0; i < kept.size(); ++i) x[i] = m.cells[i].resistance_share;
+    x[kept.size()] = std::log(m.erosion_scale);
+    lower[kept.size()] = std::log(0.02);
+    upper[kept.size()] = std::log(50.0);
+    struct Context {
+      const DamFitter* fitter;
+      DamModelParams model;
+      const std::vector<int>* kept;
+    } context{this, m, &kept};
+    auto objective = [](unsigned count, const double* v, double*, void* data) {
+      Context& c = *static_cast<Context*>(data);
+      double shares = 0.0;
+      for (unsigned i = 0; i + 1 < count; ++i) shares += v[i];
+      const double scale = shares > 1.0 ? 1.0 / shares : 1.0;  // the model's bound: at most the whole path
+      for (unsigned i = 0; i + 1 < count; ++i) c.model.cells[i].resistance_share = v[i] * scale;
+      c.model.erosion_scale = std::exp(v[count - 1]);
+      return c.fitter->fines_misfit(c.model, *c.kept);
+    };
+    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(n));
+    nlopt_set_lower_bounds(opt, lower.data());
+    nlopt_set_upper_bounds(opt, upper.data());
+    nlopt_set_min_objective(opt, objective, &context);
+    nlopt_set_xtol_rel(opt, 1e-6);
+    nlopt_set_maxeval(opt, 400);
+    double best = 0.0;
+    const nlopt_result result = nlopt_optimize(opt, x.data(), &best);
+    nlopt_destroy(opt);
+    if (result < 0) return;  // keep the least-squares start
+    objective(static_cast<unsigned>(n), x.data(), nullptr, &context);
+    m = context.model;
   }
 
   CellTrajectories trajectories(const DamModelParams& m, std::size_t cells) const {

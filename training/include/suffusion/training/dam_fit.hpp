@@ -7,7 +7,8 @@
 //   resistance shares rho_i    R - 1 = sum_i rho_i (k_0/k_i - 1) with R = S k_0 h / Q and k_i of
 //                              fem_ref's f_c at the cell, eroding runs (non-negative least squares);
 //   erosion scale              one factor on lambda_e, the misfit of the cells' f_c (a search in
-//                              log scale: the model is not linear in it);
+//                              log scale: the model is not linear in it), then with the shares
+//                              against the same misfit (BOBYQA from the least-squares start);
 //   settlement per head c_j    and its lag tau_h, runs without erosion (the lag by a grid);
 //   influence weights w        of the erosion's share (the run minus its twin) on the cells'
 //                              lagged strains, ridge least squares, the lag tau_e by a grid;
