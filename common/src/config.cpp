@@ -367,6 +367,11 @@ const std::vector<double>& SceneTable::reals(const std::string& path) const {
   return get_as<std::vector<double>>(entry(path), path);
 }
 
+std::string SceneTable::beside_file(const std::string& path) const {
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? p.string() : (std::filesystem::path(file_).parent_path() / p).string();
+}
+
 bool SceneTable::given(const std::string& path) const {
   const auto it = entries_.find(path);
   return it != entries_.end() && it->second.given;

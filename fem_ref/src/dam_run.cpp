@@ -286,10 +286,7 @@ class DamRun {
         fines(nodes), flux_x_n(nodes), flux_y_n(nodes), shear(nodes);
     for (std::size_t n = 0; n < nodes; ++n) {
       const int node = static_cast<int>(n);
-      for (int c = 0; c < 2; ++c) {
-        const int dof = model_.dofs().displacement(node, c);
-        displacement[2 * n + static_cast<std::size_t>(c)] = model_.unknowns()[dof] - reference_[dof];
-      }
+      for (int c = 0; c < 2; ++c) displacement[2 * n + static_cast<std::size_t>(c)] = displacement_since_start_m(node, c);
       if (!corner[n]) continue;
       pressure[n] = model_.value(node, pore_pressure);
       porosity_n[n] = model_.value(node, porosity);

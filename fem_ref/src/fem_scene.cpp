@@ -1,7 +1,6 @@
 #include "suffusion/fem/fem_scene.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -28,26 +27,15 @@ std::vector<std::string> split_names(const std::string& text) {
   return names;
 }
 
-std::string history_path(const SceneTable& table) {
-  const std::filesystem::path file(table.text("seepage.history_file"));
-  return file.is_absolute() ? file.string() : (std::filesystem::path(table.file()).parent_path() / file).string();
-}
-
 // The head history of a table's keys: seepage.history_file, the history lists or the constant
 // seepage.head_drop. The first problem is thrown as BadInput naming the key, or the file, line
 // and value.
 PiecewiseLinear head_history(const SceneTable& table) {
-  if (!table.text("seepage.history_file").empty()) return read_head_history_csv(history_path(table));
-  const std::vector<double>& times = table.reals("seepage.history_times");
-  const std::vector<double>& heads = table.reals("seepage.history_heads");
-  if (times.empty() && heads.empty()) return {{0.0}, {table.real("seepage.head_drop")}};
-  if (times.size() != heads.size()) {
-    throw BadInput("key 'seepage.history_heads' holds " + std::to_string(heads.size()) + " heads for the " +
-                   std::to_string(times.size()) + " days of seepage.history_times; accepted: one per day");
+  if (table.text("seepage.history_file").empty() && table.reals("seepage.history_times").empty() &&
+      table.reals("seepage.history_heads").empty()) {
+    return {{0.0}, {table.real("seepage.head_drop")}};
   }
-  std::vector<std::string> where;
-  for (std::size_t k = 0; k < times.size(); ++k) where.push_back("key 'seepage.history_times[" + std::to_string(k) + "]'");
-  return checked_head_history(times, heads, where);
+  return table_head_history(table, "seepage.history_file", "seepage.history_times", "seepage.history_heads");
 }
 
 void check_head_history(const SceneTable& table, std::vector<Diagnostic>& out) {
@@ -277,9 +265,8 @@ FemScene make_fem_scene(const config::SceneTable& t) {
   const std::vector<double>& ys = t.reals("output.watch_y");
   if (xs.empty()) {  // the outline's points (check_watched_points allows this for the default names only)
     const double top = s.foundation_height_m + s.dam_height_m;
-    const double toe = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
     s.watched = {{"crest", 0.0, top}, {"slope_crest", s.crest_half_width_m, top},
-                 {"slope_toe", toe, s.foundation_height_m}, {"seepage_point", 0.5 * s.seepage_width_m, 0.0}};
+                 {"slope_toe", s.toe_x_m(), s.foundation_height_m}, {"seepage_point", 0.5 * s.seepage_width_m, 0.0}};
   } else {
     for (std::size_t k = 0; k < names.size(); ++k) s.watched.push_back({names[k], xs[k], ys[k]});
   }

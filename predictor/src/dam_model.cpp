@@ -18,13 +18,13 @@ double void_ratio_of(double porosity) { return porosity / (1.0 - porosity); }
 // (1 - E)/x takes 1 - E as expm1, so that it stays exact for dt << tau, and divides by x rather
 // than multiplying by tau/dt, which overflows for a reading a subnormal time after the last (its
 // limit at x = 0 is 1).
-DamModel::LagStep DamModel::LagStep::of(double tau_s, double dt_s) {
+LagStep LagStep::of(double tau_s, double dt_s) {
   if (!(tau_s > 0.0)) return {0.0, 0.0};
   const double x = dt_s / tau_s;
   return {std::exp(-x), x > 0.0 ? -std::expm1(-x) / x : 1.0};
 }
 
-double DamModel::LagStep::operator()(double lagged, double x0, double x1) const {
+double LagStep::operator()(double lagged, double x0, double x1) const {
   return x1 + (lagged - x0) * decay - (x1 - x0) * ramp;
 }
 

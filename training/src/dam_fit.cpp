@@ -82,16 +82,11 @@ Eigen::VectorXd solve_least_squares(const Eigen::MatrixXd& A, const Eigen::Vecto
   return x;
 }
 
-// The exact first-order lag (dx_lag/dt = (x - x_lag)/tau) of a daily series, x linear within a
-// day, starting at 0: what the model applies.
+// A daily series through the model's lag, starting at 0 (the rows the fits read start at 1).
 std::vector<double> lagged(const std::vector<double>& x, double dt_s, double tau_s) {
-  if (tau_s <= 0.0) return x;
+  const LagStep step = LagStep::of(tau_s, dt_s);
   std::vector<double> y(x.size(), 0.0);
-  const double e = std::exp(-dt_s / tau_s), g = tau_s / dt_s * (1.0 - e);
-  for (std::size_t k = 1; k < x.size(); ++k) {
-    const double slope = x[k] - x[k - 1];
-    y[k] = x[k] - slope + (y[k - 1] - x[k - 1]) * e + slope * (1.0 - g);
-  }
+  for (std::size_t k = 1; k < x.size(); ++k) y[k] = step(y[k - 1], x[k - 1], x[k]);
   return y;
 }
 
@@ -121,8 +116,7 @@ DamSoilParams dam_soil(const FemScene& s) {
 }
 
 double dam_section_fines_m2(const FemScene& s) {
-  const double toe_x = s.crest_half_width_m + s.slope_run_per_rise * s.dam_height_m;
-  const double area_m2 = s.length_m * s.foundation_height_m + 0.5 * (s.crest_half_width_m + toe_x) * s.dam_height_m;
+  const double area_m2 = s.length_m * s.foundation_height_m + 0.5 * (s.crest_half_width_m + s.toe_x_m()) * s.dam_height_m;
   return area_m2 * (1.0 - s.initial_porosity) * s.initial_fines_content;
 }
 

@@ -59,10 +59,12 @@ double sum_squares(const std::vector<double>& a, const std::vector<double>& b) {
 
 struct PointSeries {
   std::map<std::string, std::vector<double>> settlement, share, fines;  // per point
+  std::vector<DamOutput> outputs;                                       // the whole prediction
 };
 
 PointSeries model_series(const DamFit& fit, const std::vector<DamOutput>& full, const std::vector<DamOutput>& head_only) {
   PointSeries s;
+  s.outputs = full;
   for (std::size_t j = 0; j < fit.point_names.size(); ++j) {
     const std::string& p = fit.point_names[j];
     for (std::size_t k = 0; k < full.size(); ++k) {
@@ -95,8 +97,7 @@ RunFigures measure(const DamFit& fit, const DamRunPair& pair, PointSeries* keep)
   DamFit no_strains = fit;
   no_strains.model.soil.suffusion_strains = false;
   const DamPrediction full = predict_dam_run(fit, pair.eroding);
-  DamRun consolidating = pair.eroding;
-  const PointSeries m = model_series(fit, full.outputs, predict_dam_run(no_strains, consolidating).outputs);
+  const PointSeries m = model_series(fit, full.outputs, predict_dam_run(no_strains, pair.eroding).outputs);
   RunFigures f;
   f.run = pair.eroding.name;
   f.wall_s = full.wall_s;
@@ -116,6 +117,31 @@ RunFigures measure(const DamFit& fit, const DamRunPair& pair, PointSeries* keep)
   }
   if (keep) *keep = m;
   return f;
+}
+
+// The days at which dam-cells.csv compares the cells' gradients with fem_ref's.
+constexpr std::size_t gradient_days[] = {1, 5, 10, 20, 40, 80};
+
+// dam-cells.csv's rows of a run: each cell's worst f_c error, its day of half loss in fem_ref and
+// in the model, and the ratio of their gradients.
+void write_cell_rows(std::ostream& cells, const DamFit& fit, const DamRun& run, const std::vector<DamOutput>& outputs) {
+  auto half_day = [&](const std::vector<double>& f) {
+    const double half = 0.5 * (f.front() + run.scene.residual_fines_content);
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      if (f[k] <= half) return static_cast<double>(k);
+    }
+    return HUGE_VAL;
+  };
+  for (std::size_t i = 0; i < fit.cell_names.size(); ++i) {
+    const std::vector<double>& fem = run.at("fines_content_" + fit.cell_names[i]);
+    std::vector<double> model;
+    for (const DamOutput& o : outputs) model.push_back(o.cell_fines_content[i]);
+    cells << run.name << ',' << fit.cell_names[i] << ',' << max_abs_error(model, fem) << ',' << half_day(fem) << ','
+          << half_day(model);
+    const std::vector<double>& g = run.at("gradient_" + fit.cell_names[i]);
+    for (const std::size_t day : gradient_days) cells << ',' << outputs[day].cell_gradient[i] / g[day];
+    cells << '\n';
+  }
 }
 
 std::vector<double> days_of(const DamRun& run) {
@@ -221,9 +247,10 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
     if (n == o.written_cells) written = fit;
   }
   if (written.model.cell_count == 0) throw BadInput("train fit-dam: --cells " + std::to_string(o.written_cells) + " is not among the fitted counts");
-  write_params(o, sweep, written, training, testing, *std::find_if(figures.begin(), figures.end(), [&](const CellFigures& c) {
+  const CellFigures& written_figures = *std::find_if(figures.begin(), figures.end(), [&](const CellFigures& c) {
     return c.cells == o.written_cells;
-  }));
+  });
+  write_params(o, sweep, written, training, testing, written_figures);
   out << "parameters   " << o.out << " (" << o.written_cells << " cells: " << [&] {
     std::string names;
     for (const std::string& c : written.cell_names) names += (names.empty() ? "" : " ") + c;
@@ -235,32 +262,12 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
   table << "run,point,settlement_error,erosion_share_error,fines_content_error,final_settlement_error\n";
   std::ofstream cells(fs::path(o.report_dir) / "dam-cells.csv");
   cells << "run,cell,fines_content_error,fem_day_half_loss,model_day_half_loss";
-  const std::size_t gradient_days[] = {1, 5, 10, 20, 40, 80};
   for (const std::size_t day : gradient_days) cells << ",gradient_ratio_day" << day;  // the model's over fem_ref's
   cells << '\n';
   for (const DamRunPair& p : testing) {
-    const DamPrediction prediction = predict_dam_run(written, p.eroding);
-    for (std::size_t i = 0; i < written.cell_names.size(); ++i) {
-      const std::vector<double>& fem = p.eroding.at("fines_content_" + written.cell_names[i]);
-      std::vector<double> model;
-      for (const DamOutput& out_k : prediction.outputs) model.push_back(out_k.cell_fines_content[i]);
-      auto half_day = [&](const std::vector<double>& f) {
-        const double half = 0.5 * (f.front() + p.eroding.scene.residual_fines_content);
-        for (std::size_t k = 0; k < f.size(); ++k) {
-          if (f[k] <= half) return static_cast<double>(k);
-        }
-        return HUGE_VAL;
-      };
-      cells << p.eroding.name << ',' << written.cell_names[i] << ',' << max_abs_error(model, fem) << ',' << half_day(fem)
-            << ',' << half_day(model);
-      const std::vector<double>& g = p.eroding.at("gradient_" + written.cell_names[i]);
-      for (const std::size_t day : gradient_days) cells << ',' << prediction.outputs[day].cell_gradient[i] / g[day];
-      cells << '\n';
-    }
-  }
-  for (const DamRunPair& p : testing) {
     PointSeries m;
     const RunFigures f = measure(written, p, &m);
+    write_cell_rows(cells, written, p.eroding, m.outputs);
     for (const std::string& point : written.point_names) {
       table << f.run << ',' << point << ',' << f.settlement_error.at(point) << ',' << f.share_error.at(point) << ','
             << f.fines_error.at(point) << ',' << f.final_settlement_error.at(point) << '\n';
@@ -326,10 +333,7 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
     const double coarse_rms = std::sqrt(fem_coarse_sum / static_cast<double>(fine_samples));
     const double model_rms = std::sqrt(model_fine_sum / static_cast<double>(fine_samples));
     speed.series.push_back({"fem_ref 1 m vs 0.5 m", {fem_coarse_wall / runs}, {coarse_rms}, true, 2});
-    const double written_wall_s = std::find_if(figures.begin(), figures.end(), [&](const CellFigures& c) {
-                                    return c.cells == o.written_cells;
-                                  })->wall_s;
-    speed.series.push_back({"dam model (" + std::to_string(o.written_cells) + " cells) vs 0.5 m", {written_wall_s}, {model_rms},
+    speed.series.push_back({"dam model (" + std::to_string(o.written_cells) + " cells) vs 0.5 m", {written_figures.wall_s}, {model_rms},
                             true, 3});
     out << "fem_ref 0.5 m " << fem_fine_wall / runs << " s a run (" << fine_runs << " runs; fem_ref 1 m on them "
         << fem_coarse_wall / runs << " s); fem_ref 1 m against it: rms " << coarse_rms * 1e3

@@ -1,7 +1,6 @@
 #include "suffusion/element_files/dam_scene.hpp"
 
 #include <cmath>
-#include <filesystem>
 
 #include "suffusion/common/bad_input.hpp"
 #include "suffusion/common/output_bounds.hpp"
@@ -17,11 +16,6 @@ namespace {
 // Output times closer than this share of the interval to the duration are the duration: 350 d
 // in steps of 0.1 d does not end in a step of 1e-9 s.
 constexpr double same_time_share = 1e-9;
-
-std::string beside_scene(const SceneTable& table, const std::string& path) {
-  const std::filesystem::path file(path);
-  return file.is_absolute() ? file.string() : (std::filesystem::path(table.file()).parent_path() / file).string();
-}
 
 std::vector<BoundKey<DamScene>> make_dam_keys() {
   using K = ValueKind;
@@ -55,16 +49,7 @@ const std::vector<BoundKey<DamScene>>& dam_keys() {
 
 // The history of [head]; BadInput naming the key, or the file, line and value.
 PiecewiseLinear head_history(const SceneTable& table) {
-  if (!table.text("head.file").empty()) return read_head_history_csv(beside_scene(table, table.text("head.file")));
-  const std::vector<double>& times = table.reals("head.times");
-  const std::vector<double>& heads = table.reals("head.heads");
-  if (times.size() != heads.size()) {
-    throw BadInput("key 'head.heads' holds " + std::to_string(heads.size()) + " heads for the " +
-                   std::to_string(times.size()) + " days of head.times; accepted: one per day");
-  }
-  std::vector<std::string> where;
-  for (std::size_t k = 0; k < times.size(); ++k) where.push_back("key 'head.times[" + std::to_string(k) + "]'");
-  return checked_head_history(times, heads, where);
+  return table_head_history(table, "head.file", "head.times", "head.heads");
 }
 
 double duration_s(const SceneTable& table, const PiecewiseLinear& head) {
@@ -124,7 +109,7 @@ const SceneSchema& dam_schema() {
 DamScene make_dam_scene(const config::SceneTable& table) {
   DamScene scene;
   config::fill_members(table, config::dam_keys(), scene);
-  scene.params_file = config::beside_scene(table, table.text("params"));
+  scene.params_file = table.beside_file(table.text("params"));
   scene.head_m = config::head_history(table);
   scene.duration_s = config::duration_s(table, scene.head_m);
   scene.run_file = table.text("output.file").empty() ? "runs/" + scene.name + ".h5" : table.text("output.file");

@@ -34,4 +34,18 @@ PiecewiseLinear read_head_history_csv(const std::string& path) {
   return checked_head_history(std::move(times_s), csv_column(csv, "head_m"), where);
 }
 
+PiecewiseLinear table_head_history(const config::SceneTable& table, const std::string& file_key,
+                                   const std::string& times_key, const std::string& heads_key) {
+  if (!table.text(file_key).empty()) return read_head_history_csv(table.beside_file(table.text(file_key)));
+  const std::vector<double>& times = table.reals(times_key);
+  const std::vector<double>& heads = table.reals(heads_key);
+  if (times.size() != heads.size()) {
+    throw BadInput("key '" + heads_key + "' holds " + std::to_string(heads.size()) + " heads for the " +
+                   std::to_string(times.size()) + " days of " + times_key + "; accepted: one per day");
+  }
+  std::vector<std::string> where;
+  for (std::size_t k = 0; k < times.size(); ++k) where.push_back("key '" + times_key + "[" + std::to_string(k) + "]'");
+  return checked_head_history(times, heads, where);
+}
+
 }  // namespace suffusion

@@ -61,6 +61,8 @@ class SceneTable {
   const std::vector<double>& reals(const std::string& path) const;
 
   bool given(const std::string& path) const;  // set in the file (not defaulted)
+  // A path a key of this file gives: relative to the file's folder unless absolute.
+  std::string beside_file(const std::string& path) const;
   SourcePosition where(const std::string& path) const;
 
   // A diagnostic about a key of this table, positioned where the key stands in the file.

@@ -29,6 +29,7 @@ struct FemScene {
   double length_m = 0.0, foundation_height_m = 0.0, dam_height_m = 0.0;
   double crest_half_width_m = 0.0, slope_run_per_rise = 0.0;
   double element_size_m = 0.0;
+  double toe_x_m() const { return crest_half_width_m + slope_run_per_rise * dam_height_m; }  // the slope's toe
 
   // Seepage point: bottom nodes with x <= seepage_width_m, held at the excess pore pressure of
   // a head below the ground surface's: head_drop_m [m] against time [s], linear between its

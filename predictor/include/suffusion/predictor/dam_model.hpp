@@ -126,6 +126,15 @@ ParameterCheck check(const DamSettings& settings);
 // All memory inside the object (no heap); copyable; step, forecast and time_to_threshold
 // allocate nothing and throw nothing. Errors are suffusion_status values (predictor.h): a call
 // that fails changes nothing.
+// The model's lags: x_lag at the end of a sub-step of dt_s of the filter tau dx_lag/dt = x - x_lag
+// with x linear over it (tau = 0: x_lag = x). Public so that the training lags its series as
+// the model does (dam_model.cpp).
+struct LagStep {
+  double decay, ramp;
+  static LagStep of(double tau_s, double dt_s);
+  double operator()(double lagged, double x0, double x1) const;
+};
+
 class DamModel {
  public:
   DamModel(const DamModelParams& params, const DamSettings& settings);  // both pass check()
@@ -157,13 +166,6 @@ class DamModel {
     double lagged_volumetric_strain, lagged_shear_strain;
     ConstantStressTerms strain_terms;  // of (e, f_c) now: the next increment's "before"
     bool failed;
-  };
-  // x_lag at the end of a sub-step of the filter tau dx_lag/dt = x - x_lag with x linear over it
-  // (dam_model.cpp).
-  struct LagStep {
-    double decay, ramp;
-    static LagStep of(double tau_s, double dt_s);
-    double operator()(double lagged, double x0, double x1) const;
   };
   struct LagSteps {
     double step_s;  // the sub-step they are for (0: none yet)
