@@ -32,7 +32,8 @@ static_assert(offsetof(suffusion_dam_reading, time_s) == offsetof(DamReading, ti
 static_assert(same_size<suffusion_dam_settings, DamSettings>);
 static_assert(offsetof(suffusion_dam_settings, max_step_s) == offsetof(DamSettings, max_step_s) &&
               offsetof(suffusion_dam_settings, calibrated_head_min_m) == offsetof(DamSettings, calibrated_head_min_m) &&
-              offsetof(suffusion_dam_settings, calibrated_head_max_m) == offsetof(DamSettings, calibrated_head_max_m));
+              offsetof(suffusion_dam_settings, calibrated_head_max_m) == offsetof(DamSettings, calibrated_head_max_m) &&
+              offsetof(suffusion_dam_settings, max_erosion_per_step) == offsetof(DamSettings, max_erosion_per_step));
 static_assert(same_size<suffusion_dam_output, DamOutput>);
 #define SUFFUSION_SAME_OFFSET(field) offsetof(suffusion_dam_output, field) == offsetof(DamOutput, field)
 static_assert(SUFFUSION_SAME_OFFSET(time_s) && SUFFUSION_SAME_OFFSET(head_m) &&
@@ -114,6 +115,7 @@ void suffusion_dam_default_settings(suffusion_dam_settings* settings) {
   settings->max_step_s = defaults.max_step_s;
   settings->calibrated_head_min_m = defaults.calibrated_head_min_m;
   settings->calibrated_head_max_m = defaults.calibrated_head_max_m;
+  settings->max_erosion_per_step = defaults.max_erosion_per_step;
 }
 
 suffusion_status suffusion_dam_create(const suffusion_dam_params* params, const suffusion_dam_settings* settings,
@@ -126,7 +128,8 @@ suffusion_status suffusion_dam_create(const suffusion_dam_params* params, const 
   suffusion_dam_default_settings(&chosen);
   if (settings != nullptr) chosen = *settings;
   const DamModelParams p = to_cpp(*params);
-  const DamSettings s{chosen.max_step_s, chosen.calibrated_head_min_m, chosen.calibrated_head_max_m};
+  const DamSettings s{chosen.max_step_s, chosen.calibrated_head_min_m, chosen.calibrated_head_max_m,
+                     chosen.max_erosion_per_step};
   if (const ParameterCheck problem = check_c(*params, p, s)) {
     if (message != nullptr && message_size > 0) format_problem(*problem, message, message_size);
     return SUFFUSION_ERROR_INVALID_PARAMETER;

@@ -157,6 +157,7 @@ ParameterCheck check(const DamModelParams& p) {
 
 ParameterCheck check(const DamSettings& s) {
   if (auto e = require_positive("settings.max_step_s", s.max_step_s)) return e;
+  if (auto e = require_positive("settings.max_erosion_per_step", s.max_erosion_per_step)) return e;
   if (auto e = require_finite("settings.calibrated_head_min_m", s.calibrated_head_min_m)) return e;
   if (!(s.calibrated_head_max_m >= s.calibrated_head_min_m) || !std::isfinite(s.calibrated_head_max_m)) {
     return ParameterProblem{"settings.calibrated_head_max_m", s.calibrated_head_max_m,

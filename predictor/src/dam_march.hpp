@@ -20,22 +20,28 @@ inline bool valid_reading(const DamReading& r) {
 template <class Visit>
 DamModel::MarchEnd DamModel::advance(State& s, double t_end, double h_end, long& steps_left, Visit visit) const {
   // Compared as a double first: a span far ahead needs more sub-steps than any integer holds.
-  // At least one: a span far below max_step_s divides to 0 (a march would stand still).
-  const double quotient = std::ceil((t_end - s.time_s) / settings_.max_step_s);
-  const double needed = quotient < 1.0 ? 1.0 : quotient;
-  if (!(needed <= static_cast<double>(steps_left))) return MarchEnd::out_of_steps;
-  const auto n = static_cast<long>(needed);
-  steps_left -= n;
-  const double t_start = s.time_s, h_start = s.head_m;
-  for (long k = 1; k <= n; ++k) {
-    // The last sub-step ends on the reading exactly, whatever the rounding of the fractions.
-    const double fraction = static_cast<double>(k) / static_cast<double>(n);
-    const bool last = k == n;
-    substep(s, last ? t_end : t_start + (t_end - t_start) * fraction,
-            last ? h_end : h_start + (h_end - h_start) * fraction);
-    if (!visit(s)) return MarchEnd::stopped;
+  if (!(std::ceil((t_end - s.time_s) / settings_.max_step_s) <= static_cast<double>(steps_left))) {
+    return MarchEnd::out_of_steps;
   }
-  return MarchEnd::done;
+  const double t_start = s.time_s, h_start = s.head_m, span = t_end - t_start;
+  CellRates beta;
+  for (;;) {
+    if (steps_left <= 0) return MarchEnd::out_of_steps;
+    const double fastest = decay_rates(s, beta);
+    const double longest =
+        fastest * settings_.max_step_s > settings_.max_erosion_per_step ? settings_.max_erosion_per_step / fastest
+                                                                       : settings_.max_step_s;
+    // The fewest equal sub-steps over what is left; at least one: a span far below the longest
+    // step divides to 0 (a march would stand still).
+    const double left = t_end - s.time_s, quotient = std::ceil(left / longest);
+    const bool last = !(quotient > 1.0);
+    // The last sub-step ends on the reading exactly, whatever the rounding of the fractions.
+    const double t1 = last ? t_end : s.time_s + left / quotient;
+    substep(s, t1, last ? h_end : h_start + (h_end - h_start) * ((t1 - t_start) / span), beta);
+    --steps_left;
+    if (!visit(s)) return MarchEnd::stopped;
+    if (last) return MarchEnd::done;
+  }
 }
 
 template <class Visit>

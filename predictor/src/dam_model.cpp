@@ -91,17 +91,29 @@ double DamModel::decay_rate(int i, double fines_content, double head_per_resista
          solid * solid;
 }
 
+double DamModel::decay_rates(const State& s, CellRates& beta) const {
+  const double per_resistance = s.head_m / s.resistance;
+  const double f_rhs = params_.soil.erosion.residual_fines_content;
+  double fastest = 0.0;
+  for (int i = 0; i < params_.cell_count; ++i) {
+    beta[i] = decay_rate(i, s.cells[i].fines_content, per_resistance);
+    const double rate = beta[i] * (s.cells[i].fines_content - f_rhs);
+    fastest = rate > fastest ? rate : fastest;
+  }
+  const double erodible = params_.soil.initial_fines_content - f_rhs;
+  return erodible > 0.0 ? fastest / erodible : 0.0;  // f_c0 <= f_rhs: nothing ever erodes
+}
+
 // The predictor-corrector of the erosion: beta at the start gives the half-step state, beta
 // there (at the midpoint head) the step from the start. Of the half-step state only f_c and R
 // enter beta, so only they are kept; a cell with nothing left to erode keeps its k.
-void DamModel::erode(State& s, double dt, double h_start, double h_mid) const {
+void DamModel::erode(State& s, double dt, double h_mid, const CellRates& beta_start) const {
   const double f_rhs = params_.soil.erosion.residual_fines_content;
   std::array<double, dam_max_cells> half_fines;
   double r_half = free_share_;
-  const double start_per_resistance = h_start / s.resistance;
   for (int i = 0; i < params_.cell_count; ++i) {
     const CellState& c = s.cells[i];
-    const double beta = decay_rate(i, c.fines_content, start_per_resistance);
+    const double beta = beta_start[i];
     half_fines[i] = beta > 0.0 ? f_rhs + (c.fines_content - f_rhs) * std::exp(-0.5 * beta * dt) : c.fines_content;
     const double k = beta > 0.0 ? permeability_at(porosity_at(half_fines[i]), half_fines[i]) : c.permeability_m_s;
     r_half += cell_constants_[i].resistance_per_unit_k / k;
@@ -137,11 +149,11 @@ void DamModel::strain(CellState& c, int i) const {
   c.strain_terms = after;
 }
 
-void DamModel::substep(State& s, double t_end, double h_end) const {
+void DamModel::substep(State& s, double t_end, double h_end, const CellRates& beta_start) const {
   const double dt = t_end - s.time_s, h_start = s.head_m;
   std::array<double, dam_max_cells> fines_before;
   for (int i = 0; i < params_.cell_count; ++i) fines_before[i] = s.cells[i].fines_content;
-  erode(s, dt, h_start, 0.5 * (h_start + h_end));
+  erode(s, dt, 0.5 * (h_start + h_end), beta_start);
   if (s.lags.step_s != dt) s.lags = {dt, LagStep::of(params_.head_lag_s, dt), LagStep::of(params_.strain_lag_s, dt)};
   const LagStep& strain_lag = s.lags.strain;
   for (int i = 0; i < params_.cell_count; ++i) {

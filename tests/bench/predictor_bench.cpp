@@ -100,15 +100,17 @@ void BM_DamDailyStep(benchmark::State& state) {
       benchmark::Counter(steps * cells * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// The 350-day forecast with daily outputs under a constant 4-m head, from the start.
+// The 350-day forecast under a constant 4-m head, from the start, with an output every
+// range(1) days (the sub-steps at most that long).
 void BM_DamForecast350Days(benchmark::State& state) {
   suffusion_dam* dam = make_dam(static_cast<int>(state.range(0)));
+  const double interval_s = static_cast<double>(state.range(1)) * day_s;
   const suffusion_dam_reading path[] = {{350 * day_s, 4.0}};
   std::vector<suffusion_dam_output> outputs(351);
   size_t written = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        suffusion_dam_forecast(dam, path, 1, 350 * day_s, day_s, outputs.data(), outputs.size(), &written));
+        suffusion_dam_forecast(dam, path, 1, 350 * day_s, interval_s, outputs.data(), outputs.size(), &written));
   }
   suffusion_dam_destroy(dam);
   state.counters["outputs"] = static_cast<double>(written);
@@ -118,7 +120,7 @@ BENCHMARK(BM_StepOneMinute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepOneMinuteStressChange)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForecastGsC5)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DamDailyStep)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DamForecast350Days)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DamForecast350Days)->Args({4, 1})->Args({8, 1})->Args({8, 7})->Args({8, 14})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // Dam parameter files (kind = "dam_params"): a set written and read back is the same set, bit for
-// bit; a file of another kind is refused naming its kind; a bad value is named by its key, whether
+// bit; settings left out take their defaults; a file of another kind is refused naming its kind; a bad value is named by its key, whether
 // the schema or the model's check finds it.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ DamParamsFile fitted_set() {
   f.model = dam_test::thesis_dam(5);
   f.model.points[1].settlement_per_shear_strain[3] = -0.0;  // the sign of a zero survives
   f.model.cells[2].gradient_per_head = 0.1 + 0.2;           // all 17 digits matter
-  f.settings = {0.5 * 86400.0, 1.0 / 3.0, 4.5};
+  f.settings = {0.5 * 86400.0, 1.0 / 3.0, 4.5, 0.05};
   f.point_names = {"crest", "slope_toe"};
   f.training_runs = "dam-steady, dam-rising";
   f.held_out_runs = "dam-seasonal";
@@ -41,6 +41,7 @@ void expect_same(const DamParamsFile& a, const DamParamsFile& b) {
             std::bit_cast<std::uint64_t>(b.settings.calibrated_head_min_m));
   EXPECT_EQ(a.settings.max_step_s, b.settings.max_step_s);
   EXPECT_EQ(a.settings.calibrated_head_max_m, b.settings.calibrated_head_max_m);
+  EXPECT_EQ(a.settings.max_erosion_per_step, b.settings.max_erosion_per_step);
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.point_names, b.point_names);
   EXPECT_EQ(a.training_runs, b.training_runs);
@@ -79,6 +80,24 @@ TEST(DamParamsFile, WrittenAndReadBackIsTheSameSetBitForBit) {
   expect_same(set, read);
   EXPECT_EQ(dam_params_toml(read), dam_params_toml(set));
   EXPECT_TRUE(std::signbit(read.model.points[1].settlement_per_shear_strain[3]));
+}
+
+// The settings say how the model steps, not what was fitted: a file without them (one written
+// before max_erosion_per_step existed) takes DamSettings' defaults.
+TEST(DamParamsFile, SettingsLeftOutTakeTheirDefaults) {
+  testing::TempDir dir;
+  std::string text = dam_params_toml(fitted_set());
+  for (const char* key : {"max_step = ", "calibrated_head_min = ", "calibrated_head_max = ", "max_erosion_per_step = "}) {
+    const std::size_t at = text.find(std::string("\n") + key) + 1;
+    text.erase(at, text.find('\n', at) + 1 - at);
+  }
+  std::ofstream(dir / "old.toml") << text;
+  const DamParamsFile read = read_dam_params_file((dir / "old.toml").string());
+  const DamSettings defaults;
+  EXPECT_EQ(read.settings.max_step_s, defaults.max_step_s);
+  EXPECT_EQ(read.settings.calibrated_head_min_m, defaults.calibrated_head_min_m);
+  EXPECT_EQ(read.settings.calibrated_head_max_m, defaults.calibrated_head_max_m);
+  EXPECT_EQ(read.settings.max_erosion_per_step, defaults.max_erosion_per_step);
 }
 
 TEST(DamParamsFile, AFileOfAnotherKindIsRefusedNamingItsKind) {

@@ -101,6 +101,9 @@ TEST(DamCApi, AnInvalidParameterIsNamedInTheMessage) {
   settings.max_step_s = 0.0;
   EXPECT_EQ(refusal([](P&) {}, &settings), "parameter settings.max_step_s = 0: accepted > 0");
   suffusion_dam_default_settings(&settings);
+  settings.max_erosion_per_step = -0.1;
+  EXPECT_EQ(refusal([](P&) {}, &settings), "parameter settings.max_erosion_per_step = -0.10000000000000001: accepted > 0");
+  suffusion_dam_default_settings(&settings);
   settings.calibrated_head_max_m = -1.0;
   EXPECT_EQ(refusal([](P&) {}, &settings),
             "parameter settings.calibrated_head_max_m = -1: accepted >= settings.calibrated_head_min_m");

@@ -17,7 +17,8 @@ namespace {
 
 constexpr double day_s = 86400.0;
 
-DamSettings daily(double max_step_s = day_s) { return {max_step_s, 0.0, 1e3}; }
+// Sub-steps of max_step_s alone (no erosion control): the scheme's own order and exactness.
+DamSettings daily(double max_step_s = day_s) { return {max_step_s, 0.0, 1e3, 1e300}; }
 
 // Erodes three times faster than the thesis dam's cells: f_c near f_rhs within 120 days.
 constexpr double fast_gradient_per_head = 0.12;
@@ -55,12 +56,12 @@ double closed_form_fines(const DamModelParams& p, double t_s) {
   return 1.0 - 0.5 * (low + high);
 }
 
-// The model stepped daily at a constant head, its f_c at each day.
-std::vector<double> fines_at_constant_head(const DamModelParams& p, const DamSettings& s, int days) {
+// The model stepped at a constant head with a reading every `every_days`, its f_c at each.
+std::vector<double> fines_at_constant_head(const DamModelParams& p, const DamSettings& s, int days, int every_days = 1) {
   DamModel model(p, s);
   std::vector<double> fines;
   DamOutput out{};
-  for (int d = 1; d <= days; ++d) {
+  for (int d = every_days; d <= days; d += every_days) {
     EXPECT_EQ(model.step({d * day_s, p.initial_head_m}, out), SUFFUSION_OK);
     fines.push_back(out.cell_fines_content[0]);
   }
@@ -97,6 +98,29 @@ TEST(DamModel, SubStepsConvergeAtSecondOrder) {
   }
   EXPECT_NEAR(errors[0] / errors[1], 4.0, 0.5) << errors[0] << " " << errors[1];
   EXPECT_NEAR(errors[1] / errors[2], 4.0, 0.5) << errors[1] << " " << errors[2];
+}
+
+// Readings every 14 days with sub-steps of up to 14 days: the erosion control (the default
+// max_erosion_per_step, 0.1 of the erodible fines a sub-step) shortens them while the cell erodes
+// fast and keeps f_c within 3e-5 of the closed form over 126 days (measured 9.2e-6); 14-day
+// sub-steps alone miss it by more than 3e-4 (measured 1.1e-3).
+TEST(DamModel, ErosionControlKeepsLongStepsAccurate) {
+  const DamModelParams p = one_cell(4.0);
+  auto worst_error = [&](const DamSettings& s) {
+    const std::vector<double> fines = fines_at_constant_head(p, s, 126, 14);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < fines.size(); ++k) {
+      worst = std::max(worst, std::fabs(fines[k] - closed_form_fines(p, 14.0 * static_cast<double>(k + 1) * day_s)));
+    }
+    return worst;
+  };
+  DamSettings controlled;
+  controlled.max_step_s = 14.0 * day_s;
+  EXPECT_EQ(controlled.max_erosion_per_step, 0.1);
+  const double with_control = worst_error(controlled);
+  const double without = worst_error(daily(14.0 * day_s));
+  EXPECT_LT(with_control, 3e-5);
+  EXPECT_GT(without, 3e-4);
 }
 
 // lambda_e = 0: nothing erodes, so the settlement is c_j h_lag with h_lag = h (1 - exp(-t/tau))

@@ -152,7 +152,6 @@ std::vector<DamOutput> simulate(const DamModelParams& model, const DamSettings& 
 class DamFitter {
  public:
   DamFitter(const std::vector<DamRunPair>& runs) : runs_(runs), names_(candidates(runs.front().eroding)) {
-    settings_.max_step_s = units::day;
     settings_.calibrated_head_min_m = std::numeric_limits<double>::infinity();
     settings_.calibrated_head_max_m = 0.0;
     for (const DamRunPair& r : runs_) {

@@ -1,6 +1,7 @@
 #include "suffusion/training/dam_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> settlement_points{"crest", "slope_toe"};
+
+// The step lengths [d] the written model is also measured at.
+constexpr std::array<std::size_t, 5> dam_report_step_days{1, 2, 4, 7, 14};
 
 bool held_out(const DamRun& run) {
   if (run.shape == "seasonal") return true;
@@ -117,6 +121,19 @@ RunFigures measure(const DamFit& fit, const DamRunPair& pair, PointSeries* keep)
   }
   if (keep) *keep = m;
   return f;
+}
+
+// The run at every `stride`-th day: the readings of a monitor that reads less often.
+DamRun every(const DamRun& run, std::size_t stride) {
+  DamRun r = run;
+  auto thin = [stride](const std::vector<double>& v) {
+    std::vector<double> kept;
+    for (std::size_t k = 0; k < v.size(); k += stride) kept.push_back(v[k]);
+    return kept;
+  };
+  r.t_s = thin(run.t_s);
+  for (auto& [name, values] : r.series) values = thin(values);
+  return r;
 }
 
 // The days at which dam-cells.csv compares the cells' gradients with fem_ref's.
@@ -339,6 +356,43 @@ int fit_and_report_dam(const DamFitOptions& o, std::ostream& out) {
         << fem_coarse_wall / runs << " s); fem_ref 1 m against it: rms " << coarse_rms * 1e3
         << " mm; the dam model against it: rms " << model_rms * 1e3 << " mm\n";
   }
+
+  // The written model stepped at longer intervals (readings and sub-steps every `stride` days),
+  // measured at those days against fem_ref and against its own daily steps (what the longer
+  // steps alone cost): the speed a forecast gains against the accuracy it loses.
+  std::vector<PointSeries> daily(testing.size());
+  for (std::size_t r = 0; r < testing.size(); ++r) measure(written, testing[r], &daily[r]);
+  std::vector<double> step_x, step_y;
+  for (const std::size_t stride : dam_report_step_days) {
+    DamFit stepped = written;
+    stepped.settings.max_step_s = static_cast<double>(stride) * units::day;
+    double sum = 0.0, wall = 0.0, worst = 0.0, own_sum = 0.0;
+    std::size_t samples = 0;
+    for (std::size_t r = 0; r < testing.size(); ++r) {
+      const DamRunPair& p = testing[r];
+      PointSeries m;
+      const RunFigures f = measure(stepped, {every(p.eroding, stride), every(p.consolidating, stride)}, &m);
+      sum += f.sum_squares_m2;
+      samples += f.samples;
+      wall += f.wall_s / static_cast<double>(testing.size());
+      for (const std::string& point : settlement_points) {
+        worst = std::max(worst, f.settlement_error.at(point));
+        for (std::size_t k = 1; k < m.settlement.at(point).size(); ++k) {
+          own_sum += std::pow(m.settlement.at(point)[k] - daily[r].settlement.at(point)[k * stride], 2);
+        }
+      }
+    }
+    step_x.push_back(wall);
+    step_y.push_back(std::sqrt(sum / static_cast<double>(samples)));
+    out << "steps " << std::setw(2) << stride << " d   rms settlement " << std::setprecision(3) << step_y.back() * 1e3
+        << " mm (against its daily steps " << std::sqrt(own_sum / static_cast<double>(samples)) * 1e3
+        << " mm); worst settlement error " << 100.0 * worst << " %; " << wall * 1e3 << " ms a run (" << o.written_cells
+        << " cells)\n";
+  }
+  speed.series.push_back({"dam model (" + std::to_string(o.written_cells) + " cells), steps of " +
+                              std::to_string(dam_report_step_days.front()) + ".." +
+                              std::to_string(dam_report_step_days.back()) + " d, vs fem_ref 1 m",
+                          step_x, step_y, false, 4});
   draw_png(speed, (fs::path(o.report_dir) / "dam-speed-accuracy.png").string());
   out << "report       " << o.report_dir << "/{dam-held-out.csv,dam-speed-accuracy.png,RUN-settlement.png,RUN-fines.png}\n";
   return 0;

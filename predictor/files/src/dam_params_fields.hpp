@@ -90,6 +90,9 @@ inline const Field<DamSettings> settings[] = {
      "calibrated_head_min_m", &DamSettings::calibrated_head_min_m},
     {"model.calibrated_head_max", "m", any, "heads above it are flagged, not refused", "calibrated_head_max_m",
      &DamSettings::calibrated_head_max_m},
+    {"model.max_erosion_per_step", "-", positive,
+     "largest share of a cell's erodible fines (f_c0 - f_rhs) a sub-step takes at its start's rate",
+     "max_erosion_per_step", &DamSettings::max_erosion_per_step},
 };
 
 // Lists of one value per cell, along the flow path from the seepage point.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "dam_params_fields.hpp"
 #include "suffusion/common/config.hpp"
@@ -17,11 +18,16 @@ namespace {
 
 using K = ValueKind;
 
+// defaults: where given, each key may be left out and takes its member's value there.
 template <class Owner, class Value, std::size_t N>
 void add_fields(std::vector<KeySpec>& keys, const dam_fields::Field<Owner, Value> (&fields)[N], ValueKind kind,
-                const std::string& c_prefix) {
+                const std::string& c_prefix, const Owner* defaults = nullptr) {
   for (const auto& f : fields) {
-    keys.push_back({f.key, kind, f.unit, 1.0, {}, true, f.range, {},
+    std::optional<config::Value> fallback;
+    if constexpr (std::is_same_v<Value, double>) {
+      if (defaults) fallback = defaults->*f.member;
+    }
+    keys.push_back({f.key, kind, f.unit, 1.0, fallback, defaults == nullptr, f.range, {},
                     std::string(f.doc) + " (C ABI: " + c_prefix + f.c_field + ")"});
   }
 }
@@ -49,7 +55,8 @@ std::vector<KeySpec> keys() {
     keys.push_back(key);
   }
   add_fields(keys, dam_fields::model, K::real, "suffusion_dam_params.");
-  add_fields(keys, dam_fields::settings, K::real, "suffusion_dam_settings.");
+  const DamSettings default_settings;  // how the model steps: each has a default
+  add_fields(keys, dam_fields::settings, K::real, "suffusion_dam_settings.", &default_settings);
   add_fields(keys, dam_fields::cells, K::real_list, "suffusion_dam_params.cells[i].");
   keys.push_back({"points.names", K::text, "-", 1.0, {}, true, {}, {},
                   "the watched points' names, separated by spaces (0 to 8, each 1 to 64 letters, digits, '_' "

@@ -86,9 +86,13 @@ typedef struct suffusion_dam_params {
 } suffusion_dam_params;
 
 typedef struct suffusion_dam_settings {
-  double max_step_s;            /* largest sub-step; default 1 day */
+  double max_step_s;            /* largest sub-step; default 14 days */
   double calibrated_head_min_m; /* heads outside [min, max] are flagged; default 0 */
   double calibrated_head_max_m; /* default 1000 */
+  double max_erosion_per_step;  /* > 0: the largest share of a cell's erodible fines
+                                   (f_c0 - f_rhs) a sub-step may take at its start's rate (sub-steps
+                                   shorten while a cell erodes fast); a large one: max_step_s
+                                   alone; default 0.1 */
 } suffusion_dam_settings;
 
 /* The head drop is linear in time between readings. */

@@ -22,9 +22,11 @@
 //   piezometer head b_j h;  Q = S k_0 h / R;  eroded fraction = sum_i area_i [(1 - phi_0) f_c0
 //           - (1 - phi_i) f_c,i] / total_fines_m2
 //
-// Integration: the head is linear in time between readings; an interval is cut into
-// ceil(dt / max_step_s) equal sub-steps. n_hat is linear in f_c - f_rhs, so each sub-step
-// advances f_c - f_rhs by exp(-beta dt), unconditionally stable at daily steps and exact for
+// Integration: the head is linear in time between readings; what is left of an interval is cut
+// into the fewest equal sub-steps of at most max_step_s and short enough that no cell's rate at
+// the sub-step's start, -d f_c/dt = beta (f_c - f_rhs), takes more than max_erosion_per_step of
+// its erodible fines f_c0 - f_rhs (re-chosen after each sub-step). n_hat is linear in f_c - f_rhs,
+// so each sub-step advances f_c - f_rhs by exp(-beta dt), unconditionally stable and exact for
 // constant beta, with beta at the sub-step's midpoint (beta of the start state and head gives
 // the half-step state; beta there, at the midpoint head, the full step from the start): second
 // order. No erosion once f_c <= f_rhs. The strains take the increment from the old (e, f_c) to
@@ -97,9 +99,13 @@ struct DamModelParams {
 };
 
 struct DamSettings {
-  double max_step_s = 86400.0;  // largest sub-step
+  double max_step_s = 14.0 * 86400.0;  // largest sub-step (max_erosion_per_step keeps erosion accurate)
   double calibrated_head_min_m = 0.0;  // heads outside [min, max] are flagged, not refused
   double calibrated_head_max_m = 1.0e3;
+  // The largest share of a cell's erodible fines (f_c0 - f_rhs) that a sub-step may take at its
+  // start's rate: the sub-steps shorten while a cell erodes fast and lengthen to max_step_s when
+  // none does. A large one (finite, > 0): max_step_s alone.
+  double max_erosion_per_step = 0.1;
 };
 
 struct DamReading {
@@ -192,9 +198,9 @@ class DamModel {
     stopped,       // visit returned false
     out_of_steps,  // the call's sub-steps would exceed SUFFUSION_MAX_STEPS_PER_CALL
   };
-  // Marches s to (t_end, h_end), the head linear, in ceil((t_end - t) / max_step_s) equal
-  // sub-steps taken from `steps_left` (the call's budget), calling visit(state) after each;
-  // out_of_steps, with s untouched, when they exceed it. (dam_march.hpp)
+  // Marches s to (t_end, h_end), the head linear, in sub-steps (see Integration above) taken from
+  // `steps_left` (the call's budget), calling visit(state) after each; out_of_steps, with s part
+  // of the way (the callers drop it), when they exceed it. (dam_march.hpp)
   template <class Visit>
   MarchEnd advance(State& s, double t_end, double h_end, long& steps_left, Visit visit) const;
   // The same to t_end along `path` (s on it; `next`: the first path point after s, kept
@@ -203,8 +209,13 @@ class DamModel {
   MarchEnd march(State& s, double t_end, const DamReading* path, std::size_t length, std::size_t& next,
                  long& steps_left, Visit visit) const;
   bool valid_path(const DamReading* path, std::size_t length) const;
-  void substep(State& s, double t_end, double h_end) const;
-  void erode(State& s, double dt, double h_start, double h_mid) const;
+  using CellRates = std::array<double, dam_max_cells>;
+  // beta of each cell at s (0 where nothing is left to erode); returns the fastest cell's rate
+  // over its erodible fines, beta (f_c - f_rhs) / (f_c0 - f_rhs) [1/s].
+  double decay_rates(const State& s, CellRates& beta) const;
+  // beta_start: decay_rates(s) at s.
+  void substep(State& s, double t_end, double h_end, const CellRates& beta_start) const;
+  void erode(State& s, double dt, double h_mid, const CellRates& beta_start) const;
   void strain(CellState& cell, int i) const;
   double resistance(const State& s) const;  // R
   double porosity_at(double fines_content) const;                       // phi by the stable solid

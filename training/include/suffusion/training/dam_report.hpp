@@ -1,6 +1,7 @@
 // `suffusion train fit-dam`: the dam model fitted to a dam sweep at several cell counts and
 // measured, in the same run, on the sweep's held-out runs against fem_ref (coarse mesh, and
-// the fine mesh where a fine twin ran): the figures of docs/dam-model.md, charts beside them.
+// the fine mesh where a fine twin ran): the figures of docs/dam-model.md, charts beside them;
+// and the written set stepped at readings 1 to 14 days apart (what longer steps cost).
 //
 // Held out: every run with a seasonal head history (a shape the fit never sees) and every fifth
 // of the others (run04, run09, ...). A target figure is over the output days at which fem_ref's
