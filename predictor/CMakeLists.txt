@@ -14,12 +14,14 @@ add_library(suffusion_predictor
   src/critical_state_tensor.cpp
   src/dam_c_api.cpp
   src/dam_check.cpp
+  src/dam_filter.cpp
   src/dam_forecast.cpp
   src/dam_model.cpp
   src/drained_triaxial.cpp
   src/element_events.cpp
   src/element_fixed_step.cpp
   src/element_model.cpp
+  src/ensemble_kalman.cpp
   src/erosion_residual_fines.cpp
   src/erosion_thesis.cpp
   src/erosion_uzuoka.cpp

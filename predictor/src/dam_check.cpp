@@ -32,11 +32,6 @@ constexpr double max_point_factor = 1.0e6;
 constexpr double max_gradient_per_head = 1.0e3, max_area_m2 = 1.0e6, min_total_fines_m2 = 1.0e-4,
                  max_discharge_shape_factor = 1.0e6;
 
-ParameterCheck require_in(const char* parameter, double value, AcceptedRange range, const char* unit = nullptr) {
-  if (range.contains(value)) return std::nullopt;
-  return ParameterProblem{parameter, value, nullptr, nullptr, range, unit};
-}
-
 ParameterCheck check_soil(const DamSoilParams& soil) {
   const double phi_0 = soil.initial_porosity;
   if (!(phi_0 > 0.0 && phi_0 < 1.0 && phi_0 / (1.0 - phi_0) >= min_void_ratio &&

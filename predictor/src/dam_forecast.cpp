@@ -17,32 +17,66 @@ bool DamModel::valid_path(const DamReading* path, std::size_t length) const {
   return true;
 }
 
-suffusion_status DamModel::forecast(const DamReading* path, std::size_t length, double horizon_s, double interval_s,
-                                    DamOutput* outputs, std::size_t capacity, std::size_t* written) const {
-  if (outputs == nullptr || written == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
-  *written = 0;
-  if (!valid_path(path, length) || !(horizon_s >= 0.0) || !std::isfinite(horizon_s) || !(interval_s > 0.0)) {
-    return SUFFUSION_ERROR_INVALID_PATH;
-  }
+namespace {
+
+// The rows of a forecast from `model`'s state: write_row(k, state) for each, the first the
+// current state; the statuses of DamModel::forecast.
+template <class March, class WriteRow>
+suffusion_status forecast_rows(double now_s, double horizon_s, double interval_s, std::size_t capacity,
+                               std::size_t* written, March march, WriteRow write_row) {
   // Compared as a double first: horizon / interval may be beyond any size_t (a tiny interval).
   const double rows_needed = std::floor(horizon_s / interval_s + 1e-9) + 1.0;
   if (!(rows_needed <= static_cast<double>(capacity))) return SUFFUSION_ERROR_BUFFER_TOO_SMALL;
   const auto rows = static_cast<std::size_t>(rows_needed);
-
-  State s = state_;
-  std::size_t next = 0;
-  long steps_left = SUFFUSION_MAX_STEPS_PER_CALL;
-  outputs[0] = output_of(s);
+  write_row(0);
   for (std::size_t k = 1; k < rows; ++k) {
-    const double target = state_.time_s + static_cast<double>(k) * interval_s;
-    if (march(s, target, path, length, next, steps_left, [](const State&) { return true; }) ==
-        MarchEnd::out_of_steps) {
-      return SUFFUSION_ERROR_TOO_MANY_STEPS;  // *written stays 0
-    }
-    outputs[k] = output_of(s);
+    if (!march(now_s + static_cast<double>(k) * interval_s)) return SUFFUSION_ERROR_TOO_MANY_STEPS;  // *written stays 0
+    write_row(k);
   }
   *written = rows;
   return SUFFUSION_OK;
+}
+
+}  // namespace
+
+template <class WriteRow>
+suffusion_status DamModel::forecast_with(const DamReading* path, std::size_t length, double horizon_s,
+                                         double interval_s, std::size_t capacity, std::size_t* written,
+                                         WriteRow write_row) const {
+  if (written == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *written = 0;
+  if (!valid_path(path, length) || !(horizon_s >= 0.0) || !std::isfinite(horizon_s) || !(interval_s > 0.0)) {
+    return SUFFUSION_ERROR_INVALID_PATH;
+  }
+  State s = state_;
+  std::size_t next = 0;
+  long steps_left = SUFFUSION_MAX_STEPS_PER_CALL;
+  return forecast_rows(
+      state_.time_s, horizon_s, interval_s, capacity, written,
+      [&](double target) {
+        return march(s, target, path, length, next, steps_left, [](const State&) { return true; }) !=
+               MarchEnd::out_of_steps;
+      },
+      [&](std::size_t k) { write_row(k, s); });
+}
+
+suffusion_status DamModel::forecast(const DamReading* path, std::size_t length, double horizon_s, double interval_s,
+                                    DamOutput* outputs, std::size_t capacity, std::size_t* written) const {
+  if (outputs == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  return forecast_with(path, length, horizon_s, interval_s, capacity, written,
+                       [&](std::size_t k, const State& s) { outputs[k] = output_of(s); });
+}
+
+suffusion_status DamModel::forecast_quantity(const DamReading* path, std::size_t length, double horizon_s,
+                                             double interval_s, Quantity quantity_kind, int point, double* values,
+                                             std::size_t capacity, std::size_t* written) const {
+  if (values == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  if (quantity_kind != Quantity::eroded_fraction && !(point >= 0 && point < params_.point_count)) {
+    if (written != nullptr) *written = 0;
+    return SUFFUSION_ERROR_INVALID_PARAMETER;
+  }
+  return forecast_with(path, length, horizon_s, interval_s, capacity, written,
+                       [&](std::size_t k, const State& s) { values[k] = quantity(s, quantity_kind, point); });
 }
 
 suffusion_status DamModel::time_to_threshold(const DamReading* path, std::size_t length, double horizon_s,

@@ -29,17 +29,26 @@ double LagStep::operator()(double lagged, double x0, double x1) const {
 }
 
 DamModel::DamModel(const DamModelParams& params, const DamSettings& settings)
-    : params_(params),
-      settings_(settings),
-      cell_constants_{},
-      stable_solid_((1.0 - params.soil.initial_porosity) * (1.0 - params.soil.initial_fines_content)),
-      initial_fines_volume_((1.0 - params.soil.initial_porosity) * params.soil.initial_fines_content),
-      free_share_(1.0),
-      decay_per_rate_(params.erosion_scale * params.soil.initial_fines_content / stable_solid_),
-      state_{0.0, params.initial_head_m, 0.0, 0.0, {}, {}} {
+    : params_(params), settings_(settings), cell_constants_{}, state_{0.0, params.initial_head_m, 0.0, 0.0, {}, {}} {
+  derive_constants();
   const DamSoilParams& soil = params_.soil;
-  const double k_0 = soil.permeability.initial_m_s;
   const double e_0 = void_ratio_of(soil.initial_porosity);
+  for (int i = 0; i < params_.cell_count; ++i) {
+    CellState& c = state_.cells[i];
+    c.fines_content = soil.initial_fines_content;
+    c.porosity = soil.initial_porosity;
+    if (soil.suffusion_strains) c.strain_terms = constant_stress_terms(cell_constants_[i].soil, e_0, soil.initial_fines_content);
+  }
+  derive_permeabilities(state_);
+}
+
+void DamModel::derive_constants() {
+  const DamSoilParams& soil = params_.soil;
+  stable_solid_ = (1.0 - soil.initial_porosity) * (1.0 - soil.initial_fines_content);
+  initial_fines_volume_ = (1.0 - soil.initial_porosity) * soil.initial_fines_content;
+  decay_per_rate_ = params_.erosion_scale * soil.initial_fines_content / stable_solid_;
+  free_share_ = 1.0;
+  const double k_0 = soil.permeability.initial_m_s;
   for (int i = 0; i < params_.cell_count; ++i) {
     const DamCellParams& cell = params_.cells[i];
     free_share_ -= cell.resistance_share;
@@ -47,16 +56,36 @@ DamModel::DamModel(const DamModelParams& params, const DamSettings& settings)
     constants.erosion = at_stress(soil.erosion, cell.mean_stress_Pa);
     constants.velocity_per_unit_head = cell.gradient_per_head * k_0;
     constants.resistance_per_unit_k = cell.resistance_share * k_0;
-    CellState& c = state_.cells[i];
-    c.fines_content = soil.initial_fines_content;
-    c.porosity = soil.initial_porosity;
-    c.permeability_m_s = permeability_at(c.porosity, c.fines_content);
     if (soil.suffusion_strains) {
       constants.soil = constant_stress_at(soil.critical_state, cell.mean_stress_Pa, cell.deviatoric_stress_Pa);
-      c.strain_terms = constant_stress_terms(constants.soil, e_0, soil.initial_fines_content);
     }
   }
-  state_.resistance = resistance(state_);
+}
+
+void DamModel::derive_permeabilities(State& s) const {
+  for (int i = 0; i < params_.cell_count; ++i) {
+    CellState& c = s.cells[i];
+    c.permeability_m_s = permeability_at(c.porosity, c.fines_content);
+  }
+  s.resistance = resistance(s);
+}
+
+void DamModel::retune(const DamModelParams& params) {
+  params_ = params;
+  derive_constants();
+  derive_permeabilities(state_);
+  state_.lags.step_s = 0.0;  // the lags' filters are of the old tau
+}
+
+void DamModel::set_cell_fines_content(int cell, double fines_content) {
+  const DamSoilParams& soil = params_.soil;
+  const double f_rhs = soil.erosion.residual_fines_content, f_c0 = soil.initial_fines_content;
+  CellState& c = state_.cells[cell];
+  const double before = c.fines_content;
+  c.fines_content = fines_content > f_c0 ? f_c0 : (fines_content < f_rhs ? f_rhs : fines_content);
+  c.porosity = porosity_at(c.fines_content);
+  if (soil.suffusion_strains && c.fines_content != before) strain(c, cell);
+  derive_permeabilities(state_);
 }
 
 double DamModel::resistance(const State& s) const {

@@ -11,6 +11,11 @@ ParameterCheck require_finite(const char* parameter, double value) {
   return ParameterProblem{parameter, value, "a finite number"};
 }
 
+ParameterCheck require_in(const char* parameter, double value, AcceptedRange range, const char* unit) {
+  if (range.contains(value)) return std::nullopt;
+  return ParameterProblem{parameter, value, nullptr, nullptr, range, unit};
+}
+
 ParameterCheck require_positive(const char* parameter, double value) {
   if (std::isfinite(value) && value > 0.0) return std::nullopt;
   return ParameterProblem{parameter, value, "> 0"};

@@ -163,7 +163,25 @@ class DamModel {
   suffusion_status time_to_threshold(const DamReading* path, std::size_t length, double horizon_s, Quantity quantity,
                                      int point, double threshold, double* time_s) const;
 
+  // forecast's rows of one quantity (as time_to_threshold names it) into values[]: the same
+  // rows and statuses as forecast, and INVALID_PARAMETER for a point outside [0, point_count).
+  suffusion_status forecast_quantity(const DamReading* path, std::size_t length, double horizon_s, double interval_s,
+                                     Quantity quantity, int point, double* values, std::size_t capacity,
+                                     std::size_t* written) const;
+
   DamOutput output() const;  // the current state
+
+  // For the ensemble filter (dam_filter.hpp), which corrects members between readings:
+  // new parameters (of the same cells and points; they pass check()) for the state reached so
+  // far, whose permeabilities and resistance follow them;
+  void retune(const DamModelParams& params);
+  // cell i's f_c set (clamped into [f_rhs, f_c0]) with its porosity and permeability, and
+  // the strain of the change as erosion's (the correction says the fines went, so the soil
+  // strained);
+  void set_cell_fines_content(int cell, double fines_content);
+  const DamModelParams& params() const { return params_; }
+  // and the state kept and put back, so that a failed ensemble step changes no member.
+  class Snapshot;
 
  private:
   struct CellState {
@@ -209,6 +227,10 @@ class DamModel {
   MarchEnd march(State& s, double t_end, const DamReading* path, std::size_t length, std::size_t& next,
                  long& steps_left, Visit visit) const;
   bool valid_path(const DamReading* path, std::size_t length) const;
+  // forecast's march, each row written by write_row(k, state) (dam_forecast.cpp).
+  template <class WriteRow>
+  suffusion_status forecast_with(const DamReading* path, std::size_t length, double horizon_s, double interval_s,
+                                 std::size_t capacity, std::size_t* written, WriteRow write_row) const;
   using CellRates = std::array<double, dam_max_cells>;
   // beta of each cell at s (0 where nothing is left to erode); returns the fastest cell's rate
   // over its erodible fines, beta (f_c - f_rhs) / (f_c0 - f_rhs) [1/s].
@@ -228,6 +250,9 @@ class DamModel {
   double quantity(const State& s, Quantity quantity, int point) const;
   DamOutput output_of(const State& s) const;
 
+  void derive_constants();    // cell_constants_ and the scalars below, of params_
+  void derive_permeabilities(State& s) const;  // each cell's k of its phi, f_c, and R
+
   DamModelParams params_;
   DamSettings settings_;
   std::array<CellConstants, dam_max_cells> cell_constants_;
@@ -235,6 +260,17 @@ class DamModel {
   double initial_fines_volume_;  // (1 - phi_0) f_c0
   double free_share_;            // 1 - sum_i rho_i
   double decay_per_rate_;        // erosion_scale f_c0 / A: beta = that n_hat / ((f_c - f_rhs) f_c0) (1 - f_c)^2
+  State state_;
+
+  friend class Snapshot;
+};
+
+class DamModel::Snapshot {
+ public:
+  explicit Snapshot(const DamModel& model) : state_(model.state_) {}
+  void restore(DamModel& model) const { model.state_ = state_; }
+
+ private:
   State state_;
 };
 

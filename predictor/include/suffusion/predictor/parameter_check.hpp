@@ -33,6 +33,8 @@ struct ParameterProblem {
 using ParameterCheck = std::optional<ParameterProblem>;
 
 ParameterCheck require_finite(const char* parameter, double value);
+// Within `range` (its unit, if any, for the message).
+ParameterCheck require_in(const char* parameter, double value, AcceptedRange range, const char* unit = nullptr);
 ParameterCheck require_positive(const char* parameter, double value);      // > 0, finite
 ParameterCheck require_non_negative(const char* parameter, double value);  // >= 0, finite
 // 0 <= value < 1: contents and residual fractions

@@ -1,0 +1,284 @@
+// The dam model's ensemble filter (dam_filter.hpp has what it does).
+#include "suffusion/predictor/dam_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+namespace suffusion {
+
+namespace {
+
+// The q-quantile of values[0..n) by linear interpolation between order statistics (sorts a copy).
+double quantile(std::array<double, ensemble_max_members> values, int n, double q) {
+  std::sort(values.begin(), values.begin() + n);
+  const double position = q * static_cast<double>(n - 1);
+  const int below = static_cast<int>(std::floor(position));
+  const int above = below + 1 < n ? below + 1 : below;
+  const double weight = position - static_cast<double>(below);
+  if (!std::isfinite(values[below]) || !std::isfinite(values[above])) return weight > 0.0 ? values[above] : values[below];
+  return values[below] + weight * (values[above] - values[below]);
+}
+
+DamInterval interval_of(const std::array<double, ensemble_max_members>& values, int n) {
+  double sum = 0.0;
+  for (int j = 0; j < n; ++j) sum += values[j];
+  return {sum / n, quantile(values, n, 0.05), quantile(values, n, 0.95)};
+}
+
+double observed_value(const DamOutput& o, const DamObservation& observation) {
+  switch (observation.quantity) {
+    case DamObserved::settlement: return o.settlement_m[observation.point];
+    case DamObserved::horizontal_displacement: return o.horizontal_displacement_m[observation.point];
+    case DamObserved::piezometer_head: return o.piezometer_head_m[observation.point];
+    case DamObserved::fines_content: return o.fines_content[observation.point];
+    case DamObserved::discharge: return o.discharge_m2_s;
+  }
+  return NAN;
+}
+
+bool valid_observation(const DamObservation& observation, int point_count) {
+  const int q = static_cast<int>(observation.quantity);
+  const bool at_point = observation.quantity != DamObserved::discharge;
+  return q >= 0 && q <= static_cast<int>(DamObserved::discharge) &&
+         (!at_point || (observation.point >= 0 && observation.point < point_count)) &&
+         std::isfinite(observation.value) && observation.sigma > 0.0 && std::isfinite(observation.sigma);
+}
+
+// The fitted set with each factor times its multiplier.
+DamModelParams with_multipliers(DamModelParams p, const std::array<double, dam_tuned_count>& m) {
+  p.erosion_scale *= m[static_cast<int>(DamTuned::erosion_scale)];
+  p.soil.permeability.initial_m_s *= m[static_cast<int>(DamTuned::permeability)];
+  const double strain = m[static_cast<int>(DamTuned::strain_weights)], head = m[static_cast<int>(DamTuned::head_weights)];
+  for (int j = 0; j < p.point_count; ++j) {
+    DamPointParams& point = p.points[j];
+    point.settlement_per_head *= head;
+    point.displacement_per_head *= head;
+    for (int i = 0; i < p.cell_count; ++i) {
+      point.settlement_per_volumetric_strain[i] *= strain;
+      point.settlement_per_shear_strain[i] *= strain;
+      point.displacement_per_volumetric_strain[i] *= strain;
+      point.displacement_per_shear_strain[i] *= strain;
+    }
+  }
+  return p;
+}
+
+template <class T>
+std::unique_ptr<T[]> allocate(std::size_t n) {
+  return std::unique_ptr<T[]>(new (std::nothrow) T[n]);
+}
+
+}  // namespace
+
+ParameterCheck check(const DamFilterSettings& f, const DamModelParams& params) {
+  if (auto e = require_in("filter.members", f.members, {2.0, ensemble_max_members, true, true})) return e;
+  if (f.tuned >= (1u << dam_tuned_count)) {
+    return ParameterProblem{"filter.tuned", static_cast<double>(f.tuned), "a set of the bits 0-3 (0 to 15)"};
+  }
+  if (auto e = require_in("filter.inflation", f.inflation, {1.0, 2.0, true, true})) return e;
+  if (auto e = require_in("filter.forecast_rows", static_cast<double>(f.forecast_rows), {1.0, 1e5, true, true})) {
+    return e;
+  }
+  for (int t = 0; t < dam_tuned_count; ++t) {
+    if (!(f.tuned & (1u << t))) continue;
+    if (auto e = require_in("filter.prior_spread", f.prior_spread[t], {0.0, 5.0, true, true})) return e;
+    if (auto e = require_in("filter.min_multiplier", f.min_multiplier[t], {0.0, 1.0, false, true})) return e;
+    if (auto e = require_in("filter.max_multiplier", f.max_multiplier[t], {1.0, 1e3, true, true})) return e;
+  }
+  // The model at every corner of the multipliers' box passes its own check.
+  for (unsigned corner = 0; corner < (1u << dam_tuned_count); ++corner) {
+    std::array<double, dam_tuned_count> m{1.0, 1.0, 1.0, 1.0};
+    for (int t = 0; t < dam_tuned_count; ++t) {
+      if (f.tuned & (1u << t)) m[t] = (corner & (1u << t)) ? f.max_multiplier[t] : f.min_multiplier[t];
+    }
+    if (ParameterCheck problem = check(with_multipliers(params, m))) {
+      return ParameterProblem{"filter.max_multiplier", problem->value,
+                              "bounds that keep the tuned model valid (at a bound, the model's "
+                              "parameter is refused)"};
+    }
+  }
+  return std::nullopt;
+}
+
+DamFilter::DamFilter(const DamModelParams& params, const DamSettings& settings, const DamFilterSettings& filter)
+    : params_(params), settings_(settings), filter_(filter), tuned_index_{}, tuned_count_(0), deviates_(filter.seed) {
+  for (int t = 0; t < dam_tuned_count; ++t) {
+    if (filter.tuned & (1u << t)) tuned_index_[tuned_count_++] = t;
+  }
+}
+
+std::unique_ptr<DamFilter> DamFilter::create(const DamModelParams& params, const DamSettings& settings,
+                                             const DamFilterSettings& filter) {
+  std::unique_ptr<DamFilter> f(new (std::nothrow) DamFilter(params, settings, filter));
+  if (!f) return nullptr;
+  const auto n = static_cast<std::size_t>(filter.members);
+  f->members_ = allocate<std::optional<DamModel>>(n);
+  f->snapshots_ = allocate<std::optional<DamModel::Snapshot>>(n);
+  f->rows_ = allocate<double>(n * filter.forecast_rows);
+  f->log_multiplier_ = allocate<std::array<double, dam_tuned_count>>(n);
+  if (!f->members_ || !f->snapshots_ || !f->rows_ || !f->log_multiplier_) return nullptr;
+  // The prior: each tuned ln m drawn from N(0, spread), within the bounds.
+  for (std::size_t j = 0; j < n; ++j) {
+    std::array<double, dam_tuned_count>& ln_m = f->log_multiplier_[j];
+    ln_m.fill(0.0);
+    for (int k = 0; k < f->tuned_count_; ++k) {
+      const int t = f->tuned_index_[k];
+      ln_m[t] = std::clamp(filter.prior_spread[t] * f->deviates_.next(), std::log(filter.min_multiplier[t]),
+                           std::log(filter.max_multiplier[t]));
+    }
+    f->members_[j].emplace(f->tuned_params(ln_m), settings);
+  }
+  return f;
+}
+
+DamModelParams DamFilter::tuned_params(const std::array<double, dam_tuned_count>& log_multiplier) const {
+  std::array<double, dam_tuned_count> m;
+  for (int t = 0; t < dam_tuned_count; ++t) m[t] = std::exp(log_multiplier[t]);
+  return with_multipliers(params_, m);
+}
+
+std::array<double, dam_tuned_count> DamFilter::multipliers(int j) const {
+  std::array<double, dam_tuned_count> m;
+  for (int t = 0; t < dam_tuned_count; ++t) m[t] = std::exp(log_multiplier_[j][t]);
+  return m;
+}
+
+suffusion_status DamFilter::step(const DamReading& reading, const DamObservation* observations, std::size_t count,
+                                 DamFilterOutput& output) {
+  if (count > 0 && observations == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  if (count > static_cast<std::size_t>(ensemble_max_observations)) return SUFFUSION_ERROR_INVALID_READING;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!valid_observation(observations[k], params_.point_count)) return SUFFUSION_ERROR_INVALID_READING;
+  }
+  const int n = filter_.members;
+  EnsembleObservations predicted(n, static_cast<Eigen::Index>(count));
+  for (int j = 0; j < n; ++j) {
+    snapshots_[j].emplace(*members_[j]);
+    DamOutput o;
+    const suffusion_status status = members_[j]->step(reading, o);
+    if (status != SUFFUSION_OK) {
+      for (int back = 0; back < j; ++back) snapshots_[back]->restore(*members_[back]);
+      return status;
+    }
+    for (std::size_t k = 0; k < count; ++k) predicted(j, static_cast<Eigen::Index>(k)) = observed_value(o, observations[k]);
+  }
+  last_observations_ = static_cast<int>(count);
+  last_nis_ = 0.0;
+  if (count > 0) {
+    const int cells = filter_.correct_fines ? params_.cell_count : 0;
+    EnsembleStates z(n, tuned_count_ + cells);
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < tuned_count_; ++k) z(j, k) = log_multiplier_[j][tuned_index_[k]];
+      const DamOutput o = members_[j]->output();
+      for (int i = 0; i < cells; ++i) z(j, tuned_count_ + i) = o.cell_fines_content[i];
+    }
+    ObservationVector d(static_cast<Eigen::Index>(count)), sigma(static_cast<Eigen::Index>(count));
+    for (std::size_t k = 0; k < count; ++k) {
+      d[static_cast<Eigen::Index>(k)] = observations[k].value;
+      sigma[static_cast<Eigen::Index>(k)] = observations[k].sigma;
+    }
+    last_nis_ = ensemble_analysis(z, predicted, d, sigma, deviates_);
+    // Inflate the tuned multipliers' spread, then keep every member inside its bounds.
+    for (int k = 0; k < tuned_count_; ++k) {
+      const int t = tuned_index_[k];
+      const double mean = z.col(k).mean();
+      for (int j = 0; j < n; ++j) {
+        const double inflated = mean + filter_.inflation * (z(j, k) - mean);
+        log_multiplier_[j][t] = std::clamp(inflated, std::log(filter_.min_multiplier[t]), std::log(filter_.max_multiplier[t]));
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      DamModel& member = *members_[j];
+      if (tuned_count_ > 0) member.retune(tuned_params(log_multiplier_[j]));
+      for (int i = 0; i < cells; ++i) member.set_cell_fines_content(i, z(j, tuned_count_ + i));
+    }
+  }
+  output = this->output();
+  return SUFFUSION_OK;
+}
+
+DamFilterOutput DamFilter::output() const {
+  DamFilterOutput o{};
+  summarise(o);
+  return o;
+}
+
+void DamFilter::summarise(DamFilterOutput& o) const {
+  const int n = filter_.members;
+  std::array<std::array<double, ensemble_max_members>, 5> scalar{};  // eroded fraction, discharge, ...
+  std::array<std::array<std::array<double, ensemble_max_members>, dam_max_points>, 3> at_point{};
+  std::array<std::array<double, ensemble_max_members>, dam_tuned_count> multiplier{};
+  o.flags = 0;
+  for (int j = 0; j < n; ++j) {
+    const DamOutput m = members_[j]->output();
+    if (j == 0) {
+      o.time_s = m.time_s;
+      o.head_m = m.head_m;
+    }
+    o.flags |= m.flags;
+    scalar[0][j] = m.eroded_fraction;
+    scalar[1][j] = m.discharge_m2_s;
+    for (int p = 0; p < params_.point_count; ++p) {
+      at_point[0][p][j] = m.settlement_m[p];
+      at_point[1][p][j] = m.horizontal_displacement_m[p];
+      at_point[2][p][j] = m.fines_content[p];
+    }
+    for (int t = 0; t < dam_tuned_count; ++t) multiplier[t][j] = std::exp(log_multiplier_[j][t]);
+  }
+  o.eroded_fraction = interval_of(scalar[0], n);
+  o.discharge_m2_s = interval_of(scalar[1], n);
+  for (int p = 0; p < params_.point_count; ++p) {
+    o.settlement_m[p] = interval_of(at_point[0][p], n);
+    o.horizontal_displacement_m[p] = interval_of(at_point[1][p], n);
+    o.fines_content[p] = interval_of(at_point[2][p], n);
+  }
+  for (int t = 0; t < dam_tuned_count; ++t) o.multiplier[t] = interval_of(multiplier[t], n);
+  o.nis = last_nis_;
+  o.observations = last_observations_;
+}
+
+suffusion_status DamFilter::forecast(const DamReading* path, std::size_t length, double horizon_s, double interval_s,
+                                     DamModel::Quantity quantity, int point, DamForecastRow* rows,
+                                     std::size_t capacity, std::size_t* written) const {
+  if (rows == nullptr || written == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *written = 0;
+  const std::size_t room = std::min(capacity, filter_.forecast_rows);
+  std::size_t count = 0;
+  const int n = filter_.members;
+  for (int j = 0; j < n; ++j) {
+    std::size_t member_rows = 0;
+    const suffusion_status status = members_[j]->forecast_quantity(path, length, horizon_s, interval_s, quantity, point,
+                                                                   &rows_[static_cast<std::size_t>(j) * filter_.forecast_rows],
+                                                                   room, &member_rows);
+    if (status != SUFFUSION_OK) return status;
+    count = member_rows;
+  }
+  const double now_s = members_[0]->output().time_s;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::array<double, ensemble_max_members> values{};
+    for (int j = 0; j < n; ++j) values[j] = rows_[static_cast<std::size_t>(j) * filter_.forecast_rows + k];
+    rows[k] = {now_s + static_cast<double>(k) * interval_s, interval_of(values, n)};
+  }
+  *written = count;
+  return SUFFUSION_OK;
+}
+
+suffusion_status DamFilter::time_to_threshold(const DamReading* path, std::size_t length, double horizon_s,
+                                              DamModel::Quantity quantity, int point, double threshold,
+                                              double* median_s, double* q05_s) const {
+  if (median_s == nullptr || q05_s == nullptr) return SUFFUSION_ERROR_NULL_ARGUMENT;
+  *median_s = *q05_s = INFINITY;
+  const int n = filter_.members;
+  std::array<double, ensemble_max_members> times{};
+  for (int j = 0; j < n; ++j) {
+    const suffusion_status status =
+        members_[j]->time_to_threshold(path, length, horizon_s, quantity, point, threshold, &times[j]);
+    if (status != SUFFUSION_OK) return status;
+  }
+  *median_s = quantile(times, n, 0.5);
+  *q05_s = quantile(times, n, 0.05);
+  return SUFFUSION_OK;
+}
+
+}  // namespace suffusion

@@ -1,0 +1,262 @@
+// The ensemble filter: its analysis against the Kalman update of the ensemble's own
+// statistics, written out apart from it; a twin experiment on the dam model that recovers the
+// multipliers a truth was made with inside the posterior's 5-95 % interval; no observations,
+// no change; bad observations and a failed member change nothing; forecasts and threshold
+// times against the members'.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "dam_test_params.hpp"
+#include "suffusion/predictor/dam_filter.hpp"
+#include "suffusion/predictor/ensemble_kalman.hpp"
+
+namespace suffusion {
+namespace {
+
+constexpr double day_s = 86400.0;
+
+// The posterior mean of a perturbed-observation update with centred perturbations is the Kalman
+// update of the prior mean with the sample covariances, whatever the perturbations: to 1e-12.
+// The NIS is the mean innovation's against C_yy, computed here with a full inverse.
+TEST(EnsembleAnalysis, TheMeanFollowsTheKalmanUpdateOfTheSampleStatistics) {
+  NormalDeviates draw(11);
+  const int members = 40, n = 3, m = 2;
+  EnsembleStates z(members, n);
+  EnsembleObservations y(members, m);
+  for (int j = 0; j < members; ++j) {
+    for (int i = 0; i < n; ++i) z(j, i) = 1.0 + 0.5 * i + draw.next();
+    y(j, 0) = 2.0 * z(j, 0) - z(j, 2) + 0.1 * draw.next();  // a nonlinear-looking mix does not matter
+    y(j, 1) = z(j, 1) * z(j, 1);
+  }
+  ObservationVector d(m), sigma(m);
+  d << 1.7, 2.9;
+  sigma << 0.3, 0.5;
+
+  const Eigen::MatrixXd Z = z, Y = y;
+  const Eigen::RowVectorXd z_mean = Z.colwise().mean(), y_mean = Y.colwise().mean();
+  const Eigen::MatrixXd A = Z.rowwise() - z_mean, B = Y.rowwise() - y_mean;
+  Eigen::MatrixXd c_yy = B.transpose() * B / (members - 1.0);
+  c_yy(0, 0) += 0.09;
+  c_yy(1, 1) += 0.25;
+  const Eigen::MatrixXd gain = (A.transpose() * B / (members - 1.0)) * c_yy.inverse();
+  const Eigen::VectorXd innovation = Eigen::VectorXd(d) - y_mean.transpose();
+  const Eigen::VectorXd expected_mean = z_mean.transpose() + gain * innovation;
+  const double expected_nis = innovation.dot(c_yy.inverse() * innovation);
+
+  const double nis = ensemble_analysis(z, y, d, sigma, draw);
+  const Eigen::VectorXd mean = Eigen::MatrixXd(z).colwise().mean().transpose();
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(mean[i], expected_mean[i], 1e-12) << i;
+  EXPECT_NEAR(nis, expected_nis, 1e-12 * expected_nis);
+}
+
+// A scalar state observed directly: over 200 repetitions of 64 members the posterior variance
+// averages the Kalman value s^2 sigma^2 / (s^2 + sigma^2) within 10 % (sampling noise of the
+// perturbations; measured 0.8 %).
+TEST(EnsembleAnalysis, ThePosteriorSpreadIsTheKalmanVariance) {
+  NormalDeviates draw(5);
+  const double prior_sd = 2.0, sigma = 1.0;
+  const double kalman_variance = prior_sd * prior_sd * sigma * sigma / (prior_sd * prior_sd + sigma * sigma);
+  double sum = 0.0;
+  const int repetitions = 200, members = 64;
+  for (int r = 0; r < repetitions; ++r) {
+    EnsembleStates z(members, 1);
+    EnsembleObservations y(members, 1);
+    for (int j = 0; j < members; ++j) y(j, 0) = z(j, 0) = prior_sd * draw.next();
+    ObservationVector d(1), s(1);
+    d << 0.5;
+    s << sigma;
+    ensemble_analysis(z, y, d, s, draw);
+    const double mean = z.col(0).mean();
+    sum += (z.col(0).array() - mean).square().sum() / (members - 1.0);
+  }
+  EXPECT_NEAR(sum / repetitions / kalman_variance, 1.0, 0.10);
+}
+
+// The truth: the thesis dam with its erosion 1.6 times and its strain weights 0.7 times the
+// model's. The filter (64 members), tuning both from a prior of one with ln-sd 0.5 and
+// correcting the cells' f_c, reads the crest and toe settlement (noise 0.3 mm) daily for 150
+// days; both multipliers end inside their 5-95 % intervals, which narrow from a factor of 5.2
+// (q95 / q05 of the prior) to within 1.6 for the erosion and 1.3 for the weights (measured
+// 1.29 and 1.10; the truths inside for seeds 1-6).
+TEST(DamFilter, RecoversTheMultipliersOfItsTruth) {
+  const DamModelParams model = dam_test::thesis_dam(4);
+  DamModelParams truth_params = model;
+  truth_params.erosion_scale *= 1.6;
+  for (int j = 0; j < truth_params.point_count; ++j) {
+    for (int i = 0; i < truth_params.cell_count; ++i) {
+      truth_params.points[j].settlement_per_volumetric_strain[i] *= 0.7;
+      truth_params.points[j].settlement_per_shear_strain[i] *= 0.7;
+    }
+  }
+  const DamSettings settings;
+  DamModel truth(truth_params, settings);
+  DamFilterSettings filter;
+  filter.members = 64;
+  filter.tuned = (1u << static_cast<int>(DamTuned::erosion_scale)) | (1u << static_cast<int>(DamTuned::strain_weights));
+  ASSERT_FALSE(check(filter, model));
+  const std::unique_ptr<DamFilter> f = DamFilter::create(model, settings, filter);
+  ASSERT_TRUE(f);
+  NormalDeviates noise(7);
+  const double sigma_m = 3e-4;
+  DamFilterOutput out{};
+  for (int d = 1; d <= 150; ++d) {
+    const DamReading reading{d * day_s, 4.0};
+    DamOutput o;
+    ASSERT_EQ(truth.step(reading, o), SUFFUSION_OK);
+    const DamObservation observed[] = {
+        {DamObserved::settlement, 0, o.settlement_m[0] + sigma_m * noise.next(), sigma_m},
+        {DamObserved::settlement, 1, o.settlement_m[1] + sigma_m * noise.next(), sigma_m}};
+    ASSERT_EQ(f->step(reading, observed, 2, out), SUFFUSION_OK) << d;
+  }
+  const DamInterval erosion = out.multiplier[static_cast<int>(DamTuned::erosion_scale)];
+  const DamInterval strain = out.multiplier[static_cast<int>(DamTuned::strain_weights)];
+  EXPECT_LE(erosion.q05, 1.6);
+  EXPECT_GE(erosion.q95, 1.6);
+  EXPECT_LE(strain.q05, 0.7);
+  EXPECT_GE(strain.q95, 0.7);
+  EXPECT_LT(erosion.q95 / erosion.q05, 1.6) << erosion.q05 << " " << erosion.q95;
+  EXPECT_LT(strain.q95 / strain.q05, 1.3) << strain.q05 << " " << strain.q95;
+  EXPECT_EQ(out.observations, 2);
+  // The factors not tuned stay at one.
+  EXPECT_EQ(out.multiplier[static_cast<int>(DamTuned::permeability)].mean, 1.0);
+}
+
+DamFilterSettings small_filter() {
+  DamFilterSettings filter;
+  filter.members = 8;
+  filter.forecast_rows = 64;
+  return filter;
+}
+
+// Readings without observations step every member as a model of its own multipliers would be
+// stepped, bit for bit.
+TEST(DamFilter, WithoutObservationsEachMemberIsItsOwnModel) {
+  const DamModelParams model = dam_test::thesis_dam(3);
+  const std::unique_ptr<DamFilter> f = DamFilter::create(model, DamSettings{}, small_filter());
+  ASSERT_TRUE(f);
+  const std::array<double, dam_tuned_count> m = f->multipliers(5);
+  DamModelParams p = model;
+  p.erosion_scale *= m[static_cast<int>(DamTuned::erosion_scale)];
+  p.soil.permeability.initial_m_s *= m[static_cast<int>(DamTuned::permeability)];
+  for (int j = 0; j < p.point_count; ++j) {
+    DamPointParams& point = p.points[j];
+    point.settlement_per_head *= m[static_cast<int>(DamTuned::head_weights)];
+    point.displacement_per_head *= m[static_cast<int>(DamTuned::head_weights)];
+    for (int i = 0; i < p.cell_count; ++i) {
+      for (double* w : {&point.settlement_per_volumetric_strain[i], &point.settlement_per_shear_strain[i],
+                        &point.displacement_per_volumetric_strain[i], &point.displacement_per_shear_strain[i]}) {
+        *w *= m[static_cast<int>(DamTuned::strain_weights)];
+      }
+    }
+  }
+  DamModel alone(p, DamSettings{});
+  DamFilterOutput out;
+  DamOutput o;
+  for (int d = 1; d <= 30; ++d) {
+    ASSERT_EQ(f->step({d * day_s, 3.5 + 0.1 * d / 30.0}, nullptr, 0, out), SUFFUSION_OK);
+    ASSERT_EQ(alone.step({d * day_s, 3.5 + 0.1 * d / 30.0}, o), SUFFUSION_OK);
+  }
+  const DamOutput member = f->member(5).output();
+  EXPECT_EQ(std::memcmp(&member, &o, sizeof o), 0);
+  EXPECT_EQ(out.observations, 0);
+  EXPECT_EQ(out.nis, 0.0);
+}
+
+// An observation of a point the model lacks, a NaN value or a sigma of 0 is refused and no
+// member moves; so is a reading that goes back in time.
+TEST(DamFilter, BadObservationsChangeNothing) {
+  const std::unique_ptr<DamFilter> f = DamFilter::create(dam_test::thesis_dam(3), DamSettings{}, small_filter());
+  ASSERT_TRUE(f);
+  DamFilterOutput out;
+  ASSERT_EQ(f->step({day_s, 4.0}, nullptr, 0, out), SUFFUSION_OK);
+  const DamFilterOutput before = f->output();
+  const DamObservation bad[] = {{DamObserved::settlement, 2, 1e-3, 1e-4},
+                                {DamObserved::settlement, 0, NAN, 1e-4},
+                                {DamObserved::fines_content, 0, 0.3, 0.0},
+                                {static_cast<DamObserved>(9), 0, 0.3, 0.1}};
+  for (const DamObservation& b : bad) {
+    EXPECT_EQ(f->step({2 * day_s, 4.0}, &b, 1, out), SUFFUSION_ERROR_INVALID_READING);
+  }
+  EXPECT_EQ(f->step({0.5 * day_s, 4.0}, nullptr, 0, out), SUFFUSION_ERROR_TIME_NOT_INCREASING);
+  EXPECT_EQ(f->step({2 * day_s, 4.0}, nullptr, 1, out), SUFFUSION_ERROR_NULL_ARGUMENT);
+  const DamFilterOutput after = f->output();
+  EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
+}
+
+// The forecast's rows are the members' forecasts summarised: row 0 is the current state's, and
+// each row's mean and quantiles are those of the members' values; the time to a threshold is
+// the members' times' median and 5 % quantile.
+TEST(DamFilter, ForecastsAndThresholdTimesSummariseTheMembers) {
+  const std::unique_ptr<DamFilter> f = DamFilter::create(dam_test::thesis_dam(3), DamSettings{}, small_filter());
+  ASSERT_TRUE(f);
+  DamFilterOutput out;
+  ASSERT_EQ(f->step({10 * day_s, 4.0}, nullptr, 0, out), SUFFUSION_OK);
+  const DamReading path[] = {{200 * day_s, 4.0}};
+  std::vector<DamForecastRow> rows(40);
+  std::size_t written = 0;
+  ASSERT_EQ(f->forecast(path, 1, 140 * day_s, 7 * day_s, DamModel::Quantity::settlement, 0, rows.data(), rows.size(),
+                        &written),
+            SUFFUSION_OK);
+  ASSERT_EQ(written, 21u);
+  EXPECT_EQ(rows[0].value.mean, out.settlement_m[0].mean);
+  std::vector<double> last;
+  for (int j = 0; j < f->members(); ++j) {
+    std::vector<double> values(21);
+    std::size_t n = 0;
+    ASSERT_EQ(f->member(j).forecast_quantity(path, 1, 140 * day_s, 7 * day_s, DamModel::Quantity::settlement, 0,
+                                             values.data(), values.size(), &n),
+              SUFFUSION_OK);
+    last.push_back(values[20]);
+  }
+  double sum = 0.0;
+  for (const double v : last) sum += v;
+  EXPECT_NEAR(rows[20].value.mean, sum / f->members(), 1e-15);
+  std::sort(last.begin(), last.end());
+  EXPECT_NEAR(rows[20].value.q05, last[0] + 0.35 * (last[1] - last[0]), 1e-15);  // 0.05 * (8 - 1) = 0.35
+  EXPECT_NEAR(rows[20].time_s, 150 * day_s, 1e-6);
+
+  const double threshold = 0.5 * (last.front() + last.back());  // reached by some members, not all
+  double median = 0.0, q05 = 0.0;
+  ASSERT_EQ(f->time_to_threshold(path, 1, 140 * day_s, DamModel::Quantity::settlement, 0, threshold, &median, &q05),
+            SUFFUSION_OK);
+  std::vector<double> times;
+  for (int j = 0; j < f->members(); ++j) {
+    double t = 0.0;
+    ASSERT_EQ(f->member(j).time_to_threshold(path, 1, 140 * day_s, DamModel::Quantity::settlement, 0, threshold, &t),
+              SUFFUSION_OK);
+    times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
+  EXPECT_EQ(q05, times[0] + 0.35 * (times[1] - times[0]));
+  EXPECT_LE(q05, median);
+}
+
+TEST(DamFilter, SettingsOutsideTheirRangesAreNamed) {
+  const DamModelParams model = dam_test::thesis_dam(3);
+  DamFilterSettings f = small_filter();
+  f.members = 1;
+  EXPECT_STREQ(check(f, model)->parameter, "filter.members");
+  f = small_filter();
+  f.tuned = 16;
+  EXPECT_STREQ(check(f, model)->parameter, "filter.tuned");
+  f = small_filter();
+  f.inflation = 0.9;
+  EXPECT_STREQ(check(f, model)->parameter, "filter.inflation");
+  f = small_filter();
+  f.tuned = 1u << static_cast<int>(DamTuned::permeability);
+  f.max_multiplier[static_cast<int>(DamTuned::permeability)] = 1e3;  // k_0 = 0.075 m/s: still a k
+  EXPECT_FALSE(check(f, model));
+  f.tuned = 1u << static_cast<int>(DamTuned::strain_weights);
+  DamModelParams heavy = model;
+  heavy.points[0].settlement_per_volumetric_strain[0] = 2e3;  // times 1e3 beyond the weights' 1e6
+  f.max_multiplier[static_cast<int>(DamTuned::strain_weights)] = 1e3;
+  EXPECT_STREQ(check(f, heavy)->parameter, "filter.max_multiplier");
+}
+
+}  // namespace
+}  // namespace suffusion
