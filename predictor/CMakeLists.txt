@@ -9,10 +9,12 @@ target_include_directories(suffusion_conventions INTERFACE $<BUILD_INTERFACE:${C
 # The kind of library add_library makes below (SUFFUSION_PREDICTOR_SHARED), in this directory only.
 set(BUILD_SHARED_LIBS ${SUFFUSION_PREDICTOR_SHARED})
 add_library(suffusion_predictor
+  src/assimilation_c_api.cpp
   src/c_api.cpp
   src/critical_state.cpp
   src/critical_state_tensor.cpp
   src/dam_c_api.cpp
+  src/dam_c_conversions.cpp
   src/dam_check.cpp
   src/dam_filter.cpp
   src/dam_forecast.cpp

@@ -132,6 +132,12 @@ std::unique_ptr<DamFilter> DamFilter::create(const DamModelParams& params, const
   return f;
 }
 
+std::size_t DamFilter::bytes(const DamFilterSettings& filter) {
+  const auto n = static_cast<std::size_t>(filter.members < 0 ? 0 : filter.members);
+  return sizeof(DamFilter) + n * (sizeof(std::optional<DamModel>) + sizeof(std::optional<DamModel::Snapshot>) +
+                                  filter.forecast_rows * sizeof(double) + sizeof(std::array<double, dam_tuned_count>));
+}
+
 DamModelParams DamFilter::tuned_params(const std::array<double, dam_tuned_count>& log_multiplier) const {
   std::array<double, dam_tuned_count> m;
   for (int t = 0; t < dam_tuned_count; ++t) m[t] = std::exp(log_multiplier[t]);

@@ -26,7 +26,7 @@ forbid() {
 }
 
 forbid "the predictor's core includes nothing of ours but its own headers and the units" \
-  "predictor/include predictor/src" '^suffusion/' '^suffusion/(predictor/|predictor\.h$|dam\.h$|version\.h$|assert\.hpp$)'
+  "predictor/include predictor/src" '^suffusion/' '^suffusion/(predictor/|predictor\.h$|dam\.h$|assimilation\.h$|version\.h$|assert\.hpp$)'
 forbid "the predictor's files read scenes through common, and include no solver" \
   predictor/files '^suffusion/(dem|cfd|fem)/'
 forbid "dem_ref never includes fem_ref" dem_ref '^suffusion/fem/'

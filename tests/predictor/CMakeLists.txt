@@ -22,6 +22,7 @@ suffusion_test(stress_readings_test verification SOURCES stress_readings_test.cp
 suffusion_test(dam_model_test verification SOURCES dam_model_test.cpp LIBRARIES suffusion::predictor)
 suffusion_test(dam_filter_test verification SOURCES dam_filter_test.cpp LIBRARIES suffusion::predictor)
 suffusion_test(dam_c_api_test unit SOURCES dam_c_api_test.cpp LIBRARIES suffusion::predictor)
+suffusion_test(assimilation_c_api_test unit SOURCES assimilation_c_api_test.cpp LIBRARIES suffusion::predictor)
 # The dam's C ABI from a program compiled as C (suffusion/dam.h is a C header); named like the
 # gtest cases so that `ctest -R Dam` runs it with them.
 add_executable(dam_c_program dam_c_program.c)
@@ -40,6 +41,9 @@ if(NOT SUFFUSION_SANITIZE)
                  LIBRARIES suffusion::predictor)
   suffusion_test(dam_c_api_alloc_test verification
                  SOURCES dam_c_api_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
+                 LIBRARIES suffusion::predictor)
+  suffusion_test(dam_filter_alloc_test verification
+                 SOURCES dam_filter_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp
                  LIBRARIES suffusion::predictor)
   suffusion_test(cvode_alloc_test verification
                  SOURCES cvode_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp

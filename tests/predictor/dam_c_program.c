@@ -1,11 +1,13 @@
 /* The dam model's C ABI from a plain C program (compiled as C11): a dam of four cells and a
  * crest point, the critical state of the element ABI's defaults (Table 6.4), a month of daily
- * readings, a forecast, a threshold time and a refused parameter. Exits 1, saying why, when a
- * call fails or an output is not finite. */
+ * readings, a forecast, a threshold time and a refused parameter; then its filter
+ * (suffusion/assimilation.h) reading the settlement of a truth that erodes 1.5 times as fast.
+ * Exits 1, saying why, when a call fails or an output is not finite. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "suffusion/assimilation.h"
 #include "suffusion/dam.h"
 
 static int failures = 0;
@@ -56,6 +58,54 @@ static void fill_params(suffusion_dam_params* p) {
   p->initial_head_m = 4.0;
 }
 
+/* Sixty days of the truth's crest settlement (0.3 mm noise free: the filter is told 0.3 mm):
+ * the erosion multiplier's interval holds 1.5 and is narrower than the prior's. */
+static void assimilate(const suffusion_dam_params* params) {
+  const double day_s = 86400.0;
+  suffusion_dam_params truth_params = *params;
+  truth_params.erosion_scale *= 1.5;
+  suffusion_dam* truth = NULL;
+  suffusion_dam_filter* filter = NULL;
+  suffusion_dam_filter_settings settings;
+  suffusion_dam_filter_default_settings(&settings);
+  settings.members = 48;
+  settings.tuned = SUFFUSION_TUNE_EROSION_SCALE;
+  char message[256];
+  if (suffusion_dam_create(&truth_params, NULL, &truth, message, sizeof message) != SUFFUSION_OK ||
+      suffusion_dam_filter_create(params, NULL, &settings, &filter, message, sizeof message) != SUFFUSION_OK) {
+    fprintf(stderr, "dam_c_program: create: %s\n", message);
+    ++failures;
+    return;
+  }
+  suffusion_dam_filter_output out;
+  memset(&out, 0, sizeof out);
+  for (int d = 1; d <= 60; ++d) {
+    const suffusion_dam_reading r = {d * day_s, 4.0};
+    suffusion_dam_output o;
+    expect(suffusion_dam_step(truth, &r, &o) == SUFFUSION_OK, "the truth's step failed");
+    const suffusion_dam_observation seen = {SUFFUSION_OBSERVE_SETTLEMENT, 0, o.settlement_m[0], 3e-4};
+    expect(suffusion_dam_filter_step(filter, &r, &seen, 1, &out) == SUFFUSION_OK, "a filter step failed");
+  }
+  const suffusion_interval erosion = out.multiplier[0];
+  expect(erosion.q05 <= 1.5 && erosion.q95 >= 1.5, "the erosion multiplier's interval misses 1.5");
+  expect(erosion.q95 / erosion.q05 < 2.0, "the erosion multiplier's interval did not narrow");
+  expect(out.observations == 1 && isfinite(out.nis) && out.nis >= 0.0, "no analysis was made");
+  suffusion_dam_forecast_row rows[31];
+  size_t written = 0;
+  const suffusion_dam_reading path[] = {{90 * day_s, 4.0}};
+  expect(suffusion_dam_filter_forecast(filter, path, 1, 30 * day_s, day_s, SUFFUSION_DAM_SETTLEMENT, 0, rows, 31,
+                                       &written) == SUFFUSION_OK && written == 31 &&
+             rows[30].value.q05 <= rows[30].value.mean && rows[30].value.mean <= rows[30].value.q95,
+         "the filter's forecast failed");
+  suffusion_dam_filter_destroy(filter);
+  suffusion_dam_destroy(truth);
+  settings.members = 1;
+  expect(suffusion_dam_filter_create(params, NULL, &settings, &filter, message, sizeof message) ==
+                 SUFFUSION_ERROR_INVALID_PARAMETER &&
+             filter == NULL && strcmp(message, "parameter filter.members = 1: accepted 2 <= value <= 64") == 0,
+         "a filter of one member was not refused by name");
+}
+
 int main(void) {
   const double day_s = 86400.0;
   suffusion_dam_params params;
@@ -90,6 +140,7 @@ int main(void) {
   const suffusion_dam_reading late = {29 * day_s, 4.0};
   expect(suffusion_dam_step(dam, &late, &out) == SUFFUSION_ERROR_TIME_NOT_INCREASING, "a late reading was taken");
   suffusion_dam_destroy(dam);
+  assimilate(&params);
 
   params.cells[2].area_m2 = -1.0;
   expect(suffusion_dam_create(&params, NULL, &dam, message, sizeof message) == SUFFUSION_ERROR_INVALID_PARAMETER &&

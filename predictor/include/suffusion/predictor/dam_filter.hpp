@@ -84,6 +84,7 @@ class DamFilter {
   // passes check(filter, params).
   static std::unique_ptr<DamFilter> create(const DamModelParams& params, const DamSettings& settings,
                                            const DamFilterSettings& filter);
+  static std::size_t bytes(const DamFilterSettings& filter);  // what create allocates
 
   // Steps every member to the reading, then assimilates `observations` (count <=
   // ensemble_max_observations; 0: a forecast step). INVALID_READING for a bad observation (its
