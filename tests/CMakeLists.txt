@@ -35,6 +35,7 @@ add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(training)
 add_subdirectory(common)
+add_subdirectory(monitor)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 
