@@ -71,6 +71,7 @@ add_subdirectory(predictor/files)
 add_subdirectory(dem_ref)
 add_subdirectory(fem_ref)
 add_subdirectory(training)
+add_subdirectory(monitor)
 add_subdirectory(apps)
 suffusion_check_dependency_rules()
 

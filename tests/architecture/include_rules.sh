@@ -36,6 +36,8 @@ forbid "fem_ref never includes dem_ref" fem_ref '^suffusion/(dem|cfd)/'
 for part in predictor common dem_ref fem_ref; do
   forbid "$part does not include the training pipeline" "$part" '^suffusion/training/'
 done
+forbid "monitor takes readings to the predictor: it includes no reference solver nor the training pipeline" \
+  monitor '^suffusion/(dem|cfd|fem|training)/'
 forbid "common is infrastructure: it includes nothing but its own headers (no physics, no solver)" \
   common '^suffusion/' '^suffusion/(common/|git_describe\.hpp$)'
 

@@ -1,0 +1,14 @@
+# The monitor: its reading input (parser, screen, line source).
+
+# A reader of input: also run under ASan and UBSan (label sanitized, the asan preset).
+set(suffusion_extra_labels sanitized)
+# The allocation counts interpose malloc, which conflicts with the sanitizers' allocator: a
+# sanitized build leaves them out.
+set(readings_allocation_sources)
+if(NOT SUFFUSION_SANITIZE)
+  set(readings_allocation_sources readings_alloc_test.cpp ${suffusion_test_support}/allocation_counter.cpp)
+endif()
+suffusion_test(monitor_readings_test unit
+               SOURCES monitor_readings_test.cpp reading_screen_test.cpp line_source_test.cpp
+                       ${readings_allocation_sources}
+               LIBRARIES suffusion::monitor)
