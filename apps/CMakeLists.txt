@@ -8,6 +8,7 @@ add_executable(suffusion
   suffusion/fem_run.cpp
   suffusion/cmd_info.cpp
   suffusion/cmd_keys.cpp
+  suffusion/cmd_monitor.cpp
   suffusion/cmd_predict.cpp
   suffusion/dam_predict.cpp
   suffusion/cmd_report.cpp
@@ -25,7 +26,7 @@ add_executable(suffusion
 # training first, so that its MPI (train sweep's ranks) is linked ahead of fem_ref: the sequential
 # MUMPS there carries stand-ins for MPI_Init, MPI_Comm_rank, MPI_Finalize and MPI_Wtime, and the
 # sweep's calls must reach the real ones.
-target_link_libraries(suffusion PRIVATE suffusion::training suffusion::common suffusion::dem_run suffusion::fem suffusion::predictor_cvode
+target_link_libraries(suffusion PRIVATE suffusion::training suffusion::monitor suffusion::common suffusion::dem_run suffusion::fem suffusion::predictor_cvode
                                         CLI11::CLI11)
 target_compile_definitions(suffusion PRIVATE SUFFUSION_VERSION="${PROJECT_VERSION}")
 suffusion_warnings(suffusion)

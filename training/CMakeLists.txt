@@ -34,7 +34,7 @@ add_library(suffusion_training
 )
 add_library(suffusion::training ALIAS suffusion_training)
 target_include_directories(suffusion_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(suffusion_training PUBLIC suffusion::predictor suffusion::element_files suffusion::dem_scene suffusion::fem_scene suffusion::common PRIVATE suffusion::predictor_cvode NLopt::nlopt GSL::gsl)
+target_link_libraries(suffusion_training PUBLIC suffusion::predictor suffusion::element_files suffusion::monitor suffusion::dem_scene suffusion::fem_scene suffusion::common PRIVATE suffusion::predictor_cvode NLopt::nlopt GSL::gsl)
 if(MPI_C_FOUND)
   target_sources(suffusion_training PRIVATE src/sweep_mpi.cpp)
   # The C API only: the deprecated C++ bindings of Open MPI and MPICH are not linked.

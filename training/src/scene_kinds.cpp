@@ -6,6 +6,7 @@
 #include "suffusion/element_files/element_params_file.hpp"
 #include "suffusion/element_files/element_scene.hpp"
 #include "suffusion/fem/fem_scene.hpp"
+#include "suffusion/monitor/monitor_config.hpp"
 #include "suffusion/training/sweep_file.hpp"
 
 namespace suffusion::training {
@@ -14,7 +15,7 @@ const config::SchemaRegistry& scene_kinds() {
   static const config::SchemaRegistry kinds = {&config::element_schema(), &config::element_params_schema(),
                                                &config::dem_schema(), &config::fem_schema(),
                                                &config::sweep_schema(), &config::dam_schema(),
-                                               &config::dam_params_schema()};
+                                               &config::dam_params_schema(), &monitor::config::monitor_schema()};
   return kinds;
 }
 
