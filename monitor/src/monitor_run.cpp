@@ -344,7 +344,8 @@ MonitorSummary run_monitor(const MonitorConfig& config, const MonitorRunOptions&
       ++summary.refused_lines;
       continue;
     }
-    const ScreenOutcome screened = monitor.screen().screen(reading);
+    ScreenOutcome screened = monitor.screen().screen(reading);
+    screened.stuck[0] = false;  // a held reservoir repeats its head: it drives the model, no sensor
     if (!screened.take) {
       monitor.report_reading(number_of_line, reading.time_s,
                              screened.reading_problem == ScreenProblem::duplicate ? "duplicate" : "out_of_order",

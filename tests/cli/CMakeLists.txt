@@ -4,6 +4,9 @@ suffusion_test(cli_test regression SOURCES cli_test.cpp LIBRARIES suffusion::tra
 target_compile_definitions(cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>"
                                             SUFFUSION_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test suffusion)
+suffusion_test(monitor_cli_test regression SOURCES monitor_cli_test.cpp LIBRARIES suffusion::common)
+target_compile_definitions(monitor_cli_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
+add_dependencies(monitor_cli_test suffusion)
 suffusion_test(hardening_test regression SOURCES hardening_test.cpp LIBRARIES suffusion::common)
 target_compile_definitions(hardening_test PRIVATE SUFFUSION_CLI="$<TARGET_FILE:suffusion>")
 add_dependencies(hardening_test suffusion)
