@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "suffusion/training/element_run.hpp"
 #include "suffusion/training/report_integrators.hpp"
+#include "suffusion/training/report_monitor.hpp"
 #include "suffusion/training/report_thesis.hpp"
 
 namespace suffusion::cli {
@@ -22,7 +23,7 @@ struct ReportOptions {
 }  // namespace
 
 void add_report(CLI::App& app, int& exit_code) {
-  auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis, rve, trends, fidelity");
+  auto* report = app.add_subcommand("report", "reports with charts: integrators, thesis, rve, trends, fidelity, monitor");
   auto* thesis = report->add_subcommand(
       "thesis",
       "the thesis' CFD-DEM cases (Table 6.2) and laboratory tests (GS-C-1, 5, 6) as element "
@@ -34,6 +35,18 @@ void add_report(CLI::App& app, int& exit_code) {
     training::report_thesis(*thesis_dir, std::cout);
     exit_code = exit_ok;
   });
+  auto* twin = report->add_subcommand(
+      "monitor", "a monitor's twin experiment against its truth: forecast error against lead time and the coverage "
+                 "of its intervals, with and without assimilation (CSV + PNG)");
+  auto twin_options = std::make_shared<training::MonitorReportOptions>();
+  twin_options->out_dir = "docs/figures/monitor";
+  twin->add_option("monitor", twin_options->monitor_file, "monitor file (kind = \"monitor\")")->required();
+  twin->add_option("--truth", twin_options->truth_file, "the truth as CSV: time_d, head_m, settlement_crest_m, "
+                                                        "settlement_slope_toe_m")->required();
+  twin->add_option("--out-dir", twin_options->out_dir, "where the CSV and PNG go (default: docs/figures/monitor)");
+  twin->footer("Example: suffusion report monitor configs/scenes/monitor/dam-twin.toml --truth "
+               "configs/scenes/monitor/dam-twin-truth.csv");
+  twin->callback([twin_options, &exit_code] { exit_code = training::report_monitor(*twin_options, std::cout); });
   report->require_subcommand(1);
   add_report_rve(*report, exit_code);
   add_report_trends(*report, exit_code);

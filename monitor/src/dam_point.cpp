@@ -10,7 +10,7 @@ namespace suffusion::monitor {
 
 namespace {
 
-constexpr double dormant_rate_per_day = 1e-5, accelerating_rate_per_day = 1e-4, accelerating_ratio = 1.5;
+constexpr double dormant_rate_per_day = 1e-4, accelerating_rate_per_day = 1e-3, accelerating_ratio = 1.5;
 constexpr double regime_window_s = 7.0 * units::day;
 
 int point_index(const std::vector<std::string>& names, const std::string& name, const std::string& what,

@@ -273,4 +273,11 @@ MonitorConfig make_monitor_config(const SceneTable& t) {
   return c;
 }
 
+ReadingLayout reading_layout(const MonitorConfig& c) {
+  ReadingLayout layout{c.format, c.time_field, c.time_to_s, {}};
+  layout.sensors.push_back({c.head_field, c.head_to_m, 0.0, 1000.0});
+  for (const SensorConfig& s : c.sensors) layout.sensors.push_back({s.field, s.to_si, s.min_si, s.max_si});
+  return layout;
+}
+
 }  // namespace suffusion::monitor

@@ -51,13 +51,6 @@ std::string triple(const DamInterval& i, double scale = 1.0) {
   return "[" + number(i.mean * scale) + ", " + number(i.q05 * scale) + ", " + number(i.q95 * scale) + "]";
 }
 
-ReadingLayout layout_of(const MonitorConfig& c) {
-  ReadingLayout layout{c.format, c.time_field, c.time_to_s, {}};
-  layout.sensors.push_back({c.head_field, c.head_to_m, 0.0, 1000.0});
-  for (const SensorConfig& s : c.sensors) layout.sensors.push_back({s.field, s.to_si, s.min_si, s.max_si});
-  return layout;
-}
-
 // The log's series: the head and each sensor's value as used (NaN where not), then the
 // assessment.
 std::vector<SeriesSpec> log_series(const MonitorConfig& c, const std::vector<std::string>& points, unsigned tuned) {
@@ -96,7 +89,7 @@ class Monitor {
         out_(out),
         params_(read_dam_params_file(config.params_file)),
         point_(config, params_),
-        parser_(layout_of(config)),
+        parser_(reading_layout(config)),
         screen_(1 + config.sensors.size(), {config.gap_s > 0.0 ? config.gap_s : INFINITY, config.stuck_count}),
         book_(alarm_settings(), 1) {
     names_storage_.points = {config.name};

@@ -56,8 +56,8 @@ double truth_crossing_day(double limit_m) {
 
 // The twin's crest settles past 18 mm on day 69 of fem_ref's run; the monitor raises its warning
 // (60 d lead) and then its alarm (14 d lead, on the earliest plausible time, the 5 % quantile)
-// before that day, the alarm no earlier than twice its lead (measured: warning day 39, alarm day
-// 48, 21 days ahead; a first alarm on day 3, from the wide prior, cleared on day 19). Every
+// before that day, the alarm no earlier than twice its lead (measured: warning day 33, alarm day
+// 50, 19 days ahead; a first alarm on day 3, from the wide prior, cleared on day 12). Every
 // taken reading gives one prediction line.
 TEST(MonitorCli, TheDamTwinAlarmsBeforeTheCrestSettlesPastItsLimit) {
   testing::TempDir dir;

@@ -4,8 +4,8 @@
 // with the head held at its last reading) and the erosion regime.
 //
 // Regimes, of the ensemble's mean eroded fraction E(t) [-], its rate r over the last week (E
-// linear between readings): 0 dormant (r below 1e-5 a day; a dormant dam wakes at 2e-5), 1
-// eroding, 2 accelerating (r at least 1e-4 a day and 1.5 times the week's before). Before a week
+// linear between readings): 0 dormant (r below 1e-4 a day; a dormant dam wakes at 2e-4), 1
+// eroding, 2 accelerating (r at least 1e-3 a day and 1.5 times the week's before). Before a week
 // of readings: dormant.
 #pragma once
 

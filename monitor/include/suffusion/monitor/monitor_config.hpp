@@ -62,4 +62,7 @@ const suffusion::config::SceneSchema& monitor_schema();
 // The typed monitor from a table validated against monitor_schema().
 MonitorConfig make_monitor_config(const suffusion::config::SceneTable& table);
 
+// The readings' layout: field 0 the head (0 to 1000 m), then the sensors in their order.
+ReadingLayout reading_layout(const MonitorConfig& config);
+
 }  // namespace suffusion::monitor
