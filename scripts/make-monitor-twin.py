@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """The dam twin experiment's readings: fem_ref's run of a held-out dam (its series exported as
 CSV by `suffusion export --series`) sampled daily, with the sensors' noise and gaps, written as
-the readings `suffusion monitor` takes (configs/scenes/monitor/dam-twin-readings.csv) and the
-truth they were made from (dam-twin-truth.csv).
+the readings `suffusion monitor` takes (configs/scenes/monitor/NAME-readings.csv) and the truth
+they were made from (NAME-truth.csv).
 
-    scripts/make-monitor-twin.py SERIES.csv OUT_DIR
+    scripts/make-monitor-twin.py SERIES.csv OUT_DIR [NAME]    (NAME: dam-twin by default)
 
 The truth is fem_ref's; the readings: the head drop (exact: the reservoir's gauge), the crest and
 slope-crest and slope-toe settlement in mm with noise 0.3 mm (fem_ref's piezometer heads at
@@ -42,11 +42,12 @@ def at(t, ts, ys):
 
 def main():
     series, out_dir = sys.argv[1], sys.argv[2]
+    name = sys.argv[3] if len(sys.argv) > 3 else "dam-twin"
     data = columns(series)
     ts = data["t"]
     rng = random.Random(2026)
-    with open(f"{out_dir}/dam-twin-truth.csv", "w", newline="") as f_truth, \
-         open(f"{out_dir}/dam-twin-readings.csv", "w", newline="") as f_read:
+    with open(f"{out_dir}/{name}-truth.csv", "w", newline="") as f_truth, \
+         open(f"{out_dir}/{name}-readings.csv", "w", newline="") as f_read:
         truth = csv.writer(f_truth, lineterminator="\n")
         readings = csv.writer(f_read, lineterminator="\n")
         truth.writerow(["time_d", "head_m", "settlement_crest_m", "settlement_slope_toe_m", "fines_content_crest",

@@ -119,6 +119,8 @@ std::vector<BoundKey<MonitorConfig>> make_keys() {
         "sd of each multiplier's logarithm at the start"}, by_hand},
       {{"filter.inflation", K::real, "-", 1.0, 1.0, false, closed(1.0, 2.0), {},
         "the multipliers' spread after an analysis times this"}, by_hand},
+      {{"filter.adaptive_inflation", K::real, "-", 1.0, 1.0, false, closed(1.0, 10.0), {},
+        "the most the spread is inflated before an analysis to match the reading's innovation (1: never)"}, by_hand},
       {{"filter.correct_fines", K::boolean, "-", 1.0, true, false, {}, {}, "correct the cells' fines content too"},
        by_hand},
       {{"filter.seed", K::integer, "-", 1.0, std::int64_t{1}, false, closed(0.0, 9.0e15), {},
@@ -255,6 +257,7 @@ MonitorConfig make_monitor_config(const SceneTable& t) {
   for (const std::string& name : words(t.text("filter.tuned"))) c.filter.tuned |= 1u << static_cast<int>(tuned_known().at(name));
   c.filter.prior_spread.fill(t.real("filter.prior_spread"));
   c.filter.inflation = t.real("filter.inflation");
+  c.filter.adaptive_inflation = t.real("filter.adaptive_inflation");
   c.filter.correct_fines = t.boolean("filter.correct_fines");
   c.filter.seed = static_cast<std::uint64_t>(t.integer("filter.seed"));
   const std::vector<std::string> limit_quantities = words(t.text("alarms.quantities")), limit_points = words(t.text("alarms.points"));

@@ -77,6 +77,7 @@ ParameterCheck check(const DamFilterSettings& f, const DamModelParams& params) {
     return ParameterProblem{"filter.tuned", static_cast<double>(f.tuned), "a set of the bits 0-3 (0 to 15)"};
   }
   if (auto e = require_in("filter.inflation", f.inflation, {1.0, 2.0, true, true})) return e;
+  if (auto e = require_in("filter.adaptive_inflation", f.adaptive_inflation, {1.0, 10.0, true, true})) return e;
   if (auto e = require_in("filter.forecast_rows", static_cast<double>(f.forecast_rows), {1.0, 1e5, true, true})) {
     return e;
   }
@@ -184,6 +185,7 @@ suffusion_status DamFilter::step(const DamReading& reading, const DamObservation
       d[static_cast<Eigen::Index>(k)] = observations[k].value;
       sigma[static_cast<Eigen::Index>(k)] = observations[k].sigma;
     }
+    if (filter_.adaptive_inflation > 1.0) inflate_to_innovation(z, predicted, d, sigma, filter_.adaptive_inflation);
     last_nis_ = ensemble_analysis(z, predicted, d, sigma, deviates_);
     // Inflate the tuned multipliers' spread, then keep every member inside its bounds.
     for (int k = 0; k < tuned_count_; ++k) {

@@ -1,6 +1,7 @@
 #include "suffusion/predictor/ensemble_kalman.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 namespace suffusion {
@@ -58,6 +59,22 @@ double ensemble_analysis(EnsembleStates& states, const EnsembleObservations& pre
 
   const ObservationVector mean_innovation = observed - predicted_mean.transpose();
   return mean_innovation.dot(factor.solve(mean_innovation));
+}
+
+double inflate_to_innovation(EnsembleStates& states, EnsembleObservations& predicted, const ObservationVector& observed,
+                             const ObservationVector& sigma, double most) {
+  const Eigen::Index members = states.rows();
+  const auto predicted_mean = predicted.colwise().mean().eval();
+  const double innovation = (observed.transpose() - predicted_mean).squaredNorm();
+  const double spread = (predicted.rowwise() - predicted_mean).squaredNorm() / static_cast<double>(members - 1);
+  const double wanted = spread > 0.0 ? (innovation - sigma.squaredNorm()) / spread : 1.0;
+  const double lambda = std::sqrt(std::clamp(wanted, 1.0, most * most));
+  if (lambda > 1.0) {
+    const auto state_mean = states.colwise().mean().eval();
+    states = ((states.rowwise() - state_mean) * lambda).rowwise() + state_mean;
+    predicted = ((predicted.rowwise() - predicted_mean) * lambda).rowwise() + predicted_mean;
+  }
+  return lambda;
 }
 
 }  // namespace suffusion

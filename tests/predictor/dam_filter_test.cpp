@@ -77,6 +77,36 @@ TEST(EnsembleAnalysis, ThePosteriorSpreadIsTheKalmanVariance) {
   EXPECT_NEAR(sum / repetitions / kalman_variance, 1.0, 0.10);
 }
 
+// Adaptive inflation: an ensemble whose predicted observation has variance 1 about 0, a reading
+// of 3 with sigma 1: lambda^2 = (3^2 - 1) / 1 = 8, capped at most^2; the anomalies of states and
+// predictions scale by lambda about unchanged means; an innovation within the spread inflates
+// nothing.
+TEST(EnsembleAnalysis, InflationMatchesTheInnovation) {
+  const int members = 4;
+  EnsembleStates z(members, 1);
+  EnsembleObservations y(members, 1);
+  const double values[] = {-1.5, -0.5, 0.5, 1.5};  // sample variance 5/3
+  for (int j = 0; j < members; ++j) z(j, 0) = y(j, 0) = values[j] * std::sqrt(3.0 / 5.0);
+  ObservationVector d(1), sigma(1);
+  d << 3.0;
+  sigma << 1.0;
+  EnsembleStates z_big = z;
+  EnsembleObservations y_big = y;
+  EXPECT_NEAR(inflate_to_innovation(z_big, y_big, d, sigma, 10.0), std::sqrt(8.0), 1e-14);
+  for (int j = 0; j < members; ++j) {
+    EXPECT_NEAR(z_big(j, 0), std::sqrt(8.0) * z(j, 0), 1e-14);
+    EXPECT_NEAR(y_big(j, 0), std::sqrt(8.0) * y(j, 0), 1e-14);
+  }
+  EnsembleStates z_capped = z;
+  EnsembleObservations y_capped = y;
+  EXPECT_EQ(inflate_to_innovation(z_capped, y_capped, d, sigma, 1.2), 1.2);
+  d << 0.5;
+  EnsembleStates z_same = z;
+  EnsembleObservations y_same = y;
+  EXPECT_EQ(inflate_to_innovation(z_same, y_same, d, sigma, 10.0), 1.0);
+  EXPECT_EQ(z_same(3, 0), z(3, 0));
+}
+
 // The truth: the thesis dam with its erosion 1.6 times and its strain weights 0.7 times the
 // model's. The filter (64 members), tuning both from a prior of one with ln-sd 0.5 and
 // correcting the cells' f_c, reads the crest and toe settlement (noise 0.3 mm) daily for 150
@@ -247,6 +277,9 @@ TEST(DamFilter, SettingsOutsideTheirRangesAreNamed) {
   f = small_filter();
   f.inflation = 0.9;
   EXPECT_STREQ(check(f, model)->parameter, "filter.inflation");
+  f = small_filter();
+  f.adaptive_inflation = 0.5;
+  EXPECT_STREQ(check(f, model)->parameter, "filter.adaptive_inflation");
   f = small_filter();
   f.tuned = 1u << static_cast<int>(DamTuned::permeability);
   f.max_multiplier[static_cast<int>(DamTuned::permeability)] = 1e3;  // k_0 = 0.075 m/s: still a k

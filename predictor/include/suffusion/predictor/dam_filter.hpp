@@ -45,6 +45,9 @@ struct DamFilterSettings {
   std::array<double, dam_tuned_count> max_multiplier{10.0, 10.0, 10.0, 10.0};
   bool correct_fines = true;  // the cells' f_c in the analysis' state (false: the multipliers alone)
   double inflation = 1.0;     // >= 1: the tuned multipliers' spread after an analysis, times this
+  // >= 1: the most the prior's spread is inflated before an analysis to match its innovation
+  // (inflate_to_innovation; 1: never)
+  double adaptive_inflation = 1.0;
   std::uint64_t seed = 1;    // of the prior draw and the perturbations: the same seed, the same run
   std::size_t forecast_rows = 400;  // the most rows forecast gives (memory: members x rows doubles)
 };

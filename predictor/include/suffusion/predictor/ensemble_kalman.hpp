@@ -48,4 +48,11 @@ double ensemble_analysis(EnsembleStates& states, const EnsembleObservations& pre
                          const ObservationVector& observed, const ObservationVector& sigma,
                          NormalDeviates& deviates);
 
+// Adaptive inflation from the innovation (Li, Kalnay and Miyoshi 2009, without their time
+// smoothing): lambda^2 = (|d - mean(Y)|^2 - sum sigma^2) / sum_k var(Y_k), within [1, most^2],
+// the spread the prior needs for its innovation to be as large as it is. Scales the anomalies of
+// `states` and `predicted` about their means by lambda (before the analysis); returns lambda.
+double inflate_to_innovation(EnsembleStates& states, EnsembleObservations& predicted, const ObservationVector& observed,
+                             const ObservationVector& sigma, double most);
+
 }  // namespace suffusion
