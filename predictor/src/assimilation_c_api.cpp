@@ -63,6 +63,7 @@ DamFilterSettings to_cpp(const suffusion_dam_filter_settings* c) {
   }
   f.correct_fines = chosen.correct_fines != 0;
   f.inflation = chosen.inflation;
+  f.adaptive_inflation = chosen.adaptive_inflation;
   f.seed = chosen.seed;
   f.forecast_rows = chosen.forecast_rows;
   return f;
@@ -87,6 +88,7 @@ void suffusion_dam_filter_default_settings(suffusion_dam_filter_settings* filter
   }
   filter->correct_fines = d.correct_fines ? 1 : 0;
   filter->inflation = d.inflation;
+  filter->adaptive_inflation = d.adaptive_inflation;
   filter->seed = d.seed;
   filter->forecast_rows = d.forecast_rows;
 }

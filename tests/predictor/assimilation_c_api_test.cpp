@@ -23,6 +23,7 @@ TEST(AssimilationCApi, DefaultsAreTheCppFilters) {
   EXPECT_EQ(c.tuned, cpp.tuned);
   EXPECT_EQ(c.tuned, SUFFUSION_TUNE_EROSION_SCALE | SUFFUSION_TUNE_STRAIN_WEIGHTS);
   EXPECT_EQ(c.inflation, cpp.inflation);
+  EXPECT_EQ(c.adaptive_inflation, cpp.adaptive_inflation);
   EXPECT_EQ(c.correct_fines, 1);
   EXPECT_EQ(c.forecast_rows, cpp.forecast_rows);
   for (int t = 0; t < SUFFUSION_DAM_TUNED_COUNT; ++t) {
@@ -87,9 +88,11 @@ TEST(AssimilationCApi, StepsAndForecastsAsTheCppFilter) {
   suffusion_dam_filter_default_settings(&c_filter);
   c_filter.members = 16;
   c_filter.tuned = SUFFUSION_TUNE_PERMEABILITY | SUFFUSION_TUNE_HEAD_WEIGHTS;
+  c_filter.adaptive_inflation = 1.3;
   suffusion::DamFilterSettings cpp_filter;
   cpp_filter.members = 16;
   cpp_filter.tuned = c_filter.tuned;
+  cpp_filter.adaptive_inflation = 1.3;
   suffusion_dam_filter* handle = nullptr;
   ASSERT_EQ(suffusion_dam_filter_create(&params, nullptr, &c_filter, &handle, nullptr, 0), SUFFUSION_OK);
   const std::unique_ptr<suffusion::DamFilter> cpp = suffusion::DamFilter::create(model, {}, cpp_filter);

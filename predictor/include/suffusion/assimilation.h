@@ -39,6 +39,8 @@ typedef struct suffusion_dam_filter_settings {
   double max_multiplier[SUFFUSION_DAM_TUNED_COUNT];  /* [1, 1000]; default 10; both bounds keep the model valid */
   int correct_fines;                                 /* nonzero: the cells' f_c are corrected too; default 1 */
   double inflation;                                  /* 1..2: the multipliers' spread after an analysis times this; default 1 */
+  double adaptive_inflation;                         /* 1..10: the most the prior's spread is inflated before an
+                                                        analysis to match the reading's innovation; default 1 (never) */
   uint64_t seed;                                     /* default 1 */
   size_t forecast_rows;                              /* the most rows a forecast gives, 1..1e5; default 400 */
 } suffusion_dam_filter_settings;
