@@ -64,4 +64,11 @@ if(NOT SUFFUSION_SANITIZE)
                    ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} embedded ${predictor_alone_options})
   set_tests_properties(predictor_installed_c_consumer predictor_installed_c_consumer_embedded
                        PROPERTIES LABELS verification TIMEOUT 300 PROCESSORS 2)
+  # The integrator's example (examples/dam_monitor) against this build's installed static
+  # predictor, built with pkg-config and with find_package, on the dam twin's readings: the
+  # alarms of `suffusion monitor`, an ALARM in force when the crest passes 18 mm (seconds).
+  add_test(NAME predictor_installed_monitor_example
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/installed_monitor_example.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR} ${predictor_alone_options})
+  set_tests_properties(predictor_installed_monitor_example PROPERTIES LABELS verification TIMEOUT 120)
 endif()
