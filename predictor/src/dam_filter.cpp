@@ -9,9 +9,16 @@ namespace suffusion {
 
 namespace {
 
-// The q-quantile of values[0..n) by linear interpolation between order statistics (sorts a copy).
-double quantile(std::array<double, ensemble_max_members> values, int n, double q) {
+using MemberValues = std::array<double, ensemble_max_members>;
+
+// values[0..n) in ascending order (a copy: the callers' order is the members').
+MemberValues sorted(MemberValues values, int n) {
   std::sort(values.begin(), values.begin() + n);
+  return values;
+}
+
+// The q-quantile of sorted values[0..n) by linear interpolation between order statistics.
+double quantile(const MemberValues& values, int n, double q) {
   const double position = q * static_cast<double>(n - 1);
   const int below = static_cast<int>(std::floor(position));
   const int above = below + 1 < n ? below + 1 : below;
@@ -20,10 +27,12 @@ double quantile(std::array<double, ensemble_max_members> values, int n, double q
   return values[below] + weight * (values[above] - values[below]);
 }
 
-DamInterval interval_of(const std::array<double, ensemble_max_members>& values, int n) {
+// The mean (summed in the members' order) and the 5 and 95 % quantiles of one sort.
+DamInterval interval_of(const MemberValues& values, int n) {
   double sum = 0.0;
   for (int j = 0; j < n; ++j) sum += values[j];
-  return {sum / n, quantile(values, n, 0.05), quantile(values, n, 0.95)};
+  const MemberValues in_order = sorted(values, n);
+  return {sum / n, quantile(in_order, n, 0.05), quantile(in_order, n, 0.95)};
 }
 
 double observed_value(const DamOutput& o, const DamObservation& observation) {
@@ -282,8 +291,9 @@ suffusion_status DamFilter::time_to_threshold(const DamReading* path, std::size_
         members_[j]->time_to_threshold(path, length, horizon_s, quantity, point, threshold, &times[j]);
     if (status != SUFFUSION_OK) return status;
   }
-  *median_s = quantile(times, n, 0.5);
-  *q05_s = quantile(times, n, 0.05);
+  const MemberValues in_order = sorted(times, n);
+  *median_s = quantile(in_order, n, 0.5);
+  *q05_s = quantile(in_order, n, 0.05);
   return SUFFUSION_OK;
 }
 

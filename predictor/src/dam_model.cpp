@@ -2,6 +2,7 @@
 #include "suffusion/predictor/dam_model.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "dam_march.hpp"
 
@@ -11,6 +12,33 @@ namespace {
 
 // e of a porosity.
 double void_ratio_of(double porosity) { return porosity / (1.0 - porosity); }
+
+// The same bits (a parameter unchanged, not merely equal: -0 and 0 differ here).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// The same bits in every field of a struct of `doubles` doubles (its size asserts that it has no
+// other field and no padding).
+template <std::size_t doubles, class T>
+bool same_bits(const T& a, const T& b) {
+  static_assert(sizeof(T) == doubles * sizeof(double));
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+// Whether the cells' factors at their held stresses (CellConstants::erosion, ::soil) of `a`
+// are those of `b`: the same erosion and critical-state parameters and the same stresses.
+bool same_stress_factors(const DamModelParams& a, const DamModelParams& b) {
+  if (a.cell_count != b.cell_count || a.soil.suffusion_strains != b.soil.suffusion_strains ||
+      !same_bits<5>(a.soil.erosion, b.soil.erosion) || !same_bits<17>(a.soil.critical_state, b.soil.critical_state)) {
+    return false;
+  }
+  for (int i = 0; i < a.cell_count; ++i) {
+    if (!same_bits(a.cells[i].mean_stress_Pa, b.cells[i].mean_stress_Pa) ||
+        !same_bits(a.cells[i].deviatoric_stress_Pa, b.cells[i].deviatoric_stress_Pa)) {
+      return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -30,7 +58,7 @@ double LagStep::operator()(double lagged, double x0, double x1) const {
 
 DamModel::DamModel(const DamModelParams& params, const DamSettings& settings)
     : params_(params), settings_(settings), cell_constants_{}, state_{0.0, params.initial_head_m, 0.0, 0.0, {}, {}} {
-  derive_constants();
+  derive_constants(true);
   const DamSoilParams& soil = params_.soil;
   const double e_0 = void_ratio_of(soil.initial_porosity);
   for (int i = 0; i < params_.cell_count; ++i) {
@@ -42,7 +70,7 @@ DamModel::DamModel(const DamModelParams& params, const DamSettings& settings)
   derive_permeabilities(state_);
 }
 
-void DamModel::derive_constants() {
+void DamModel::derive_constants(bool stress_factors) {
   const DamSoilParams& soil = params_.soil;
   stable_solid_ = (1.0 - soil.initial_porosity) * (1.0 - soil.initial_fines_content);
   initial_fines_volume_ = (1.0 - soil.initial_porosity) * soil.initial_fines_content;
@@ -53,9 +81,10 @@ void DamModel::derive_constants() {
     const DamCellParams& cell = params_.cells[i];
     free_share_ -= cell.resistance_share;
     CellConstants& constants = cell_constants_[i];
-    constants.erosion = at_stress(soil.erosion, cell.mean_stress_Pa);
     constants.velocity_per_unit_head = cell.gradient_per_head * k_0;
     constants.resistance_per_unit_k = cell.resistance_share * k_0;
+    if (!stress_factors) continue;
+    constants.erosion = at_stress(soil.erosion, cell.mean_stress_Pa);
     if (soil.suffusion_strains) {
       constants.soil = constant_stress_at(soil.critical_state, cell.mean_stress_Pa, cell.deviatoric_stress_Pa);
     }
@@ -70,11 +99,17 @@ void DamModel::derive_permeabilities(State& s) const {
   s.resistance = resistance(s);
 }
 
+// The filter's multipliers (erosion_scale, k_0, the points' weights) leave the cells' factors
+// at their stresses and the lags' tau as they were: those are kept rather than recomputed (the
+// same bits either way).
 void DamModel::retune(const DamModelParams& params) {
+  const bool same_lags =
+      same_bits(params.head_lag_s, params_.head_lag_s) && same_bits(params.strain_lag_s, params_.strain_lag_s);
+  const bool stress_factors = !same_stress_factors(params, params_);
   params_ = params;
-  derive_constants();
+  derive_constants(stress_factors);
   derive_permeabilities(state_);
-  state_.lags.step_s = 0.0;  // the lags' filters are of the old tau
+  if (!same_lags) state_.lags.step_s = 0.0;  // the lags' filters are of the old tau
 }
 
 void DamModel::set_cell_fines_content(int cell, double fines_content) {
@@ -85,7 +120,9 @@ void DamModel::set_cell_fines_content(int cell, double fines_content) {
   c.fines_content = fines_content > f_c0 ? f_c0 : (fines_content < f_rhs ? f_rhs : fines_content);
   c.porosity = porosity_at(c.fines_content);
   if (soil.suffusion_strains && c.fines_content != before) strain(c, cell);
-  derive_permeabilities(state_);
+  // The other cells' k are those of their phi and f_c already.
+  c.permeability_m_s = permeability_at(c.porosity, c.fines_content);
+  state_.resistance = resistance(state_);
 }
 
 double DamModel::resistance(const State& s) const {

@@ -1,8 +1,8 @@
 // The dam reduced-order model against analytical solutions: one cell at constant head and
 // permeability against the closed form of its erosion, second-order convergence in the
 // sub-step, the lagged head without erosion, the fines bookkeeping, the series resistance,
-// the strains against the critical-state model, failure, and forecasts and threshold times
-// against stepping.
+// the strains against the critical-state model, failure, forecasts and threshold times
+// against stepping, and what retune re-derives.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -332,6 +332,43 @@ TEST(DamModel, WithoutSuffusionStrainsOnlyTheHeadSettles) {
   EXPECT_GT(out.eroded_fraction, 0.05);
   EXPECT_EQ(out.cell_shear_strain[0], 0.0);
   EXPECT_EQ(out.settlement_m[0], p.points[0].settlement_per_head * 4.0);
+}
+
+// retune keeps the cells' factors at their stresses while the erosion law, the critical state
+// and the stresses are unchanged (the filter's multipliers): a retune to the same parameters
+// changes no bit of the next month; a cell's q, the critical state or the erosion rate changed
+// re-derives them (that cell's strains, every cell's strains, every cell's f_c differ).
+TEST(DamModel, RetuneRederivesTheStressFactorsOnlyWhereTheirInputsChange) {
+  const DamModelParams p = dam_test::thesis_dam(4);
+  DamModelParams q_raised = p, critical_state = p, erosion = p;
+  q_raised.cells[0].deviatoric_stress_Pa *= 1.1;
+  critical_state.soil.critical_state.critical_friction_angle *= 1.02;
+  erosion.soil.erosion.rate_coefficient *= 2.0;
+  for (const DamModelParams* changed : {&q_raised, &critical_state, &erosion}) ASSERT_FALSE(check(*changed));
+  const auto month_after_retune = [&](const DamModelParams* retuned) {
+    DamModel model(p, daily());
+    DamOutput out{};
+    for (int d = 1; d <= 30; ++d) EXPECT_EQ(model.step({d * day_s, 4.0}, out), SUFFUSION_OK);
+    if (retuned != nullptr) model.retune(*retuned);
+    for (int d = 31; d <= 60; ++d) EXPECT_EQ(model.step({d * day_s, 4.0}, out), SUFFUSION_OK);
+    return out;
+  };
+  const DamOutput kept = month_after_retune(nullptr), same = month_after_retune(&p);
+  using Cells = std::array<double, dam_max_cells>;
+  const auto same_cells = [](const Cells& a, const Cells& b, int from, int to) {  // bit for bit
+    return std::memcmp(&a[from], &b[from], static_cast<std::size_t>(to - from) * sizeof(double)) == 0;
+  };
+  EXPECT_TRUE(same_cells(same.cell_fines_content, kept.cell_fines_content, 0, 4));
+  EXPECT_TRUE(same_cells(same.cell_shear_strain, kept.cell_shear_strain, 0, 4));
+  EXPECT_EQ(std::memcmp(same.settlement_m.data(), kept.settlement_m.data(), sizeof(kept.settlement_m)), 0);
+
+  const DamOutput q = month_after_retune(&q_raised);
+  EXPECT_NE(q.cell_shear_strain[0], kept.cell_shear_strain[0]) << "cell 0's q was raised";
+  EXPECT_TRUE(same_cells(q.cell_shear_strain, kept.cell_shear_strain, 1, 4));
+  const DamOutput cs = month_after_retune(&critical_state);
+  for (int i = 0; i < 4; ++i) EXPECT_NE(cs.cell_shear_strain[i], kept.cell_shear_strain[i]) << "cell " << i;
+  const DamOutput e = month_after_retune(&erosion);
+  for (int i = 0; i < 4; ++i) EXPECT_LT(e.cell_fines_content[i], kept.cell_fines_content[i]) << "cell " << i;
 }
 
 }  // namespace

@@ -250,7 +250,9 @@ class DamModel {
   double quantity(const State& s, Quantity quantity, int point) const;
   DamOutput output_of(const State& s) const;
 
-  void derive_constants();    // cell_constants_ and the scalars below, of params_
+  // cell_constants_ and the scalars below, of params_ (stress_factors false: the cells' factors
+  // at their stresses, CellConstants::erosion and ::soil, kept as they are)
+  void derive_constants(bool stress_factors);
   void derive_permeabilities(State& s) const;  // each cell's k of its phi, f_c, and R
 
   DamModelParams params_;
