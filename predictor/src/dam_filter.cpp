@@ -138,17 +138,22 @@ std::size_t DamFilter::bytes(const DamFilterSettings& filter) {
                                   filter.forecast_rows * sizeof(double) + sizeof(std::array<double, dam_tuned_count>));
 }
 
-DamModelParams DamFilter::tuned_params(const std::array<double, dam_tuned_count>& log_multiplier) const {
-  std::array<double, dam_tuned_count> m;
-  for (int t = 0; t < dam_tuned_count; ++t) m[t] = std::exp(log_multiplier[t]);
-  return with_multipliers(params_, m);
-}
-
-std::array<double, dam_tuned_count> DamFilter::multipliers(int j) const {
-  std::array<double, dam_tuned_count> m;
-  for (int t = 0; t < dam_tuned_count; ++t) m[t] = std::exp(log_multiplier_[j][t]);
+std::array<double, dam_tuned_count> DamFilter::multipliers_of(
+    const std::array<double, dam_tuned_count>& log_multiplier) const {
+  std::array<double, dam_tuned_count> m{1.0, 1.0, 1.0, 1.0};
+  for (int k = 0; k < tuned_count_; ++k) {
+    const int t = tuned_index_[k];
+    // Into the bounds again: exp(ln 10) is 10 + 2e-15, and check() passed the model at the bounds.
+    m[t] = std::clamp(std::exp(log_multiplier[t]), filter_.min_multiplier[t], filter_.max_multiplier[t]);
+  }
   return m;
 }
+
+DamModelParams DamFilter::tuned_params(const std::array<double, dam_tuned_count>& log_multiplier) const {
+  return with_multipliers(params_, multipliers_of(log_multiplier));
+}
+
+std::array<double, dam_tuned_count> DamFilter::multipliers(int j) const { return multipliers_of(log_multiplier_[j]); }
 
 suffusion_status DamFilter::step(const DamReading& reading, const DamObservation* observations, std::size_t count,
                                  DamFilterOutput& output) {
@@ -169,8 +174,7 @@ suffusion_status DamFilter::step(const DamReading& reading, const DamObservation
     }
     for (std::size_t k = 0; k < count; ++k) predicted(j, static_cast<Eigen::Index>(k)) = observed_value(o, observations[k]);
   }
-  last_observations_ = static_cast<int>(count);
-  last_nis_ = 0.0;
+  double nis = 0.0;
   if (count > 0) {
     const int cells = filter_.correct_fines ? params_.cell_count : 0;
     EnsembleStates z(n, tuned_count_ + cells);
@@ -184,7 +188,13 @@ suffusion_status DamFilter::step(const DamReading& reading, const DamObservation
       d[static_cast<Eigen::Index>(k)] = observations[k].value;
       sigma[static_cast<Eigen::Index>(k)] = observations[k].sigma;
     }
-    last_nis_ = ensemble_analysis(z, predicted, d, sigma, deviates_);
+    const NormalDeviates deviates_before = deviates_;
+    nis = ensemble_analysis(z, predicted, d, sigma, deviates_);
+    if (!std::isfinite(nis)) {  // observations the analysis cannot weigh: refused as a bad reading
+      deviates_ = deviates_before;
+      for (int j = 0; j < n; ++j) snapshots_[j]->restore(*members_[j]);
+      return SUFFUSION_ERROR_INVALID_READING;
+    }
     // Inflate the tuned multipliers' spread, then keep every member inside its bounds.
     for (int k = 0; k < tuned_count_; ++k) {
       const int t = tuned_index_[k];
@@ -200,6 +210,8 @@ suffusion_status DamFilter::step(const DamReading& reading, const DamObservation
       for (int i = 0; i < cells; ++i) member.set_cell_fines_content(i, z(j, tuned_count_ + i));
     }
   }
+  last_observations_ = static_cast<int>(count);
+  last_nis_ = nis;
   output = this->output();
   return SUFFUSION_OK;
 }
@@ -230,7 +242,8 @@ void DamFilter::summarise(DamFilterOutput& o) const {
       at_point[1][p][j] = m.horizontal_displacement_m[p];
       at_point[2][p][j] = m.fines_content[p];
     }
-    for (int t = 0; t < dam_tuned_count; ++t) multiplier[t][j] = std::exp(log_multiplier_[j][t]);
+    const std::array<double, dam_tuned_count> member_multiplier = multipliers(j);
+    for (int t = 0; t < dam_tuned_count; ++t) multiplier[t][j] = member_multiplier[t];
   }
   o.eroded_fraction = interval_of(scalar[0], n);
   o.discharge_m2_s = interval_of(scalar[1], n);
@@ -264,7 +277,9 @@ suffusion_status DamFilter::forecast(const DamReading* path, std::size_t length,
   for (std::size_t k = 0; k < count; ++k) {
     std::array<double, ensemble_max_members> values{};
     for (int j = 0; j < n; ++j) values[j] = rows_[static_cast<std::size_t>(j) * filter_.forecast_rows + k];
-    rows[k] = {now_s + static_cast<double>(k) * interval_s, interval_of(values, n)};
+    // Row 0 is now whatever the interval (0 times an infinite one is NaN); the others lie
+    // within the finite horizon.
+    rows[k] = {k == 0 ? now_s : now_s + static_cast<double>(k) * interval_s, interval_of(values, n)};
   }
   *written = count;
   return SUFFUSION_OK;

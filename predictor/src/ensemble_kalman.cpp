@@ -38,7 +38,9 @@ double ensemble_analysis(EnsembleStates& states, const EnsembleObservations& pre
                                ensemble_max_observations>;
   Square c_yy = scale * b.transpose() * b;
   c_yy.diagonal() += sigma.cwiseProduct(sigma);
+  // Not positive definite: every sigma^2 underflowed where the members' predictions agree.
   const Eigen::LLT<Square> factor(c_yy);
+  if (factor.info() != Eigen::Success) return NAN;
   // K^T = C_yy^-1 C_zy^T (m x n).
   using Gain = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, ensemble_max_observations,
                              ensemble_max_state>;
@@ -54,10 +56,14 @@ double ensemble_analysis(EnsembleStates& states, const EnsembleObservations& pre
   for (Eigen::Index j = 0; j < members; ++j) {
     innovation.row(j) = observed.transpose() + perturbation.row(j).cwiseProduct(sigma.transpose()) - predicted.row(j);
   }
-  states += innovation * gain_t;
-
   const ObservationVector mean_innovation = observed - predicted_mean.transpose();
-  return mean_innovation.dot(factor.solve(mean_innovation));
+  const double nis = mean_innovation.dot(factor.solve(mean_innovation));
+  // An overflow (a sigma^2 or an innovation beyond the doubles, a gain of 0 times an infinite
+  // innovation) leaves the states as they were.
+  const EnsembleStates updated = states + innovation * gain_t;
+  if (!std::isfinite(nis) || !updated.allFinite()) return NAN;
+  states = updated;
+  return nis;
 }
 
 }  // namespace suffusion

@@ -3,80 +3,33 @@
 // counts and enums), then an arbitrary sequence of steps, forecasts and threshold searches.
 // Every call returns a status; an accepted handle's outputs are finite; nothing crashes, traps
 // on undefined behaviour, hangs or leaks.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
+#include <initializer_list>
 
 #include "../predictor/dam_test_params.hpp"
 #include "fuzz_bytes.hpp"
+#include "fuzz_dam_inputs.hpp"
 #include "suffusion/dam.h"
 
 namespace {
 
 using fuzz::Bytes;
+using fuzz::edit;
+using fuzz::head;
 using fuzz::span;
 
-// Values that sit on the edges of the checks.
-constexpr double special_values[] = {NAN, INFINITY, -INFINITY, 0.0,    -0.0,    -1.0,
-                                      1.0, 1e308,    -1e308,    5e-324, 1e-300, 1e300};
-
-// Up to `most` edits of a struct's 8-byte words, each at a word the input names: a raw word, a
-// special value, a small integer in its first four bytes (the counts, the law, a point's cell),
-// or the word's double scaled by a power of two (near the valid values).
-template <class Struct>
-void edit(Bytes& in, Struct& s, unsigned most) {
-  static_assert(sizeof(Struct) % 8 == 0);
-  auto* bytes = reinterpret_cast<unsigned char*>(&s);
-  constexpr std::size_t words = sizeof(Struct) / 8;
-  const unsigned edits = in.take<std::uint8_t>() % (most + 1);
-  for (unsigned k = 0; k < edits; ++k) {
-    unsigned char* word = bytes + 8 * (in.take<std::uint16_t>() % words);
-    const auto kind = in.take<std::uint8_t>() % 4;
-    if (kind == 0) {
-      const auto raw = in.take<std::uint64_t>();
-      std::memcpy(word, &raw, 8);
-    } else if (kind == 1) {
-      std::memcpy(word, &special_values[in.take<std::uint8_t>() % std::size(special_values)], 8);
-    } else if (kind == 2) {
-      const std::int32_t small = in.take<std::int8_t>();
-      std::memcpy(word, &small, 4);
-    } else {
-      double value;
-      std::memcpy(&value, word, 8);
-      value = std::ldexp(value, in.take<std::int8_t>());
-      std::memcpy(word, &value, 8);
-    }
-  }
-}
-
-// A head from the input: non-finite as it is, else folded into (-1200, 1200) m, so that the
-// valid range [0, 1000] and both sides of it are common.
-double head(Bytes& in) {
-  const double x = in.take<double>();
-  return std::isfinite(x) ? std::fmod(x, 1200.0) : x;
-}
-
 void require_finite(const suffusion_dam_output& o) {
-  const double* arrays[] = {o.cell_fines_content, o.cell_porosity, o.cell_gradient, o.cell_volumetric_strain,
-                            o.cell_shear_strain};
-  for (const double* values : arrays) {
-    for (int i = 0; i < SUFFUSION_DAM_MAX_CELLS; ++i) {
-      if (!std::isfinite(values[i])) std::abort();
-    }
+  for (const double* values : {o.cell_fines_content, o.cell_porosity, o.cell_gradient, o.cell_volumetric_strain,
+                               o.cell_shear_strain}) {
+    fuzz::require_finite(values, SUFFUSION_DAM_MAX_CELLS);
   }
-  const double* point_arrays[] = {o.settlement_m, o.horizontal_displacement_m, o.piezometer_head_m, o.fines_content};
-  for (const double* values : point_arrays) {
-    for (int j = 0; j < SUFFUSION_DAM_MAX_POINTS; ++j) {
-      if (!std::isfinite(values[j])) std::abort();
-    }
+  for (const double* values : {o.settlement_m, o.horizontal_displacement_m, o.piezometer_head_m, o.fines_content}) {
+    fuzz::require_finite(values, SUFFUSION_DAM_MAX_POINTS);
   }
-  const double scalars[] = {o.time_s, o.head_m, o.eroded_fraction, o.discharge_m2_s};
-  for (const double v : scalars) {
-    if (!std::isfinite(v)) std::abort();
-  }
+  fuzz::require_finite({o.time_s, o.head_m, o.eroded_fraction, o.discharge_m2_s});
 }
 
 }  // namespace

@@ -77,6 +77,41 @@ TEST(EnsembleAnalysis, ThePosteriorSpreadIsTheKalmanVariance) {
   EXPECT_NEAR(sum / repetitions / kalman_variance, 1.0, 0.10);
 }
 
+// Four members that predict the same value (B = 0), observed with sigma = 1e-200: sigma^2
+// underflows to 0, C_yy = 0 is not positive definite, and the analysis returns NaN with the
+// states untouched (fuzz_dam_filter_c_api's regression sigma-squared-underflow-gave-...).
+TEST(EnsembleAnalysis, ASigmaWhoseSquareUnderflowsWhereTheMembersAgreeGivesNanStatesUnchanged) {
+  NormalDeviates draw(3);
+  EnsembleStates z(4, 2);
+  EnsembleObservations y(4, 1);
+  for (int j = 0; j < 4; ++j) {
+    z(j, 0) = 0.1 * j;
+    z(j, 1) = 0.3 - 0.01 * j;
+    y(j, 0) = 2e-3;
+  }
+  const EnsembleStates before = z;
+  ObservationVector d(1), sigma(1);
+  d << 1.0;
+  sigma << 1e-200;
+  EXPECT_TRUE(std::isnan(ensemble_analysis(z, y, d, sigma, draw)));
+  EXPECT_EQ(z, before);
+}
+
+// An observation 1e300 from members that spread by 1e-3, sigma 1e-3: the NIS, about 1e606,
+// is beyond the doubles; NaN, the states untouched.
+TEST(EnsembleAnalysis, AnInnovationWhoseNisOverflowsGivesNanStatesUnchanged) {
+  NormalDeviates draw(3);
+  EnsembleStates z(4, 1);
+  EnsembleObservations y(4, 1);
+  for (int j = 0; j < 4; ++j) y(j, 0) = z(j, 0) = 1e-3 * j;
+  const EnsembleStates before = z;
+  ObservationVector d(1), sigma(1);
+  d << 1e300;
+  sigma << 1e-3;
+  EXPECT_TRUE(std::isnan(ensemble_analysis(z, y, d, sigma, draw)));
+  EXPECT_EQ(z, before);
+}
+
 // The truth: the thesis dam with its erosion 1.6 times and its strain weights 0.7 times the
 // model's. The filter (64 members), tuning both from a prior of one with ln-sd 0.5 and
 // correcting the cells' f_c, reads the crest and toe settlement (noise 0.3 mm) daily for 150
@@ -186,6 +221,74 @@ TEST(DamFilter, BadObservationsChangeNothing) {
   EXPECT_EQ(f->step({2 * day_s, 4.0}, nullptr, 1, out), SUFFUSION_ERROR_NULL_ARGUMENT);
   const DamFilterOutput after = f->output();
   EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
+}
+
+// Observations the analysis cannot weigh, though each is finite with sigma > 0: a piezometer
+// head (b_j h, the same in every member) with sigma 1e-200, whose square underflows to 0, and a
+// settlement 1e300 m that overflows the NIS. Refused as bad readings; the filter as it was, its
+// perturbations' stream too: the next accepted step equals, bit for bit, that of a filter that
+// never saw them.
+TEST(DamFilter, ObservationsTheAnalysisCannotWeighAreRefusedAndChangeNothing) {
+  const DamModelParams model = dam_test::thesis_dam(3);
+  const std::unique_ptr<DamFilter> f = DamFilter::create(model, DamSettings{}, small_filter());
+  const std::unique_ptr<DamFilter> twin = DamFilter::create(model, DamSettings{}, small_filter());
+  ASSERT_TRUE(f && twin);
+  DamFilterOutput out, twin_out;
+  ASSERT_EQ(f->step({day_s, 4.0}, nullptr, 0, out), SUFFUSION_OK);
+  ASSERT_EQ(twin->step({day_s, 4.0}, nullptr, 0, twin_out), SUFFUSION_OK);
+  const DamFilterOutput before = f->output();
+  const DamObservation unweighable[] = {{DamObserved::piezometer_head, 0, 1.2, 1e-200},
+                                        {DamObserved::settlement, 0, 1e300, 1e-3}};
+  for (const DamObservation& o : unweighable) {
+    EXPECT_EQ(f->step({2 * day_s, 4.0}, &o, 1, out), SUFFUSION_ERROR_INVALID_READING) << o.value;
+  }
+  const DamFilterOutput after = f->output();
+  EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
+  const DamObservation good{DamObserved::settlement, 0, before.settlement_m[0].mean * 1.05, 1e-5};
+  ASSERT_EQ(f->step({2 * day_s, 4.0}, &good, 1, out), SUFFUSION_OK);
+  ASSERT_EQ(twin->step({2 * day_s, 4.0}, &good, 1, twin_out), SUFFUSION_OK);
+  EXPECT_EQ(std::memcmp(&out, &twin_out, sizeof out), 0);
+  EXPECT_EQ(out.observations, 1);
+  EXPECT_TRUE(std::isfinite(out.nis));
+}
+
+// A settlement observed at 1000 times the ensemble's with sigma 1e-9 m drives every member's
+// erosion and strain weights to their upper bound, 10: the members' multipliers are the bound
+// exactly (exp(ln 10) alone is 10 + 2e-15, a model check() never passed), and so are the
+// intervals' quantiles.
+TEST(DamFilter, MultipliersDrivenToTheirBoundsAreTheBoundsExactly) {
+  const std::unique_ptr<DamFilter> f = DamFilter::create(dam_test::thesis_dam(3), DamSettings{}, small_filter());
+  ASSERT_TRUE(f);
+  DamFilterOutput out;
+  ASSERT_EQ(f->step({day_s, 4.0}, nullptr, 0, out), SUFFUSION_OK);
+  const DamObservation far{DamObserved::settlement, 1, 1e3 * out.settlement_m[1].mean, 1e-9};
+  ASSERT_EQ(f->step({2 * day_s, 4.0}, &far, 1, out), SUFFUSION_OK);
+  const int strain = static_cast<int>(DamTuned::strain_weights), erosion = static_cast<int>(DamTuned::erosion_scale);
+  for (int j = 0; j < f->members(); ++j) {
+    EXPECT_EQ(f->multipliers(j)[strain], 10.0) << j;
+    EXPECT_EQ(f->multipliers(j)[erosion], 10.0) << j;
+  }
+  for (const int t : {strain, erosion}) {
+    EXPECT_EQ(out.multiplier[t].q05, 10.0) << t;
+    EXPECT_EQ(out.multiplier[t].q95, 10.0) << t;
+  }
+}
+
+// A forecast at an infinite interval is the current state alone: one row, at the filter's time
+// (0 times the interval was NaN).
+TEST(DamFilter, AForecastAtAnInfiniteIntervalIsTheCurrentStateAtItsTime) {
+  const std::unique_ptr<DamFilter> f = DamFilter::create(dam_test::thesis_dam(3), DamSettings{}, small_filter());
+  ASSERT_TRUE(f);
+  DamFilterOutput out;
+  ASSERT_EQ(f->step({10 * day_s, 4.0}, nullptr, 0, out), SUFFUSION_OK);
+  const DamReading path[] = {{20 * day_s, 4.0}};
+  DamForecastRow rows[4];
+  std::size_t written = 0;
+  ASSERT_EQ(f->forecast(path, 1, 5 * day_s, INFINITY, DamModel::Quantity::settlement, 0, rows, 4, &written),
+            SUFFUSION_OK);
+  ASSERT_EQ(written, 1u);
+  EXPECT_EQ(rows[0].time_s, 10 * day_s);
+  EXPECT_EQ(rows[0].value.mean, out.settlement_m[0].mean);
 }
 
 // The forecast's rows are the members' forecasts summarised: row 0 is the current state's, and

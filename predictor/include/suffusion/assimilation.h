@@ -96,8 +96,9 @@ SUFFUSION_API suffusion_status suffusion_dam_filter_create(const suffusion_dam_p
 SUFFUSION_API void suffusion_dam_filter_destroy(suffusion_dam_filter* handle);
 
 /* Steps every member to the reading, then assimilates `count` observations taken at it (0: a
- * forecast step; at most SUFFUSION_FILTER_MAX_OBSERVATIONS). A bad observation:
- * SUFFUSION_ERROR_INVALID_READING, nothing changed. */
+ * forecast step; at most SUFFUSION_FILTER_MAX_OBSERVATIONS). A bad observation, or observations
+ * the analysis cannot weigh (a sigma whose square underflows where the members agree, an
+ * innovation whose NIS overflows): SUFFUSION_ERROR_INVALID_READING, nothing changed. */
 SUFFUSION_API suffusion_status suffusion_dam_filter_step(suffusion_dam_filter* handle,
                                                          const suffusion_dam_reading* reading,
                                                          const suffusion_dam_observation* observations, size_t count,

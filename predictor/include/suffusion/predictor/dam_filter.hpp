@@ -88,7 +88,9 @@ class DamFilter {
 
   // Steps every member to the reading, then assimilates `observations` (count <=
   // ensemble_max_observations; 0: a forecast step). INVALID_READING for a bad observation (its
-  // point, a non-finite value, sigma <= 0), the model's statuses otherwise.
+  // point, a non-finite value, sigma <= 0) and for observations the analysis cannot weigh (no
+  // finite result of ensemble_analysis: a sigma whose square underflows where the members
+  // agree, an NIS beyond the doubles); the model's statuses otherwise.
   suffusion_status step(const DamReading& reading, const DamObservation* observations, std::size_t count,
                         DamFilterOutput& output);
   // The ensemble's forecast of one quantity (DamModel::forecast_quantity), a row per interval.
@@ -104,11 +106,14 @@ class DamFilter {
   DamFilterOutput output() const;  // at the current state, without an analysis
   int members() const { return filter_.members; }
   const DamModel& member(int j) const { return *members_[j]; }
-  std::array<double, dam_tuned_count> multipliers(int j) const;  // member j's
+  std::array<double, dam_tuned_count> multipliers(int j) const;  // member j's, within the bounds
 
  private:
   DamFilter(const DamModelParams& params, const DamSettings& settings, const DamFilterSettings& filter);
-  DamModelParams tuned_params(const std::array<double, dam_tuned_count>& multiplier) const;
+  // The multipliers of ln m, each within its bounds (1 where not tuned), and the model of them.
+  std::array<double, dam_tuned_count> multipliers_of(
+      const std::array<double, dam_tuned_count>& log_multiplier) const;
+  DamModelParams tuned_params(const std::array<double, dam_tuned_count>& log_multiplier) const;
   void summarise(DamFilterOutput& o) const;
 
   DamModelParams params_;  // as fitted

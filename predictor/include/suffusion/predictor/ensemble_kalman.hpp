@@ -44,6 +44,9 @@ class NormalDeviates {
 
 // Updates `states` (M x n) from `predicted` (M x m) and the reading `observed` with its
 // `sigma` (m, each > 0), drawing the perturbations from `deviates`; returns the NIS. M >= 2.
+// NaN, the states unchanged (`deviates` may have moved on), where the analysis has no finite
+// result: C_yy not positive definite (sigma^2 underflowed to 0 where the members agree), or
+// the NIS or an updated state beyond the doubles.
 double ensemble_analysis(EnsembleStates& states, const EnsembleObservations& predicted,
                          const ObservationVector& observed, const ObservationVector& sigma,
                          NormalDeviates& deviates);
