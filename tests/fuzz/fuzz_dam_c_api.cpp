@@ -61,12 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       continue;
     }
-    const std::size_t length = in.take<std::uint8_t>() % 5;
-    double path_s = now_s;
-    for (std::size_t k = 0; k < length; ++k) {
-      path_s += span(in, settings.max_step_s);
-      path[k] = {path_s, head(in)};
-    }
+    const std::size_t length = head_path(in, now_s, settings.max_step_s, path);
     const double horizon_s = span(in, settings.max_step_s);
     if (which == 1) {
       std::size_t written = 99;

@@ -157,12 +157,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       now_s = output.time_s;
       continue;
     }
-    const std::size_t length = in.take<std::uint8_t>() % 5;
-    double path_s = now_s;
-    for (std::size_t k = 0; k < length; ++k) {
-      path_s += span(in, settings.max_step_s);
-      path[k] = {path_s, head(in)};
-    }
+    const std::size_t length = head_path(in, now_s, settings.max_step_s, path);
     const double horizon_s = span(in, settings.max_step_s);
     const int quantity = in.take<std::int8_t>() % 4, point = in.take<std::int8_t>() % 10;
     if (which == 2) {

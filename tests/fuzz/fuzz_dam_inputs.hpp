@@ -1,5 +1,6 @@
 // What the dam model's fuzz targets share (fuzz_dam_c_api.cpp, fuzz_dam_filter_c_api.cpp): the
-// edits of a C struct's words, a head from the input, and the abort on a non-finite output.
+// edits of a C struct's words, a head and a head path from the input, and the abort on a
+// non-finite output.
 #pragma once
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <iterator>
 
 #include "fuzz_bytes.hpp"
+#include "suffusion/dam.h"
 
 namespace fuzz {
 
@@ -55,6 +57,17 @@ void edit(Bytes& in, Struct& s, unsigned most) {
 inline double head(Bytes& in) {
   const double x = in.take<double>();
   return std::isfinite(x) ? std::fmod(x, 1200.0) : x;
+}
+
+// A head path of 0 to 4 readings after now_s, each a fuzzed span after the one before; its length.
+inline std::size_t head_path(Bytes& in, double now_s, double max_step_s, suffusion_dam_reading (&path)[4]) {
+  const std::size_t length = in.take<std::uint8_t>() % 5;
+  double path_s = now_s;
+  for (std::size_t k = 0; k < length; ++k) {
+    path_s += span(in, max_step_s);
+    path[k] = {path_s, head(in)};
+  }
+  return length;
 }
 
 inline void require_finite(double value) {
