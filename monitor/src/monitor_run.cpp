@@ -296,13 +296,15 @@ MonitorSummary run_monitor(const MonitorConfig& config, const MonitorRunOptions&
     // Replay the committed rows: the filter and the alarms are deterministic.
     const std::vector<double>& t = log->values("t");
     const std::vector<double>& head = log->values("head_m");
+    std::vector<const std::vector<double>*> sensor_values;
+    for (const SensorConfig& sensor : config.sensors) sensor_values.push_back(&log->values("sensor_" + sensor.field));
     for (std::size_t r = 0; r < t.size(); ++r) {
       Reading reading{};
       reading.time_s = t[r];
       reading.value_si[0] = head[r];
       reading.problem[0] = ValueProblem::none;
       for (std::size_t k = 0; k < config.sensors.size(); ++k) {
-        const double v = log->values("sensor_" + config.sensors[k].field)[r];
+        const double v = (*sensor_values[k])[r];
         reading.value_si[k + 1] = v;
         reading.problem[k + 1] = std::isnan(v) ? ValueProblem::missing : ValueProblem::none;
       }

@@ -179,7 +179,6 @@ class DamModel {
   // the strain of the change as erosion's (the correction says the fines went, so the soil
   // strained);
   void set_cell_fines_content(int cell, double fines_content);
-  const DamModelParams& params() const { return params_; }
   // and the state kept and put back, so that a failed ensemble step changes no member.
   class Snapshot;
 
